@@ -1,0 +1,137 @@
+// The tandem command line: wiring only. Exit codes: 0 success, 1 a failure
+// during a run, 2 bad usage or bad input.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include "app/report.h"
+#include "core/errors.h"
+#include "scenario/scenario_loader.h"
+#include "sim/run.h"
+#include "sim/sumo_session.h"
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitRuntime = 1;
+constexpr int kExitInput = 2;
+
+struct RunFlags {
+  std::string scenario_file;
+  std::string method{"cacc"};
+  std::string out_dir;
+  std::optional<std::uint64_t> seed;
+  std::optional<int> traci_port;
+  std::string traci_host{"localhost"};
+  bool no_render{false};
+  bool quiet{false};
+};
+
+std::filesystem::path OutDir(const RunFlags& flags, const tandem::Scenario& scenario) {
+  return flags.out_dir.empty() ? std::filesystem::path("out") / scenario.name : std::filesystem::path(flags.out_dir);
+}
+
+tandem::Scenario LoadWithOverrides(const RunFlags& flags) {
+  tandem::Scenario scenario = tandem::LoadScenario(flags.scenario_file);
+  if (flags.seed) scenario.seed = *flags.seed;
+  return scenario;
+}
+
+int Run(const RunFlags& flags) {
+  const tandem::Scenario scenario = LoadWithOverrides(flags);
+  tandem::sim::RunOptions options;
+  options.method = *tandem::sim::ParseMethod(flags.method);  // CLI11 checked the name
+  options.out_dir = OutDir(flags, scenario);
+  options.traci_port = flags.traci_port;
+  options.traci_host = flags.traci_host;
+  options.show_progress = !flags.quiet;
+  const tandem::sim::RunSummary summary = tandem::sim::RunScenario(scenario, options);
+  if (!flags.quiet) tandem::app::PrintRunReport(std::cout, summary, options.out_dir);
+  return kExitOk;
+}
+
+int Validate(const std::string& file) {
+  const tandem::Scenario scenario = tandem::LoadScenario(file);
+  std::cout << file << ": ok (" << scenario.name << ", " << scenario.steps << " steps of "
+            << scenario.step_length_s << " s, " << tandem::VehicleIds(scenario).size() << " vehicles)\n";
+  return kExitOk;
+}
+
+int PrintSumoArguments(const RunFlags& flags, int port) {
+  const tandem::Scenario scenario = LoadWithOverrides(flags);
+  tandem::sim::SumoOptions options;
+  options.network_file = scenario.sumo.network_file;
+  options.step_length_s = scenario.step_length_s;
+  const std::filesystem::path out = OutDir(flags, scenario);
+  options.fcd_output = std::filesystem::absolute(out / "fcd.xml");
+  options.log_file = std::filesystem::absolute(out / "sumo.log");
+  std::cout << "sumo";
+  for (const std::string& arg : tandem::sim::SumoArguments(options)) std::cout << ' ' << arg;
+  std::cout << " --remote-port " << port << '\n';
+  return kExitOk;
+}
+
+void AddRunFlags(CLI::App& command, RunFlags& flags) {
+  command.add_option("SCENARIO", flags.scenario_file, "Scenario file (YAML, see docs/scenario.md)")->required();
+  command.add_option("--out", flags.out_dir, "Output folder (default: out/<scenario name>)");
+  command.add_option("--seed", flags.seed, "Seed, overriding the scenario's");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Tandem: co-simulation of distributed MPC platoons over a scheduled cellular network"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "tandem 0.1.0");
+
+  RunFlags run_flags;
+  CLI::App* run = app.add_subcommand("run", "Run a scenario on SUMO with one control method");
+  AddRunFlags(*run, run_flags);
+  run->add_option("--method", run_flags.method, "Control method")
+      ->check(CLI::IsMember(tandem::sim::MethodNames()))
+      ->capture_default_str();
+  run->add_option("--traci", run_flags.traci_port,
+                  "Connect with TraCI to a sumo or sumo-gui started with --remote-port PORT "
+                  "(its options: tandem sumo-args)")
+      ->check(CLI::Range(1, 65535));
+  run->add_option("--traci-host", run_flags.traci_host, "Host of the TraCI server")->capture_default_str();
+  run->add_flag("--no-render", run_flags.no_render, "Do not draw plots and video at the end");
+  run->add_flag("--quiet", run_flags.quiet, "Print nothing but errors; no progress bar");
+
+  std::string validate_file;
+  CLI::App* validate = app.add_subcommand("validate", "Check a scenario file and exit 0, or 2 with the reason");
+  validate->add_option("FILE", validate_file, "Scenario file")->required();
+
+  RunFlags sumo_flags;
+  int sumo_port = 8813;
+  CLI::App* sumo_args = app.add_subcommand(
+      "sumo-args", "Print the sumo command line that a TraCI server for this scenario needs");
+  AddRunFlags(*sumo_args, sumo_flags);
+  sumo_args->add_option("--port", sumo_port, "Remote port")->capture_default_str()->check(CLI::Range(1, 65535));
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    const int code = app.exit(error);
+    return code == 0 ? kExitOk : kExitInput;
+  }
+
+  try {
+    if (*run) return Run(run_flags);
+    if (*validate) return Validate(validate_file);
+    if (*sumo_args) return PrintSumoArguments(sumo_flags, sumo_port);
+  } catch (const tandem::InputError& error) {
+    std::cerr << "tandem: " << error.what() << '\n';
+    return kExitInput;
+  } catch (const tandem::RuntimeFailure& error) {
+    std::cerr << "tandem: " << error.what() << '\n';
+    return kExitRuntime;
+  } catch (const std::exception& error) {
+    std::cerr << "tandem: internal error: " << error.what() << '\n';
+    return kExitRuntime;
+  }
+  return kExitInput;
+}

@@ -1,0 +1,18 @@
+#include "core/number_format.h"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+
+namespace tandem {
+
+std::string FormatDouble(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  if (value == 0.0) value = 0.0;  // folds -0 into 0, so outputs never show "-0"
+  std::array<char, 32> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  return std::string(buffer.data(), result.ptr);
+}
+
+}  // namespace tandem

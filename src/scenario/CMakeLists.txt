@@ -1,0 +1,6 @@
+add_library(tandem_scenario
+  scenario_loader.cpp
+  yaml_fields.cpp)
+target_link_libraries(tandem_scenario
+  PUBLIC tandem_core
+  PRIVATE tandem_warnings yaml-cpp::yaml-cpp)

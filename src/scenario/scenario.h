@@ -1,0 +1,162 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+// The typed, validated form of a scenario file. docs/scenario.md documents
+// every field; defaults live here, in one place. A Scenario is only ever made
+// by LoadScenario, which checks it, so the rest of Tandem can trust it.
+namespace tandem {
+
+struct SumoSetup {
+  std::filesystem::path network_file;    // absolute, resolved against the scenario's folder
+  std::vector<std::string> route_edges;  // the edges every platoon drives, in order
+  int route_repeat{1};                   // the edge list is driven this many times (ring roads)
+};
+
+struct VehicleSpec {
+  std::string id;
+  double length_m{5.0};
+  double initial_position_m{0.0};  // front bumper, along the route from its start
+  double initial_speed_mps{0.0};
+};
+
+struct Platoon {
+  std::string id;
+  int lane{0};
+  std::vector<VehicleSpec> vehicles;  // platoon order: the leader first
+};
+
+struct InputBounds {
+  double min_mps2{-4.0};
+  double max_mps2{4.0};
+};
+
+// The box on x^i - x^{i-1} (method.md 2.1), symmetric: |.| <= bound.
+struct RelativeStateBounds {
+  double position_m{10.0};
+  double speed_mps{10.0};
+};
+
+// Weights of J1 (paper eq. V1, method.md 2.7): Q_x = diag(position, speed),
+// Q_u = input, Q_T = terminal_scale * Q_x.
+struct CostWeights {
+  double position{1.0};
+  double speed{1.0};
+  double input{0.1};
+  double terminal_scale{1.0};
+};
+
+struct ControlConfig {
+  int horizon_steps{5};
+  double desired_gap_m{10.0};  // bumper-to-bumper gap that followers track
+  InputBounds input_bounds;
+  RelativeStateBounds relative_state_bounds;
+  CostWeights weights;
+  double leader_box_mps2{1.5};  // b_lead of method.md 2.5
+};
+
+// One step of a piecewise-constant input reference: from `step` on, the
+// reference is `accel_mps2`. The leader learns of it `announced_steps_ahead`
+// steps before (0: without warning).
+struct ReferenceStep {
+  int step{0};
+  double accel_mps2{0.0};
+  int announced_steps_ahead{0};
+};
+
+enum class ReferenceKind { kSteps, kSinusoid };
+
+// A leader's input reference. kSinusoid is Plexe's sinusoidal leader: a speed
+// deviation of amplitude_mps * sin(2 pi f t) from start_step on, given as the
+// acceleration that produces it.
+struct ReferenceProfile {
+  std::string vehicle;
+  ReferenceKind kind{ReferenceKind::kSteps};
+  std::vector<ReferenceStep> steps;  // kSteps, sorted by step
+  double amplitude_mps{0.0};         // kSinusoid
+  double frequency_hz{0.0};          // kSinusoid
+  int start_step{0};                 // kSinusoid
+};
+
+// The PATH CACC of Rajamani (2006) as Plexe ships it; defaults are Plexe's.
+struct CaccConfig {
+  double c1{0.5};
+  double xi{1.0};
+  double omega_n_radps{0.2};
+};
+
+enum class ChannelKind { kGilbertElliott, kIid };
+
+// Success probability times a logistic path-loss factor
+// 1 / (1 + exp((d - midpoint_m) / width_m)), so far senders do worse.
+struct PathLossConfig {
+  bool enabled{false};
+  double midpoint_m{1000.0};
+  double width_m{100.0};
+};
+
+struct ChannelConfig {
+  ChannelKind kind{ChannelKind::kGilbertElliott};
+  double p_success_good{0.95};
+  double p_success_bad{0.30};
+  double p_good_to_bad{0.05};
+  double p_bad_to_good{0.20};
+  PathLossConfig path_loss;
+};
+
+struct BaseStation {
+  std::string id;
+  double x_m{0.0};
+  double y_m{0.0};
+  int receiver_capacity{1};
+  int transmitter_capacity{1};
+};
+
+struct FlowSpec {
+  std::string from;
+  std::string to;
+  int period_steps{1};
+  std::optional<int> fixed_delay_steps;  // pinned delay, as the paper pins tau^{2,3} = 1
+};
+
+// Forces the delay of the packet that flow (from, to) sends at sent_step.
+struct ForcedDelay {
+  std::string from;
+  std::string to;
+  int sent_step{0};
+  int delay_steps{1};
+};
+
+struct NetworkConfig {
+  double phi{0.99};
+  int tau_bar_steps{4};
+  int horizon_steps{10};
+  bool v2v_links{false};
+  std::vector<BaseStation> base_stations;
+  ChannelConfig channel;
+  std::vector<FlowSpec> flows;  // defaults to predecessor -> follower in every platoon
+  std::vector<ForcedDelay> forced_delays;
+};
+
+struct Scenario {
+  std::filesystem::path source_file;
+  std::string name;
+  std::string description;
+  std::uint64_t seed{1};
+  int steps{0};
+  double step_length_s{0.3};
+  SumoSetup sumo;
+  std::vector<Platoon> platoons;
+  std::vector<ReferenceProfile> references;
+  ControlConfig control;
+  CaccConfig cacc;
+  NetworkConfig network;
+
+  double duration_s() const { return steps * step_length_s; }
+};
+
+}  // namespace tandem

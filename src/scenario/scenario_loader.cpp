@@ -1,0 +1,330 @@
+#include "scenario/scenario_loader.h"
+
+#include <algorithm>
+#include <set>
+
+#include "core/errors.h"
+#include "scenario/yaml_fields.h"
+
+namespace tandem {
+namespace {
+
+using scenario_detail::MapReader;
+
+constexpr double kDefaultLeaderPositionM = 100.0;
+constexpr double kDefaultCruiseSpeedMps = 25.0;
+
+SumoSetup ReadSumo(MapReader reader, const std::filesystem::path& scenario_dir) {
+  SumoSetup sumo;
+  const std::string network = reader.Text("network");
+  sumo.network_file = std::filesystem::weakly_canonical(scenario_dir / network);
+  reader.Check(std::filesystem::is_regular_file(sumo.network_file), "network",
+               "an existing SUMO network file (looked for " + sumo.network_file.string() + ")");
+  sumo.route_edges = reader.TextList("route");
+  sumo.route_repeat = reader.Integer("route_repeat", 1);
+  reader.Check(sumo.route_repeat >= 1, "route_repeat", "a whole number >= 1");
+  reader.Finish();
+  return sumo;
+}
+
+// Vehicles start at the desired gap behind each other, at cruise speed, unless
+// the file gives their positions or speeds.
+Platoon ReadPlatoon(MapReader reader, double desired_gap_m, std::set<std::string>& seen_ids) {
+  Platoon platoon;
+  platoon.id = reader.Text("id");
+  platoon.lane = reader.Integer("lane", 0);
+  reader.Check(platoon.lane >= 0, "lane", "a lane index >= 0");
+  const double leader_position_m = reader.Number("leader_position_m", kDefaultLeaderPositionM);
+  const double cruise_speed_mps = reader.Number("cruise_speed_mps", kDefaultCruiseSpeedMps);
+  reader.Check(cruise_speed_mps >= 0.0, "cruise_speed_mps", "a speed >= 0 (SUMO vehicles cannot reverse)");
+
+  for (MapReader vehicle_reader : reader.ChildList("vehicles", true)) {
+    VehicleSpec vehicle;
+    vehicle.id = vehicle_reader.Text("id");
+    vehicle_reader.Check(seen_ids.insert(vehicle.id).second, "id", "a vehicle id not used before");
+    vehicle.length_m = vehicle_reader.Number("length_m", 5.0);
+    vehicle_reader.Check(vehicle.length_m > 0.0, "length_m", "a length > 0");
+    double default_position_m = leader_position_m;
+    if (!platoon.vehicles.empty()) {
+      const VehicleSpec& ahead = platoon.vehicles.back();
+      default_position_m = ahead.initial_position_m - ahead.length_m - desired_gap_m;
+    }
+    vehicle.initial_position_m = vehicle_reader.Number("position_m", default_position_m);
+    vehicle.initial_speed_mps = vehicle_reader.Number("speed_mps", cruise_speed_mps);
+    vehicle_reader.Check(vehicle.initial_speed_mps >= 0.0, "speed_mps", "a speed >= 0");
+    vehicle_reader.Check(vehicle.initial_position_m - vehicle.length_m >= 0.0, "position_m",
+                         "a position >= the vehicle's length, so that it starts on the route");
+    if (!platoon.vehicles.empty()) {
+      const VehicleSpec& ahead = platoon.vehicles.back();
+      vehicle_reader.Check(vehicle.initial_position_m <= ahead.initial_position_m - ahead.length_m,
+                           "position_m",
+                           "a position behind the rear of '" + ahead.id + "' (platoon order: leader first)");
+    }
+    vehicle_reader.Finish();
+    platoon.vehicles.push_back(vehicle);
+  }
+  reader.Finish();
+  return platoon;
+}
+
+bool IsLeader(const std::vector<Platoon>& platoons, const std::string& id) {
+  return std::any_of(platoons.begin(), platoons.end(),
+                     [&](const Platoon& p) { return p.vehicles.front().id == id; });
+}
+
+ReferenceProfile ReadReference(MapReader reader, const Scenario& scenario,
+                               const std::set<std::string>& vehicle_ids) {
+  ReferenceProfile reference;
+  reference.vehicle = reader.Text("vehicle");
+  reader.Check(vehicle_ids.count(reference.vehicle) == 1, "vehicle", "the id of a vehicle in 'platoons'");
+  reader.Check(IsLeader(scenario.platoons, reference.vehicle), "vehicle",
+               "a platoon leader (only leaders follow an input reference)");
+  const std::string kind = reader.Choice("kind", {"steps", "sinusoid"}, "steps");
+  if (kind == "steps") {
+    reference.kind = ReferenceKind::kSteps;
+    int previous_step = -1;
+    for (MapReader step_reader : reader.ChildList("steps", true)) {
+      ReferenceStep step;
+      step.step = step_reader.Integer("step");
+      step_reader.Check(step.step > previous_step && step.step < scenario.steps, "step",
+                        "a step after the previous one and before 'steps' (" +
+                            std::to_string(scenario.steps) + ")");
+      step.accel_mps2 = step_reader.Number("accel_mps2");
+      step_reader.Check(step.accel_mps2 >= scenario.control.input_bounds.min_mps2 &&
+                            step.accel_mps2 <= scenario.control.input_bounds.max_mps2,
+                        "accel_mps2", "an acceleration within control.input_bounds");
+      step.announced_steps_ahead = step_reader.Integer("announced_steps_ahead", 0);
+      step_reader.Check(step.announced_steps_ahead >= 0 && step.announced_steps_ahead <= step.step,
+                        "announced_steps_ahead", "a whole number from 0 to the step itself");
+      step_reader.Finish();
+      previous_step = step.step;
+      reference.steps.push_back(step);
+    }
+  } else {
+    reference.kind = ReferenceKind::kSinusoid;
+    reference.amplitude_mps = reader.Number("amplitude_mps");
+    reader.Check(reference.amplitude_mps >= 0.0, "amplitude_mps", "an amplitude >= 0");
+    reference.frequency_hz = reader.Number("frequency_hz");
+    reader.Check(reference.frequency_hz > 0.0, "frequency_hz", "a frequency > 0");
+    reference.start_step = reader.Integer("start_step", 0);
+    reader.Check(reference.start_step >= 0, "start_step", "a step >= 0");
+  }
+  reader.Finish();
+  return reference;
+}
+
+ControlConfig ReadControl(std::optional<MapReader> maybe_reader) {
+  ControlConfig control;
+  if (!maybe_reader) return control;
+  MapReader& reader = *maybe_reader;
+  control.horizon_steps = reader.Integer("horizon_steps", control.horizon_steps);
+  reader.Check(control.horizon_steps >= 1, "horizon_steps", "a horizon >= 1 step");
+  control.desired_gap_m = reader.Number("desired_gap_m", control.desired_gap_m);
+  reader.Check(control.desired_gap_m >= 0.0, "desired_gap_m", "a gap >= 0");
+  control.leader_box_mps2 = reader.Number("leader_box_mps2", control.leader_box_mps2);
+  reader.Check(control.leader_box_mps2 >= 0.0, "leader_box_mps2", "a half-width >= 0");
+  if (auto bounds = reader.Child("input_bounds")) {
+    control.input_bounds.min_mps2 = bounds->Number("min_mps2", control.input_bounds.min_mps2);
+    control.input_bounds.max_mps2 = bounds->Number("max_mps2", control.input_bounds.max_mps2);
+    bounds->Check(control.input_bounds.min_mps2 < 0.0, "min_mps2", "a deceleration bound < 0");
+    bounds->Check(control.input_bounds.max_mps2 > 0.0, "max_mps2", "an acceleration bound > 0");
+    bounds->Finish();
+  }
+  if (auto box = reader.Child("relative_state_bounds")) {
+    auto& bounds = control.relative_state_bounds;
+    bounds.position_m = box->Number("position_m", bounds.position_m);
+    box->Check(bounds.position_m > 0.0, "position_m", "a half-width > 0");
+    bounds.speed_mps = box->Number("speed_mps", bounds.speed_mps);
+    box->Check(bounds.speed_mps > 0.0, "speed_mps", "a half-width > 0");
+    box->Finish();
+  }
+  if (auto weights = reader.Child("weights")) {
+    auto& w = control.weights;
+    for (auto [key, field] : {std::pair{"position", &w.position}, std::pair{"speed", &w.speed},
+                              std::pair{"input", &w.input}, std::pair{"terminal_scale", &w.terminal_scale}}) {
+      *field = weights->Number(key, *field);
+      weights->Check(*field >= 0.0, key, "a weight >= 0");
+    }
+    weights->Finish();
+  }
+  reader.Finish();
+  return control;
+}
+
+CaccConfig ReadCacc(std::optional<MapReader> maybe_reader) {
+  CaccConfig cacc;
+  if (!maybe_reader) return cacc;
+  MapReader& reader = *maybe_reader;
+  cacc.c1 = reader.Number("c1", cacc.c1);
+  reader.Check(cacc.c1 >= 0.0 && cacc.c1 <= 1.0, "c1", "a weight from 0 to 1");
+  cacc.xi = reader.Number("xi", cacc.xi);
+  reader.Check(cacc.xi >= 1.0, "xi", "a damping ratio >= 1");
+  cacc.omega_n_radps = reader.Number("omega_n_radps", cacc.omega_n_radps);
+  reader.Check(cacc.omega_n_radps > 0.0, "omega_n_radps", "a bandwidth > 0");
+  reader.Finish();
+  return cacc;
+}
+
+double Probability(MapReader& reader, const std::string& key, double fallback) {
+  const double p = reader.Number(key, fallback);
+  reader.Check(p >= 0.0 && p <= 1.0, key, "a probability from 0 to 1");
+  return p;
+}
+
+ChannelConfig ReadChannel(MapReader reader) {
+  ChannelConfig channel;
+  const std::string model = reader.Choice("model", {"gilbert_elliott", "iid"}, "gilbert_elliott");
+  channel.kind = model == "iid" ? ChannelKind::kIid : ChannelKind::kGilbertElliott;
+  channel.p_success_good = Probability(reader, "p_success_good", channel.p_success_good);
+  if (channel.kind == ChannelKind::kGilbertElliott) {
+    channel.p_success_bad = Probability(reader, "p_success_bad", channel.p_success_bad);
+    channel.p_good_to_bad = Probability(reader, "p_good_to_bad", channel.p_good_to_bad);
+    channel.p_bad_to_good = Probability(reader, "p_bad_to_good", channel.p_bad_to_good);
+  }
+  if (auto path_loss = reader.Child("path_loss")) {
+    channel.path_loss.enabled = true;
+    channel.path_loss.midpoint_m = path_loss->Number("midpoint_m", channel.path_loss.midpoint_m);
+    path_loss->Check(channel.path_loss.midpoint_m > 0.0, "midpoint_m", "a distance > 0");
+    channel.path_loss.width_m = path_loss->Number("width_m", channel.path_loss.width_m);
+    path_loss->Check(channel.path_loss.width_m > 0.0, "width_m", "a distance > 0");
+    path_loss->Finish();
+  }
+  reader.Finish();
+  return channel;
+}
+
+// Predecessor -> follower in every platoon (method.md 2.1's default topology).
+std::vector<FlowSpec> DefaultFlows(const std::vector<Platoon>& platoons) {
+  std::vector<FlowSpec> flows;
+  for (const Platoon& platoon : platoons) {
+    for (std::size_t i = 1; i < platoon.vehicles.size(); ++i) {
+      flows.push_back({platoon.vehicles[i - 1].id, platoon.vehicles[i].id, 1, std::nullopt});
+    }
+  }
+  return flows;
+}
+
+NetworkConfig ReadNetwork(std::optional<MapReader> maybe_reader, const Scenario& scenario,
+                          const std::set<std::string>& vehicle_ids) {
+  NetworkConfig network;
+  network.flows = DefaultFlows(scenario.platoons);
+  if (!maybe_reader) return network;
+  MapReader& reader = *maybe_reader;
+  network.phi = reader.Number("phi", network.phi);
+  reader.Check(network.phi > 0.0 && network.phi < 1.0, "phi", "a reliability strictly between 0 and 1");
+  network.tau_bar_steps = reader.Integer("tau_bar_steps", network.tau_bar_steps);
+  reader.Check(network.tau_bar_steps >= 1, "tau_bar_steps", "a delay bound >= 1 step");
+  network.horizon_steps = reader.Integer("horizon_steps", network.horizon_steps);
+  reader.Check(network.horizon_steps >= 1, "horizon_steps", "a horizon >= 1 step");
+  network.v2v_links = reader.Boolean("v2v_links", network.v2v_links);
+
+  std::set<std::string> node_ids = vehicle_ids;
+  for (MapReader bs_reader : reader.ChildList("base_stations", false)) {
+    BaseStation bs;
+    bs.id = bs_reader.Text("id");
+    bs_reader.Check(node_ids.insert(bs.id).second, "id", "an id not used by a vehicle or another base station");
+    bs.x_m = bs_reader.Number("x_m");
+    bs.y_m = bs_reader.Number("y_m");
+    bs.receiver_capacity = bs_reader.Integer("receiver_capacity", 1);
+    bs_reader.Check(bs.receiver_capacity >= 1, "receiver_capacity", "a capacity >= 1");
+    bs.transmitter_capacity = bs_reader.Integer("transmitter_capacity", 1);
+    bs_reader.Check(bs.transmitter_capacity >= 1, "transmitter_capacity", "a capacity >= 1");
+    bs_reader.Finish();
+    network.base_stations.push_back(bs);
+  }
+  if (auto channel = reader.Child("channel")) network.channel = ReadChannel(*channel);
+
+  auto read_endpoint = [&](MapReader& r, const std::string& key) {
+    const std::string id = r.Text(key);
+    r.Check(vehicle_ids.count(id) == 1, key, "the id of a vehicle in 'platoons'");
+    return id;
+  };
+  if (reader.Has("flows")) {
+    network.flows.clear();
+    for (MapReader flow_reader : reader.ChildList("flows", true)) {
+      FlowSpec flow;
+      flow.from = read_endpoint(flow_reader, "from");
+      flow.to = read_endpoint(flow_reader, "to");
+      flow_reader.Check(flow.from != flow.to, "to", "a receiver other than the sender");
+      flow.period_steps = flow_reader.Integer("period_steps", 1);
+      flow_reader.Check(flow.period_steps >= 1, "period_steps", "a period >= 1 step");
+      if (flow_reader.Has("fixed_delay_steps")) {
+        flow.fixed_delay_steps = flow_reader.Integer("fixed_delay_steps");
+        flow_reader.Check(*flow.fixed_delay_steps >= 0, "fixed_delay_steps", "a delay >= 0 steps");
+      } else {
+        flow_reader.Integer("fixed_delay_steps", 0);  // marks the optional key as known
+      }
+      flow_reader.Finish();
+      network.flows.push_back(flow);
+    }
+  } else {
+    reader.ChildList("flows", false);
+  }
+  for (MapReader forced_reader : reader.ChildList("forced_delays", false)) {
+    ForcedDelay forced;
+    forced.from = read_endpoint(forced_reader, "from");
+    forced.to = read_endpoint(forced_reader, "to");
+    const bool has_flow = std::any_of(network.flows.begin(), network.flows.end(), [&](const FlowSpec& f) {
+      return f.from == forced.from && f.to == forced.to;
+    });
+    forced_reader.Check(has_flow, "to", "the receiver of a flow from '" + forced.from + "' in network.flows");
+    forced.sent_step = forced_reader.Integer("sent_step");
+    forced_reader.Check(forced.sent_step >= 0 && forced.sent_step < scenario.steps, "sent_step",
+                        "a step from 0 to steps - 1");
+    forced.delay_steps = forced_reader.Integer("delay_steps");
+    forced_reader.Check(forced.delay_steps >= 1, "delay_steps", "a delay >= 1 step");
+    forced_reader.Finish();
+    network.forced_delays.push_back(forced);
+  }
+  reader.Finish();
+  return network;
+}
+
+}  // namespace
+
+Scenario LoadScenario(const std::filesystem::path& file) {
+  MapReader root = scenario_detail::OpenYamlFile(file.string());
+  Scenario scenario;
+  scenario.source_file = file;
+  scenario.name = root.Text("name");
+  scenario.description = root.Text("description", "");
+  const int seed = root.Integer("seed");
+  root.Check(seed >= 0, "seed", "a seed >= 0");
+  scenario.seed = static_cast<std::uint64_t>(seed);
+  scenario.steps = root.Integer("steps");
+  root.Check(scenario.steps >= 1, "steps", "a number of steps >= 1");
+  scenario.step_length_s = root.Number("step_length_s");
+  root.Check(scenario.step_length_s > 0.0, "step_length_s", "a step length > 0 s");
+
+  const std::filesystem::path scenario_dir = std::filesystem::absolute(file).parent_path();
+  auto sumo = root.Child("sumo");
+  if (!sumo) root.Fail("sumo", "a mapping with 'network' and 'route'");
+  scenario.sumo = ReadSumo(*sumo, scenario_dir);
+
+  // Control first: platoon defaults use its desired gap.
+  scenario.control = ReadControl(root.Child("control"));
+  std::set<std::string> vehicle_ids;
+  for (MapReader platoon_reader : root.ChildList("platoons", true)) {
+    scenario.platoons.push_back(ReadPlatoon(platoon_reader, scenario.control.desired_gap_m, vehicle_ids));
+  }
+  std::set<std::string> leaders;
+  for (MapReader reference_reader : root.ChildList("references", false)) {
+    scenario.references.push_back(ReadReference(reference_reader, scenario, vehicle_ids));
+    reference_reader.Check(leaders.insert(scenario.references.back().vehicle).second, "vehicle",
+                           "at most one reference per vehicle");
+  }
+  scenario.cacc = ReadCacc(root.Child("cacc"));
+  scenario.network = ReadNetwork(root.Child("network"), scenario, vehicle_ids);
+  root.Finish();
+  return scenario;
+}
+
+std::vector<std::string> VehicleIds(const Scenario& scenario) {
+  std::vector<std::string> ids;
+  for (const Platoon& platoon : scenario.platoons) {
+    for (const VehicleSpec& vehicle : platoon.vehicles) ids.push_back(vehicle.id);
+  }
+  return ids;
+}
+
+}  // namespace tandem

@@ -1,0 +1,60 @@
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <functional>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+// Strict, located reading of YAML mappings for the scenario loader. Every
+// failure names the file, the line, the field, the value and what was
+// expected, and throws InputError. Keys that are never read are errors.
+// Private to the scenario module.
+namespace tandem::scenario_detail {
+
+class MapReader {
+ public:
+  MapReader(YAML::Node node, std::string path, std::string file);
+
+  bool Has(const std::string& key) const;
+  double Number(const std::string& key, std::optional<double> fallback = std::nullopt);
+  int Integer(const std::string& key, std::optional<int> fallback = std::nullopt);
+  bool Boolean(const std::string& key, std::optional<bool> fallback = std::nullopt);
+  std::string Text(const std::string& key, std::optional<std::string> fallback = std::nullopt);
+  std::vector<std::string> TextList(const std::string& key);
+  // The text must be one of `choices`.
+  std::string Choice(const std::string& key, const std::vector<std::string>& choices,
+                     std::optional<std::string> fallback = std::nullopt);
+
+  std::optional<MapReader> Child(const std::string& key);
+  std::vector<MapReader> ChildList(const std::string& key, bool required);
+
+  // Checks a value already read: throws with the key's line unless ok.
+  void Check(bool ok, const std::string& key, const std::string& expected) const;
+  [[noreturn]] void Fail(const std::string& key, const std::string& expected) const;
+
+  // Throws if the mapping has a key that was never read.
+  void Finish() const;
+
+  const std::string& path() const { return path_; }
+  std::string FieldPath(const std::string& key) const;
+  int Line(const std::string& key) const;  // 1-based; the mapping's line if the key is absent
+
+ private:
+  YAML::Node Required(const std::string& key) const;
+  [[noreturn]] void FailAt(int line, const std::string& field, const std::string& value,
+                           const std::string& expected) const;
+
+  YAML::Node node_;
+  std::string path_;
+  std::string file_;
+  std::set<std::string> read_keys_;
+};
+
+// Reads the top-level mapping of a YAML file; throws InputError on a syntax
+// error or a missing file.
+MapReader OpenYamlFile(const std::string& file);
+
+}  // namespace tandem::scenario_detail

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "core/csv_writer.h"
+#include "sim/run.h"
+
+namespace tandem::sim {
+
+// One row of steps.csv: one vehicle at step k (docs/outputs.md). Fields that
+// do not apply (a leader's gap) are NaN and written as empty cells.
+struct StepRecord {
+  int k{};
+  double time_s{};
+  double sumo_time_s{};
+  std::string vehicle;
+  std::string platoon;
+  std::string method;
+  double position_m{};
+  double speed_mps{};
+  double accel_mps2{};
+  double gap_m{};
+  double tracking_error{};
+  double reference_accel_mps2{};
+  double x_m{};
+  double y_m{};
+  double angle_deg{};
+  std::string lane;
+  double lane_position_m{};
+};
+
+class StepsCsv {
+ public:
+  explicit StepsCsv(const std::filesystem::path& path);
+  void Write(const StepRecord& record);
+
+ private:
+  CsvWriter writer_;
+};
+
+void WriteSummaryJson(const std::filesystem::path& path, const RunSummary& summary);
+
+}  // namespace tandem::sim

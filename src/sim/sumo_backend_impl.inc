@@ -1,0 +1,87 @@
+// The SumoBackend for one of SUMO's two C++ APIs. Included by
+// libsumo_backend.cpp and libtraci_backend.cpp after libsumo.h or libtraci.h,
+// which set LIBSUMO_NAMESPACE to libsumo or libtraci. Not a header: it
+// defines code, once per API.
+namespace tandem::sim {
+namespace {
+
+namespace api = LIBSUMO_NAMESPACE;
+
+class ApiBackend final : public SumoBackend {
+ public:
+  ~ApiBackend() override { Close(); }
+
+  void AddRoute(const std::string& route_id, const std::vector<std::string>& edges) override {
+    api::Route::add(route_id, edges);
+  }
+
+  void AddVehicleType(const SumoVehicleType& type) override {
+    api::VehicleType::copy("DEFAULT_VEHTYPE", type.id);
+    api::VehicleType::setLength(type.id, type.length_m);
+    // Small gaps and hard braking let SUMO's insertion accept a tight platoon;
+    // after insertion speed mode 0 bypasses the car-following model anyway.
+    api::VehicleType::setMinGap(type.id, 0.0);
+    api::VehicleType::setTau(type.id, 0.01);
+    api::VehicleType::setAccel(type.id, 10.0);
+    api::VehicleType::setDecel(type.id, 10.0);
+    api::VehicleType::setEmergencyDecel(type.id, 10.0);
+    api::VehicleType::setImperfection(type.id, 0.0);
+    api::VehicleType::setSpeedFactor(type.id, 1.0);
+    api::VehicleType::setSpeedDeviation(type.id, 0.0);
+    api::VehicleType::setMaxSpeed(type.id, 100.0);
+  }
+
+  void AddVehicle(const SumoVehicleSpawn& spawn) override {
+    api::Vehicle::add(spawn.id, spawn.route_id, spawn.type_id, "now", std::to_string(spawn.lane),
+                      FormatDouble(spawn.position_m), FormatDouble(spawn.speed_mps));
+    api::Vehicle::setSpeedMode(spawn.id, 0);
+    api::Vehicle::setLaneChangeMode(spawn.id, 0);
+  }
+
+  void Step() override { api::Simulation::step(); }
+  double Time() override { return api::Simulation::getTime(); }
+  std::vector<std::string> VehicleIds() override { return api::Vehicle::getIDList(); }
+
+  SumoVehicleReading ReadVehicle(const std::string& id) override {
+    SumoVehicleReading reading;
+    const auto position = api::Vehicle::getPosition(id);
+    reading.x_m = position.x;
+    reading.y_m = position.y;
+    reading.angle_deg = api::Vehicle::getAngle(id);
+    reading.speed_mps = api::Vehicle::getSpeed(id);
+    reading.lane_position_m = api::Vehicle::getLanePosition(id);
+    reading.odometer_m = api::Vehicle::getDistance(id);
+    reading.lane_id = api::Vehicle::getLaneID(id);
+    return reading;
+  }
+
+  void SetSpeed(const std::string& id, double speed_mps) override { api::Vehicle::setSpeed(id, speed_mps); }
+
+  std::vector<SumoCollision> Collisions() override {
+    std::vector<SumoCollision> collisions;
+    for (const auto& c : api::Simulation::getCollisions()) {
+      collisions.push_back({c.collider, c.victim, c.lane, c.pos});
+    }
+    return collisions;
+  }
+
+  std::string Option(const std::string& name) override { return api::Simulation::getOption(name); }
+  double DeltaT() override { return api::Simulation::getDeltaT(); }
+  std::string Version() override { return api::Simulation::getVersion().second; }
+
+  void Close() override {
+    if (!open_) return;
+    open_ = false;
+    try {
+      api::Simulation::close();
+    } catch (...) {
+      // Closing a connection that SUMO already dropped: nothing is left to flush.
+    }
+  }
+
+ protected:
+  bool open_{true};
+};
+
+}  // namespace
+}  // namespace tandem::sim

@@ -1,0 +1,98 @@
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tandem::sim {
+
+struct SumoOptions {
+  std::filesystem::path network_file;
+  double step_length_s{0.3};
+  std::optional<std::filesystem::path> fcd_output;  // SUMO's own FCD output
+  std::optional<std::filesystem::path> log_file;    // SUMO's messages, warnings and errors
+  std::optional<int> traci_port;                    // connect with libtraci instead of libsumo
+  std::string traci_host{"localhost"};
+};
+
+// The command-line options Tandem gives SUMO (without the binary name). A
+// sumo or sumo-gui started for --traci must get the same options, plus
+// --remote-port.
+std::vector<std::string> SumoArguments(const SumoOptions& options);
+
+struct SumoVehicleType {
+  std::string id;
+  double length_m{5.0};
+};
+
+struct SumoVehicleSpawn {
+  std::string id;
+  std::string route_id;
+  std::string type_id;
+  int lane{0};
+  double position_m{0.0};  // front bumper, on the route's first edge
+  double speed_mps{0.0};
+};
+
+struct SumoVehicleReading {
+  double x_m{};  // SUMO's network coordinates (front bumper)
+  double y_m{};
+  double angle_deg{};
+  double speed_mps{};
+  double lane_position_m{};
+  double odometer_m{};  // distance driven since insertion
+  std::string lane_id;
+};
+
+struct SumoCollision {
+  std::string collider;
+  std::string victim;
+  std::string lane_id;
+  double lane_position_m{};
+};
+
+class SumoBackend;
+
+// The only code in Tandem that touches the libsumo and libtraci APIs.
+// libsumo's API is static, so at most one session may be open at a time; the
+// application owns it. Every libsumo exception is rethrown as RuntimeFailure
+// with the vehicle, the SUMO time and what was being done.
+class SumoSession {
+ public:
+  explicit SumoSession(const SumoOptions& options);
+  ~SumoSession();
+  SumoSession(const SumoSession&) = delete;
+  SumoSession& operator=(const SumoSession&) = delete;
+
+  void AddRoute(const std::string& route_id, const std::vector<std::string>& edges);
+  void AddVehicleType(const SumoVehicleType& type);
+  // Inserts at the next Step, with SUMO's speed and lane-change checks off
+  // (speed mode 0, lane-change mode 0), so that commands apply exactly.
+  void AddVehicle(const SumoVehicleSpawn& spawn);
+
+  void Step();
+  double time_s() const;  // SUMO's clock: the time of the next step to execute
+  // The time at which the current vehicle states were computed: the label
+  // SUMO's FCD output gives them (one step behind time_s()).
+  double state_time_s() const;
+  bool HasVehicle(const std::string& vehicle_id) const;
+  SumoVehicleReading ReadVehicle(const std::string& vehicle_id) const;
+  // Applies accel_mps2 over the next step exactly, by setting the next speed
+  // to v + T u (method.md 3: setAcceleration does not reproduce the model).
+  // Returns the acceleration that SUMO will apply: the command, or less where
+  // it would take the speed below zero.
+  double CommandAcceleration(const std::string& vehicle_id, double current_speed_mps, double accel_mps2);
+  std::vector<SumoCollision> Collisions() const;  // those SUMO detected in the last step
+
+  std::string backend_name() const;  // "libsumo" or "traci"
+  std::string sumo_version() const;
+  double step_length_s() const { return options_.step_length_s; }
+
+ private:
+  SumoOptions options_;
+  std::unique_ptr<SumoBackend> backend_;
+};
+
+}  // namespace tandem::sim
