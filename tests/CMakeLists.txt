@@ -1,1 +1,32 @@
-# tests added below
+include(GoogleTest)
+
+# Unit tests: no SUMO process, fast.
+add_executable(tandem_unit_tests
+  core/rng_test.cpp
+  core/number_format_test.cpp
+  core/csv_writer_test.cpp
+  core/stats_test.cpp
+  scenario/scenario_loader_test.cpp
+  control/path_cacc_test.cpp
+  sim/metrics_test.cpp
+  sim/reference_signal_test.cpp)
+target_link_libraries(tandem_unit_tests PRIVATE
+  tandem_core tandem_scenario tandem_control tandem_sim tandem_warnings GTest::gtest_main)
+target_compile_definitions(tandem_unit_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(tandem_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# Integration tests: they start SUMO (libsumo in process, or a sumo server
+# for TraCI), or run the tandem executable.
+add_executable(tandem_integration_tests
+  sim/sumo_kinematics_test.cpp
+  sim/run_test.cpp
+  app/cli_test.cpp)
+target_link_libraries(tandem_integration_tests PRIVATE
+  tandem_core tandem_scenario tandem_sim tandem_warnings GTest::gtest_main nlohmann_json::nlohmann_json Threads::Threads)
+target_include_directories(tandem_integration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(tandem_integration_tests PRIVATE
+  TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TANDEM_EXECUTABLE="$<TARGET_FILE:tandem>"
+  SUMO_BINARY="${SUMO_BINARY}")
+add_dependencies(tandem_integration_tests tandem)
+gtest_discover_tests(tandem_integration_tests PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)

@@ -48,7 +48,13 @@ int Run(const RunFlags& flags) {
   options.traci_port = flags.traci_port;
   options.traci_host = flags.traci_host;
   options.show_progress = !flags.quiet;
-  const tandem::sim::RunSummary summary = tandem::sim::RunScenario(scenario, options);
+  tandem::sim::RunSummary summary;
+  try {
+    summary = tandem::sim::RunScenario(scenario, options);
+  } catch (const tandem::RuntimeFailure& failure) {
+    throw tandem::RuntimeFailure(std::string(failure.what()) + "\nthe outputs written so far are in " +
+                                 options.out_dir.string() + " (summary.json says completed: false)");
+  }
   if (!flags.quiet) tandem::app::PrintRunReport(std::cout, summary, options.out_dir);
   return kExitOk;
 }

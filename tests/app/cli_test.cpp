@@ -1,0 +1,77 @@
+// The tandem executable: exit codes and messages.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "test_support.h"
+
+namespace tandem {
+namespace {
+
+const std::string kTandem = TANDEM_EXECUTABLE;
+
+std::string Scenario(const std::string& name) { return (testing::SourceDir() / "scenarios" / name).string(); }
+
+TEST(Cli, HelpExitsZeroForEveryCommand) {
+  for (const std::string command : {"", " run", " validate", " sumo-args"}) {
+    const auto result = testing::RunCommand(kTandem + command + " --help");
+    EXPECT_EQ(result.exit_code, 0) << command << "\n" << result.output;
+    EXPECT_NE(result.output.find("Usage"), std::string::npos) << result.output;
+  }
+}
+
+TEST(Cli, ValidateAcceptsAShippedScenario) {
+  const auto result = testing::RunCommand(kTandem + " validate " + Scenario("quickstart.yaml"));
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find(": ok"), std::string::npos) << result.output;
+}
+
+TEST(Cli, ValidateRejectsABadFileWithExitTwoAndThePlace) {
+  const auto dir = testing::FreshDir("cli_validate");
+  std::string text = testing::ReadFile(Scenario("quickstart.yaml"));
+  text.replace(text.find("step_length_s: 0.3"), 18, "step_length_s: -1");
+  // Keep the network path valid from the new folder.
+  text.replace(text.find("../sumo_networks"), 16, (testing::SourceDir() / "sumo_networks").string());
+  const auto file = dir / "bad.yaml";
+  std::ofstream(file) << text;
+  const auto result = testing::RunCommand(kTandem + " validate " + file.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find(file.string() + ":7: field 'step_length_s' has value '-1'"), std::string::npos)
+      << result.output;
+}
+
+TEST(Cli, MissingFileAndUnknownMethodAreUsageErrors) {
+  EXPECT_EQ(testing::RunCommand(kTandem + " validate /nonexistent.yaml").exit_code, 2);
+  EXPECT_EQ(testing::RunCommand(kTandem + " run " + Scenario("quickstart.yaml") + " --method magic").exit_code, 2);
+  EXPECT_EQ(testing::RunCommand(kTandem + " frobnicate").exit_code, 2);
+}
+
+TEST(Cli, RunWritesEveryOutput) {
+  const auto out = testing::FreshDir("cli_run");
+  const auto result = testing::RunCommand(kTandem + " run " + Scenario("quickstart.yaml") +
+                                          " --method cacc --seed 9 --quiet --no-render --out " + out.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_TRUE(result.output.empty()) << "--quiet prints nothing: " << result.output;
+  for (const char* file : {"steps.csv", "summary.json", "fcd.xml", "sumo.log"}) {
+    EXPECT_TRUE(std::filesystem::exists(out / file)) << file;
+  }
+  const auto summary = nlohmann::json::parse(testing::ReadFile(out / "summary.json"));
+  EXPECT_EQ(summary.at("seed"), 9) << "--seed overrides the scenario's";
+  const auto rows = testing::ReadCsv(out / "steps.csv");
+  ASSERT_FALSE(rows.empty());
+  for (const char* column : {"k", "time_s", "vehicle", "method", "position_m", "speed_mps", "accel_mps2", "gap_m",
+                             "tracking_error"}) {
+    EXPECT_EQ(rows.front().count(column), 1u) << column;
+  }
+}
+
+TEST(Cli, SumoArgsPrintsACommandForATraciServer) {
+  const auto result = testing::RunCommand(kTandem + " sumo-args " + Scenario("quickstart.yaml") + " --port 9999");
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("--step-method.ballistic true"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("--remote-port 9999"), std::string::npos) << result.output;
+}
+
+}  // namespace
+}  // namespace tandem
