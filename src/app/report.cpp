@@ -3,11 +3,13 @@
 #include <cmath>
 #include <iomanip>
 
+#include "core/number_format.h"
+
 namespace tandem::app {
 
 void PrintRunReport(std::ostream& out, const sim::RunSummary& summary, const std::filesystem::path& out_dir) {
   out << summary.scenario << " / " << summary.method << ": " << summary.steps_done << " steps of "
-      << summary.step_length_s << " s on " << summary.sumo_backend << " (" << summary.sumo_version << ")\n";
+      << FormatDouble(summary.step_length_s) << " s on " << summary.sumo_backend << " (" << summary.sumo_version << ")\n";
   out << std::left << std::setw(12) << "vehicle" << std::right << std::setw(12) << "cost" << std::setw(14)
       << "rms e_p [m]" << std::setw(14) << "min gap [m]" << '\n';
   double total = 0.0;

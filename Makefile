@@ -1,0 +1,36 @@
+# Tandem's entry points. `make demo` and `make test` each install what is
+# missing, configure and build, so they work on a fresh Debian machine.
+MAKEFLAGS += --no-print-directory
+BUILD_DIR ?= build
+JOBS ?= 2
+CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
+
+.PHONY: all deps configure build demo test bench clean
+
+all: build
+
+deps:
+	@scripts/install-deps.sh
+
+$(BUILD_DIR)/CMakeCache.txt: | deps
+	@cmake -S . -B $(BUILD_DIR) $(CMAKE_FLAGS) > /dev/null
+
+configure: deps $(BUILD_DIR)/CMakeCache.txt
+
+build: configure
+	@cmake --build $(BUILD_DIR) -j$(JOBS)
+
+# Until the paper's methods land, the demo runs the cacc baseline on the
+# paper's scenario.
+demo: build
+	@$(BUILD_DIR)/tandem run scenarios/paper.yaml --method cacc --out out/paper
+
+test: build
+	@ctest --test-dir $(BUILD_DIR) -j$(JOBS) --output-on-failure
+
+bench: build
+	@mkdir -p bench/results
+	@$(BUILD_DIR)/bench/tandem_bench_cosim --benchmark_out=bench/results/cosim.json --benchmark_out_format=json
+
+clean:
+	@rm -rf $(BUILD_DIR) out bench/results
