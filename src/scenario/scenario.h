@@ -14,7 +14,7 @@ namespace tandem {
 struct SumoSetup {
   std::filesystem::path network_file;    // absolute, resolved against the scenario's folder
   std::vector<std::string> route_edges;  // the edges every platoon drives, in order
-  int route_repeat{1};                   // the edge list is driven this many times (ring roads)
+  bool loop{false};                      // route_edges form a cycle, driven for as long as the run lasts
 };
 
 struct VehicleSpec {

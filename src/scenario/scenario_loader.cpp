@@ -21,8 +21,7 @@ SumoSetup ReadSumo(MapReader reader, const std::filesystem::path& scenario_dir) 
   reader.Check(std::filesystem::is_regular_file(sumo.network_file), "network",
                "an existing SUMO network file (looked for " + sumo.network_file.string() + ")");
   sumo.route_edges = reader.TextList("route");
-  sumo.route_repeat = reader.Integer("route_repeat", 1);
-  reader.Check(sumo.route_repeat >= 1, "route_repeat", "a whole number >= 1");
+  sumo.loop = reader.Boolean("loop", false);
   reader.Finish();
   return sumo;
 }

@@ -98,10 +98,9 @@ std::vector<double> CaccInputs(const Scenario& scenario, const std::vector<Membe
 }
 
 void InsertVehicles(SumoSession& session, const Scenario& scenario, const std::vector<Member>& members) {
-  std::vector<std::string> route;
-  for (int lap = 0; lap < scenario.sumo.route_repeat; ++lap) {
-    route.insert(route.end(), scenario.sumo.route_edges.begin(), scenario.sumo.route_edges.end());
-  }
+  // A loop starts two laps long; ExtendLoopRoute keeps it so.
+  std::vector<std::string> route = scenario.sumo.route_edges;
+  if (scenario.sumo.loop) route.insert(route.end(), scenario.sumo.route_edges.begin(), scenario.sumo.route_edges.end());
   session.AddRoute(kRouteId, route);
   for (const Member& m : members) {
     const std::string type_id = "tandem_" + m.spec->id;
@@ -254,6 +253,9 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
       }
 
       session.Step();
+      if (scenario.sumo.loop) {
+        for (const Member& m : members) session.ExtendLoopRoute(m.spec->id, scenario.sumo.route_edges);
+      }
       summary.steps_done = k + 1;
       progress.Update(k + 1);
     }

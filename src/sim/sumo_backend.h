@@ -22,6 +22,9 @@ class SumoBackend {
   virtual std::vector<std::string> VehicleIds() = 0;
   virtual SumoVehicleReading ReadVehicle(const std::string& vehicle_id) = 0;
   virtual void SetSpeed(const std::string& vehicle_id, double speed_mps) = 0;
+  virtual int RouteIndex(const std::string& vehicle_id) = 0;
+  virtual std::vector<std::string> Route(const std::string& vehicle_id) = 0;
+  virtual void SetRoute(const std::string& vehicle_id, const std::vector<std::string>& edges) = 0;
   virtual std::vector<SumoCollision> Collisions() = 0;
   virtual std::string Option(const std::string& name) = 0;
   virtual double DeltaT() = 0;

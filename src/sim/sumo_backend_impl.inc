@@ -56,6 +56,11 @@ class ApiBackend final : public SumoBackend {
   }
 
   void SetSpeed(const std::string& id, double speed_mps) override { api::Vehicle::setSpeed(id, speed_mps); }
+  int RouteIndex(const std::string& id) override { return api::Vehicle::getRouteIndex(id); }
+  std::vector<std::string> Route(const std::string& id) override { return api::Vehicle::getRoute(id); }
+  void SetRoute(const std::string& id, const std::vector<std::string>& edges) override {
+    api::Vehicle::setRoute(id, edges);
+  }
 
   std::vector<SumoCollision> Collisions() override {
     std::vector<SumoCollision> collisions;

@@ -128,6 +128,25 @@ double SumoSession::CommandAcceleration(const std::string& vehicle_id, double cu
   return clamped ? -current_speed_mps / options_.step_length_s : accel_mps2;
 }
 
+void SumoSession::ExtendLoopRoute(const std::string& vehicle_id, const std::vector<std::string>& lap) {
+  Guarded("extending the route of vehicle '" + vehicle_id + "'", [&] {
+    // SUMO keeps the edges already driven at the front of the route, so what
+    // is left ahead is route.size() - index; add a lap when less than one is.
+    const auto index = static_cast<std::size_t>(backend_->RouteIndex(vehicle_id));
+    const std::size_t& known_length = loop_route_lengths_[vehicle_id];
+    if (known_length > index + lap.size()) return;
+    const std::vector<std::string> route = backend_->Route(vehicle_id);
+    if (route.size() > index + lap.size()) {
+      loop_route_lengths_[vehicle_id] = route.size();
+      return;
+    }
+    std::vector<std::string> extended(route.begin() + static_cast<std::ptrdiff_t>(index), route.end());
+    extended.insert(extended.end(), lap.begin(), lap.end());
+    backend_->SetRoute(vehicle_id, extended);
+    loop_route_lengths_[vehicle_id] = index + extended.size();
+  });
+}
+
 std::vector<SumoCollision> SumoSession::Collisions() const {
   return Guarded("reading collisions", [&] { return backend_->Collisions(); });
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -86,6 +87,12 @@ class SumoSession {
   double CommandAcceleration(const std::string& vehicle_id, double current_speed_mps, double accel_mps2);
   std::vector<SumoCollision> Collisions() const;  // those SUMO detected in the last step
 
+  // For a route that is a cycle (a ring road): when less than one lap is
+  // left ahead of the vehicle, one more lap is appended, so the platoon can
+  // drive for as long as the run lasts. Cheap when nothing is due: the
+  // route's length is cached, and only the route index is read.
+  void ExtendLoopRoute(const std::string& vehicle_id, const std::vector<std::string>& lap);
+
   std::string backend_name() const;  // "libsumo" or "traci"
   std::string sumo_version() const;
   double step_length_s() const { return options_.step_length_s; }
@@ -93,6 +100,7 @@ class SumoSession {
  private:
   SumoOptions options_;
   std::unique_ptr<SumoBackend> backend_;
+  std::map<std::string, std::size_t> loop_route_lengths_;  // per vehicle, for ExtendLoopRoute
 };
 
 }  // namespace tandem::sim

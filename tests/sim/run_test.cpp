@@ -11,6 +11,7 @@
 
 #include <csignal>
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -59,15 +60,21 @@ std::map<std::pair<long, std::string>, FcdEntry> ReadFcd(const std::filesystem::
   return entries;
 }
 
-TEST(Run, StepsCsvMatchesSumosFcdOutput) {
-  const Scenario scenario = Quickstart();
-  const auto out = testing::FreshDir("run_fcd");
+// Every shipped scenario: each steps.csv row equals SUMO's FCD entry for the
+// same vehicle and time.
+class ShippedScenario : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedScenario, StepsCsvMatchesSumosFcdOutput) {
+  const Scenario scenario = LoadScenario(testing::SourceDir() / "scenarios" / GetParam());
+  const auto out = testing::FreshDir("run_fcd_" + scenario.name);
   const RunSummary summary = RunScenario(scenario, OptionsFor(out));
   EXPECT_TRUE(summary.completed);
   EXPECT_EQ(summary.steps_done, scenario.steps);
+  EXPECT_TRUE(summary.collisions.empty());
 
+  const std::size_t vehicles = VehicleIds(scenario).size();
   const auto rows = testing::ReadCsv(out / "steps.csv");
-  ASSERT_EQ(rows.size(), static_cast<std::size_t>(scenario.steps) * 3);
+  ASSERT_EQ(rows.size(), static_cast<std::size_t>(scenario.steps) * vehicles);
   const auto fcd = ReadFcd(out / "fcd.xml", scenario.step_length_s);
   // FCD is written with --precision 6: six decimals, so half a unit of 1e-6.
   constexpr double kFcdRounding = 5.1e-7;
@@ -75,13 +82,29 @@ TEST(Run, StepsCsvMatchesSumosFcdOutput) {
     const long label = std::lround(std::stod(row.at("sumo_time_s")) / scenario.step_length_s);
     const auto found = fcd.find({label, row.at("vehicle")});
     ASSERT_NE(found, fcd.end()) << "no FCD entry at " << row.at("sumo_time_s") << " for " << row.at("vehicle");
-    EXPECT_NEAR(std::stod(row.at("x_m")), found->second.x_m, kFcdRounding);
-    EXPECT_NEAR(std::stod(row.at("y_m")), found->second.y_m, kFcdRounding);
-    EXPECT_NEAR(std::stod(row.at("speed_mps")), found->second.speed_mps, kFcdRounding);
-    EXPECT_NEAR(std::stod(row.at("lane_position_m")), found->second.lane_position_m, kFcdRounding);
-    EXPECT_EQ(row.at("lane"), found->second.lane);
+    ASSERT_NEAR(std::stod(row.at("x_m")), found->second.x_m, kFcdRounding);
+    ASSERT_NEAR(std::stod(row.at("y_m")), found->second.y_m, kFcdRounding);
+    ASSERT_NEAR(std::stod(row.at("speed_mps")), found->second.speed_mps, kFcdRounding);
+    ASSERT_NEAR(std::stod(row.at("lane_position_m")), found->second.lane_position_m, kFcdRounding);
+    ASSERT_EQ(row.at("lane"), found->second.lane);
   }
 }
+
+std::vector<std::string> ShippedScenarioFiles() {
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(testing::SourceDir() / "scenarios")) {
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path().filename().string());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedScenario, ::testing::ValuesIn(ShippedScenarioFiles()),
+                         [](const ::testing::TestParamInfo<std::string>& param_info) {
+                           std::string name = param_info.param.substr(0, param_info.param.find('.'));
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
 
 TEST(Run, CaccFollowersTrackTheLeaderWithoutCollision) {
   const auto out = testing::FreshDir("run_cacc");
