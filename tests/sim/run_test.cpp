@@ -222,8 +222,15 @@ TEST(Run, ADroppedTraciConnectionEndsClearlyAndKeepsTheOutputs) {
   ASSERT_TRUE(server.started());
   RunOptions options = OptionsFor(out);
   options.traci_port = server.port();
-  std::thread killer([&server] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  // Kill the server once the run is under way: when steps.csv holds rows.
+  const auto steps_csv = out / "steps.csv";
+  std::thread killer([&server, steps_csv] {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (std::chrono::steady_clock::now() < deadline) {
+      std::error_code ignored;
+      if (std::filesystem::file_size(steps_csv, ignored) > 4096 && !ignored) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
     server.Kill();
   });
   try {
