@@ -8,6 +8,7 @@
 
 #include "control/path_cacc.h"
 #include "core/errors.h"
+#include "core/number_format.h"
 #include "core/vehicle_model.h"
 #include "sim/progress.h"
 #include "sim/reference_signal.h"
@@ -112,7 +113,7 @@ void InsertVehicles(SumoSession& session, const Scenario& scenario, const std::v
   for (const Member& m : members) {
     if (!session.HasVehicle(m.spec->id)) {
       throw InputError("SUMO did not insert vehicle '" + m.spec->id + "' at " +
-                           std::to_string(m.spec->initial_position_m) + " m on lane " +
+                       FormatDouble(m.spec->initial_position_m) + " m on lane " +
                            std::to_string(m.platoon->lane) + " of edge '" + scenario.sumo.route_edges.front() +
                            "'; check that the position fits on the first edge and the lane exists (see sumo.log)");
     }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "core/rng.h"
 #include "core/vehicle_model.h"
@@ -25,19 +26,25 @@ namespace {
 constexpr double kPositionToleranceM = 1e-9;
 constexpr double kSpeedToleranceMps = 1e-11;
 
+// A session on the highway with one 5 m car, "ego", inserted at 100 m.
+std::unique_ptr<SumoSession> OpenWithEgo(double step_s, double speed_mps, const std::string& test_name) {
+  SumoOptions options;
+  options.network_file = testing::SourceDir() / "sumo_networks/highway/highway.net.xml";
+  options.step_length_s = step_s;
+  options.log_file = testing::FreshDir(test_name) / "sumo.log";
+  auto session = std::make_unique<SumoSession>(options);
+  session->AddRoute("r", {"hw"});
+  session->AddVehicleType({"car", 5.0});
+  session->AddVehicle({"ego", "r", "car", 0, 100.0, speed_mps});
+  session->Step();
+  return session;
+}
+
 TEST(SumoKinematics, BallisticSumoMatchesTheExactModel) {
   constexpr double kStepS = 0.3;
   constexpr int kSteps = 300;
-  const auto out = testing::FreshDir("kinematics");
-  SumoOptions options;
-  options.network_file = testing::SourceDir() / "sumo_networks/highway/highway.net.xml";
-  options.step_length_s = kStepS;
-  options.log_file = out / "sumo.log";
-  SumoSession session(options);
-  session.AddRoute("r", {"hw"});
-  session.AddVehicleType({"car", 5.0});
-  session.AddVehicle({"ego", "r", "car", 0, 100.0, 25.0});
-  session.Step();
+  auto owned_session = OpenWithEgo(kStepS, 25.0, "kinematics");
+  SumoSession& session = *owned_session;
   ASSERT_TRUE(session.HasVehicle("ego"));
 
   const DoubleIntegrator model(kStepS);
@@ -71,16 +78,8 @@ TEST(SumoKinematics, BallisticSumoMatchesTheExactModel) {
 }
 
 TEST(SumoKinematics, SpeedBelowZeroIsClampedAndReported) {
-  const auto out = testing::FreshDir("kinematics_clamp");
-  SumoOptions options;
-  options.network_file = testing::SourceDir() / "sumo_networks/highway/highway.net.xml";
-  options.step_length_s = 0.5;
-  options.log_file = out / "sumo.log";
-  SumoSession session(options);
-  session.AddRoute("r", {"hw"});
-  session.AddVehicleType({"car", 5.0});
-  session.AddVehicle({"ego", "r", "car", 0, 100.0, 1.0});
-  session.Step();
+  auto owned_session = OpenWithEgo(0.5, 1.0, "kinematics_clamp");
+  SumoSession& session = *owned_session;
   const double applied = session.CommandAcceleration("ego", 1.0, -4.0);
   EXPECT_DOUBLE_EQ(applied, -2.0);  // from 1 m/s to 0 in 0.5 s
   session.Step();
