@@ -1,6 +1,7 @@
-# Dependencies run one way: core <- control, scenario <- sim <- app.
+# Dependencies run one way: core <- control, network, scenario <- sim <- app.
 add_subdirectory(core)
 add_subdirectory(control)
+add_subdirectory(network)
 add_subdirectory(scenario)
 add_subdirectory(sim)
 add_subdirectory(app)
