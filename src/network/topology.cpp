@@ -1,0 +1,85 @@
+#include "network/topology.h"
+
+#include <stdexcept>
+
+namespace tandem::network {
+
+int Topology::AddNode(const std::string& id, NodeKind kind) {
+  nodes_.push_back({id, kind});
+  return static_cast<int>(nodes_.size()) - 1;
+}
+
+int Topology::AddGroup(const std::string& id, int capacity) {
+  if (capacity < 1) throw std::invalid_argument("group " + id + " capacity: expected >= 1, got " + std::to_string(capacity));
+  groups_.push_back({id, capacity, {}});
+  return static_cast<int>(groups_.size()) - 1;
+}
+
+int Topology::AddLink(int from, int to, const std::vector<int>& groups) {
+  const int count = static_cast<int>(nodes_.size());
+  if (from < 0 || from >= count || to < 0 || to >= count || from == to) {
+    throw std::invalid_argument("link: expected two different nodes below " + std::to_string(count) + ", got " +
+                                std::to_string(from) + " -> " + std::to_string(to));
+  }
+  const int link = static_cast<int>(links_.size());
+  links_.push_back({nodes_[static_cast<std::size_t>(from)].id + "->" + nodes_[static_cast<std::size_t>(to)].id, from,
+                    to, groups});
+  for (int g : groups) groups_.at(static_cast<std::size_t>(g)).links.push_back(link);
+  return link;
+}
+
+int Topology::NodeIndex(const std::string& id) const {
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    if (nodes_[i].id == id) return static_cast<int>(i);
+  }
+  throw std::invalid_argument("node: expected a known node id, got '" + id + "'");
+}
+
+Eigen::MatrixXi Topology::RoutingMatrix() const {
+  Eigen::MatrixXi r = Eigen::MatrixXi::Zero(static_cast<Eigen::Index>(nodes_.size()),
+                                            static_cast<Eigen::Index>(links_.size()));
+  for (std::size_t j = 0; j < links_.size(); ++j) {
+    r(links_[j].from, static_cast<Eigen::Index>(j)) = -1;
+    r(links_[j].to, static_cast<Eigen::Index>(j)) = 1;
+  }
+  return r;
+}
+
+Eigen::MatrixXi Topology::ConstituencyMatrix() const {
+  Eigen::MatrixXi c = Eigen::MatrixXi::Zero(static_cast<Eigen::Index>(groups_.size()),
+                                            static_cast<Eigen::Index>(links_.size()));
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    for (int j : groups_[g].links) c(static_cast<Eigen::Index>(g), j) = 1;
+  }
+  return c;
+}
+
+Topology BuildCellular(const std::vector<std::string>& vehicle_ids, const std::vector<BaseStationSpec>& base_stations,
+                       bool v2v_links) {
+  Topology topology;
+  std::vector<int> vehicles;
+  std::vector<int> radios;
+  for (const auto& id : vehicle_ids) {
+    vehicles.push_back(topology.AddNode(id, NodeKind::kVehicle));
+    radios.push_back(topology.AddGroup(id + ".radio", 1));
+  }
+  for (const auto& bs : base_stations) {
+    const int node = topology.AddNode(bs.id, NodeKind::kBaseStation);
+    const int receiver = topology.AddGroup(bs.id + ".rx", bs.receiver_capacity);
+    const int transmitter = topology.AddGroup(bs.id + ".tx", bs.transmitter_capacity);
+    for (std::size_t v = 0; v < vehicles.size(); ++v) {
+      topology.AddLink(vehicles[v], node, {receiver, radios[v]});
+      topology.AddLink(node, vehicles[v], {transmitter, radios[v]});
+    }
+  }
+  if (v2v_links) {
+    for (std::size_t a = 0; a < vehicles.size(); ++a) {
+      for (std::size_t b = 0; b < vehicles.size(); ++b) {
+        if (a != b) topology.AddLink(vehicles[a], vehicles[b], {radios[a], radios[b]});
+      }
+    }
+  }
+  return topology;
+}
+
+}  // namespace tandem::network

@@ -1,0 +1,69 @@
+#pragma once
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+namespace tandem::network {
+
+enum class NodeKind { kVehicle, kBaseStation };
+
+struct Node {
+  std::string id;
+  NodeKind kind{NodeKind::kVehicle};
+};
+
+// A directed link a -> b (method.md 1.1).
+struct Link {
+  std::string id;
+  int from{};
+  int to{};
+  std::vector<int> groups;  // the conflict groups it occupies
+};
+
+// A set of links that share one resource; at most `capacity` of them may be
+// active at a step.
+struct ConflictGroup {
+  std::string id;
+  int capacity{1};
+  std::vector<int> links;
+};
+
+class Topology {
+ public:
+  int AddNode(const std::string& id, NodeKind kind);
+  int AddGroup(const std::string& id, int capacity);
+  // Adds link from -> to, occupying `groups`.
+  int AddLink(int from, int to, const std::vector<int>& groups);
+
+  const std::vector<Node>& nodes() const { return nodes_; }
+  const std::vector<Link>& links() const { return links_; }
+  const std::vector<ConflictGroup>& groups() const { return groups_; }
+  int NodeIndex(const std::string& id) const;  // throws std::invalid_argument if unknown
+
+  // R: +1 in the row of b and -1 in the row of a, per link column.
+  Eigen::MatrixXi RoutingMatrix() const;
+  // C: a row per conflict group, 1 where the link occupies it.
+  Eigen::MatrixXi ConstituencyMatrix() const;
+
+ private:
+  std::vector<Node> nodes_;
+  std::vector<Link> links_;
+  std::vector<ConflictGroup> groups_;
+};
+
+struct BaseStationSpec {
+  std::string id;
+  int receiver_capacity{1};
+  int transmitter_capacity{1};
+};
+
+// The cellular network: every vehicle has an uplink to and a downlink from
+// every base station. Groups: each base station's receiver (its uplinks) and
+// transmitter (its downlinks), and each vehicle's radio (every link it sends
+// or receives on, capacity 1: half duplex). With v2v, a direct link between
+// every ordered pair of vehicles, in both vehicles' radio groups.
+Topology BuildCellular(const std::vector<std::string>& vehicle_ids, const std::vector<BaseStationSpec>& base_stations,
+                       bool v2v_links);
+
+}  // namespace tandem::network
