@@ -79,6 +79,7 @@ void RpncNetwork::Step(int k, const std::vector<NodePosition>& positions) {
   }
   CreatePackets(k);
   Schedule(k, RepetitionTable(positions));
+  StartBestEffortHops(k);
   CheckCapacity(k);
   Transmit(k, positions);
   DropObsolete();
@@ -406,8 +407,8 @@ void RpncNetwork::Schedule(int k, const std::vector<std::vector<int>>& reps) {
   for (const HopVariable* h : chosen) {
     if (h->start != 0) continue;
     const PlanPacket& p = plan[static_cast<std::size_t>(h->plan_packet)];
-    hops_.push_back({p.record, h->link, k, h->reps, 0, std::nullopt});
-    in_flight_.push_back({p.record, static_cast<int>(hops_.size()) - 1, h->link, k, h->reps, 0});
+    hops_.push_back({p.record, h->link, k, h->reps, 0, std::nullopt, false});
+    in_flight_.push_back({p.record, static_cast<int>(hops_.size()) - 1, h->link, k, h->reps, 0, false});
   }
 
   // Publish (method.md 1.6).
@@ -448,6 +449,45 @@ void RpncNetwork::Schedule(int k, const std::vector<std::vector<int>>& reps) {
   }
 }
 
+// Where no reliable schedule fits in the horizon (a bad channel), the plan
+// leaves packets waiting and resources idle. A packet that the plan does not
+// move now, newest first, may then try one attempt on a link whose groups
+// are all free this step. It makes no promise, and so breaks none; a success
+// only makes the receiver's information fresher.
+void RpncNetwork::StartBestEffortHops(int k) {
+  const auto& links = topology_.links();
+  std::vector<int> load(topology_.groups().size(), 0);
+  std::vector<bool> busy_packet(packets_.size(), false);
+  for (const InFlight& hop : in_flight_) {
+    busy_packet[static_cast<std::size_t>(hop.packet)] = true;
+    if (k >= hop.start_step + hop.reserved_steps) continue;
+    for (int g : links[static_cast<std::size_t>(hop.link)].groups) ++load[static_cast<std::size_t>(g)];
+  }
+  for (auto it = active_.rbegin(); it != active_.rend(); ++it) {
+    const PacketRecord& record = packets_[static_cast<std::size_t>(*it)];
+    if (record.pinned || record.forced || busy_packet[static_cast<std::size_t>(*it)]) continue;
+    if (record.current_promise_step && states_[static_cast<std::size_t>(*it)].promise_active) continue;
+    const int at = states_[static_cast<std::size_t>(*it)].node;
+    // Prefer the hop into the destination, then any hop to a base station.
+    int best = -1;
+    for (std::size_t j = 0; j < links.size(); ++j) {
+      const Link& link = links[j];
+      if (link.from != at || link.to == record.origin) continue;
+      if (link.to != record.destination && !IsBaseStation(topology_, link.to)) continue;
+      const bool free = std::all_of(link.groups.begin(), link.groups.end(), [&](int g) {
+        return load[static_cast<std::size_t>(g)] < topology_.groups()[static_cast<std::size_t>(g)].capacity;
+      });
+      if (!free) continue;
+      if (best < 0 || link.to == record.destination) best = static_cast<int>(j);
+    }
+    if (best < 0) continue;
+    for (int g : links[static_cast<std::size_t>(best)].groups) ++load[static_cast<std::size_t>(g)];
+    hops_.push_back({record.id, best, k, 1, 0, std::nullopt, true});
+    in_flight_.push_back({record.id, static_cast<int>(hops_.size()) - 1, best, k, 1, 0, true});
+    ++counters_.best_effort_hops;
+  }
+}
+
 void RpncNetwork::CheckCapacity(int k) {
   std::vector<int> load(topology_.groups().size(), 0);
   for (const InFlight& hop : in_flight_) {
@@ -479,6 +519,7 @@ void RpncNetwork::Transmit(int k, const std::vector<NodePosition>& positions) {
       if (link.to == record.destination) deliver(record, k + 1);
       continue;
     }
+    if (hop.attempts >= hop.reserved_steps && hop.best_effort) continue;  // it promised nothing
     if (hop.attempts >= hop.reserved_steps) {
       // Every reserved attempt failed (probability <= 1 - phi): the promise
       // is broken, and its consistency constraint is deactivated.

@@ -87,6 +87,7 @@ struct HopRecord {
   int reserved_steps{};
   int attempts{};
   std::optional<int> success_step;
+  bool best_effort{false};
 };
 
 // What the network tells the controllers at step k (method.md 1.6).
@@ -113,6 +114,7 @@ struct RpncCounters {
   int solver_fallbacks{};           // steps without a schedule from the MILP
   int superseded{};                 // dropped: a newer packet of the flow was delivered first
   int skipped{};                    // dropped by the scheduler as stale before a promise
+  int best_effort_hops{};           // single unpromised attempts on resources the plan left idle
   int capacity_violations{};        // checked every step; must stay 0
 };
 
@@ -146,6 +148,7 @@ class RpncNetwork {
     int start_step{};
     int reserved_steps{};
     int attempts{};
+    bool best_effort{false};  // an unpromised single attempt on idle resources
   };
   struct PacketState {
     int node{};
@@ -158,6 +161,7 @@ class RpncNetwork {
   void Transmit(int k, const std::vector<NodePosition>& positions);
   void DropObsolete();
   void CheckCapacity(int k);
+  void StartBestEffortHops(int k);
   double SuccessFactor(int link, const std::vector<NodePosition>& positions) const;
 
   Topology topology_;

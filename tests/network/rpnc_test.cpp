@@ -129,3 +129,144 @@ TEST(Rpnc, DeliversByThePromiseWithReliabilityPhi) {
 
 }  // namespace
 }  // namespace tandem::network
+
+namespace tandem::network {
+namespace {
+
+// Random cellular topologies and traffic. Checked from the published records
+// alone: at no step do the hops active in a conflict group exceed its
+// capacity, and every hop starts from the node where its packet is.
+TEST(Rpnc, RandomNetworksRespectCapacityAndProcessability) {
+  Rng rng = MakeRng(99, RngStream::kTest);
+  for (int trial = 0; trial < 12; ++trial) {
+    const int vehicles = 2 + static_cast<int>(rng.Uniform() * 5);
+    const int stations = 1 + static_cast<int>(rng.Uniform() * 2);
+    std::vector<std::string> ids;
+    // Names built by appending: GCC 12 warns falsely (-Wrestrict) on "x" + to_string.
+    for (int v = 0; v < vehicles; ++v) ids.push_back(std::string("v").append(std::to_string(v)));
+    std::vector<BaseStationSpec> bs;
+    for (int b = 0; b < stations; ++b) {
+      bs.push_back({std::string("bs").append(std::to_string(b)), 1 + static_cast<int>(rng.Uniform() * 2), 1});
+    }
+    const Topology topology = BuildCellular(ids, bs, rng.Uniform() < 0.3);
+    RpncConfig config;
+    config.chain = GilbertElliott(0.7 + 0.3 * rng.Uniform(), 0.2 + 0.3 * rng.Uniform(), 0.1, 0.3);
+    config.horizon_steps = 6 + static_cast<int>(rng.Uniform() * 6);
+    for (int v = 1; v < vehicles; ++v) {
+      config.flows.push_back({"f", v - 1, v, 1 + static_cast<int>(rng.Uniform() * 2), std::nullopt});
+    }
+    std::vector<NodePosition> positions;
+    for (std::size_t n = 0; n < topology.nodes().size(); ++n) positions.push_back({rng.Uniform(0, 500), rng.Uniform(0, 50)});
+    RpncNetwork network(topology, config, static_cast<std::uint64_t>(trial));
+    constexpr int kSteps = 150;
+    for (int k = 0; k < kSteps; ++k) network.Step(k, positions);
+
+    // Occupancy: a hop holds its groups from its start for each attempt made.
+    std::vector<std::vector<int>> load(topology.groups().size(), std::vector<int>(kSteps + 20, 0));
+    for (const HopRecord& hop : network.hops()) {
+      ASSERT_LE(hop.attempts, hop.reserved_steps);
+      for (int g : topology.links()[static_cast<std::size_t>(hop.link)].groups) {
+        for (int t = hop.start_step; t < hop.start_step + hop.attempts; ++t) ++load[static_cast<std::size_t>(g)][static_cast<std::size_t>(t)];
+      }
+    }
+    for (std::size_t g = 0; g < load.size(); ++g) {
+      for (int t = 0; t < kSteps; ++t) {
+        ASSERT_LE(load[g][static_cast<std::size_t>(t)], topology.groups()[g].capacity)
+            << "trial " << trial << ", group " << topology.groups()[g].id << ", step " << t;
+      }
+    }
+    // Processability: replay each packet's hops in order.
+    std::map<int, std::vector<const HopRecord*>> by_packet;
+    for (const HopRecord& hop : network.hops()) by_packet[hop.packet_id].push_back(&hop);
+    for (const auto& [packet_id, hops] : by_packet) {
+      const PacketRecord& packet = network.packets()[static_cast<std::size_t>(packet_id)];
+      int at = packet.origin;
+      int free_from = packet.sent_step;
+      for (const HopRecord* hop : hops) {
+        const Link& link = topology.links()[static_cast<std::size_t>(hop->link)];
+        ASSERT_EQ(link.from, at) << "packet " << packet_id << " hop from a node where it is not";
+        ASSERT_GE(hop->start_step, free_from) << "packet " << packet_id << " in two hops at once";
+        free_from = hop->start_step + hop->attempts;
+        if (hop->success_step) at = link.to;
+      }
+    }
+    EXPECT_EQ(network.counters().capacity_violations, 0);
+  }
+}
+
+// A promised arrival never gets later unless that packet recorded a failure
+// (its hop ran out of attempts) or a relaxation (a worsened channel made the
+// promise impossible, counted).
+TEST(Rpnc, PromisesNeverGetLaterWithoutARecordedFailure) {
+  const Topology topology = BuildCellular({"v1", "v2", "v3"}, {{"cn4", 1, 1}}, false);
+  const std::vector<NodePosition> positions{{0, 0}, {-15, 0}, {-30, 0}, {100, 50}};
+  RpncConfig config;
+  config.chain = GilbertElliott(0.9, 0.4, 0.1, 0.25);
+  config.phi = 0.95;
+  config.flows = {{"v1->v2", 0, 1, 1, std::nullopt}, {"v2->v3", 1, 2, 1, std::nullopt}};
+  RpncNetwork network(topology, config, 3);
+  // Per packet: its promise, and its failure and relaxation counts when that
+  // promise was made.
+  struct Promise {
+    int step;
+    int failures;
+    int relaxations;
+  };
+  std::map<int, Promise> promises;
+  int promises_checked = 0;
+  int later_after_failure = 0;
+  for (int k = 0; k < 3000; ++k) {
+    network.Step(k, positions);
+    for (const PacketRecord& p : network.packets()) {
+      if (!p.current_promise_step) continue;
+      const auto previous = promises.find(p.id);
+      if (previous != promises.end()) {
+        ++promises_checked;
+        if (*p.current_promise_step > previous->second.step) {
+          const bool excused = p.failures > previous->second.failures || p.relaxations > previous->second.relaxations;
+          ASSERT_TRUE(excused) << "packet " << p.id << ": promise " << previous->second.step << " became "
+                               << *p.current_promise_step << " at step " << k << " with no failure since";
+          ++later_after_failure;
+        }
+      }
+      if (previous == promises.end() || *p.current_promise_step != previous->second.step) {
+        promises[p.id] = {*p.current_promise_step, p.failures, p.relaxations};
+      }
+    }
+  }
+  EXPECT_GT(later_after_failure, 0) << "some promises were broken and renewed";
+  EXPECT_GT(promises_checked, 1000);
+  EXPECT_GT(network.counters().consistency_deactivations, 0) << "the channel was lossy enough to break promises";
+}
+
+// A channel too bad for a reliable two-hop schedule within the horizon from
+// a vehicle: best-effort attempts still deliver information (and a packet
+// that reaches the base station by luck may then get a promise).
+TEST(Rpnc, BestEffortDeliversWhenNothingCanBePromised) {
+  PaperNetwork paper;
+  RpncNetwork network(paper.topology, paper.Config(GilbertElliott(0.8, 0.3, 0.1, 0.2)), 4);
+  for (int k = 0; k < 300; ++k) network.Step(k, paper.positions);
+  int delivered = 0;
+  for (const PacketRecord& p : network.packets()) {
+    if (p.flow != 0) continue;
+    delivered += p.arrival_step ? 1 : 0;
+  }
+  EXPECT_GT(delivered, 30);
+  EXPECT_GT(network.counters().best_effort_hops, 100);
+}
+
+TEST(Rpnc, SameSeedSameRecordsAndOtherSeedOtherLuck) {
+  PaperNetwork paper;
+  auto run = [&](std::uint64_t seed) {
+    RpncNetwork network(paper.topology, paper.Config(GilbertElliott(0.9, 0.4, 0.1, 0.2)), seed);
+    for (int k = 0; k < 300; ++k) network.Step(k, paper.positions);
+    std::vector<std::optional<int>> arrivals;
+    for (const PacketRecord& p : network.packets()) arrivals.push_back(p.arrival_step);
+    return arrivals;
+  };
+  EXPECT_EQ(run(5), run(5));
+  EXPECT_NE(run(5), run(6));
+}
+
+}  // namespace
+}  // namespace tandem::network
