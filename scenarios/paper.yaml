@@ -62,12 +62,17 @@ network:
   horizon_steps: 10
   base_stations:
     - {id: cn4, x_m: 300, y_m: 50}
+  # A good cell, so that R-PNC can keep tau^{1,2} within tau_bar = 4 as the
+  # paper assumes: in the good state one attempt per hop reaches sqrt(phi)
+  # (method.md 1.3; two hops through cn4), so the delay is mostly the two-step
+  # minimum; a bad spell (one in fifty steps starts one, mean length 2 steps)
+  # needs two or three attempts per hop.
   channel:
     model: gilbert_elliott
-    p_success_good: 0.95
-    p_success_bad: 0.30
-    p_good_to_bad: 0.05
-    p_bad_to_good: 0.20
+    p_success_good: 0.998
+    p_success_bad: 0.90
+    p_good_to_bad: 0.02
+    p_bad_to_good: 0.50
   flows:
     - {from: cps1, to: cps2}
     - {from: cps2, to: cps3, fixed_delay_steps: 1}

@@ -10,6 +10,7 @@
 #include "app/report.h"
 #include "core/errors.h"
 #include "scenario/scenario_loader.h"
+#include "sim/network_run.h"
 #include "sim/run.h"
 #include "sim/sumo_session.h"
 
@@ -56,6 +57,22 @@ int Run(const RunFlags& flags) {
                                  options.out_dir.string() + " (summary.json says completed: false)");
   }
   if (!flags.quiet) tandem::app::PrintRunReport(std::cout, summary, options.out_dir);
+  return kExitOk;
+}
+
+int RunNetwork(const RunFlags& flags) {
+  const tandem::Scenario scenario = LoadWithOverrides(flags);
+  tandem::sim::NetworkRunOptions options;
+  options.out_dir = OutDir(flags, scenario) / "network";
+  if (!flags.out_dir.empty()) options.out_dir = flags.out_dir;
+  options.show_progress = !flags.quiet;
+  const tandem::sim::NetworkRunResult result = tandem::sim::RunNetworkOnly(scenario, options);
+  if (!flags.quiet) {
+    std::cout << scenario.name << " / network alone: " << result.steps << " steps, " << result.promised
+              << " packets promised, on time " << result.on_time_fraction << " (phi " << scenario.network.phi
+              << "), " << result.wall_s << " s\n"
+              << "outputs: " << options.out_dir.string() << "/{topology.json, packets.csv, hops.csv, summary.json}\n";
+  }
   return kExitOk;
 }
 
@@ -107,6 +124,12 @@ int main(int argc, char** argv) {
   run->add_flag("--no-render", run_flags.no_render, "Do not draw plots and video at the end");
   run->add_flag("--quiet", run_flags.quiet, "Print nothing but errors; no progress bar");
 
+  RunFlags network_flags;
+  CLI::App* network_command = app.add_subcommand(
+      "network", "Run the communication realm alone (R-PNC), vehicles on straight scripted paths");
+  AddRunFlags(*network_command, network_flags);
+  network_command->add_flag("--quiet", network_flags.quiet, "Print nothing but errors; no progress bar");
+
   std::string validate_file;
   CLI::App* validate = app.add_subcommand("validate", "Check a scenario file and exit 0, or 2 with the reason");
   validate->add_option("FILE", validate_file, "Scenario file")->required();
@@ -128,6 +151,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) return Run(run_flags);
     if (*validate) return Validate(validate_file);
+    if (*network_command) return RunNetwork(network_flags);
     if (*sumo_args) return PrintSumoArguments(sumo_flags, sumo_port);
   } catch (const tandem::InputError& error) {
     std::cerr << "tandem: " << error.what() << '\n';

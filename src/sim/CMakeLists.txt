@@ -2,11 +2,14 @@ add_library(tandem_sim
   libsumo_backend.cpp
   libtraci_backend.cpp
   metrics.cpp
+  network_outputs.cpp
+  network_run.cpp
+  network_setup.cpp
   progress.cpp
   reference_signal.cpp
   run.cpp
   run_outputs.cpp
   sumo_session.cpp)
 target_link_libraries(tandem_sim
-  PUBLIC tandem_core tandem_scenario
-  PRIVATE tandem_warnings tandem_control Sumo::libsumo Sumo::libtraci nlohmann_json::nlohmann_json)
+  PUBLIC tandem_core tandem_scenario tandem_network nlohmann_json::nlohmann_json
+  PRIVATE tandem_warnings tandem_control Sumo::libsumo Sumo::libtraci)

@@ -75,3 +75,48 @@ TEST(Cli, SumoArgsPrintsACommandForATraciServer) {
 
 }  // namespace
 }  // namespace tandem
+
+namespace tandem {
+namespace {
+
+TEST(Cli, NetworkAloneWritesItsFilesAndIsReproducible) {
+  const auto a = testing::FreshDir("cli_network_a");
+  const auto b = testing::FreshDir("cli_network_b");
+  const std::string command = kTandem + " network " + Scenario("paper.yaml") + " --quiet --out ";
+  ASSERT_EQ(testing::RunCommand(command + a.string()).exit_code, 0);
+  ASSERT_EQ(testing::RunCommand(command + b.string()).exit_code, 0);
+  EXPECT_EQ(testing::ReadFile(a / "packets.csv"), testing::ReadFile(b / "packets.csv"));
+  EXPECT_EQ(testing::ReadFile(a / "hops.csv"), testing::ReadFile(b / "hops.csv"));
+
+  const auto packets = testing::ReadCsv(a / "packets.csv");
+  ASSERT_FALSE(packets.empty());
+  for (const char* column : {"packet_id", "flow", "origin", "destination", "sent_step", "predicted_arrival_step",
+                             "arrival_step", "on_time"}) {
+    EXPECT_EQ(packets.front().count(column), 1u) << column;
+  }
+  const auto hops = testing::ReadCsv(a / "hops.csv");
+  ASSERT_FALSE(hops.empty());
+  for (const char* column : {"packet_id", "link", "groups", "start_step", "reserved_steps", "attempts", "success_step"}) {
+    EXPECT_EQ(hops.front().count(column), 1u) << column;
+  }
+  // The paper's forced delays: the packets cps1 sends at 10..12 arrive 4 steps later.
+  for (const auto& p : packets) {
+    const int sent = std::stoi(p.at("sent_step"));
+    if (p.at("flow") == "cps1->cps2" && sent >= 10 && sent <= 12) {
+      EXPECT_EQ(p.at("arrival_step"), std::to_string(sent + 4));
+    }
+    if (p.at("flow") == "cps2->cps3" && !p.at("arrival_step").empty()) {
+      EXPECT_EQ(std::stoi(p.at("arrival_step")) - sent, 1) << "pinned to one step";
+    }
+  }
+  const auto topology = nlohmann::json::parse(testing::ReadFile(a / "topology.json"));
+  EXPECT_EQ(topology.at("links").size(), 6u);
+  EXPECT_EQ(topology.at("groups").size(), 5u);  // three radios, receiver, transmitter
+  const auto summary = nlohmann::json::parse(testing::ReadFile(a / "summary.json"));
+  EXPECT_EQ(summary.at("packets").at("phi"), 0.99);
+  EXPECT_EQ(summary.at("schedule").at("capacity_violations"), 0);
+  EXPECT_GE(summary.at("solve_ms").at("p95").get<double>(), summary.at("solve_ms").at("median").get<double>());
+}
+
+}  // namespace
+}  // namespace tandem
