@@ -11,6 +11,7 @@ add_executable(tandem_unit_tests
   network/reliability_test.cpp
   network/time_graph_test.cpp
   network/rpnc_test.cpp
+  network/milp_test.cpp
   sim/metrics_test.cpp
   sim/reference_signal_test.cpp)
 target_link_libraries(tandem_unit_tests PRIVATE
