@@ -8,6 +8,7 @@ add_executable(tandem_unit_tests
   core/stats_test.cpp
   scenario/scenario_loader_test.cpp
   control/path_cacc_test.cpp
+  control/qp_solver_test.cpp
   network/reliability_test.cpp
   network/time_graph_test.cpp
   network/rpnc_test.cpp

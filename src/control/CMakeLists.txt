@@ -1,5 +1,11 @@
+# The control realm (method.md 2). Depends on core alone; the solvers stay in
+# the .cpp files of qp/.
 add_library(tandem_control
-  path_cacc.cpp)
+  path_cacc.cpp
+  qp/clp_qp_solver.cpp
+  qp/ipopt_qp_solver.cpp
+  qp/qp_problem.cpp
+  qp/qp_solver.cpp)
 target_link_libraries(tandem_control
-  PUBLIC tandem_core
-  PRIVATE tandem_warnings)
+  PUBLIC tandem_core Eigen3::Eigen
+  PRIVATE tandem_warnings PkgConfig::CLP PkgConfig::IPOPT)

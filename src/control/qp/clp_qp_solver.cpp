@@ -1,0 +1,95 @@
+// The Clp backend of QpSolver: Clp's primal simplex with a quadratic
+// objective (ClpSimplex::primal after loadQuadraticObjective).
+#include <coin/ClpSimplex.hpp>
+#include <coin/CoinFinite.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+
+#include "control/qp/qp_solver.h"
+
+namespace tandem::control {
+namespace {
+
+struct ColumnMajor {
+  std::vector<CoinBigIndex> start;
+  std::vector<int> index;
+  std::vector<double> value;
+};
+
+// Triplets to compressed sparse columns; `symmetric` mirrors off-diagonal
+// entries so that the matrix holds both triangles.
+ColumnMajor ToColumnMajor(const std::vector<QpEntry>& entries, int columns, bool symmetric) {
+  std::vector<QpEntry> all = entries;
+  if (symmetric) {
+    for (const QpEntry& e : entries) {
+      if (e.row != e.column) all.push_back({e.column, e.row, e.value});
+    }
+  }
+  std::stable_sort(all.begin(), all.end(), [](const QpEntry& a, const QpEntry& b) {
+    return a.column != b.column ? a.column < b.column : a.row < b.row;
+  });
+  ColumnMajor m;
+  m.start.assign(static_cast<std::size_t>(columns) + 1, 0);
+  for (const QpEntry& e : all) {
+    ++m.start[static_cast<std::size_t>(e.column) + 1];
+    m.index.push_back(e.row);
+    m.value.push_back(e.value);
+  }
+  for (std::size_t c = 0; c < static_cast<std::size_t>(columns); ++c) m.start[c + 1] += m.start[c];
+  return m;
+}
+
+std::vector<double> WithClpInfinity(const std::vector<double>& values) {
+  std::vector<double> out = values;
+  for (double& v : out) {
+    if (v >= kQpInfinity) v = COIN_DBL_MAX;
+    if (v <= -kQpInfinity) v = -COIN_DBL_MAX;
+  }
+  return out;
+}
+
+class ClpQpSolver final : public QpSolver {
+ public:
+  std::string name() const override { return "clp"; }
+
+ private:
+  QpResult DoSolve(const QpProblem& problem) const override {
+    const auto start = std::chrono::steady_clock::now();
+    const int n = problem.variables();
+    const ColumnMajor a = ToColumnMajor(problem.constraints, n, false);
+    const ColumnMajor p = ToColumnMajor(problem.hessian, n, true);
+    const auto lower = WithClpInfinity(problem.lower);
+    const auto upper = WithClpInfinity(problem.upper);
+    const auto row_lower = WithClpInfinity(problem.row_lower);
+    const auto row_upper = WithClpInfinity(problem.row_upper);
+
+    ClpSimplex model;
+    model.setLogLevel(0);
+    model.loadProblem(n, problem.rows(), a.start.data(), a.index.data(), a.value.data(), lower.data(), upper.data(),
+                      problem.q.data(), row_lower.data(), row_upper.data());
+    if (!problem.hessian.empty()) model.loadQuadraticObjective(n, p.start.data(), p.index.data(), p.value.data());
+    model.primal();
+
+    QpResult result;
+    switch (model.status()) {
+      case 0: result.status = QpStatus::kOptimal; break;
+      case 1: result.status = QpStatus::kInfeasible; break;
+      case 3: result.status = QpStatus::kIterationLimit; break;
+      default: result.status = QpStatus::kNumericalError; break;
+    }
+    const double* x = model.primalColumnSolution();
+    result.x.assign(x, x + n);
+    result.objective = problem.Objective(result.x);
+    result.iterations = model.numberIterations();
+    result.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<QpSolver> MakeClpSolver() { return std::make_unique<ClpQpSolver>(); }
+
+}  // namespace tandem::control
