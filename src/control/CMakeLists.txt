@@ -1,6 +1,7 @@
 # The control realm (method.md 2). Depends on core alone; the solvers stay in
 # the .cpp files of qp/.
 add_library(tandem_control
+  dmpc.cpp
   path_cacc.cpp
   qp/clp_qp_solver.cpp
   qp/ipopt_qp_solver.cpp

@@ -1,0 +1,109 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "control/qp/qp_solver.h"
+
+// The delay-aware two-stage robust distributed MPC of method.md 2, as pure
+// functions of plain data: no SUMO and no network types. Coordinates are
+// route positions (front bumpers) and speeds; inputs are accelerations.
+namespace tandem::control {
+
+struct DmpcParams {
+  double step_length_s{0.3};
+  int horizon_steps{5};
+  double input_min_mps2{-4.0};
+  double input_max_mps2{4.0};
+  double box_position_m{10.0};  // |relative position error| bound (method.md 2.1)
+  double box_speed_mps{10.0};
+  double weight_position{1.0};
+  double weight_speed{1.0};
+  double weight_input{0.1};
+  double terminal_scale{1.0};
+  double desired_gap_m{10.0};
+  double leader_box_mps2{1.5};     // b_lead
+  double slack_penalty{1e4};       // fallback's quadratic penalty on box slack (method.md 2.5a)
+  double full_range_mps2() const { return std::max(-input_min_mps2, input_max_mps2); }
+};
+
+// What vehicle j sends at step k (method.md 2.2): its state, its nominal
+// input plan for k..k+H-1 (the first entry is what it applies now) and the
+// half-widths of the boxes it promises around them (box[0] = 0).
+struct Message {
+  int sent_step{};
+  double position_m{};
+  double speed_mps{};
+  std::vector<double> plan;
+  std::vector<double> box;
+};
+
+// A vehicle's own last promise, to nest the next one in (method.md 2.2).
+using Promise = Message;
+
+enum class StageStatus { kSolved, kFallbackSoft, kFallbackPreviousPlan, kSkipped };
+std::string StageStatusName(StageStatus status);
+
+struct DmpcDecision {
+  double input_mps2{};          // applied now: plan[0]
+  std::vector<double> plan;     // v, k..k+H-1
+  std::vector<double> box;      // b_Delta promised, k..k+H-1
+  StageStatus stage1{StageStatus::kSolved};
+  StageStatus stage2{StageStatus::kSkipped};
+  double stage1_ms{};
+  double stage2_ms{};
+  double max_box_slack{};  // size of the fallback's relative-state violation, 0 when none
+};
+
+// What a follower knows at step k (method.md 2.3, 2.4).
+struct FollowerInputs {
+  int k{};
+  double position_m{};
+  double speed_mps{};
+  Message predecessor;            // the message it uses, sent at s = k - d_k
+  double predecessor_length_m{5.0};
+  // Information age at k + l, l = 0..H-1, that the policy may count on: the
+  // sparsity of K follows it. ages[0] = k - predecessor.sent_step.
+  std::vector<int> ages;
+  std::optional<Promise> own_previous;  // nesting applies when set
+  bool has_follower{false};             // stage 2 and nesting only then
+  int tau_out_steps{0};                 // predicted delay of its own message
+  bool run_stage2{true};                // false: worst-case, largest boxes instead
+};
+
+DmpcDecision SolveFollower(const DmpcParams& params, const FollowerInputs& inputs, const QpSolver& solver);
+
+struct LeaderInputs {
+  int k{};
+  double position_m{};
+  double speed_mps{};
+  // The reference state at k and the reference inputs the leader knows at
+  // k for k..k+H-1 (method.md 2.7).
+  double reference_position_m{};
+  double reference_speed_mps{};
+  std::vector<double> reference_inputs;
+  std::optional<Promise> own_previous;
+  bool has_follower{false};
+  int tau_out_steps{0};
+  bool run_stage2{true};  // false: worst-case, b_lead wherever nesting allows
+};
+
+DmpcDecision SolveLeader(const DmpcParams& params, const LeaderInputs& inputs, const QpSolver& solver);
+
+// The follower's uncertainty: the predecessor's inputs t = s+1 .. k+H-1,
+// with the half-width it may deviate by (message box, or the full input
+// range beyond the message's horizon). Exposed for tests.
+struct Uncertainty {
+  int step{};
+  double nominal_mps2{};
+  double half_width_mps2{};
+};
+std::vector<Uncertainty> PredecessorUncertainty(const DmpcParams& params, const Message& message, int k);
+
+// The K entries the policy may use: (m, t) with s+1 <= t <= k+m - ages[m]
+// (method.md 2.4). Exposed for tests.
+std::vector<std::pair<int, int>> FeedbackPattern(const DmpcParams& params, int k, int sent_step,
+                                                 const std::vector<int>& ages);
+
+}  // namespace tandem::control
