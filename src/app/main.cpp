@@ -10,6 +10,7 @@
 #include "app/report.h"
 #include "core/errors.h"
 #include "scenario/scenario_loader.h"
+#include "sim/compare.h"
 #include "sim/network_run.h"
 #include "sim/run.h"
 #include "sim/sumo_session.h"
@@ -76,6 +77,21 @@ int RunNetwork(const RunFlags& flags) {
   return kExitOk;
 }
 
+int Compare(const RunFlags& flags, const std::string& plant, const std::string& backend) {
+  const tandem::Scenario scenario = LoadWithOverrides(flags);
+  if (plant != "model") {
+    throw tandem::InputError("--plant " + plant + ": the SUMO plant for compare comes with the co-simulation; use --plant model");
+  }
+  tandem::sim::CompareOptions options;
+  options.out_dir = flags.out_dir.empty() ? std::filesystem::path("out") / scenario.name / "compare-model"
+                                          : std::filesystem::path(flags.out_dir);
+  options.qp_backend = backend;
+  options.show_progress = !flags.quiet;
+  const auto results = tandem::sim::RunComparison(scenario, options);
+  if (!flags.quiet) tandem::app::PrintComparison(std::cout, scenario, results, options.out_dir);
+  return kExitOk;
+}
+
 int Validate(const std::string& file) {
   const tandem::Scenario scenario = tandem::LoadScenario(file);
   std::cout << file << ": ok (" << scenario.name << ", " << scenario.steps << " steps of "
@@ -130,6 +146,16 @@ int main(int argc, char** argv) {
   AddRunFlags(*network_command, network_flags);
   network_command->add_flag("--quiet", network_flags.quiet, "Print nothing but errors; no progress bar");
 
+  RunFlags compare_flags;
+  std::string compare_plant = "model";
+  std::string compare_backend = "clp";
+  CLI::App* compare = app.add_subcommand("compare", "Run every DMPC method on the same seed and print the table");
+  AddRunFlags(*compare, compare_flags);
+  compare->add_option("--plant", compare_plant, "Plant: model (the exact vehicle model)")->capture_default_str();
+  compare->add_option("--qp", compare_backend, "QP backend")->check(CLI::IsMember({"clp", "ipopt"}))->capture_default_str();
+  compare->add_flag("--no-render", compare_flags.no_render, "Do not draw plots and video at the end");
+  compare->add_flag("--quiet", compare_flags.quiet, "Print nothing but errors; no progress bar");
+
   std::string validate_file;
   CLI::App* validate = app.add_subcommand("validate", "Check a scenario file and exit 0, or 2 with the reason");
   validate->add_option("FILE", validate_file, "Scenario file")->required();
@@ -152,6 +178,7 @@ int main(int argc, char** argv) {
     if (*run) return Run(run_flags);
     if (*validate) return Validate(validate_file);
     if (*network_command) return RunNetwork(network_flags);
+    if (*compare) return Compare(compare_flags, compare_plant, compare_backend);
     if (*sumo_args) return PrintSumoArguments(sumo_flags, sumo_port);
   } catch (const tandem::InputError& error) {
     std::cerr << "tandem: " << error.what() << '\n';

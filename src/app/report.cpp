@@ -4,6 +4,7 @@
 #include <iomanip>
 
 #include "core/number_format.h"
+#include "sim/compare.h"
 
 namespace tandem::app {
 
@@ -31,4 +32,39 @@ void PrintRunReport(std::ostream& out, const sim::RunSummary& summary, const std
   out.unsetf(std::ios::floatfield);
 }
 
+void PrintComparison(std::ostream& out, const Scenario& scenario, const std::vector<sim::MethodResult>& results,
+                     const std::filesystem::path& out_dir) {
+  out << scenario.name << ": " << scenario.steps << " steps of " << FormatDouble(scenario.step_length_s)
+      << " s, plant: exact vehicle model, seed " << scenario.seed << "\n";
+  const std::size_t vehicles = results.empty() ? 0 : results.front().vehicles.size();
+  out << std::left << std::setw(22) << "method";
+  for (std::size_t v = 0; v < vehicles; ++v) out << std::right << std::setw(11) << results.front().vehicles[v].id;
+  out << std::setw(11) << "total" << std::setw(8) << "fallb." << std::setw(8) << "viol." << '\n';
+  out << std::fixed << std::setprecision(2);
+  for (const sim::MethodResult& r : results) {
+    out << std::left << std::setw(22) << ("tandem " + r.method) << std::right;
+    for (const sim::VehicleMetrics& v : r.vehicles) out << std::setw(11) << v.cost;
+    out << std::setw(11) << r.total_cost << std::setw(8) << r.fallbacks << std::setw(8) << r.bound_violations << '\n';
+  }
+  if (scenario.name == "paper") {
+    for (const sim::PaperRow& row : sim::PaperTable()) {
+      out << std::left << std::setw(22) << ("paper " + row.method) << std::right;
+      for (double c : row.vehicles) out << std::setw(11) << c;
+      out << std::setw(11) << row.total << '\n';
+    }
+  }
+  for (const sim::MethodResult& r : results) {
+    if (r.method != "worst-case") continue;
+    for (const sim::MethodResult& p : results) {
+      if (p.method == "predicted" && r.total_cost > 0.0) {
+        out << "predicted / worst-case total: " << std::setprecision(3) << p.total_cost / r.total_cost << "\n";
+      }
+    }
+  }
+  out << "leader (" << (results.empty() ? "" : results.front().vehicles.front().id)
+      << "): state and input deviation from its reference; input-only:";
+  for (const sim::MethodResult& r : results) out << " " << r.method << " " << std::setprecision(2) << r.vehicles.front().input_cost;
+  out << "\noutputs: " << out_dir.string() << "/{comparison.json, <method>/steps.csv, ...}\n";
+  out.unsetf(std::ios::floatfield);
+}
 }  // namespace tandem::app

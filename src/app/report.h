@@ -3,11 +3,18 @@
 #include <filesystem>
 #include <ostream>
 
+#include "scenario/scenario.h"
+#include "sim/model_plant.h"
 #include "sim/run.h"
 
 namespace tandem::app {
 
 // The short table `tandem run` prints when it ends.
 void PrintRunReport(std::ostream& out, const sim::RunSummary& summary, const std::filesystem::path& out_dir);
+
+// The results table of `tandem compare`: per vehicle and total for every
+// method, with the paper's rows beside them for the paper's scenario.
+void PrintComparison(std::ostream& out, const Scenario& scenario, const std::vector<sim::MethodResult>& results,
+                     const std::filesystem::path& out_dir);
 
 }  // namespace tandem::app

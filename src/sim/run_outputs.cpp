@@ -21,7 +21,8 @@ nlohmann::ordered_json Number(double value) { return std::isfinite(value) ? nloh
 StepsCsv::StepsCsv(const std::filesystem::path& path)
     : writer_(path, {"k", "time_s", "sumo_time_s", "vehicle", "platoon", "method", "position_m", "speed_mps",
                      "accel_mps2", "gap_m", "tracking_error", "reference_accel_mps2", "x_m", "y_m", "angle_deg",
-                     "lane", "lane_position_m"}) {}
+                     "lane", "lane_position_m", "info_age_used", "predicted_age_head", "tau_out_steps",
+                     "promise_half_width_mps2", "stage1_status", "stage2_status", "stage1_ms", "stage2_ms"}) {}
 
 void StepsCsv::Write(const StepRecord& r) {
   CsvWriter::Row row;
@@ -31,6 +32,14 @@ void StepsCsv::Write(const StepRecord& r) {
   row.Add(r.tracking_error);
   AddOptional(row, r.reference_accel_mps2);
   row.Add(r.x_m).Add(r.y_m).Add(r.angle_deg).Add(r.lane).Add(r.lane_position_m);
+  for (const auto& value : {r.info_age_used, r.predicted_age_head, r.tau_out_steps}) {
+    value ? row.Add(*value) : row.AddEmpty();
+  }
+  AddOptional(row, r.promise_half_width_mps2);
+  r.stage1_status.empty() ? row.AddEmpty() : row.Add(r.stage1_status);
+  r.stage2_status.empty() ? row.AddEmpty() : row.Add(r.stage2_status);
+  AddOptional(row, r.stage1_ms);
+  AddOptional(row, r.stage2_ms);
   writer_.Write(row);
 }
 

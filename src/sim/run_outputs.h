@@ -1,6 +1,8 @@
 #pragma once
 
 #include <filesystem>
+#include <limits>
+#include <optional>
 #include <string>
 
 #include "core/csv_writer.h"
@@ -28,6 +30,15 @@ struct StepRecord {
   double angle_deg{};
   std::string lane;
   double lane_position_m{};
+  // DMPC methods only; empty cells for cacc.
+  std::optional<int> info_age_used;
+  std::optional<int> predicted_age_head;
+  std::optional<int> tau_out_steps;
+  double promise_half_width_mps2{std::numeric_limits<double>::quiet_NaN()};
+  std::string stage1_status;
+  std::string stage2_status;
+  double stage1_ms{std::numeric_limits<double>::quiet_NaN()};
+  double stage2_ms{std::numeric_limits<double>::quiet_NaN()};
 };
 
 class StepsCsv {

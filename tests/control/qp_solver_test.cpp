@@ -72,6 +72,25 @@ std::vector<CatalogueEntry> Catalogue() {
          return p;
        },
        {1.6, 1.2}, -2.8},
+      {"repeated_entries_add_up",
+       [] {
+         // The coupled problem again, its Hessian and row given in pieces
+         // that the backends must sum, as the DMPC builds them.
+         QpProblem p;
+         p.AddVariable(-1.0, -kQpInfinity, kQpInfinity);
+         p.AddVariable(-1.0, -kQpInfinity, kQpInfinity);
+         for (int piece = 0; piece < 4; ++piece) {
+           p.AddHessian(0, 0, 0.5);
+           p.AddHessian(1, 1, 0.5);
+           p.AddHessian(1, 0, 0.25);
+         }
+         const int r = p.AddRow(-kQpInfinity, 0.5);
+         p.AddConstraint(r, 0, 0.5);
+         p.AddConstraint(r, 0, 0.5);
+         p.AddConstraint(r, 1, 1.0);
+         return p;
+       },
+       {0.25, 0.25}, -0.3125},
       {"tracking_three_steps",
        [] {
          // A small MPC-like problem: sum (u_i - 2)^2 with u_0 + u_1 + u_2 <= 3

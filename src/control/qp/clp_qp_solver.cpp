@@ -18,8 +18,8 @@ struct ColumnMajor {
   std::vector<double> value;
 };
 
-// Triplets to compressed sparse columns; `symmetric` mirrors off-diagonal
-// entries so that the matrix holds both triangles.
+// Triplets to compressed sparse columns, duplicates summed; `symmetric`
+// mirrors off-diagonal entries so that the matrix holds both triangles.
 ColumnMajor ToColumnMajor(const std::vector<QpEntry>& entries, int columns, bool symmetric) {
   std::vector<QpEntry> all = entries;
   if (symmetric) {
@@ -32,7 +32,13 @@ ColumnMajor ToColumnMajor(const std::vector<QpEntry>& entries, int columns, bool
   });
   ColumnMajor m;
   m.start.assign(static_cast<std::size_t>(columns) + 1, 0);
-  for (const QpEntry& e : all) {
+  // Clp keeps one of several entries at the same place: sum them first.
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const QpEntry& e = all[i];
+    if (i > 0 && all[i - 1].row == e.row && all[i - 1].column == e.column) {
+      m.value.back() += e.value;
+      continue;
+    }
     ++m.start[static_cast<std::size_t>(e.column) + 1];
     m.index.push_back(e.row);
     m.value.push_back(e.value);
@@ -70,6 +76,10 @@ class ClpQpSolver final : public QpSolver {
     model.loadProblem(n, problem.rows(), a.start.data(), a.index.data(), a.value.data(), lower.data(), upper.data(),
                       problem.q.data(), row_lower.data(), row_upper.data());
     if (!problem.hessian.empty()) model.loadQuadraticObjective(n, p.start.data(), p.index.data(), p.value.data());
+    // Clp's scaling made its quadratic primal stop at a suboptimal vertex on
+    // the DMPC's stage-1 problems (objective -15.09 where Ipopt finds
+    // -19.69, both feasible); unscaled it agrees with Ipopt to 1e-6.
+    model.scaling(0);
     model.primal();
 
     QpResult result;

@@ -1,0 +1,56 @@
+#include "sim/compare.h"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/errors.h"
+#include "core/stats.h"
+
+namespace tandem::sim {
+
+std::vector<PaperRow> PaperTable() {
+  return {{"worst-case", {0.0, 275.55, 288.37}, 563.92}, {"predicted", {1.52, 141.56, 248.33}, 391.41}};
+}
+
+std::vector<MethodResult> RunComparison(const Scenario& scenario, const CompareOptions& options) {
+  std::filesystem::create_directories(options.out_dir);
+  std::vector<MethodResult> results;
+  nlohmann::ordered_json methods = nlohmann::ordered_json::object();
+  for (DmpcMethod method : AllDmpcMethods()) {
+    ModelPlantOptions run;
+    run.out_dir = options.out_dir / DmpcMethodName(method);
+    run.qp_backend = options.qp_backend;
+    run.show_progress = options.show_progress;
+    MethodResult r = RunModelPlant(scenario, method, run);
+    nlohmann::ordered_json vehicles = nlohmann::ordered_json::array();
+    for (const VehicleMetrics& v : r.vehicles) {
+      vehicles.push_back({{"id", v.id}, {"cost", v.cost}, {"state_cost", v.state_cost}, {"input_cost", v.input_cost}});
+    }
+    methods[r.method] = {{"total_cost", r.total_cost},
+                         {"vehicles", vehicles},
+                         {"collisions", r.collisions},
+                         {"bound_violations", r.bound_violations},
+                         {"max_violation", r.max_violation},
+                         {"fallbacks", r.fallbacks},
+                         {"prediction_failures", r.prediction_failures},
+                         {"timing", {{"dmpc_ms", {{"median", Median(r.dmpc_ms)}, {"p95", Quantile(r.dmpc_ms, 0.95)}}}}}};
+    results.push_back(std::move(r));
+  }
+  nlohmann::ordered_json comparison = {{"scenario", scenario.name},
+                                       {"seed", scenario.seed},
+                                       {"plant", "model"},
+                                       {"qp_backend", options.qp_backend},
+                                       {"leader_measure", "state and input deviation from the reference (method.md 2.7)"},
+                                       {"methods", methods}};
+  if (scenario.name == "paper") {
+    nlohmann::ordered_json paper = nlohmann::ordered_json::object();
+    for (const PaperRow& row : PaperTable()) paper[row.method] = {{"vehicles", row.vehicles}, {"total_cost", row.total}};
+    comparison["paper"] = paper;
+  }
+  std::ofstream out(options.out_dir / "comparison.json", std::ios::binary | std::ios::trunc);
+  if (!out) throw RuntimeFailure("cannot write " + (options.out_dir / "comparison.json").string());
+  out << comparison.dump(2) << '\n';
+  return results;
+}
+
+}  // namespace tandem::sim

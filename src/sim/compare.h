@@ -1,0 +1,30 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "scenario/scenario.h"
+#include "sim/model_plant.h"
+
+namespace tandem::sim {
+
+struct CompareOptions {
+  std::filesystem::path out_dir;
+  std::string qp_backend{"clp"};
+  bool show_progress{true};
+};
+
+// The paper's table (its Table 1), for the paper's scenario.
+struct PaperRow {
+  std::string method;
+  std::vector<double> vehicles;
+  double total{};
+};
+std::vector<PaperRow> PaperTable();
+
+// Every DMPC method on the same scenario and seed, hence the same channel
+// luck. Writes DIR/<method>/ and DIR/comparison.json (docs/outputs.md).
+std::vector<MethodResult> RunComparison(const Scenario& scenario, const CompareOptions& options);
+
+}  // namespace tandem::sim
