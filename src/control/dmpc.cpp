@@ -119,11 +119,15 @@ FollowerQp BuildFollowerQp(const DmpcParams& p, const FollowerInputs& in, const 
     }
     return 0.0;
   };
-  // b_Delta,m = sum_t |K_{m,t}| b_t: the reaction set it promises (method.md 2.4).
+  // b_Delta,m >= sum_t |K_{m,t}| b_t: the box it promises bounds its reaction
+  // set (method.md 2.4), as the duality slack's Z_u b_delta does. It may be
+  // wider than the reaction: stage 2 balances it against the incoming box, so
+  // that a follower whose predecessor's inputs are known exactly for a while
+  // does not promise a zero box and pin its own future inputs.
   for (int m = 0; m < h; ++m) {
     const int bc = prob.AddVariable(0.0, 0.0, kQpInfinity);
     qp.box.push_back(bc);
-    const int row = prob.AddRow(0.0, 0.0);
+    const int row = prob.AddRow(0.0, kQpInfinity);
     prob.AddConstraint(row, bc, 1.0);
     for (const auto& [key, ac] : abs_k) {
       if (key.first == m) prob.AddConstraint(row, ac, -width_of(key.second));
