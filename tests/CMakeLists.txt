@@ -9,12 +9,14 @@ add_executable(tandem_unit_tests
   scenario/scenario_loader_test.cpp
   control/path_cacc_test.cpp
   control/qp_solver_test.cpp
+  control/dmpc_test.cpp
   network/reliability_test.cpp
   network/time_graph_test.cpp
   network/rpnc_test.cpp
   network/milp_test.cpp
   sim/metrics_test.cpp
-  sim/reference_signal_test.cpp)
+  sim/reference_signal_test.cpp
+  sim/dmpc_platoon_test.cpp)
 target_link_libraries(tandem_unit_tests PRIVATE
   tandem_core tandem_scenario tandem_control tandem_network tandem_sim tandem_warnings GTest::gtest_main)
 target_compile_definitions(tandem_unit_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -359,6 +359,11 @@ DmpcDecision SolveFollower(const DmpcParams& params, const FollowerInputs& in, c
   for (std::size_t m = 0; m < h; ++m) decision.plan.push_back(result.x[static_cast<std::size_t>(stage1.v[m])]);
   for (std::size_t m = 0; m < h; ++m) decision.box.push_back(result.x[static_cast<std::size_t>(stage1.box[m])]);
   for (int c : stage1.slacks) decision.max_box_slack = std::max(decision.max_box_slack, result.x[static_cast<std::size_t>(c)]);
+  auto read_feedback = [&decision](const FollowerQp& qp, const QpResult& r) {
+    decision.feedback.clear();
+    for (const auto& [key, column] : qp.k) decision.feedback.push_back({key.first, key.second, r.x[static_cast<std::size_t>(column)]});
+  };
+  read_feedback(stage1, result);
 
   if (in.has_follower && in.run_stage2) {
     // Stage 2: v fixed, min J2 over (K, b_Delta) (method.md 2.5).
@@ -369,6 +374,8 @@ DmpcDecision SolveFollower(const DmpcParams& params, const FollowerInputs& in, c
     if (second.ok()) {
       decision.stage2 = StageStatus::kSolved;
       for (std::size_t m = 0; m < h; ++m) decision.box[m] = second.x[static_cast<std::size_t>(stage2.box[m])];
+      for (std::size_t m = 0; m < h; ++m) decision.stage2_plan.push_back(second.x[static_cast<std::size_t>(stage2.v[m])]);
+      read_feedback(stage2, second);
     } else {
       decision.stage2 = StageStatus::kFallbackPreviousPlan;  // stage 1's boxes stand: they are feasible
     }

@@ -54,6 +54,15 @@ struct DmpcDecision {
   double stage1_ms{};
   double stage2_ms{};
   double max_box_slack{};  // size of the fallback's relative-state violation, 0 when none
+  // The disturbance feedback u_{k+m} = v_m + sum K_{m,t} du_t of the final
+  // stage, as (m, t, K_{m,t}); empty for a leader.
+  struct Gain {
+    int m{};
+    int step{};
+    double value{};
+  };
+  std::vector<Gain> feedback;
+  std::vector<double> stage2_plan;  // v as stage 2 returned it (fixed: equal to plan)
 };
 
 // What a follower knows at step k (method.md 2.3, 2.4).

@@ -1,0 +1,236 @@
+#include "control/dmpc.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "core/rng.h"
+
+namespace tandem::control {
+namespace {
+
+// The follower's closed loop over the horizon for one realisation of the
+// predecessor's deviations du (one per PredecessorUncertainty entry): the
+// largest excess over the relative-state box, the input bounds and its own
+// promised boxes. This is the exact model, not SUMO.
+double WorstExcess(const DmpcParams& p, const FollowerInputs& in, const DmpcDecision& d,
+                   const std::vector<Uncertainty>& u, const std::vector<double>& du) {
+  const double t = p.step_length_s;
+  const Message& msg = in.predecessor;
+  auto delta_at = [&](int step) {
+    for (std::size_t i = 0; i < u.size(); ++i) {
+      if (u[i].step == step) return du[i];
+    }
+    return 0.0;
+  };
+  auto nominal_at = [&](int step) {
+    const int index = step - msg.sent_step;
+    return index < static_cast<int>(msg.plan.size()) ? msg.plan[static_cast<std::size_t>(index)] : 0.0;
+  };
+  double pj = msg.position_m, vj = msg.speed_mps;
+  for (int step = msg.sent_step; step < in.k; ++step) {
+    const double a = nominal_at(step) + delta_at(step);
+    pj += vj * t + 0.5 * t * t * a;
+    vj += t * a;
+  }
+  double pi = in.position_m, vi = in.speed_mps;
+  double excess = 0.0;
+  for (int m = 0; m < p.horizon_steps; ++m) {
+    double ui = d.plan[static_cast<std::size_t>(m)];
+    for (const auto& g : d.feedback) {
+      if (g.m == m) ui += g.value * delta_at(g.step);
+    }
+    excess = std::max({excess, ui - p.input_max_mps2, p.input_min_mps2 - ui,
+                       std::abs(ui - d.plan[static_cast<std::size_t>(m)]) - d.box[static_cast<std::size_t>(m)]});
+    const double aj = nominal_at(in.k + m) + delta_at(in.k + m);
+    pj += vj * t + 0.5 * t * t * aj;
+    vj += t * aj;
+    pi += vi * t + 0.5 * t * t * ui;
+    vi += t * ui;
+    const double ep = pj - in.predecessor_length_m - p.desired_gap_m - pi;
+    excess = std::max({excess, std::abs(ep) - p.box_position_m, std::abs(vj - vi) - p.box_speed_mps});
+  }
+  return excess;
+}
+
+FollowerInputs RandomFollower(Rng& rng, const DmpcParams& p) {
+  FollowerInputs in;
+  in.k = 20;
+  const int age = static_cast<int>(rng.Uniform() * 5);  // 0..4
+  in.predecessor.sent_step = in.k - age;
+  in.predecessor.speed_mps = 25.0 + rng.Uniform(-1.0, 1.0);
+  const double gap_error = rng.Uniform(-3.0, 3.0);
+  in.position_m = 500.0;
+  in.speed_mps = in.predecessor.speed_mps + rng.Uniform(-1.0, 1.0);
+  // Place the predecessor's message so that the gap error now is about gap_error.
+  in.predecessor.position_m = in.position_m + 5.0 + p.desired_gap_m + gap_error - in.predecessor.speed_mps * age * p.step_length_s;
+  for (int m = 0; m < p.horizon_steps; ++m) {
+    const double nominal = m == 0 ? rng.Uniform(-1.0, 1.0) : rng.Uniform(-2.0, 2.0);
+    in.predecessor.plan.push_back(nominal);
+    in.predecessor.box.push_back(m == 0 ? 0.0 : rng.Uniform(0.0, 4.0 - std::abs(nominal)) * 0.5);
+  }
+  in.ages.push_back(age);
+  for (int m = 1; m < p.horizon_steps; ++m) in.ages.push_back(static_cast<int>(rng.Uniform() * (age + m + 1)));
+  in.has_follower = rng.Uniform() < 0.7;
+  in.tau_out_steps = static_cast<int>(rng.Uniform() * 3);
+  return in;
+}
+
+// Robust constraints hold for every vertex of the uncertainty box and for
+// random samples inside it, on randomised follower problems.
+TEST(Dmpc, RobustConstraintsHoldAtEveryVertexAndInside) {
+  const DmpcParams p;
+  const auto solver = MakeQpSolver("clp");
+  Rng rng = MakeRng(31, RngStream::kTest);
+  int solved = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const FollowerInputs in = RandomFollower(rng, p);
+    const DmpcDecision d = SolveFollower(p, in, *solver);
+    if (d.stage1 != StageStatus::kSolved) continue;
+    ++solved;
+    const auto u = PredecessorUncertainty(p, in.predecessor, in.k);
+    ASSERT_LE(u.size(), 12u);
+    for (std::uint32_t vertex = 0; vertex < (1u << u.size()); ++vertex) {
+      std::vector<double> du;
+      for (std::size_t i = 0; i < u.size(); ++i) du.push_back(((vertex >> i) & 1u) ? u[i].half_width_mps2 : -u[i].half_width_mps2);
+      ASSERT_LE(WorstExcess(p, in, d, u, du), 1e-6) << "trial " << trial << ", vertex " << vertex;
+    }
+    for (int sample = 0; sample < 100; ++sample) {
+      std::vector<double> du;
+      for (const auto& x : u) du.push_back(rng.Uniform(-x.half_width_mps2, x.half_width_mps2));
+      ASSERT_LE(WorstExcess(p, in, d, u, du), 1e-6) << "trial " << trial << ", sample " << sample;
+    }
+  }
+  EXPECT_GE(solved, 30) << "most random problems are feasible";
+}
+
+// The check above can fail: a plan that ignores the predecessor's deviation
+// (no feedback) breaks the box at some vertex of a wide uncertainty.
+TEST(Dmpc, TheVertexCheckCatchesAPlanWithoutFeedback) {
+  const DmpcParams p;
+  FollowerInputs in;
+  in.k = 10;
+  in.position_m = 100.0;
+  in.speed_mps = 25.0;
+  in.predecessor = Message{9, 115.0 - 0.3 * 25.0, 25.0, {0, 0, 0, 0, 0}, {0, 1.5, 1.5, 1.5, 1.5}};
+  in.ages = {1, 1, 1, 1, 1};
+  DmpcParams tight = p;
+  tight.box_position_m = 2.0;
+  tight.box_speed_mps = 2.0;
+  DmpcDecision d = SolveFollower(tight, in, *MakeQpSolver("clp"));
+  ASSERT_EQ(d.stage1, StageStatus::kSolved);
+  const auto u = PredecessorUncertainty(tight, in.predecessor, in.k);
+  std::vector<double> worst;
+  for (const auto& x : u) worst.push_back(x.half_width_mps2);
+  EXPECT_LE(WorstExcess(tight, in, d, u, worst), 1e-6);
+  d.feedback.clear();
+  EXPECT_GT(WorstExcess(tight, in, d, u, worst), 0.1);
+}
+
+// K has exactly the pattern that the delay trajectory allows (method.md 2.4):
+// u_{k+m} may react to du_t only for t <= k + m - d_{k+m}.
+TEST(Dmpc, FeedbackFollowsThePredictedAges) {
+  DmpcParams p;
+  const std::vector<int> ages = {2, 2, 3, 4, 4};
+  const auto pattern = FeedbackPattern(p, 10, 8, ages);
+  const std::set<std::pair<int, int>> expected = {{1, 9}, {2, 9}, {3, 9}, {4, 9}, {4, 10}};
+  const std::set<std::pair<int, int>> got(pattern.begin(), pattern.end());
+  EXPECT_EQ(got, expected);
+  // Smaller predicted ages give more columns: more feedback.
+  EXPECT_GT(FeedbackPattern(p, 10, 8, {2, 1, 1, 1, 1}).size(), pattern.size());
+
+  FollowerInputs in;
+  in.k = 10;
+  in.position_m = 100.0;
+  in.speed_mps = 25.0;
+  in.predecessor = Message{8, 115.0 - 2 * 0.3 * 25.0, 25.0, {0, 1, 1, 1, 1}, {0, 0.5, 0.5, 0.5, 0.5}};
+  in.ages = ages;
+  in.has_follower = true;
+  const DmpcDecision d = SolveFollower(p, in, *MakeQpSolver("clp"));
+  std::set<std::pair<int, int>> used;
+  for (const auto& g : d.feedback) used.insert({g.m, g.step});
+  EXPECT_EQ(used, expected);
+}
+
+TEST(Dmpc, StageTwoLeavesTheNominalPlanUnchanged) {
+  const DmpcParams p;
+  const auto solver = MakeQpSolver("clp");
+  Rng rng = MakeRng(8, RngStream::kTest);
+  int checked = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    FollowerInputs in = RandomFollower(rng, p);
+    in.has_follower = true;
+    const DmpcDecision d = SolveFollower(p, in, *solver);
+    if (d.stage2 != StageStatus::kSolved) continue;
+    ++checked;
+    ASSERT_EQ(d.stage2_plan.size(), d.plan.size());
+    for (std::size_t m = 0; m < d.plan.size(); ++m) EXPECT_NEAR(d.stage2_plan[m], d.plan[m], 1e-9);
+  }
+  EXPECT_GE(checked, 10);
+}
+
+TEST(Dmpc, ClpAndIpoptAgreeOnFollowerProblems) {
+  const DmpcParams p;
+  const auto clp = MakeQpSolver("clp");
+  const auto ipopt = MakeQpSolver("ipopt");
+  Rng rng = MakeRng(12, RngStream::kTest);
+  int compared = 0;
+  for (int trial = 0; trial < 15; ++trial) {
+    const FollowerInputs in = RandomFollower(rng, p);
+    const DmpcDecision a = SolveFollower(p, in, *clp);
+    const DmpcDecision b = SolveFollower(p, in, *ipopt);
+    if (a.stage1 != StageStatus::kSolved || b.stage1 != StageStatus::kSolved) continue;
+    ++compared;
+    // J1 is strictly convex in v (input weight > 0): v is unique.
+    for (std::size_t m = 0; m < a.plan.size(); ++m) EXPECT_NEAR(a.plan[m], b.plan[m], 1e-4) << "trial " << trial;
+  }
+  EXPECT_GE(compared, 8);
+}
+
+TEST(Dmpc, LeaderTightensWhileItsFollowerCannotHearIt) {
+  DmpcParams p;
+  LeaderInputs in;
+  in.k = 9;
+  in.position_m = in.reference_position_m = 300.0;
+  in.speed_mps = in.reference_speed_mps = 25.0;
+  in.reference_inputs = {0, 0, 0, 0, 0};
+  in.has_follower = true;
+  in.tau_out_steps = 2;
+  const DmpcDecision predicted = SolveLeader(p, in, *MakeQpSolver("clp"));
+  EXPECT_EQ(predicted.box, (std::vector<double>{0.0, 0.0, 0.0, 1.5, 1.5}));
+  in.run_stage2 = false;  // worst-case: b_lead wherever nesting allows
+  const DmpcDecision worst = SolveLeader(p, in, *MakeQpSolver("clp"));
+  EXPECT_EQ(worst.box, (std::vector<double>{0.0, 1.5, 1.5, 1.5, 1.5}));
+  EXPECT_EQ(worst.stage2, StageStatus::kSkipped);
+}
+
+}  // namespace
+}  // namespace tandem::control
+
+namespace tandem::control {
+namespace {
+
+// Infeasibility never crashes (method.md 2.5a): a follower that starts
+// outside the relative-state box gets the soft re-solve, which keeps the
+// input bounds hard and reports the size of the violation.
+TEST(Dmpc, AnInfeasibleStartFallsBackToTheSoftReSolve) {
+  const DmpcParams p;
+  FollowerInputs in;
+  in.k = 10;
+  in.position_m = 100.0 - 25.0;  // 25 m further back than desired: outside the 10 m box
+  in.speed_mps = 25.0;
+  in.predecessor = Message{9, 115.0 - 0.3 * 25.0, 25.0, {0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}};
+  in.ages = {1, 1, 1, 1, 1};
+  const DmpcDecision d = SolveFollower(p, in, *MakeQpSolver("clp"));
+  EXPECT_EQ(d.stage1, StageStatus::kFallbackSoft);
+  EXPECT_GT(d.max_box_slack, 1.0);
+  for (double v : d.plan) {
+    EXPECT_GE(v, p.input_min_mps2 - 1e-9);
+    EXPECT_LE(v, p.input_max_mps2 + 1e-9);
+  }
+  EXPECT_GT(d.input_mps2, 1.0) << "it closes the gap as hard as it may";
+}
+
+}  // namespace
+}  // namespace tandem::control
