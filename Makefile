@@ -32,6 +32,7 @@ bench: build
 	@mkdir -p bench/results
 	@$(BUILD_DIR)/bench/tandem_bench_cosim --benchmark_out=bench/results/cosim.json --benchmark_out_format=json
 	@$(BUILD_DIR)/bench/tandem_bench_rpnc --benchmark_out=bench/results/rpnc.json --benchmark_out_format=json
+	@$(BUILD_DIR)/bench/tandem_bench_dmpc --benchmark_out=bench/results/dmpc.json --benchmark_out_format=json
 
 clean:
 	@rm -rf $(BUILD_DIR) out bench/results

@@ -6,3 +6,6 @@ target_compile_definitions(tandem_bench_cosim PRIVATE TANDEM_SOURCE_DIR="${PROJE
 
 add_executable(tandem_bench_rpnc rpnc_bench.cpp)
 target_link_libraries(tandem_bench_rpnc PRIVATE tandem_network tandem_warnings benchmark::benchmark)
+
+add_executable(tandem_bench_dmpc dmpc_bench.cpp)
+target_link_libraries(tandem_bench_dmpc PRIVATE tandem_control tandem_warnings benchmark::benchmark)

@@ -77,7 +77,7 @@ int RunNetwork(const RunFlags& flags) {
   return kExitOk;
 }
 
-int Compare(const RunFlags& flags, const std::string& plant, const std::string& backend) {
+int Compare(const RunFlags& flags, const std::string& plant, const std::string& backend, bool sweep) {
   const tandem::Scenario scenario = LoadWithOverrides(flags);
   if (plant != "model") {
     throw tandem::InputError("--plant " + plant + ": the SUMO plant for compare comes with the co-simulation; use --plant model");
@@ -87,6 +87,11 @@ int Compare(const RunFlags& flags, const std::string& plant, const std::string& 
                                           : std::filesystem::path(flags.out_dir);
   options.qp_backend = backend;
   options.show_progress = !flags.quiet;
+  if (sweep) {
+    const auto cells = tandem::sim::RunWeightSweep(scenario, options);
+    if (!flags.quiet) tandem::app::PrintSweep(std::cout, scenario, cells, options.out_dir);
+    return kExitOk;
+  }
   const auto results = tandem::sim::RunComparison(scenario, options);
   if (!flags.quiet) tandem::app::PrintComparison(std::cout, scenario, results, options.out_dir);
   return kExitOk;
@@ -153,6 +158,9 @@ int main(int argc, char** argv) {
   AddRunFlags(*compare, compare_flags);
   compare->add_option("--plant", compare_plant, "Plant: model (the exact vehicle model)")->capture_default_str();
   compare->add_option("--qp", compare_backend, "QP backend")->check(CLI::IsMember({"clp", "ipopt"}))->capture_default_str();
+  bool compare_sweep = false;
+  compare->add_flag("--sweep-weights", compare_sweep,
+                    "Repeat for input weight 0.01, 0.1, 1 and speed weight 0.1, 1 (method.md 2.7)");
   compare->add_flag("--no-render", compare_flags.no_render, "Do not draw plots and video at the end");
   compare->add_flag("--quiet", compare_flags.quiet, "Print nothing but errors; no progress bar");
 
@@ -178,7 +186,7 @@ int main(int argc, char** argv) {
     if (*run) return Run(run_flags);
     if (*validate) return Validate(validate_file);
     if (*network_command) return RunNetwork(network_flags);
-    if (*compare) return Compare(compare_flags, compare_plant, compare_backend);
+    if (*compare) return Compare(compare_flags, compare_plant, compare_backend, compare_sweep);
     if (*sumo_args) return PrintSumoArguments(sumo_flags, sumo_port);
   } catch (const tandem::InputError& error) {
     std::cerr << "tandem: " << error.what() << '\n';

@@ -67,4 +67,25 @@ void PrintComparison(std::ostream& out, const Scenario& scenario, const std::vec
   out << "\noutputs: " << out_dir.string() << "/{comparison.json, <method>/steps.csv, ...}\n";
   out.unsetf(std::ios::floatfield);
 }
+void PrintSweep(std::ostream& out, const Scenario& scenario, const std::vector<sim::SweepCell>& cells,
+                const std::filesystem::path& out_dir) {
+  out << scenario.name << ": total cost by input weight r and speed weight q_v (position weight "
+      << FormatDouble(scenario.control.weights.position) << "), plant: exact vehicle model\n";
+  out << std::right << std::setw(6) << "r" << std::setw(6) << "q_v" << std::setw(12) << "predicted" << std::setw(12)
+      << "worst-case" << std::setw(12) << "zero-delay" << std::setw(12) << "pred/wc" << '\n';
+  for (const sim::SweepCell& cell : cells) {
+    out << std::setw(6) << FormatDouble(cell.input_weight) << std::setw(6) << FormatDouble(cell.speed_weight);
+    out << std::fixed << std::setprecision(2);
+    double predicted = 0.0, worst = 0.0;
+    for (const sim::MethodResult& r : cell.results) {
+      out << std::setw(12) << r.total_cost;
+      if (r.method == "predicted") predicted = r.total_cost;
+      if (r.method == "worst-case") worst = r.total_cost;
+    }
+    out << std::setw(12) << std::setprecision(3) << (worst > 0.0 ? predicted / worst : 0.0) << '\n';
+    out.unsetf(std::ios::floatfield);
+  }
+  out << "outputs: " << out_dir.string() << "/{sweep.json, r<r>_qv<q_v>/...}\n";
+}
+
 }  // namespace tandem::app

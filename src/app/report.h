@@ -4,6 +4,7 @@
 #include <ostream>
 
 #include "scenario/scenario.h"
+#include "sim/compare.h"
 #include "sim/model_plant.h"
 #include "sim/run.h"
 
@@ -16,5 +17,9 @@ void PrintRunReport(std::ostream& out, const sim::RunSummary& summary, const std
 // method, with the paper's rows beside them for the paper's scenario.
 void PrintComparison(std::ostream& out, const Scenario& scenario, const std::vector<sim::MethodResult>& results,
                      const std::filesystem::path& out_dir);
+
+// The sensitivity table of `tandem compare --sweep-weights`.
+void PrintSweep(std::ostream& out, const Scenario& scenario, const std::vector<sim::SweepCell>& cells,
+                const std::filesystem::path& out_dir);
 
 }  // namespace tandem::app

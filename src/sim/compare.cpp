@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
+#include "core/number_format.h"
 #include "core/stats.h"
 
 namespace tandem::sim {
@@ -51,6 +52,30 @@ std::vector<MethodResult> RunComparison(const Scenario& scenario, const CompareO
   if (!out) throw RuntimeFailure("cannot write " + (options.out_dir / "comparison.json").string());
   out << comparison.dump(2) << '\n';
   return results;
+}
+
+std::vector<SweepCell> RunWeightSweep(const Scenario& scenario, const CompareOptions& options) {
+  std::vector<SweepCell> cells;
+  nlohmann::ordered_json table = nlohmann::ordered_json::array();
+  for (double r : {0.01, 0.1, 1.0}) {
+    for (double qv : {0.1, 1.0}) {
+      Scenario variant = scenario;
+      variant.control.weights.input = r;
+      variant.control.weights.speed = qv;
+      CompareOptions cell_options = options;
+      // Appended, not "r" + ...: GCC 12 warns falsely (-Wrestrict) on that form.
+      cell_options.out_dir = options.out_dir / std::string("r").append(FormatDouble(r)).append("_qv").append(FormatDouble(qv));
+      SweepCell cell{r, qv, RunComparison(variant, cell_options)};
+      nlohmann::ordered_json totals = nlohmann::ordered_json::object();
+      for (const MethodResult& m : cell.results) totals[m.method] = m.total_cost;
+      table.push_back({{"input_weight", r}, {"speed_weight", qv}, {"total_cost", totals}});
+      cells.push_back(std::move(cell));
+    }
+  }
+  std::ofstream out(options.out_dir / "sweep.json", std::ios::binary | std::ios::trunc);
+  if (!out) throw RuntimeFailure("cannot write " + (options.out_dir / "sweep.json").string());
+  out << nlohmann::ordered_json{{"scenario", scenario.name}, {"seed", scenario.seed}, {"cells", table}}.dump(2) << '\n';
+  return cells;
 }
 
 }  // namespace tandem::sim

@@ -27,4 +27,14 @@ std::vector<PaperRow> PaperTable();
 // luck. Writes DIR/<method>/ and DIR/comparison.json (docs/outputs.md).
 std::vector<MethodResult> RunComparison(const Scenario& scenario, const CompareOptions& options);
 
+// method.md 2.7's sensitivity table: the comparison for every input weight
+// r in {0.01, 0.1, 1} and speed weight q_v in {0.1, 1}, the rest of the
+// scenario unchanged. Writes DIR/sweep.json and DIR/r<r>_qv<qv>/.
+struct SweepCell {
+  double input_weight{};
+  double speed_weight{};
+  std::vector<MethodResult> results;
+};
+std::vector<SweepCell> RunWeightSweep(const Scenario& scenario, const CompareOptions& options);
+
 }  // namespace tandem::sim

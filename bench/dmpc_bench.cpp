@@ -1,0 +1,74 @@
+// One follower's DMPC step (method.md 2.5): stage 1, stage 2 and both, per
+// QP backend, over horizon H = 5, 10, 20 and information age d = 0..4.
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "control/dmpc.h"
+#include "core/stats.h"
+
+namespace {
+
+using namespace tandem::control;
+
+FollowerInputs Problem(const DmpcParams& p, int age) {
+  FollowerInputs in;
+  in.k = 30;
+  in.position_m = 500.0;
+  in.speed_mps = 25.0;
+  const int h = p.horizon_steps;
+  in.predecessor.sent_step = in.k - age;
+  in.predecessor.speed_mps = 25.5;
+  in.predecessor.position_m = 500.0 + 5.0 + p.desired_gap_m + 1.0 - 25.5 * age * p.step_length_s;
+  for (int m = 0; m < h; ++m) {
+    in.predecessor.plan.push_back(m == 0 ? 0.5 : 1.0);
+    in.predecessor.box.push_back(m == 0 ? 0.0 : 1.0);
+  }
+  in.ages.assign(static_cast<std::size_t>(h), age);
+  in.has_follower = true;
+  in.tau_out_steps = 1;
+  Message previous;
+  previous.sent_step = in.k - 1;
+  previous.plan.assign(static_cast<std::size_t>(h), 0.5);
+  previous.box.assign(static_cast<std::size_t>(h), 3.0);
+  previous.box[0] = 0.0;
+  in.own_previous = previous;
+  return in;
+}
+
+void BM_FollowerStep(benchmark::State& state, const char* backend) {
+  DmpcParams p;
+  p.horizon_steps = static_cast<int>(state.range(0));
+  const int age = static_cast<int>(state.range(1));
+  const auto solver = MakeQpSolver(backend);
+  const FollowerInputs in = Problem(p, age);
+  std::vector<double> stage1, stage2, both;
+  int solved = 0;
+  for (auto _ : state) {
+    const DmpcDecision d = SolveFollower(p, in, *solver);
+    stage1.push_back(d.stage1_ms);
+    stage2.push_back(d.stage2_ms);
+    both.push_back(d.stage1_ms + d.stage2_ms);
+    solved += d.stage1 == StageStatus::kSolved && d.stage2 == StageStatus::kSolved ? 1 : 0;
+  }
+  state.counters["stage1_ms"] = tandem::Median(stage1);
+  state.counters["stage2_ms"] = tandem::Median(stage2);
+  state.counters["both_median_ms"] = tandem::Median(both);
+  state.counters["both_p95_ms"] = tandem::Quantile(both, 0.95);
+  state.counters["solved_share"] = static_cast<double>(solved) / static_cast<double>(both.size());
+}
+
+BENCHMARK_CAPTURE(BM_FollowerStep, clp, "clp")
+    ->ArgNames({"H", "d"})
+    ->ArgsProduct({{5, 10, 20}, {0, 1, 2, 3, 4}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(100);
+BENCHMARK_CAPTURE(BM_FollowerStep, ipopt, "ipopt")
+    ->ArgNames({"H", "d"})
+    ->ArgsProduct({{5, 10, 20}, {0, 2, 4}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(10);
+
+}  // namespace
+
+BENCHMARK_MAIN();
