@@ -20,10 +20,12 @@ configure: deps $(BUILD_DIR)/CMakeCache.txt
 build: configure
 	@cmake --build $(BUILD_DIR) -j$(JOBS)
 
-# Until the paper's methods land, the demo runs the cacc baseline on the
-# paper's scenario.
+# The paper's scenario: the cacc baseline on SUMO, and the paper's three
+# methods on the model plant. (The methods move onto SUMO with the
+# co-simulation.)
 demo: build
 	@$(BUILD_DIR)/tandem run scenarios/paper.yaml --method cacc --out out/paper
+	@$(BUILD_DIR)/tandem compare scenarios/paper.yaml --plant model --out out/paper/compare-model
 
 test: build
 	@ctest --test-dir $(BUILD_DIR) -j$(JOBS) --output-on-failure
