@@ -77,7 +77,8 @@ int RunNetwork(const RunFlags& flags) {
   return kExitOk;
 }
 
-int Compare(const RunFlags& flags, const std::string& plant, const std::string& backend, bool sweep) {
+int Compare(const RunFlags& flags, const std::string& plant, const std::string& backend, bool sweep,
+            const std::vector<std::string>& methods) {
   const tandem::Scenario scenario = LoadWithOverrides(flags);
   if (plant != "model") {
     throw tandem::InputError("--plant " + plant + ": the SUMO plant for compare comes with the co-simulation; use --plant model");
@@ -87,6 +88,10 @@ int Compare(const RunFlags& flags, const std::string& plant, const std::string& 
                                           : std::filesystem::path(flags.out_dir);
   options.qp_backend = backend;
   options.show_progress = !flags.quiet;
+  if (!methods.empty()) {
+    options.methods.clear();
+    for (const std::string& name : methods) options.methods.push_back(*tandem::sim::ParseDmpcMethod(name));
+  }
   if (sweep) {
     const auto cells = tandem::sim::RunWeightSweep(scenario, options);
     if (!flags.quiet) tandem::app::PrintSweep(std::cout, scenario, cells, options.out_dir);
@@ -159,6 +164,10 @@ int main(int argc, char** argv) {
   compare->add_option("--plant", compare_plant, "Plant: model (the exact vehicle model)")->capture_default_str();
   compare->add_option("--qp", compare_backend, "QP backend")->check(CLI::IsMember({"clp", "ipopt"}))->capture_default_str();
   bool compare_sweep = false;
+  std::vector<std::string> compare_methods;
+  compare->add_option("--methods", compare_methods, "Methods to run (default: all)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"predicted", "worst-case", "zero-delay"}));
   compare->add_flag("--sweep-weights", compare_sweep,
                     "Repeat for input weight 0.01, 0.1, 1 and speed weight 0.1, 1 (method.md 2.7)");
   compare->add_flag("--no-render", compare_flags.no_render, "Do not draw plots and video at the end");
@@ -186,7 +195,7 @@ int main(int argc, char** argv) {
     if (*run) return Run(run_flags);
     if (*validate) return Validate(validate_file);
     if (*network_command) return RunNetwork(network_flags);
-    if (*compare) return Compare(compare_flags, compare_plant, compare_backend, compare_sweep);
+    if (*compare) return Compare(compare_flags, compare_plant, compare_backend, compare_sweep, compare_methods);
     if (*sumo_args) return PrintSumoArguments(sumo_flags, sumo_port);
   } catch (const tandem::InputError& error) {
     std::cerr << "tandem: " << error.what() << '\n';

@@ -17,7 +17,7 @@ std::vector<MethodResult> RunComparison(const Scenario& scenario, const CompareO
   std::filesystem::create_directories(options.out_dir);
   std::vector<MethodResult> results;
   nlohmann::ordered_json methods = nlohmann::ordered_json::object();
-  for (DmpcMethod method : AllDmpcMethods()) {
+  for (DmpcMethod method : options.methods) {
     ModelPlantOptions run;
     run.out_dir = options.out_dir / DmpcMethodName(method);
     run.qp_backend = options.qp_backend;

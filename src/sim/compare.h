@@ -13,6 +13,7 @@ struct CompareOptions {
   std::filesystem::path out_dir;
   std::string qp_backend{"clp"};
   bool show_progress{true};
+  std::vector<DmpcMethod> methods = AllDmpcMethods();
 };
 
 // The paper's table (its Table 1), for the paper's scenario.
