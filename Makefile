@@ -20,12 +20,9 @@ configure: deps $(BUILD_DIR)/CMakeCache.txt
 build: configure
 	@cmake --build $(BUILD_DIR) -j$(JOBS)
 
-# The paper's scenario: the cacc baseline on SUMO, and the paper's three
-# methods on the model plant. (The methods move onto SUMO with the
-# co-simulation.)
+# The paper's scenario under every method, on SUMO, with the paper's table.
 demo: build
-	@$(BUILD_DIR)/tandem run scenarios/paper.yaml --method cacc --out out/paper
-	@$(BUILD_DIR)/tandem compare scenarios/paper.yaml --plant model --out out/paper/compare-model
+	@$(BUILD_DIR)/tandem compare scenarios/paper.yaml --out out/paper
 
 test: build
 	@ctest --test-dir $(BUILD_DIR) -j$(JOBS) --output-on-failure

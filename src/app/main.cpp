@@ -80,17 +80,17 @@ int RunNetwork(const RunFlags& flags) {
 int Compare(const RunFlags& flags, const std::string& plant, const std::string& backend, bool sweep,
             const std::vector<std::string>& methods) {
   const tandem::Scenario scenario = LoadWithOverrides(flags);
-  if (plant != "model") {
-    throw tandem::InputError("--plant " + plant + ": the SUMO plant for compare comes with the co-simulation; use --plant model");
-  }
   tandem::sim::CompareOptions options;
-  options.out_dir = flags.out_dir.empty() ? std::filesystem::path("out") / scenario.name / "compare-model"
-                                          : std::filesystem::path(flags.out_dir);
+  options.plant = plant == "model" ? tandem::sim::Plant::kModel : tandem::sim::Plant::kSumo;
+  options.out_dir = flags.out_dir.empty()
+                        ? std::filesystem::path("out") / scenario.name / (plant == "model" ? "compare-model" : "")
+                        : std::filesystem::path(flags.out_dir);
   options.qp_backend = backend;
   options.show_progress = !flags.quiet;
+  options.traci_port = flags.traci_port;
   if (!methods.empty()) {
     options.methods.clear();
-    for (const std::string& name : methods) options.methods.push_back(*tandem::sim::ParseDmpcMethod(name));
+    for (const std::string& name : methods) options.methods.push_back(*tandem::sim::ParseMethod(name));
   }
   if (sweep) {
     const auto cells = tandem::sim::RunWeightSweep(scenario, options);
@@ -98,7 +98,7 @@ int Compare(const RunFlags& flags, const std::string& plant, const std::string& 
     return kExitOk;
   }
   const auto results = tandem::sim::RunComparison(scenario, options);
-  if (!flags.quiet) tandem::app::PrintComparison(std::cout, scenario, results, options.out_dir);
+  if (!flags.quiet) tandem::app::PrintComparison(std::cout, scenario, results, options.out_dir, plant);
   return kExitOk;
 }
 
@@ -157,17 +157,20 @@ int main(int argc, char** argv) {
   network_command->add_flag("--quiet", network_flags.quiet, "Print nothing but errors; no progress bar");
 
   RunFlags compare_flags;
-  std::string compare_plant = "model";
+  std::string compare_plant = "sumo";
   std::string compare_backend = "clp";
   CLI::App* compare = app.add_subcommand("compare", "Run every DMPC method on the same seed and print the table");
   AddRunFlags(*compare, compare_flags);
-  compare->add_option("--plant", compare_plant, "Plant: model (the exact vehicle model)")->capture_default_str();
+  compare->add_option("--plant", compare_plant, "Plant: sumo, or model (the exact vehicle model)")
+      ->check(CLI::IsMember({"sumo", "model"}))
+      ->capture_default_str();
+  compare->add_option("--traci", compare_flags.traci_port, "Connect with TraCI (as for run)")->check(CLI::Range(1, 65535));
   compare->add_option("--qp", compare_backend, "QP backend")->check(CLI::IsMember({"clp", "ipopt"}))->capture_default_str();
   bool compare_sweep = false;
   std::vector<std::string> compare_methods;
   compare->add_option("--methods", compare_methods, "Methods to run (default: all)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"predicted", "worst-case", "zero-delay"}));
+      ->check(CLI::IsMember(tandem::sim::MethodNames()));
   compare->add_flag("--sweep-weights", compare_sweep,
                     "Repeat for input weight 0.01, 0.1, 1 and speed weight 0.1, 1 (method.md 2.7)");
   compare->add_flag("--no-render", compare_flags.no_render, "Do not draw plots and video at the end");

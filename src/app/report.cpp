@@ -33,9 +33,9 @@ void PrintRunReport(std::ostream& out, const sim::RunSummary& summary, const std
 }
 
 void PrintComparison(std::ostream& out, const Scenario& scenario, const std::vector<sim::MethodResult>& results,
-                     const std::filesystem::path& out_dir) {
+                     const std::filesystem::path& out_dir, const std::string& plant) {
   out << scenario.name << ": " << scenario.steps << " steps of " << FormatDouble(scenario.step_length_s)
-      << " s, plant: exact vehicle model, seed " << scenario.seed << "\n";
+      << " s, plant: " << (plant == "model" ? "exact vehicle model" : "SUMO") << ", seed " << scenario.seed << "\n";
   const std::size_t vehicles = results.empty() ? 0 : results.front().vehicles.size();
   out << std::left << std::setw(22) << "method";
   for (std::size_t v = 0; v < vehicles; ++v) out << std::right << std::setw(11) << results.front().vehicles[v].id;

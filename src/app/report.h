@@ -16,7 +16,7 @@ void PrintRunReport(std::ostream& out, const sim::RunSummary& summary, const std
 // The results table of `tandem compare`: per vehicle and total for every
 // method, with the paper's rows beside them for the paper's scenario.
 void PrintComparison(std::ostream& out, const Scenario& scenario, const std::vector<sim::MethodResult>& results,
-                     const std::filesystem::path& out_dir);
+                     const std::filesystem::path& out_dir, const std::string& plant);
 
 // The sensitivity table of `tandem compare --sweep-weights`.
 void PrintSweep(std::ostream& out, const Scenario& scenario, const std::vector<sim::SweepCell>& cells,

@@ -13,16 +13,53 @@ std::vector<PaperRow> PaperTable() {
   return {{"worst-case", {0.0, 275.55, 288.37}, 563.92}, {"predicted", {1.52, 141.56, 248.33}, 391.41}};
 }
 
+namespace {
+
+MethodResult FromRunSummary(const RunSummary& summary) {
+  MethodResult r;
+  r.method = summary.method;
+  r.vehicles = summary.vehicles;
+  for (const VehicleMetrics& v : r.vehicles) r.total_cost += v.cost;
+  r.collisions = static_cast<int>(summary.collisions.size());
+  r.bound_violations = summary.bound_violations;
+  r.max_violation = summary.max_violation;
+  r.fallbacks = summary.fallbacks;
+  r.prediction_failures = summary.prediction_failures;
+  r.dmpc_ms = summary.dmpc_ms;
+  return r;
+}
+
+std::optional<DmpcMethod> DmpcOf(Method method) {
+  if (method == Method::kCacc) return std::nullopt;
+  return ParseDmpcMethod(MethodName(method));
+}
+
+}  // namespace
+
 std::vector<MethodResult> RunComparison(const Scenario& scenario, const CompareOptions& options) {
   std::filesystem::create_directories(options.out_dir);
   std::vector<MethodResult> results;
   nlohmann::ordered_json methods = nlohmann::ordered_json::object();
-  for (DmpcMethod method : options.methods) {
-    ModelPlantOptions run;
-    run.out_dir = options.out_dir / DmpcMethodName(method);
-    run.qp_backend = options.qp_backend;
-    run.show_progress = options.show_progress;
-    MethodResult r = RunModelPlant(scenario, method, run);
+  for (Method method : options.methods) {
+    const std::filesystem::path dir = options.out_dir / MethodName(method);
+    MethodResult r;
+    if (options.plant == Plant::kSumo) {
+      RunOptions run;
+      run.method = method;
+      run.out_dir = dir;
+      run.qp_backend = options.qp_backend;
+      run.show_progress = options.show_progress;
+      run.traci_port = options.traci_port;
+      r = FromRunSummary(RunScenario(scenario, run));
+    } else {
+      const auto dmpc = DmpcOf(method);
+      if (!dmpc) continue;  // the model plant runs the DMPC methods only
+      ModelPlantOptions run;
+      run.out_dir = dir;
+      run.qp_backend = options.qp_backend;
+      run.show_progress = options.show_progress;
+      r = RunModelPlant(scenario, *dmpc, run);
+    }
     nlohmann::ordered_json vehicles = nlohmann::ordered_json::array();
     for (const VehicleMetrics& v : r.vehicles) {
       vehicles.push_back({{"id", v.id}, {"cost", v.cost}, {"state_cost", v.state_cost}, {"input_cost", v.input_cost}});
@@ -39,7 +76,7 @@ std::vector<MethodResult> RunComparison(const Scenario& scenario, const CompareO
   }
   nlohmann::ordered_json comparison = {{"scenario", scenario.name},
                                        {"seed", scenario.seed},
-                                       {"plant", "model"},
+                                       {"plant", options.plant == Plant::kSumo ? "sumo" : "model"},
                                        {"qp_backend", options.qp_backend},
                                        {"leader_measure", "state and input deviation from the reference (method.md 2.7)"},
                                        {"methods", methods}};

@@ -6,14 +6,20 @@
 
 #include "scenario/scenario.h"
 #include "sim/model_plant.h"
+#include "sim/run.h"
 
 namespace tandem::sim {
 
+enum class Plant { kSumo, kModel };
+
 struct CompareOptions {
   std::filesystem::path out_dir;
+  Plant plant{Plant::kSumo};
   std::string qp_backend{"clp"};
   bool show_progress{true};
-  std::vector<DmpcMethod> methods = AllDmpcMethods();
+  // Default: the paper's three methods, and cacc on SUMO.
+  std::vector<Method> methods{Method::kPredicted, Method::kWorstCase, Method::kZeroDelay, Method::kCacc};
+  std::optional<int> traci_port;
 };
 
 // The paper's table (its Table 1), for the paper's scenario.
@@ -24,8 +30,9 @@ struct PaperRow {
 };
 std::vector<PaperRow> PaperTable();
 
-// Every DMPC method on the same scenario and seed, hence the same channel
-// luck. Writes DIR/<method>/ and DIR/comparison.json (docs/outputs.md).
+// Every method on the same scenario and seed, hence the same channel luck,
+// on SUMO or on the exact vehicle model (which runs the DMPC methods only).
+// Writes DIR/<method>/ and DIR/comparison.json (docs/outputs.md).
 std::vector<MethodResult> RunComparison(const Scenario& scenario, const CompareOptions& options);
 
 // method.md 2.7's sensitivity table: the comparison for every input weight

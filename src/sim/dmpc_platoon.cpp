@@ -178,6 +178,12 @@ std::vector<VehicleControl> DmpcPlatoon::Step(int k, const std::vector<PlantStat
       }
       in.predecessor = MessageOf(m.predecessor, used_sent);
       in.ages[0] = k - in.predecessor.sent_step;
+      // A realised age above the one it planned with last step: the plan it
+      // made then counted on information that has not come (method.md 2.5a).
+      if (method_ == DmpcMethod::kPredicted && m.predicted_age_now && in.ages[0] > *m.predicted_age_now) {
+        out.prediction_failed = true;
+      }
+      members_[i].predicted_age_now = h > 1 ? std::optional<int>(in.ages[1]) : std::nullopt;
       out.info_age_used = in.ages[0];
       out.predicted_age_head = h > 1 ? in.ages[1] : in.ages[0];
       out.decision = control::SolveFollower(params_, in, *solver_);

@@ -59,6 +59,7 @@ class DmpcPlatoon {
     std::vector<double> reference_inputs;
     std::vector<PlantState> reference_states;
     const ReferenceProfile* profile{nullptr};
+    std::optional<int> predicted_age_now;  // d_{k|k-1}: what it counted on for this step
   };
   const control::Message& MessageOf(int vehicle, int sent_step) const;
 

@@ -51,6 +51,7 @@ MethodResult RunModelPlant(const Scenario& scenario, DmpcMethod method, const Mo
   result.method = DmpcMethodName(method);
   MetricsAccumulator metrics(scenario.platoons, scenario.control.weights, scenario.step_length_s);
   StepsCsv steps_csv(options.out_dir / "steps.csv");
+  TimingCsv timing_csv(options.out_dir / "timing.csv");
   const auto& box = scenario.control.relative_state_bounds;
   ProgressBar progress(scenario.name + " " + result.method, scenario.steps, options.show_progress);
   // The leader's reference trajectory, for its deviation.
@@ -77,6 +78,7 @@ MethodResult RunModelPlant(const Scenario& scenario, DmpcMethod method, const Mo
     for (std::size_t f = 0; f < flows; ++f) held[f] = network.NewestDeliveredSentStep(static_cast<int>(f));
     for (std::size_t v = 0; v < vehicles.size(); ++v) positions[v] = {states[v].position_m, 0.0};
     network.Step(k, positions);
+    const double rpnc_ms = network.step_stats().back().solve_ms;
     const std::vector<VehicleControl> controls = platoon.Step(k, states, held, &network);
 
     for (std::size_t i = 0; i < vehicles.size(); ++i) {
@@ -99,8 +101,8 @@ MethodResult RunModelPlant(const Scenario& scenario, DmpcMethod method, const Mo
       record.lane_position_m = states[i].position_m;
       record.stage1_status = control::StageStatusName(c.decision.stage1);
       record.stage2_status = control::StageStatusName(c.decision.stage2);
-      record.stage1_ms = c.decision.stage1_ms;
-      record.stage2_ms = c.decision.stage2_ms;
+      timing_csv.Write(k, record.vehicle, c.decision.stage1_ms, c.decision.stage2_ms, rpnc_ms);
+      if (vehicles[i].predecessor >= 0) record.prediction_failed = c.prediction_failed ? 1 : 0;
       record.tau_out_steps = c.tau_out_steps;
       record.promise_half_width_mps2 = c.decision.box.size() > 1 ? c.decision.box[1] : 0.0;
       result.dmpc_ms.push_back(c.decision.stage1_ms + c.decision.stage2_ms);

@@ -10,6 +10,9 @@
 #include "core/errors.h"
 #include "core/number_format.h"
 #include "core/vehicle_model.h"
+#include "sim/dmpc_platoon.h"
+#include "sim/network_outputs.h"
+#include "sim/network_setup.h"
 #include "sim/progress.h"
 #include "sim/reference_signal.h"
 #include "sim/run_outputs.h"
@@ -138,19 +141,74 @@ void RecordCollisions(const SumoSession& session, int step, std::set<std::pair<s
 }  // namespace
 
 std::optional<Method> ParseMethod(const std::string& name) {
-  if (name == "cacc") return Method::kCacc;
+  for (Method m : {Method::kPredicted, Method::kWorstCase, Method::kZeroDelay, Method::kCacc}) {
+    if (MethodName(m) == name) return m;
+  }
   return std::nullopt;
 }
 
 std::string MethodName(Method method) {
   switch (method) {
-    case Method::kCacc:
-      return "cacc";
+    case Method::kPredicted: return "predicted";
+    case Method::kWorstCase: return "worst-case";
+    case Method::kZeroDelay: return "zero-delay";
+    case Method::kCacc: return "cacc";
   }
   return "unknown";
 }
 
-std::vector<std::string> MethodNames() { return {"cacc"}; }
+std::vector<std::string> MethodNames() { return {"predicted", "worst-case", "zero-delay", "cacc"}; }
+
+namespace {
+
+std::optional<DmpcMethod> AsDmpcMethod(Method method) {
+  switch (method) {
+    case Method::kPredicted: return DmpcMethod::kPredicted;
+    case Method::kWorstCase: return DmpcMethod::kWorstCase;
+    case Method::kZeroDelay: return DmpcMethod::kZeroDelay;
+    case Method::kCacc: return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+// The DMPC methods' half of a step (docs/architecture.md, "One co-simulation
+// step", 2 to 4): what receivers hold, the network step with SUMO's
+// positions, and every controller with exactly what was delivered to it.
+class DmpcLoop {
+ public:
+  DmpcLoop(const Scenario& scenario, DmpcMethod method, const std::string& qp_backend)
+      : setup_(BuildNetworkSetup(scenario)),
+        network_(setup_.topology, setup_.config, scenario.seed),
+        platoon_(scenario, method, setup_.config.flows, qp_backend) {}
+
+  std::vector<VehicleControl> Step(int k, const std::vector<Observed>& observed, double* rpnc_ms) {
+    std::vector<std::optional<int>> held;
+    for (std::size_t f = 0; f < setup_.config.flows.size(); ++f) {
+      held.push_back(network_.NewestDeliveredSentStep(static_cast<int>(f)));
+    }
+    std::vector<network::NodePosition> positions(setup_.topology.nodes().size());
+    std::vector<PlantState> states;
+    for (std::size_t v = 0; v < observed.size(); ++v) {
+      positions[v] = {observed[v].reading.x_m, observed[v].reading.y_m};
+      states.push_back({observed[v].position_m, observed[v].reading.speed_mps});
+    }
+    for (std::size_t b = 0; b < setup_.base_station_positions.size(); ++b) {
+      positions[observed.size() + b] = setup_.base_station_positions[b];
+    }
+    network_.Step(k, positions);
+    *rpnc_ms = network_.step_stats().back().solve_ms;
+    return platoon_.Step(k, states, held, &network_);
+  }
+
+  const network::RpncNetwork& network() const { return network_; }
+
+ private:
+  NetworkSetup setup_;
+  network::RpncNetwork network_;
+  DmpcPlatoon platoon_;
+};
+
+}  // namespace
 
 RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
@@ -167,6 +225,11 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   const std::vector<Member> members = Flatten(scenario);
   MetricsAccumulator metrics(scenario.platoons, scenario.control.weights, scenario.step_length_s);
   StepsCsv steps_csv(options.out_dir / "steps.csv");
+  TimingCsv timing_csv(options.out_dir / "timing.csv");
+  const std::optional<DmpcMethod> dmpc_method = AsDmpcMethod(options.method);
+  std::optional<DmpcLoop> dmpc;
+  if (dmpc_method) dmpc.emplace(scenario, *dmpc_method, options.qp_backend);
+  const auto& box = scenario.control.relative_state_bounds;
 
   SumoOptions sumo_options;
   sumo_options.network_file = scenario.sumo.network_file;
@@ -178,6 +241,11 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
 
   auto finish = [&] {
     summary.vehicles = metrics.Finish();
+    if (dmpc) {
+      WritePacketsCsv(options.out_dir / "packets.csv", dmpc->network());
+      WriteHopsCsv(options.out_dir / "hops.csv", dmpc->network());
+      summary.network = NetworkSummary(dmpc->network());
+    }
     summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     const double simulated_s = summary.steps_done * scenario.step_length_s;
     summary.real_time_factor = summary.wall_s > 0.0 ? simulated_s / summary.wall_s : kNan;
@@ -202,7 +270,16 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
       }
       RecordCollisions(session, k, touching, summary.collisions);
 
-      std::vector<double> inputs = CaccInputs(scenario, members, observed, k);
+      std::vector<VehicleControl> controls;
+      double rpnc_ms = std::numeric_limits<double>::quiet_NaN();
+      std::vector<double> inputs;
+      if (dmpc) {
+        controls = dmpc->Step(k, observed, &rpnc_ms);
+        summary.rpnc_ms.push_back(rpnc_ms);
+        for (const VehicleControl& c : controls) inputs.push_back(c.decision.input_mps2);
+      } else {
+        inputs = CaccInputs(scenario, members, observed, k);
+      }
       for (std::size_t i = 0; i < members.size(); ++i) {
         const double applied = session.CommandAcceleration(members[i].spec->id, observed[i].reading.speed_mps, inputs[i]);
         if (applied != inputs[i]) ++summary.speed_clamps;
@@ -226,6 +303,22 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
         record.angle_deg = observed[i].reading.angle_deg;
         record.lane = observed[i].reading.lane_id;
         record.lane_position_m = observed[i].reading.lane_position_m;
+        if (dmpc) {
+          const VehicleControl& c = controls[i];
+          record.stage1_status = control::StageStatusName(c.decision.stage1);
+          record.stage2_status = control::StageStatusName(c.decision.stage2);
+          record.tau_out_steps = c.tau_out_steps;
+          record.promise_half_width_mps2 = c.decision.box.size() > 1 ? c.decision.box[1] : 0.0;
+          timing_csv.Write(k, m.spec->id, c.decision.stage1_ms, c.decision.stage2_ms, rpnc_ms);
+          summary.dmpc_ms.push_back(c.decision.stage1_ms + c.decision.stage2_ms);
+          if (c.decision.stage1 != control::StageStatus::kSolved) ++summary.fallbacks;
+          if (c.prediction_failed) ++summary.prediction_failures;
+          if (m.predecessor >= 0) {
+            record.info_age_used = c.info_age_used;
+            record.predicted_age_head = c.predicted_age_head;
+            record.prediction_failed = c.prediction_failed ? 1 : 0;
+          }
+        }
 
         StepDeviation deviation;
         deviation.accel_mps2 = inputs[i];
@@ -247,6 +340,12 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
           deviation.gap_m = gap_m;
           record.gap_m = gap_m;
           record.reference_accel_mps2 = kNan;
+          const double excess = std::max(std::abs(deviation.position_error_m) - box.position_m,
+                                         std::abs(deviation.speed_error_mps) - box.speed_mps);
+          if (excess > 1e-6) {
+            ++summary.bound_violations;
+            summary.max_violation = std::max(summary.max_violation, excess);
+          }
         }
         record.tracking_error = deviation.position_error_m;
         metrics.Add(i, deviation);

@@ -5,14 +5,16 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "scenario/scenario.h"
 #include "sim/metrics.h"
 
 namespace tandem::sim {
 
-// The control methods that `tandem run --method` accepts. The paper's methods
-// (predicted, worst-case, zero-delay) join when the control realm lands.
-enum class Method { kCacc };
+// The control methods that `tandem run --method` accepts: the paper's three
+// DMPC methods over the R-PNC network, and the PATH CACC over an ideal one.
+enum class Method { kPredicted, kWorstCase, kZeroDelay, kCacc };
 
 std::optional<Method> ParseMethod(const std::string& name);
 std::string MethodName(Method method);
@@ -24,6 +26,7 @@ struct RunOptions {
   std::optional<int> traci_port;
   std::string traci_host{"localhost"};
   bool show_progress{true};
+  std::string qp_backend{"clp"};
 };
 
 struct CollisionEvent {
@@ -46,14 +49,22 @@ struct RunSummary {
   std::vector<VehicleMetrics> vehicles;
   std::vector<CollisionEvent> collisions;
   int speed_clamps{};  // commands that would have taken a speed below zero
+  int fallbacks{};         // DMPC vehicle-steps that needed the soft re-solve or the previous plan
+  int bound_violations{};  // follower-steps outside the relative-state box
+  double max_violation{};
+  int prediction_failures{};  // follower-steps holding older information than counted on
+  std::vector<double> dmpc_ms;  // per vehicle per step, both stages
+  std::vector<double> rpnc_ms;  // per step
+  std::optional<nlohmann::ordered_json> network;  // NetworkSummary, for the DMPC methods
   bool completed{false};
   std::string failure;  // why the run stopped early, when it did
   double wall_s{};
   double real_time_factor{};  // simulated time / wall time
 };
 
-// Runs a scenario on SUMO and writes steps.csv, summary.json, fcd.xml and
-// sumo.log into options.out_dir (docs/outputs.md). A failure during the run
+// Runs a scenario on SUMO and writes steps.csv, timing.csv, summary.json,
+// fcd.xml and sumo.log into options.out_dir, and for the DMPC methods
+// packets.csv and hops.csv (docs/outputs.md). A failure during the run
 // (a dropped TraCI connection, a SUMO error) still writes summary.json with
 // completed = false, keeps every row already written, then throws
 // RuntimeFailure.

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/errors.h"
+#include "core/stats.h"
 
 namespace tandem::sim {
 namespace {
@@ -22,7 +23,7 @@ StepsCsv::StepsCsv(const std::filesystem::path& path)
     : writer_(path, {"k", "time_s", "sumo_time_s", "vehicle", "platoon", "method", "position_m", "speed_mps",
                      "accel_mps2", "gap_m", "tracking_error", "reference_accel_mps2", "x_m", "y_m", "angle_deg",
                      "lane", "lane_position_m", "info_age_used", "predicted_age_head", "tau_out_steps",
-                     "promise_half_width_mps2", "stage1_status", "stage2_status", "stage1_ms", "stage2_ms"}) {}
+                     "promise_half_width_mps2", "stage1_status", "stage2_status", "prediction_failed"}) {}
 
 void StepsCsv::Write(const StepRecord& r) {
   CsvWriter::Row row;
@@ -38,8 +39,16 @@ void StepsCsv::Write(const StepRecord& r) {
   AddOptional(row, r.promise_half_width_mps2);
   r.stage1_status.empty() ? row.AddEmpty() : row.Add(r.stage1_status);
   r.stage2_status.empty() ? row.AddEmpty() : row.Add(r.stage2_status);
-  AddOptional(row, r.stage1_ms);
-  AddOptional(row, r.stage2_ms);
+  r.prediction_failed ? row.Add(*r.prediction_failed) : row.AddEmpty();
+  writer_.Write(row);
+}
+
+TimingCsv::TimingCsv(const std::filesystem::path& path)
+    : writer_(path, {"k", "vehicle", "stage1_ms", "stage2_ms", "rpnc_ms"}) {}
+
+void TimingCsv::Write(int k, const std::string& vehicle, double stage1_ms, double stage2_ms, double rpnc_ms) {
+  CsvWriter::Row row;
+  row.Add(k).Add(vehicle).Add(stage1_ms).Add(stage2_ms).Add(rpnc_ms);
   writer_.Write(row);
 }
 
@@ -80,13 +89,28 @@ void WriteSummaryJson(const std::filesystem::path& path, const RunSummary& s) {
       {"collisions", s.collisions.size()},
       {"collision_events", collision_events},
       {"speed_clamps", s.speed_clamps},
+      {"fallbacks", s.fallbacks},
+      {"bound_violations", s.bound_violations},
+      {"max_violation", s.max_violation},
+      {"prediction_failures", s.prediction_failures},
       {"wall_s", s.wall_s},
       {"real_time_factor", Number(s.real_time_factor)},
-      {"timing", {{"wall_s", s.wall_s}, {"real_time_factor", Number(s.real_time_factor)}}},
   };
+  nlohmann::ordered_json full = summary;
+  if (s.network) {
+    for (auto it = s.network->begin(); it != s.network->end(); ++it) full["network_" + it.key()] = it.value();
+  }
+  auto stats = [](const std::vector<double>& samples) {
+    return samples.empty() ? nlohmann::ordered_json()
+                           : nlohmann::ordered_json{{"median", Median(samples)}, {"p95", Quantile(samples, 0.95)}};
+  };
+  full["timing"] = {{"dmpc_ms", stats(s.dmpc_ms)},
+                    {"rpnc_ms", stats(s.rpnc_ms)},
+                    {"wall_s", s.wall_s},
+                    {"real_time_factor", Number(s.real_time_factor)}};
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw RuntimeFailure("cannot write " + path.string());
-  out << summary.dump(2) << '\n';
+  out << full.dump(2) << '\n';
 }
 
 }  // namespace tandem::sim

@@ -37,14 +37,24 @@ struct StepRecord {
   double promise_half_width_mps2{std::numeric_limits<double>::quiet_NaN()};
   std::string stage1_status;
   std::string stage2_status;
-  double stage1_ms{std::numeric_limits<double>::quiet_NaN()};
-  double stage2_ms{std::numeric_limits<double>::quiet_NaN()};
+  std::optional<int> prediction_failed;  // 1: it held older information than it had counted on
 };
 
 class StepsCsv {
  public:
   explicit StepsCsv(const std::filesystem::path& path);
   void Write(const StepRecord& record);
+
+ private:
+  CsvWriter writer_;
+};
+
+// timing.csv: the wall-clock solve times, kept out of steps.csv so that
+// steps.csv is byte-identical for the same seed.
+class TimingCsv {
+ public:
+  explicit TimingCsv(const std::filesystem::path& path);
+  void Write(int k, const std::string& vehicle, double stage1_ms, double stage2_ms, double rpnc_ms);
 
  private:
   CsvWriter writer_;

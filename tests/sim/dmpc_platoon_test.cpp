@@ -101,6 +101,7 @@ TEST(PaperScenario, ModelPlantReproducesTheShapeOfThePapersTable) {
   CompareOptions options;
   options.out_dir = std::filesystem::temp_directory_path() / "tandem_test_paper_shape";
   options.show_progress = false;
+  options.plant = Plant::kModel;
   const auto results = RunComparison(Paper(), options);
   ASSERT_EQ(results.size(), 3u);
   const MethodResult& predicted = results[0];
