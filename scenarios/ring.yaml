@@ -31,4 +31,18 @@ references:
     start_step: 20
 
 control:
-  desired_gap_m: 10
+  horizon_steps: 5
+  # 15 m, so that the relative-state box (+-10 m) keeps at least 5 m between
+  # bumpers even at its edge; paper.yaml keeps the paper's zero-gap reading.
+  desired_gap_m: 15
+  weights: {position: 1, speed: 1, input: 0.1, terminal_scale: 1}
+  leader_box_mps2: 0.5
+
+# The base station stands at the ring's centre (SUMO's coordinates).
+network:
+  phi: 0.99
+  tau_bar_steps: 4
+  horizon_steps: 10
+  base_stations:
+    - {id: bs, x_m: 400, y_m: 400, receiver_capacity: 4, transmitter_capacity: 4}
+  channel: {model: gilbert_elliott, p_success_good: 0.998, p_success_bad: 0.90, p_good_to_bad: 0.02, p_bad_to_good: 0.50}

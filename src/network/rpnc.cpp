@@ -224,7 +224,10 @@ void RpncNetwork::Schedule(int k, const std::vector<std::vector<int>>& reps) {
     const PlanPacket& p = plan[i];
     if (p.fixed_arrival) continue;
     const FlowConfig& flow = config_.flows[static_cast<std::size_t>(p.flow)];
-    const double weight = 1.0 + config_.freshness_weight * (p.sent_step - k + horizon);
+    const int held = newest_delivered_[static_cast<std::size_t>(p.flow)].value_or(-1);
+    const double staleness = std::min(k - held, 2 * horizon);
+    const double weight =
+        1.0 + config_.freshness_weight * (p.sent_step - k + horizon) + config_.staleness_weight * staleness;
     for (std::size_t j = 0; j < links.size(); ++j) {
       const Link& link = links[j];
       // Vehicles do not relay: a packet moves from its origin or a base
@@ -463,11 +466,19 @@ void RpncNetwork::StartBestEffortHops(int k) {
     if (k >= hop.start_step + hop.reserved_steps) continue;
     for (int g : links[static_cast<std::size_t>(hop.link)].groups) ++load[static_cast<std::size_t>(g)];
   }
-  for (auto it = active_.rbegin(); it != active_.rend(); ++it) {
-    const PacketRecord& record = packets_[static_cast<std::size_t>(*it)];
-    if (record.pinned || record.forced || busy_packet[static_cast<std::size_t>(*it)]) continue;
-    if (record.current_promise_step && states_[static_cast<std::size_t>(*it)].promise_active) continue;
-    const int at = states_[static_cast<std::size_t>(*it)].node;
+  // The stalest flow first, so that no flow starves; within a flow the
+  // newest packet.
+  std::vector<int> order(active_.rbegin(), active_.rend());
+  auto staleness = [&](int id) {
+    const PacketRecord& record = packets_[static_cast<std::size_t>(id)];
+    return k - newest_delivered_[static_cast<std::size_t>(record.flow)].value_or(-1);
+  };
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return staleness(a) > staleness(b); });
+  for (int id : order) {
+    const PacketRecord& record = packets_[static_cast<std::size_t>(id)];
+    if (record.pinned || record.forced || busy_packet[static_cast<std::size_t>(id)]) continue;
+    if (record.current_promise_step && states_[static_cast<std::size_t>(id)].promise_active) continue;
+    const int at = states_[static_cast<std::size_t>(id)].node;
     // Prefer the hop into the destination, then any hop to a base station.
     int best = -1;
     for (std::size_t j = 0; j < links.size(); ++j) {

@@ -47,7 +47,12 @@ struct RpncConfig {
   // arrives (H + 1 if not within the horizon), times 1 + freshness_weight per
   // step of its sending time, so fresh packets win ties; every reserved hop
   // step costs hop_step_cost, so no resource is reserved for nothing.
+  // Each packet's weight also grows with its flow's staleness (below).
   double freshness_weight{0.01};
+  // ... and by staleness_weight per step of its flow's current information
+  // age at the receiver (capped at 2 H), so that no flow starves while others
+  // that share a radio or a cell get through.
+  double staleness_weight{0.2};
   double hop_step_cost{0.01};
   double consistency_penalty{1000.0};
   // Unpromised packets kept per flow, newest first; older ones are skipped.

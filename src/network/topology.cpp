@@ -58,24 +58,26 @@ Topology BuildCellular(const std::vector<std::string>& vehicle_ids, const std::v
                        bool v2v_links) {
   Topology topology;
   std::vector<int> vehicles;
-  std::vector<int> radios;
+  std::vector<int> sends;
+  std::vector<int> receives;
   for (const auto& id : vehicle_ids) {
     vehicles.push_back(topology.AddNode(id, NodeKind::kVehicle));
-    radios.push_back(topology.AddGroup(id + ".radio", 1));
+    sends.push_back(topology.AddGroup(id + ".tx", 1));
+    receives.push_back(topology.AddGroup(id + ".rx", 1));
   }
   for (const auto& bs : base_stations) {
     const int node = topology.AddNode(bs.id, NodeKind::kBaseStation);
     const int receiver = topology.AddGroup(bs.id + ".rx", bs.receiver_capacity);
     const int transmitter = topology.AddGroup(bs.id + ".tx", bs.transmitter_capacity);
     for (std::size_t v = 0; v < vehicles.size(); ++v) {
-      topology.AddLink(vehicles[v], node, {receiver, radios[v]});
-      topology.AddLink(node, vehicles[v], {transmitter, radios[v]});
+      topology.AddLink(vehicles[v], node, {receiver, sends[v]});
+      topology.AddLink(node, vehicles[v], {transmitter, receives[v]});
     }
   }
   if (v2v_links) {
     for (std::size_t a = 0; a < vehicles.size(); ++a) {
       for (std::size_t b = 0; b < vehicles.size(); ++b) {
-        if (a != b) topology.AddLink(vehicles[a], vehicles[b], {radios[a], radios[b]});
+        if (a != b) topology.AddLink(vehicles[a], vehicles[b], {sends[a], receives[b]});
       }
     }
   }

@@ -60,9 +60,10 @@ struct BaseStationSpec {
 
 // The cellular network: every vehicle has an uplink to and a downlink from
 // every base station. Groups: each base station's receiver (its uplinks) and
-// transmitter (its downlinks), and each vehicle's radio (every link it sends
-// or receives on, capacity 1: half duplex). With v2v, a direct link between
-// every ordered pair of vehicles, in both vehicles' radio groups.
+// transmitter (its downlinks), and each vehicle's transmitter and receiver
+// (capacity 1 each: one hop out and one hop in per step, full duplex as in
+// LTE's FDD). With v2v, a direct link between every ordered pair of
+// vehicles, in the sender's transmitter and the receiver's receiver group.
 Topology BuildCellular(const std::vector<std::string>& vehicle_ids, const std::vector<BaseStationSpec>& base_stations,
                        bool v2v_links);
 

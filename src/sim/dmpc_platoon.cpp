@@ -99,8 +99,9 @@ DmpcPlatoon::DmpcPlatoon(const Scenario& scenario, DmpcMethod method, std::vecto
 
 const control::Message& DmpcPlatoon::MessageOf(int vehicle, int sent_step) const {
   const auto& messages = sent_[static_cast<std::size_t>(vehicle)];
-  auto it = messages.upper_bound(sent_step);  // the newest sent at or before sent_step
-  if (it == messages.begin()) return messages.begin()->second;
+  // The newest sent at or before sent_step; the initial one (sent at -1)
+  // is always there.
+  const auto it = messages.upper_bound(std::max(sent_step, -1));
   return std::prev(it)->second;
 }
 
@@ -189,10 +190,9 @@ std::vector<VehicleControl> DmpcPlatoon::Step(int k, const std::vector<PlantStat
       out.decision = control::SolveFollower(params_, in, *solver_);
     }
     control::Message message{k, states[i].position_m, states[i].speed_mps, out.decision.plan, out.decision.box};
-    auto& messages = sent_[i];
-    messages[k] = message;
-    // Keep what a receiver may still use: a few horizons back.
-    while (messages.size() > 1 && messages.begin()->first < k - 3 * (h + tau_bar)) messages.erase(messages.begin());
+    // Every message is kept: a receiver may hold an old one for as long as
+    // nothing newer reaches it, and must never see a newer one than it holds.
+    sent_[i][k] = message;
   }
   return controls;
 }

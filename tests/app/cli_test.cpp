@@ -111,7 +111,7 @@ TEST(Cli, NetworkAloneWritesItsFilesAndIsReproducible) {
   }
   const auto topology = nlohmann::json::parse(testing::ReadFile(a / "topology.json"));
   EXPECT_EQ(topology.at("links").size(), 6u);
-  EXPECT_EQ(topology.at("groups").size(), 5u);  // three radios, receiver, transmitter
+  EXPECT_EQ(topology.at("groups").size(), 8u);  // each vehicle's tx and rx, the base station's rx and tx
   const auto summary = nlohmann::json::parse(testing::ReadFile(a / "summary.json"));
   EXPECT_EQ(summary.at("packets").at("phi"), 0.99);
   EXPECT_EQ(summary.at("schedule").at("capacity_violations"), 0);

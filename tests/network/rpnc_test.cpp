@@ -35,10 +35,13 @@ TEST(Topology, CellularBuilderMakesUplinksDownlinksAndGroups) {
     EXPECT_EQ(r.col(j).cwiseAbs().sum(), 2);
   }
   const Eigen::MatrixXi c = t.ConstituencyMatrix();
-  EXPECT_EQ(c.rows(), 4);  // a.radio, b.radio, bs.rx, bs.tx
-  EXPECT_EQ(t.groups()[3].capacity, 2);
-  // Every link uses each end's vehicle radio.
-  EXPECT_EQ(c.row(0).sum(), 4);
+  EXPECT_EQ(c.rows(), 6);  // a.tx, a.rx, b.tx, b.rx, bs.rx, bs.tx
+  EXPECT_EQ(t.groups()[5].capacity, 2);
+  // a sends on its uplink and its direct link to b; it receives on its
+  // downlink and b's direct link.
+  EXPECT_EQ(c.row(0).sum(), 2);
+  EXPECT_EQ(c.row(1).sum(), 2);
+  for (Eigen::Index j = 0; j < c.cols(); ++j) EXPECT_EQ(c.col(j).sum(), 2) << "every link occupies two groups";
 }
 
 TEST(Rpnc, PerfectChannelDeliversEveryPacketInTwoSteps) {
