@@ -31,3 +31,8 @@ references:
 control:
   horizon_steps: 5
   desired_gap_m: 10
+
+network:
+  base_stations:
+    - {id: bs, x_m: 300, y_m: 50, receiver_capacity: 2, transmitter_capacity: 2}
+  channel: {model: gilbert_elliott, p_success_good: 0.998, p_success_bad: 0.90, p_good_to_bad: 0.02, p_bad_to_good: 0.50}

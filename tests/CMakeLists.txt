@@ -27,6 +27,7 @@ gtest_discover_tests(tandem_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 
 add_executable(tandem_integration_tests
   sim/sumo_kinematics_test.cpp
   sim/run_test.cpp
+  sim/cosim_test.cpp
   app/cli_test.cpp)
 target_link_libraries(tandem_integration_tests PRIVATE
   tandem_core tandem_scenario tandem_sim tandem_warnings GTest::gtest_main nlohmann_json::nlohmann_json Threads::Threads)

@@ -197,17 +197,22 @@ class SumoServer {
 
 TEST(Run, TraciGivesTheSameStepsAsLibsumo) {
   const Scenario scenario = Quickstart();
-  const auto embedded = testing::FreshDir("run_libsumo");
-  RunScenario(scenario, OptionsFor(embedded));
+  for (Method method : {Method::kCacc, Method::kPredicted}) {
+    const auto embedded = testing::FreshDir("run_libsumo_" + MethodName(method));
+    RunOptions local = OptionsFor(embedded);
+    local.method = method;
+    RunScenario(scenario, local);
 
-  const auto remote = testing::FreshDir("run_traci");
-  SumoServer server(scenario, remote);
-  ASSERT_TRUE(server.started());
-  RunOptions options = OptionsFor(remote);
-  options.traci_port = server.port();
-  const RunSummary summary = RunScenario(scenario, options);
-  EXPECT_EQ(summary.sumo_backend, "traci");
-  EXPECT_EQ(testing::ReadFile(embedded / "steps.csv"), testing::ReadFile(remote / "steps.csv"));
+    const auto remote = testing::FreshDir("run_traci_" + MethodName(method));
+    SumoServer server(scenario, remote);
+    ASSERT_TRUE(server.started());
+    RunOptions options = OptionsFor(remote);
+    options.method = method;
+    options.traci_port = server.port();
+    const RunSummary summary = RunScenario(scenario, options);
+    EXPECT_EQ(summary.sumo_backend, "traci");
+    EXPECT_EQ(testing::ReadFile(embedded / "steps.csv"), testing::ReadFile(remote / "steps.csv")) << MethodName(method);
+  }
 }
 
 TEST(Run, ADroppedTraciConnectionEndsClearlyAndKeepsTheOutputs) {

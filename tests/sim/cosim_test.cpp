@@ -1,0 +1,121 @@
+// The co-simulation on SUMO: the DMPC methods with R-PNC in the loop.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "scenario/scenario_loader.h"
+#include "sim/compare.h"
+#include "sim/run.h"
+#include "test_support.h"
+
+namespace tandem::sim {
+namespace {
+
+Scenario Load(const std::string& file) { return LoadScenario(testing::SourceDir() / "scenarios" / file); }
+
+RunOptions Options(const std::filesystem::path& out, Method method) {
+  RunOptions options;
+  options.out_dir = out;
+  options.method = method;
+  options.show_progress = false;
+  return options;
+}
+
+// The same assertions as on the model plant (issue: control realm).
+TEST(Cosim, PaperScenarioOnSumoHasThePapersShape) {
+  CompareOptions options;
+  options.out_dir = testing::FreshDir("cosim_paper");
+  options.show_progress = false;
+  const auto results = RunComparison(Load("paper.yaml"), options);
+  ASSERT_EQ(results.size(), 4u);
+  ASSERT_EQ(results[0].method, "predicted");
+  ASSERT_EQ(results[1].method, "worst-case");
+  ASSERT_EQ(results[2].method, "zero-delay");
+  ASSERT_EQ(results[3].method, "cacc");
+  EXPECT_LE(results[0].total_cost, 0.7 * results[1].total_cost);
+  EXPECT_GE(results[0].vehicles[0].cost, results[1].vehicles[0].cost);
+  EXPECT_LE(results[2].total_cost, results[0].total_cost);
+  const auto json = nlohmann::json::parse(testing::ReadFile(options.out_dir / "comparison.json"));
+  EXPECT_EQ(json.at("plant"), "sumo");
+  EXPECT_EQ(json.at("methods").size(), 4u);
+  EXPECT_TRUE(json.contains("paper"));
+}
+
+class EveryScenario : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryScenario, HasNoCollisionUnderPredicted) {
+  const Scenario scenario = Load(GetParam());
+  const RunSummary summary = RunScenario(scenario, Options(testing::FreshDir("cosim_" + scenario.name), Method::kPredicted));
+  EXPECT_TRUE(summary.completed);
+  EXPECT_TRUE(summary.collisions.empty()) << summary.collisions.size() << " collisions";
+}
+
+std::vector<std::string> ScenarioFiles() {
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(testing::SourceDir() / "scenarios")) {
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path().filename().string());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, EveryScenario, ::testing::ValuesIn(ScenarioFiles()),
+                         [](const ::testing::TestParamInfo<std::string>& param_info) {
+                           return param_info.param.substr(0, param_info.param.find('.'));
+                         });
+
+// Every output of the run, less what measures wall-clock time.
+std::map<std::string, std::string> DeterministicOutputs(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const char* name : {"steps.csv", "packets.csv", "hops.csv"}) files[name] = testing::ReadFile(dir / name);
+  auto summary = nlohmann::json::parse(testing::ReadFile(dir / "summary.json"));
+  summary.erase("timing");
+  summary.erase("wall_s");
+  summary.erase("real_time_factor");
+  summary.erase("network_solve_ms");
+  files["summary.json"] = summary.dump();
+  // fcd.xml opens with SUMO's generated-on comment: compare from the data on.
+  const std::string fcd = testing::ReadFile(dir / "fcd.xml");
+  files["fcd.xml"] = fcd.substr(fcd.find("<fcd-export"));
+  return files;
+}
+
+TEST(Cosim, TheSameSeedGivesByteIdenticalOutputs) {
+  const Scenario scenario = Load("shared_cell.yaml");
+  const auto a = testing::FreshDir("cosim_same_a");
+  const auto b = testing::FreshDir("cosim_same_b");
+  RunScenario(scenario, Options(a, Method::kPredicted));
+  RunScenario(scenario, Options(b, Method::kPredicted));
+  const auto first = DeterministicOutputs(a);
+  const auto second = DeterministicOutputs(b);
+  for (const auto& [name, content] : first) {
+    EXPECT_FALSE(content.empty()) << name;
+    EXPECT_EQ(content, second.at(name)) << name;
+  }
+}
+
+// Where a realised information age exceeds what a follower planned with,
+// the run continues, marks the row, and either stays within the box or
+// counts the violation.
+TEST(Cosim, ALatePredictionIsRecordedAndTheRunGoesOn) {
+  const Scenario scenario = Load("ring.yaml");
+  const auto out = testing::FreshDir("cosim_late");
+  const RunSummary summary = RunScenario(scenario, Options(out, Method::kPredicted));
+  EXPECT_TRUE(summary.completed);
+  ASSERT_GT(summary.prediction_failures, 0) << "the ring's cell produces late arrivals";
+  const auto rows = testing::ReadCsv(out / "steps.csv");
+  int marked = 0;
+  int outside = 0;
+  for (const auto& row : rows) {
+    if (row.at("prediction_failed") == "1") ++marked;
+    if (!row.at("gap_m").empty() && std::abs(std::stod(row.at("tracking_error"))) > scenario.control.relative_state_bounds.position_m + 1e-6) {
+      ++outside;
+    }
+  }
+  EXPECT_EQ(marked, summary.prediction_failures);
+  EXPECT_LE(outside, summary.bound_violations) << "every step outside the box is counted";
+}
+
+}  // namespace
+}  // namespace tandem::sim
