@@ -23,7 +23,7 @@ constexpr int kExitInput = 2;
 
 struct RunFlags {
   std::string scenario_file;
-  std::string method{"cacc"};
+  std::string method{"predicted"};
   std::string out_dir;
   std::optional<std::uint64_t> seed;
   std::optional<int> traci_port;
