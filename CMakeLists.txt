@@ -17,6 +17,7 @@ include(cmake/TandemDependencies.cmake)
 include(cmake/TandemWarnings.cmake)
 
 add_subdirectory(src)
+add_subdirectory(render)
 
 if(TANDEM_BUILD_TESTS)
   enable_testing()

@@ -9,6 +9,7 @@
 
 #include "app/report.h"
 #include "core/errors.h"
+#include "render/render.h"
 #include "scenario/scenario_loader.h"
 #include "sim/compare.h"
 #include "sim/network_run.h"
@@ -42,6 +43,13 @@ tandem::Scenario LoadWithOverrides(const RunFlags& flags) {
   return scenario;
 }
 
+void RenderAndReport(const std::filesystem::path& dir, bool quiet) {
+  const tandem::render::RenderResult result = tandem::render::RenderFolder(dir);
+  if (quiet) return;
+  std::cout << "rendered " << result.plots.size() << " plots to " << (dir / "plots").string() << " and "
+            << result.videos.size() << " video to " << (dir / "video").string() << "\n";
+}
+
 int Run(const RunFlags& flags) {
   const tandem::Scenario scenario = LoadWithOverrides(flags);
   tandem::sim::RunOptions options;
@@ -58,6 +66,7 @@ int Run(const RunFlags& flags) {
                                  options.out_dir.string() + " (summary.json says completed: false)");
   }
   if (!flags.quiet) tandem::app::PrintRunReport(std::cout, summary, options.out_dir);
+  if (!flags.no_render) RenderAndReport(options.out_dir, flags.quiet);
   return kExitOk;
 }
 
@@ -99,6 +108,7 @@ int Compare(const RunFlags& flags, const std::string& plant, const std::string& 
   }
   const auto results = tandem::sim::RunComparison(scenario, options);
   if (!flags.quiet) tandem::app::PrintComparison(std::cout, scenario, results, options.out_dir, plant);
+  if (!flags.no_render) RenderAndReport(options.out_dir, flags.quiet);
   return kExitOk;
 }
 
@@ -176,6 +186,10 @@ int main(int argc, char** argv) {
   compare->add_flag("--no-render", compare_flags.no_render, "Do not draw plots and video at the end");
   compare->add_flag("--quiet", compare_flags.quiet, "Print nothing but errors; no progress bar");
 
+  std::string render_dir;
+  CLI::App* render = app.add_subcommand("render", "Draw the plots and video of a finished run or compare folder");
+  render->add_option("RUN_DIR", render_dir, "A folder that tandem run or tandem compare wrote")->required();
+
   std::string validate_file;
   CLI::App* validate = app.add_subcommand("validate", "Check a scenario file and exit 0, or 2 with the reason");
   validate->add_option("FILE", validate_file, "Scenario file")->required();
@@ -197,6 +211,10 @@ int main(int argc, char** argv) {
   try {
     if (*run) return Run(run_flags);
     if (*validate) return Validate(validate_file);
+    if (*render) {
+      RenderAndReport(render_dir, false);
+      return kExitOk;
+    }
     if (*network_command) return RunNetwork(network_flags);
     if (*compare) return Compare(compare_flags, compare_plant, compare_backend, compare_sweep, compare_methods);
     if (*sumo_args) return PrintSumoArguments(sumo_flags, sumo_port);

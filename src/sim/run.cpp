@@ -221,6 +221,7 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   summary.seed = scenario.seed;
   summary.steps_planned = scenario.steps;
   summary.step_length_s = scenario.step_length_s;
+  summary.base_stations = scenario.network.base_stations;
 
   const std::vector<Member> members = Flatten(scenario);
   MetricsAccumulator metrics(scenario.platoons, scenario.control.weights, scenario.step_length_s);

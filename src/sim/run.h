@@ -47,6 +47,7 @@ struct RunSummary {
   std::string sumo_backend;
   std::string sumo_version;
   std::vector<VehicleMetrics> vehicles;
+  std::vector<BaseStation> base_stations;  // where the scenario puts them, for renderers
   std::vector<CollisionEvent> collisions;
   int speed_clamps{};  // commands that would have taken a speed below zero
   int fallbacks{};         // DMPC vehicle-steps that needed the soft re-solve or the previous plan

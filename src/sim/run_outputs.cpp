@@ -73,6 +73,8 @@ void WriteSummaryJson(const std::filesystem::path& path, const RunSummary& s) {
   for (const CollisionEvent& c : s.collisions) {
     collision_events.push_back({{"step", c.step}, {"collider", c.collider}, {"victim", c.victim}, {"lane", c.lane_id}});
   }
+  nlohmann::ordered_json stations = nlohmann::ordered_json::array();
+  for (const BaseStation& bs : s.base_stations) stations.push_back({{"id", bs.id}, {"x_m", bs.x_m}, {"y_m", bs.y_m}});
   const nlohmann::ordered_json summary = {
       {"scenario", s.scenario},
       {"scenario_file", s.scenario_file.filename().string()},
@@ -85,6 +87,7 @@ void WriteSummaryJson(const std::filesystem::path& path, const RunSummary& s) {
       {"failure", s.failure},
       {"sumo", {{"backend", s.sumo_backend}, {"version", s.sumo_version}}},
       {"vehicles", vehicles},
+      {"base_stations", stations},
       {"total_cost", Number(total_cost)},
       {"collisions", s.collisions.size()},
       {"collision_events", collision_events},

@@ -1,0 +1,14 @@
+# Plots and video from a run's output files, with OpenCV. Reads only files;
+# depends on core for its error types.
+add_library(tandem_render
+  chart.cpp
+  plots.cpp
+  render.cpp
+  run_data.cpp
+  table_file.cpp
+  video.cpp)
+target_include_directories(tandem_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(tandem_render
+  PUBLIC tandem_core ${OpenCV_LIBS}
+  PRIVATE tandem_warnings nlohmann_json::nlohmann_json)
+target_include_directories(tandem_render SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -1,0 +1,191 @@
+#include "render/chart.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace tandem::render {
+namespace {
+
+const cv::Scalar kBlack(0, 0, 0);
+const cv::Scalar kGrey(110, 110, 110);
+const cv::Scalar kGrid(225, 225, 225);
+const cv::Scalar kWhite(255, 255, 255);
+constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+
+// A tick step of 1, 2 or 5 times a power of ten giving about `count` ticks.
+double NiceStep(double range, int count) {
+  const double raw = range / std::max(count, 1);
+  const double power = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0}) {
+    if (raw <= m * power) return m * power;
+  }
+  return 10.0 * power;
+}
+
+std::string TickLabel(double value, double step) {
+  char buffer[32];
+  const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step)));
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, std::abs(value) < step * 1e-6 ? 0.0 : value);
+  return buffer;
+}
+
+std::pair<double, double> Extent(const std::vector<Series>& series, bool x) {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  for (const Series& s : series) {
+    for (double v : x ? s.x : s.y) {
+      if (std::isfinite(v)) {
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+    }
+  }
+  if (!std::isfinite(lo)) return {0.0, 1.0};
+  if (hi - lo < 1e-9) {
+    const double pad = std::max(1.0, std::abs(lo) * 0.1);
+    return {lo - pad, hi + pad};
+  }
+  return {lo, hi};
+}
+
+}  // namespace
+
+cv::Mat NewCanvas(int width, int height) { return cv::Mat(height, width, CV_8UC3, kWhite); }
+
+void PutText(cv::Mat& canvas, const std::string& text, cv::Point origin, double scale, const cv::Scalar& color,
+             int thickness) {
+  cv::putText(canvas, text, origin, kFont, scale, color, thickness, cv::LINE_AA);
+}
+
+void DrawHeading(cv::Mat& canvas, const std::string& text) {
+  int baseline = 0;
+  const cv::Size size = cv::getTextSize(text, kFont, 1.0, 2, &baseline);
+  PutText(canvas, text, {(canvas.cols - size.width) / 2, 38}, 1.0, kBlack, 2);
+}
+
+std::vector<cv::Rect> Grid(const cv::Mat& canvas, int rows, int columns) {
+  const int top = 55;
+  const int width = canvas.cols / columns;
+  const int height = (canvas.rows - top) / rows;
+  std::vector<cv::Rect> areas;
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < columns; ++c) areas.emplace_back(c * width, top + r * height, width, height);
+  }
+  return areas;
+}
+
+cv::Rect PlotArea(const cv::Rect& area) {
+  constexpr int kLeft = 95, kRight = 25, kTop = 40, kBottom = 62;
+  return {area.x + kLeft, area.y + kTop, area.width - kLeft - kRight, area.height - kTop - kBottom};
+}
+
+cv::Scalar PaletteColor(std::size_t index) {
+  // Okabe-Ito: blue, vermillion, bluish green, orange, reddish purple, sky
+  // blue, yellow, black (BGR).
+  static const cv::Scalar kColors[] = {{178, 114, 0},  {0, 94, 213},    {115, 158, 0},  {0, 159, 230},
+                                       {167, 121, 204}, {233, 180, 86}, {66, 228, 240}, {40, 40, 40}};
+  return kColors[index % (sizeof kColors / sizeof kColors[0])];
+}
+
+cv::Rect DrawPanel(cv::Mat& canvas, const Panel& panel) {
+  const cv::Rect plot = PlotArea(panel.area);
+  auto [x_lo, x_hi] = Extent(panel.series, true);
+  auto [y_lo, y_hi] = panel.y_range.value_or(Extent(panel.series, false));
+  const double y_pad = 0.06 * (y_hi - y_lo);
+  if (!panel.y_range) {
+    y_lo -= y_pad;
+    y_hi += y_pad;
+  }
+  auto to_px = [&](double x, double y) {
+    return cv::Point2d(plot.x + (x - x_lo) / (x_hi - x_lo) * plot.width,
+                       plot.y + plot.height - (y - y_lo) / (y_hi - y_lo) * plot.height);
+  };
+
+  // Grid and ticks.
+  const double x_step = NiceStep(x_hi - x_lo, 8);
+  const double y_step = NiceStep(y_hi - y_lo, 6);
+  for (double x = std::ceil(x_lo / x_step) * x_step; x <= x_hi + 1e-9; x += x_step) {
+    const int px = static_cast<int>(std::lround(to_px(x, y_lo).x));
+    cv::line(canvas, {px, plot.y}, {px, plot.y + plot.height}, kGrid, 1, cv::LINE_AA);
+    cv::line(canvas, {px, plot.y + plot.height}, {px, plot.y + plot.height + 6}, kBlack, 1, cv::LINE_AA);
+    const std::string label = TickLabel(x, x_step);
+    int baseline = 0;
+    const cv::Size size = cv::getTextSize(label, kFont, 0.5, 1, &baseline);
+    PutText(canvas, label, {px - size.width / 2, plot.y + plot.height + 24}, 0.5, kGrey);
+  }
+  for (double y = std::ceil(y_lo / y_step) * y_step; y <= y_hi + 1e-9; y += y_step) {
+    const int py = static_cast<int>(std::lround(to_px(x_lo, y).y));
+    cv::line(canvas, {plot.x, py}, {plot.x + plot.width, py}, kGrid, 1, cv::LINE_AA);
+    cv::line(canvas, {plot.x - 6, py}, {plot.x, py}, kBlack, 1, cv::LINE_AA);
+    const std::string label = TickLabel(y, y_step);
+    int baseline = 0;
+    const cv::Size size = cv::getTextSize(label, kFont, 0.5, 1, &baseline);
+    PutText(canvas, label, {plot.x - 10 - size.width, py + 5}, 0.5, kGrey);
+  }
+  cv::rectangle(canvas, plot, kBlack, 1, cv::LINE_AA);
+
+  // Series, drawn into the plot area only.
+  cv::Mat inside = canvas(plot);
+  const cv::Point2d origin(plot.x, plot.y);
+  for (const Series& s : panel.series) {
+    std::vector<cv::Point> run;
+    auto flush = [&] {
+      if (run.size() > 1 && !s.markers) cv::polylines(inside, run, false, s.color, s.thickness, cv::LINE_AA);
+      run.clear();
+    };
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      if (!std::isfinite(s.y[i]) || !std::isfinite(s.x[i])) {
+        flush();
+        continue;
+      }
+      const cv::Point2d p = to_px(s.x[i], s.y[i]) - origin;
+      const cv::Point q(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+      if (s.markers) cv::circle(inside, q, s.rings ? 6 : 3, s.color, s.rings ? 2 : cv::FILLED, cv::LINE_AA);
+      run.push_back(q);
+    }
+    flush();
+  }
+
+  // Title and axis labels.
+  PutText(canvas, panel.title, {plot.x, panel.area.y + 28}, 0.65, kBlack, 1);
+  int baseline = 0;
+  const cv::Size x_size = cv::getTextSize(panel.x_label, kFont, 0.55, 1, &baseline);
+  PutText(canvas, panel.x_label, {plot.x + (plot.width - x_size.width) / 2, plot.y + plot.height + 50}, 0.55, kBlack);
+  // The y label, rotated: drawn on a strip, then turned.
+  const cv::Size y_size = cv::getTextSize(panel.y_label, kFont, 0.55, 1, &baseline);
+  cv::Mat strip(y_size.height + baseline + 4, y_size.width + 4, CV_8UC3, kWhite);
+  PutText(strip, panel.y_label, {2, y_size.height + 1}, 0.55, kBlack);
+  cv::Mat turned;
+  cv::rotate(strip, turned, cv::ROTATE_90_COUNTERCLOCKWISE);
+  const int ty = std::max(panel.area.y, plot.y + (plot.height - turned.rows) / 2);
+  const int tx = panel.area.x + 8;
+  if (ty + turned.rows <= canvas.rows && tx + turned.cols <= canvas.cols) turned.copyTo(canvas(cv::Rect(tx, ty, turned.cols, turned.rows)));
+
+  // Legend, inside the plot area, top right.
+  std::vector<const Series*> labelled;
+  for (const Series& s : panel.series) {
+    if (!s.label.empty()) labelled.push_back(&s);
+  }
+  if (!labelled.empty()) {
+    int width = 0;
+    for (const Series* s : labelled) width = std::max(width, cv::getTextSize(s->label, kFont, 0.5, 1, &baseline).width);
+    const int row_height = 22;
+    const cv::Rect box(plot.width - width - 60, 8, width + 50, row_height * static_cast<int>(labelled.size()) + 8);
+    if (box.x > 0) {
+      cv::rectangle(inside, box, kWhite, cv::FILLED);
+      cv::rectangle(inside, box, kGrey, 1, cv::LINE_AA);
+      for (std::size_t i = 0; i < labelled.size(); ++i) {
+        const int y = box.y + 4 + row_height * static_cast<int>(i) + row_height / 2;
+        cv::line(inside, {box.x + 8, y}, {box.x + 34, y}, labelled[i]->color, 3, cv::LINE_AA);
+        PutText(inside, labelled[i]->label, {box.x + 40, y + 5}, 0.5, kBlack);
+      }
+    }
+  }
+  return plot;
+}
+
+}  // namespace tandem::render

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+// Charts drawn with OpenCV: panels with axes, ticks, grid, units, a legend
+// and antialiased lines. Series are drawn into the panel's plot area only,
+// and the legend sits inside it, so no series colour lands outside.
+namespace tandem::render {
+
+struct Series {
+  std::string label;
+  cv::Scalar color;
+  std::vector<double> x;
+  std::vector<double> y;  // NaN breaks the line
+  bool markers{false};    // dots instead of a line
+  bool rings{false};      // with markers: open circles, larger, so dots show through
+  int thickness{2};
+};
+
+struct Panel {
+  cv::Rect area;  // the whole panel on the canvas, margins included
+  std::string title;
+  std::string x_label;
+  std::string y_label;
+  std::vector<Series> series;
+  std::optional<std::pair<double, double>> y_range;
+};
+
+constexpr int kCanvasWidth = 1600;
+constexpr int kCanvasHeight = 900;
+
+cv::Mat NewCanvas(int width = kCanvasWidth, int height = kCanvasHeight);
+void DrawHeading(cv::Mat& canvas, const std::string& text);
+// Draws the panel and returns its plot area (inside the axes).
+cv::Rect DrawPanel(cv::Mat& canvas, const Panel& panel);
+// The plot area DrawPanel uses for a panel area.
+cv::Rect PlotArea(const cv::Rect& area);
+// Distinct, colour-blind-friendly colours (Okabe-Ito), in BGR.
+cv::Scalar PaletteColor(std::size_t index);
+// Panel areas of a rows x columns grid below the heading.
+std::vector<cv::Rect> Grid(const cv::Mat& canvas, int rows, int columns);
+void PutText(cv::Mat& canvas, const std::string& text, cv::Point origin, double scale, const cv::Scalar& color,
+             int thickness = 1);
+
+}  // namespace tandem::render

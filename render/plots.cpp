@@ -1,0 +1,227 @@
+#include "render/plots.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include "core/errors.h"
+#include "render/chart.h"
+
+namespace tandem::render {
+namespace {
+
+void Save(const cv::Mat& canvas, const std::filesystem::path& file) {
+  std::filesystem::create_directories(file.parent_path());
+  if (!cv::imwrite(file.string(), canvas)) throw RuntimeFailure("cannot write " + file.string());
+}
+
+std::string Format(double value, int decimals) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
+  return buffer;
+}
+
+}  // namespace
+
+void PlotFigure3(const std::vector<RunData>& runs, const std::filesystem::path& file) {
+  cv::Mat canvas = NewCanvas();
+  const std::string scenario = runs.empty() ? "" : runs.front().scenario;
+  DrawHeading(canvas, "Control input and distance to reference (" + scenario + ", cf. the paper's Fig. 3)");
+  const auto areas = Grid(canvas, 2, 2);
+  std::vector<Panel> panels(4);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const RunData& run = runs[i];
+    if (run.vehicles.empty()) continue;
+    const cv::Scalar color = PaletteColor(i);
+    for (std::size_t v = 0; v < 2 && v < run.vehicles.size(); ++v) {
+      const VehicleTrace& t = run.vehicles[v];
+      panels[v].series.push_back({run.method, color, t.time_s, t.accel_mps2});
+      panels[2 + v].series.push_back({run.method, color, t.time_s, t.tracking_error});
+    }
+  }
+  const std::string leader = runs.empty() || runs.front().vehicles.empty() ? "leader" : runs.front().vehicles[0].id;
+  const std::string follower = runs.empty() || runs.front().vehicles.size() < 2 ? "follower" : runs.front().vehicles[1].id;
+  panels[0].title = "(a) input of the leader, " + leader;
+  panels[1].title = "(b) input of the first follower, " + follower;
+  panels[2].title = "(c) " + leader + ": position minus its reference trajectory";
+  panels[3].title = "(d) " + follower + ": gap minus the desired gap";
+  for (int p = 0; p < 4; ++p) {
+    panels[static_cast<std::size_t>(p)].area = areas[static_cast<std::size_t>(p)];
+    panels[static_cast<std::size_t>(p)].x_label = "time [s]";
+    panels[static_cast<std::size_t>(p)].y_label = p < 2 ? "acceleration [m/s^2]" : "distance [m]";
+    DrawPanel(canvas, panels[static_cast<std::size_t>(p)]);
+  }
+  Save(canvas, file);
+}
+
+void PlotSpeedAndGap(const RunData& run, const std::filesystem::path& file) {
+  cv::Mat canvas = NewCanvas();
+  DrawHeading(canvas, "Speed and gap of every vehicle (" + run.scenario + ", " + run.method + ")");
+  const auto areas = Grid(canvas, 1, 2);
+  Panel speed{areas[0], "speed", "time [s]", "speed [m/s]", {}, std::nullopt};
+  Panel gap{areas[1], "bumper-to-bumper gap to the predecessor", "time [s]", "gap [m]", {}, std::nullopt};
+  for (std::size_t v = 0; v < run.vehicles.size(); ++v) {
+    const VehicleTrace& t = run.vehicles[v];
+    speed.series.push_back({t.id, PaletteColor(v), t.time_s, t.speed_mps});
+    if (!t.leader) gap.series.push_back({t.id, PaletteColor(v), t.time_s, t.gap_m});
+  }
+  DrawPanel(canvas, speed);
+  DrawPanel(canvas, gap);
+  Save(canvas, file);
+}
+
+bool PlotDelays(const RunData& run, const std::filesystem::path& file) {
+  if (run.packets.empty()) return false;
+  std::vector<std::string> flows;
+  for (const PacketRow& p : run.packets) {
+    if (std::find(flows.begin(), flows.end(), p.flow) == flows.end()) flows.push_back(p.flow);
+  }
+  const std::size_t shown = std::min<std::size_t>(flows.size(), 3);
+  cv::Mat canvas = NewCanvas();
+  DrawHeading(canvas, "Predicted and realised delays, and information age (" + run.scenario + ", " + run.method + ")");
+  const auto areas = Grid(canvas, 2, static_cast<int>(std::max<std::size_t>(shown, 1)));
+  for (std::size_t f = 0; f < shown; ++f) {
+    Panel panel{areas[f], "flow " + flows[f] + ": delay by sending step", "sending step", "delay [steps]", {}, std::nullopt};
+    Series predicted{"predicted", PaletteColor(0), {}, {}, true, true};
+    Series realised{"realised", PaletteColor(1), {}, {}, true};
+    for (const PacketRow& p : run.packets) {
+      if (p.flow != flows[f]) continue;
+      if (p.predicted_arrival_step) {
+        predicted.x.push_back(p.sent_step);
+        predicted.y.push_back(*p.predicted_arrival_step - p.sent_step);
+      }
+      if (p.arrival_step) {
+        realised.x.push_back(p.sent_step);
+        realised.y.push_back(*p.arrival_step - p.sent_step);
+      }
+    }
+    panel.series = {predicted, realised};
+    DrawPanel(canvas, panel);
+  }
+  // Information age of every follower, across the bottom row.
+  const cv::Rect bottom(areas[shown].x, areas[shown].y, canvas.cols, areas[shown].height);
+  Panel age{bottom, "information age used by each follower", "time [s]", "age [steps]", {}, std::nullopt};
+  for (std::size_t v = 0; v < run.vehicles.size(); ++v) {
+    const VehicleTrace& t = run.vehicles[v];
+    if (!t.leader) age.series.push_back({t.id, PaletteColor(v), t.time_s, t.info_age});
+  }
+  DrawPanel(canvas, age);
+  Save(canvas, file);
+  return true;
+}
+
+bool PlotSchedule(const RunData& run, const std::filesystem::path& file) {
+  if (run.hops.empty()) return false;
+  std::vector<std::string> groups;
+  for (const HopRow& h : run.hops) {
+    for (const auto& g : h.groups) {
+      if (std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
+    }
+  }
+  std::sort(groups.begin(), groups.end());
+  cv::Mat canvas = NewCanvas();
+  DrawHeading(canvas, "Network schedule by conflict group (" + run.scenario + ", " + run.method + ")");
+  const cv::Rect area(0, 55, canvas.cols, canvas.rows - 55);
+  const cv::Rect plot(area.x + 150, area.y + 40, area.width - 180, area.height - 120);
+  const int last = std::max(run.steps, 1);
+  const double px_per_step = static_cast<double>(plot.width) / last;
+  const double row = static_cast<double>(plot.height) / static_cast<double>(groups.size());
+  cv::rectangle(canvas, plot, {0, 0, 0}, 1, cv::LINE_AA);
+  for (int s = 0; s <= last; s += std::max(1, last / 12)) {
+    const int x = plot.x + static_cast<int>(s * px_per_step);
+    cv::line(canvas, {x, plot.y}, {x, plot.y + plot.height}, {225, 225, 225}, 1);
+    PutText(canvas, std::to_string(s), {x - 8, plot.y + plot.height + 22}, 0.5, {110, 110, 110});
+  }
+  PutText(canvas, "step", {plot.x + plot.width / 2 - 20, plot.y + plot.height + 50}, 0.55, {0, 0, 0});
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const int y = plot.y + static_cast<int>(static_cast<double>(g) * row);
+    PutText(canvas, groups[g], {area.x + 10, y + static_cast<int>(row / 2) + 5}, 0.5, {0, 0, 0});
+    cv::line(canvas, {plot.x, y}, {plot.x + plot.width, y}, {235, 235, 235}, 1);
+  }
+  cv::Mat inside = canvas(plot);
+  for (const HopRow& h : run.hops) {
+    const cv::Scalar color = PaletteColor(static_cast<std::size_t>(h.packet_id));
+    for (const auto& g : h.groups) {
+      const auto gi = static_cast<double>(std::find(groups.begin(), groups.end(), g) - groups.begin());
+      const int y0 = static_cast<int>(gi * row + row * 0.15);
+      const int y1 = static_cast<int>((gi + 1) * row - row * 0.15);
+      const int x0 = static_cast<int>(h.start_step * px_per_step);
+      const int x_used = static_cast<int>((h.start_step + h.attempts) * px_per_step);
+      const int x_reserved = static_cast<int>((h.start_step + h.reserved_steps) * px_per_step);
+      // Reserved but freed after an early success: outlined only.
+      cv::rectangle(inside, {x0, y0}, {std::max(x_reserved - 1, x0 + 1), y1}, color, 1, cv::LINE_AA);
+      cv::rectangle(inside, {x0, y0}, {std::max(x_used - 1, x0 + 1), y1}, color, cv::FILLED, cv::LINE_AA);
+      // Each failed attempt: a black cross on its step.
+      const int failed = h.success_step ? h.attempts - 1 : h.attempts;
+      for (int a = 0; a < failed; ++a) {
+        const int xa = static_cast<int>((h.start_step + a + 0.5) * px_per_step);
+        const int ym = (y0 + y1) / 2;
+        const int d = std::max(2, std::min(6, static_cast<int>(px_per_step / 3)));
+        cv::line(inside, {xa - d, ym - d}, {xa + d, ym + d}, {0, 0, 0}, 1, cv::LINE_AA);
+        cv::line(inside, {xa - d, ym + d}, {xa + d, ym - d}, {0, 0, 0}, 1, cv::LINE_AA);
+      }
+    }
+  }
+  PutText(canvas, "filled: attempts made, outline: reservation, x: failed attempt; colour: packet",
+          {plot.x, area.y + 28}, 0.55, {60, 60, 60});
+  Save(canvas, file);
+  return true;
+}
+
+void PlotTable(const std::vector<RunData>& runs, const std::map<std::string, std::vector<double>>& paper,
+               const std::string& scenario, const std::filesystem::path& file) {
+  cv::Mat canvas = NewCanvas();
+  DrawHeading(canvas, "Performance measure per vehicle (" + scenario + ")");
+  std::vector<std::string> header = {"method"};
+  if (!runs.empty()) {
+    for (const auto& c : runs.front().costs) header.push_back(c.id);
+  }
+  header.push_back("total");
+  std::vector<std::vector<std::string>> rows;
+  for (const RunData& run : runs) {
+    std::vector<std::string> row = {"Tandem " + run.method};
+    for (const auto& c : run.costs) row.push_back(Format(c.cost, 2));
+    row.push_back(Format(run.total_cost, 2));
+    rows.push_back(row);
+  }
+  for (const auto& [method, values] : paper) {
+    std::vector<std::string> row = {"paper " + method};
+    for (double v : values) row.push_back(Format(v, 2));
+    rows.push_back(row);
+  }
+  const int columns = static_cast<int>(header.size());
+  const int width = std::min(1400, 220 + 180 * (columns - 1));
+  const int left = (canvas.cols - width) / 2;
+  const int row_height = 56;
+  const int top = 130;
+  auto cell_x = [&](int c) { return c == 0 ? left + 20 : left + 220 + 180 * (c - 1) + 150; };
+  for (int c = 0; c < columns; ++c) {
+    int baseline = 0;
+    const cv::Size size = cv::getTextSize(header[static_cast<std::size_t>(c)], cv::FONT_HERSHEY_SIMPLEX, 0.8, 2, &baseline);
+    PutText(canvas, header[static_cast<std::size_t>(c)], {c == 0 ? cell_x(0) : cell_x(c) - size.width, top}, 0.8, {0, 0, 0}, 2);
+  }
+  cv::line(canvas, {left, top + 18}, {left + width, top + 18}, {0, 0, 0}, 2, cv::LINE_AA);
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const int y = top + 18 + row_height * static_cast<int>(r + 1) - 18;
+    if (r % 2 == 1) cv::rectangle(canvas, {left, y - 36}, {left + width, y + 18}, {245, 245, 245}, cv::FILLED);
+    const bool is_paper = rows[r][0].rfind("paper", 0) == 0;
+    const cv::Scalar color = is_paper ? cv::Scalar(110, 110, 110) : cv::Scalar(0, 0, 0);
+    for (int c = 0; c < columns && c < static_cast<int>(rows[r].size()); ++c) {
+      const std::string& text = rows[r][static_cast<std::size_t>(c)];
+      int baseline = 0;
+      const cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, 0.8, 1, &baseline);
+      PutText(canvas, text, {c == 0 ? cell_x(0) : cell_x(c) - size.width, y}, 0.8, color, is_paper ? 1 : 2);
+    }
+  }
+  const int bottom = top + 18 + row_height * static_cast<int>(rows.size()) + 10;
+  cv::line(canvas, {left, bottom}, {left + width, bottom}, {0, 0, 0}, 2, cv::LINE_AA);
+  PutText(canvas, "Sum over the run of the weighted quadratic deviations of J1 (method.md 2.7); grey: the paper's Table 1.",
+          {left, bottom + 40}, 0.6, {60, 60, 60});
+  Save(canvas, file);
+}
+
+}  // namespace tandem::render

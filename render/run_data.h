@@ -1,0 +1,74 @@
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+// A finished run folder, as its files tell it (docs/outputs.md).
+namespace tandem::render {
+
+struct VehicleTrace {
+  std::string id;
+  std::string platoon;
+  bool leader{false};
+  std::vector<double> time_s, speed_mps, accel_mps2, gap_m, tracking_error, info_age, x_m, y_m, angle_deg;
+};
+
+struct PacketRow {
+  std::string flow;
+  int sent_step{};
+  std::optional<int> predicted_arrival_step;
+  std::optional<int> arrival_step;
+};
+
+struct HopRow {
+  int packet_id{};
+  std::string link;
+  std::vector<std::string> groups;
+  int start_step{};
+  int reserved_steps{};
+  int attempts{};
+  std::optional<int> success_step;
+};
+
+struct BaseStationPosition {
+  std::string id;
+  double x_m{};
+  double y_m{};
+};
+
+struct RunData {
+  std::filesystem::path dir;
+  std::string scenario;
+  std::string method;
+  double step_length_s{0.3};
+  int steps{};
+  std::vector<VehicleTrace> vehicles;  // platoon order
+  std::vector<PacketRow> packets;      // empty for cacc
+  std::vector<HopRow> hops;
+  std::vector<BaseStationPosition> base_stations;
+  struct Cost {
+    std::string id;
+    double cost{};
+  };
+  std::vector<Cost> costs;
+  double total_cost{};
+};
+
+// Reads steps.csv and summary.json, and packets.csv and hops.csv where the
+// run has them. Throws InputError naming the file and the column.
+RunData ReadRun(const std::filesystem::path& dir);
+
+struct ComparisonData {
+  std::filesystem::path dir;
+  std::string scenario;
+  std::vector<RunData> runs;  // in comparison.json's order
+  std::map<std::string, std::vector<double>> paper;  // method -> per-vehicle costs, total last
+};
+
+// A compare folder: comparison.json and one run folder per method.
+ComparisonData ReadComparison(const std::filesystem::path& dir);
+
+}  // namespace tandem::render

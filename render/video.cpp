@@ -1,0 +1,212 @@
+#include "render/video.h"
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "core/errors.h"
+#include "render/chart.h"
+
+namespace tandem::render {
+namespace {
+
+constexpr int kWidth = 1280;
+constexpr int kHeight = 720;
+constexpr double kVehicleLengthM = 5.0;
+constexpr double kVehicleWidthM = 1.9;
+constexpr double kLaneWidthM = 3.2;
+const cv::Scalar kRoad(200, 200, 200);
+const cv::Scalar kGrass(228, 238, 226);
+const cv::Scalar kInk(30, 30, 30);
+
+struct View {
+  double centre_x{}, centre_y{}, scale{};  // px per m
+  cv::Point2d ToScreen(double x, double y) const {
+    return {kWidth / 2.0 + (x - centre_x) * scale, kHeight / 2.0 - (y - centre_y) * scale};
+  }
+};
+
+std::string Format(const char* pattern, double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, pattern, value);
+  return buffer;
+}
+
+// Where a node is at step k: a vehicle's SUMO position, or a base station.
+std::map<std::string, cv::Point2d> NodePositions(const RunData& run, std::size_t k) {
+  std::map<std::string, cv::Point2d> at;
+  for (const VehicleTrace& t : run.vehicles) {
+    if (k < t.x_m.size()) at[t.id] = {t.x_m[k], t.y_m[k]};
+  }
+  for (const BaseStationPosition& bs : run.base_stations) at[bs.id] = {bs.x_m, bs.y_m};
+  return at;
+}
+
+void DrawVehicle(cv::Mat& frame, const View& view, const VehicleTrace& t, std::size_t k, const cv::Scalar& color) {
+  // SUMO's angle: 0 is north, clockwise; the position is the front bumper.
+  const double a = t.angle_deg[k] * CV_PI / 180.0;
+  const cv::Point2d dir(std::sin(a), std::cos(a));
+  const cv::Point2d side(dir.y, -dir.x);
+  const cv::Point2d front(t.x_m[k], t.y_m[k]);
+  const cv::Point2d back = front - dir * kVehicleLengthM;
+  const cv::Point2d corners[4] = {front + side * (kVehicleWidthM / 2), front - side * (kVehicleWidthM / 2),
+                                  back - side * (kVehicleWidthM / 2), back + side * (kVehicleWidthM / 2)};
+  std::vector<cv::Point> polygon;
+  for (const auto& c : corners) {
+    const cv::Point2d s = view.ToScreen(c.x, c.y);
+    polygon.emplace_back(static_cast<int>(std::lround(s.x)), static_cast<int>(std::lround(s.y)));
+  }
+  cv::fillConvexPoly(frame, polygon, color, cv::LINE_AA);
+  cv::polylines(frame, polygon, true, kInk, 1, cv::LINE_AA);
+  const cv::Point2d label = view.ToScreen((front.x + back.x) / 2, (front.y + back.y) / 2);
+  PutText(frame, t.id, {static_cast<int>(label.x) - 10, static_cast<int>(label.y) - 14}, 0.5, kInk, 1);
+}
+
+void DrawHud(cv::Mat& frame, const RunData& run, std::size_t k) {
+  const int rows = static_cast<int>(run.vehicles.size());
+  cv::rectangle(frame, {10, 10}, {330, 70 + 22 * rows}, {255, 255, 255}, cv::FILLED);
+  cv::rectangle(frame, {10, 10}, {330, 70 + 22 * rows}, {120, 120, 120}, 1);
+  PutText(frame, run.scenario + " / " + run.method, {20, 32}, 0.55, kInk, 1);
+  const double t = k < run.vehicles.front().time_s.size() ? run.vehicles.front().time_s[k] : 0.0;
+  PutText(frame, Format("t = %6.1f s", t) + "   k = " + std::to_string(k) + " / " + std::to_string(run.steps), {20, 54},
+          0.5, kInk, 1);
+  PutText(frame, "vehicle  speed    gap    age", {20, 76}, 0.45, {90, 90, 90}, 1);
+  for (int v = 0; v < rows; ++v) {
+    const VehicleTrace& tr = run.vehicles[static_cast<std::size_t>(v)];
+    std::string line = tr.id;
+    line.resize(8, ' ');
+    line += Format("%5.1f", tr.speed_mps[k]);
+    line += std::isnan(tr.gap_m[k]) ? "      -" : Format("%7.1f", tr.gap_m[k]);
+    line += std::isnan(tr.info_age[k]) ? "      -" : Format("%7.0f", tr.info_age[k]);
+    PutText(frame, line, {20, 98 + 22 * v}, 0.45, PaletteColor(static_cast<std::size_t>(v)), 1);
+  }
+}
+
+void DrawStripChart(cv::Mat& frame, const RunData& run, std::size_t k) {
+  const cv::Rect box(kWidth - 430, kHeight - 200, 420, 190);
+  cv::rectangle(frame, box, {255, 255, 255}, cv::FILLED);
+  cv::rectangle(frame, box, {120, 120, 120}, 1);
+  PutText(frame, "gaps [m], last 100 steps", {box.x + 8, box.y + 18}, 0.45, kInk, 1);
+  const cv::Rect plot(box.x + 35, box.y + 28, box.width - 45, box.height - 40);
+  double lo = 1e9, hi = -1e9;
+  for (const VehicleTrace& t : run.vehicles) {
+    for (double g : t.gap_m) {
+      if (!std::isnan(g)) {
+        lo = std::min(lo, g);
+        hi = std::max(hi, g);
+      }
+    }
+  }
+  if (lo > hi) return;
+  if (hi - lo < 1.0) hi = lo + 1.0;
+  PutText(frame, Format("%.0f", hi), {box.x + 4, plot.y + 8}, 0.4, {90, 90, 90}, 1);
+  PutText(frame, Format("%.0f", lo), {box.x + 4, plot.y + plot.height}, 0.4, {90, 90, 90}, 1);
+  cv::rectangle(frame, plot, {200, 200, 200}, 1);
+  const std::size_t window = 100;
+  const std::size_t first = k >= window ? k - window : 0;
+  cv::Mat inside = frame(plot);
+  for (std::size_t v = 0; v < run.vehicles.size(); ++v) {
+    const VehicleTrace& t = run.vehicles[v];
+    if (t.leader) continue;
+    std::vector<cv::Point> line;
+    for (std::size_t i = first; i <= k && i < t.gap_m.size(); ++i) {
+      const double x = static_cast<double>(i - first) / window * plot.width;
+      const double y = plot.height - (t.gap_m[i] - lo) / (hi - lo) * plot.height;
+      line.emplace_back(static_cast<int>(x), static_cast<int>(y));
+    }
+    if (line.size() > 1) cv::polylines(inside, line, false, PaletteColor(v), 2, cv::LINE_AA);
+  }
+}
+
+}  // namespace
+
+void RenderVideo(const RunData& run, const std::filesystem::path& file) {
+  if (run.vehicles.empty()) throw InputError(run.dir.string() + "/steps.csv: no vehicles to draw");
+  std::filesystem::create_directories(file.parent_path());
+  cv::VideoWriter writer(file.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), kVideoFps, {kWidth, kHeight});
+  if (!writer.isOpened()) throw RuntimeFailure("OpenCV cannot write " + file.string() + " (no FFmpeg MP4 encoder?)");
+
+  // The scale fits the longest platoon, with room around it.
+  double extent = 0.0;
+  const std::size_t frames = run.vehicles.front().x_m.size();
+  for (std::size_t k = 0; k < frames; ++k) {
+    const VehicleTrace& a = run.vehicles.front();
+    const VehicleTrace& b = run.vehicles.back();
+    extent = std::max(extent, std::hypot(a.x_m[k] - b.x_m[k], a.y_m[k] - b.y_m[k]));
+  }
+  View view;
+  view.scale = std::clamp((kWidth - 260.0) / (extent + 60.0), 1.5, 12.0);
+  const cv::Scalar lit(0, 140, 255);
+  for (std::size_t k = 0; k < frames; ++k) {
+    double cx = 0.0, cy = 0.0;
+    for (const VehicleTrace& t : run.vehicles) {
+      cx += t.x_m[k];
+      cy += t.y_m[k];
+    }
+    view.centre_x = cx / static_cast<double>(run.vehicles.size());
+    view.centre_y = cy / static_cast<double>(run.vehicles.size());
+    cv::Mat frame(kHeight, kWidth, CV_8UC3, kGrass);
+    // The road: every vehicle's path over the run, a lane wide.
+    const int road_px = std::max(3, static_cast<int>(kLaneWidthM * view.scale));
+    for (const VehicleTrace& t : run.vehicles) {
+      std::vector<cv::Point> path;
+      for (std::size_t i = 0; i < t.x_m.size(); i += 2) {
+        const cv::Point2d s = view.ToScreen(t.x_m[i], t.y_m[i]);
+        if (s.x > -kWidth && s.x < 2 * kWidth && s.y > -kHeight && s.y < 2 * kHeight) {
+          path.emplace_back(static_cast<int>(s.x), static_cast<int>(s.y));
+        } else if (!path.empty()) {
+          cv::polylines(frame, path, false, kRoad, road_px, cv::LINE_AA);
+          path.clear();
+        }
+      }
+      if (path.size() > 1) cv::polylines(frame, path, false, kRoad, road_px, cv::LINE_AA);
+    }
+    const auto nodes = NodePositions(run, k);
+    // Base stations: on screen, or an arrow at the edge pointing to them.
+    for (const BaseStationPosition& bs : run.base_stations) {
+      const cv::Point2d s = view.ToScreen(bs.x_m, bs.y_m);
+      const bool visible = s.x >= 20 && s.x <= kWidth - 20 && s.y >= 20 && s.y <= kHeight - 20;
+      const cv::Point p(static_cast<int>(std::clamp(s.x, 30.0, kWidth - 30.0)), static_cast<int>(std::clamp(s.y, 30.0, kHeight - 30.0)));
+      const std::vector<cv::Point> mast = {{p.x, p.y - 16}, {p.x - 11, p.y + 10}, {p.x + 11, p.y + 10}};
+      cv::fillConvexPoly(frame, mast, visible ? cv::Scalar(80, 80, 80) : cv::Scalar(160, 160, 160), cv::LINE_AA);
+      const double km = std::hypot(bs.x_m - view.centre_x, bs.y_m - view.centre_y) / 1000.0;
+      PutText(frame, bs.id + (visible ? "" : Format(" (%.1f km)", km)), {p.x + 14, p.y + 4}, 0.5, kInk, 1);
+    }
+    // Packets in flight: a hop lights its link while it is active.
+    for (const HopRow& hop : run.hops) {
+      const int step = static_cast<int>(k);
+      if (step < hop.start_step || step >= hop.start_step + hop.attempts) continue;
+      const auto arrow = hop.link.find("->");
+      const auto from = nodes.find(hop.link.substr(0, arrow));
+      const auto to = nodes.find(hop.link.substr(arrow + 2));
+      if (from == nodes.end() || to == nodes.end()) continue;
+      const cv::Point2d a = view.ToScreen(from->second.x, from->second.y);
+      const cv::Point2d b = view.ToScreen(to->second.x, to->second.y);
+      cv::line(frame, a, b, lit, 2, cv::LINE_AA);
+      const bool success = hop.success_step && *hop.success_step == step;
+      const bool failed_now = !success;
+      const cv::Point2d mid = (a + b) * 0.5;
+      if (success) cv::circle(frame, b, 9, {60, 170, 60}, 3, cv::LINE_AA);
+      if (failed_now) {
+        cv::line(frame, mid + cv::Point2d(-7, -7), mid + cv::Point2d(7, 7), {40, 40, 220}, 3, cv::LINE_AA);
+        cv::line(frame, mid + cv::Point2d(-7, 7), mid + cv::Point2d(7, -7), {40, 40, 220}, 3, cv::LINE_AA);
+      }
+    }
+    for (std::size_t v = 0; v < run.vehicles.size(); ++v) DrawVehicle(frame, view, run.vehicles[v], k, PaletteColor(v));
+    DrawHud(frame, run, k);
+    DrawStripChart(frame, run, k);
+    PutText(frame, "packets: orange link = hop active, green ring = delivered, red x = failed attempt",
+            {10, kHeight - 14}, 0.45, kInk, 1);
+    const int bar = static_cast<int>(10.0 * view.scale);
+    cv::line(frame, {10, kHeight - 40}, {10 + bar, kHeight - 40}, kInk, 3);
+    PutText(frame, "10 m", {18 + bar, kHeight - 35}, 0.45, kInk, 1);
+    writer.write(frame);
+  }
+  writer.release();
+}
+
+}  // namespace tandem::render
