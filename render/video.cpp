@@ -68,8 +68,8 @@ void DrawVehicle(cv::Mat& frame, const View& view, const VehicleTrace& t, std::s
 
 void DrawHud(cv::Mat& frame, const RunData& run, std::size_t k) {
   const int rows = static_cast<int>(run.vehicles.size());
-  cv::rectangle(frame, {10, 10}, {330, 70 + 22 * rows}, {255, 255, 255}, cv::FILLED);
-  cv::rectangle(frame, {10, 10}, {330, 70 + 22 * rows}, {120, 120, 120}, 1);
+  cv::rectangle(frame, {10, 10}, {330, 84 + 22 * rows}, {255, 255, 255}, cv::FILLED);
+  cv::rectangle(frame, {10, 10}, {330, 84 + 22 * rows}, {120, 120, 120}, 1);
   PutText(frame, run.scenario + " / " + run.method, {20, 32}, 0.55, kInk, 1);
   const double t = k < run.vehicles.front().time_s.size() ? run.vehicles.front().time_s[k] : 0.0;
   PutText(frame, Format("t = %6.1f s", t) + "   k = " + std::to_string(k) + " / " + std::to_string(run.steps), {20, 54},
@@ -166,35 +166,45 @@ void RenderVideo(const RunData& run, const std::filesystem::path& file) {
       if (path.size() > 1) cv::polylines(frame, path, false, kRoad, road_px, cv::LINE_AA);
     }
     const auto nodes = NodePositions(run, k);
-    // Base stations: on screen, or an arrow at the edge pointing to them.
+    // Base stations on screen, or at the edge towards them when off it;
+    // links end where the station is drawn.
+    std::map<std::string, cv::Point2d> drawn;
+    for (const auto& [id, p] : nodes) drawn[id] = view.ToScreen(p.x, p.y);
     for (const BaseStationPosition& bs : run.base_stations) {
-      const cv::Point2d s = view.ToScreen(bs.x_m, bs.y_m);
-      const bool visible = s.x >= 20 && s.x <= kWidth - 20 && s.y >= 20 && s.y <= kHeight - 20;
-      const cv::Point p(static_cast<int>(std::clamp(s.x, 30.0, kWidth - 30.0)), static_cast<int>(std::clamp(s.y, 30.0, kHeight - 30.0)));
-      const std::vector<cv::Point> mast = {{p.x, p.y - 16}, {p.x - 11, p.y + 10}, {p.x + 11, p.y + 10}};
-      cv::fillConvexPoly(frame, mast, visible ? cv::Scalar(80, 80, 80) : cv::Scalar(160, 160, 160), cv::LINE_AA);
-      const double km = std::hypot(bs.x_m - view.centre_x, bs.y_m - view.centre_y) / 1000.0;
-      PutText(frame, bs.id + (visible ? "" : Format(" (%.1f km)", km)), {p.x + 14, p.y + 4}, 0.5, kInk, 1);
+      const cv::Point2d s = drawn[bs.id];
+      drawn[bs.id] = {std::clamp(s.x, 30.0, kWidth - 30.0), std::clamp(s.y, 30.0, kHeight - 30.0)};
     }
     // Packets in flight: a hop lights its link while it is active.
     for (const HopRow& hop : run.hops) {
       const int step = static_cast<int>(k);
       if (step < hop.start_step || step >= hop.start_step + hop.attempts) continue;
       const auto arrow = hop.link.find("->");
-      const auto from = nodes.find(hop.link.substr(0, arrow));
-      const auto to = nodes.find(hop.link.substr(arrow + 2));
-      if (from == nodes.end() || to == nodes.end()) continue;
-      const cv::Point2d a = view.ToScreen(from->second.x, from->second.y);
-      const cv::Point2d b = view.ToScreen(to->second.x, to->second.y);
+      const auto from = drawn.find(hop.link.substr(0, arrow));
+      const auto to = drawn.find(hop.link.substr(arrow + 2));
+      if (from == drawn.end() || to == drawn.end()) continue;
+      const cv::Point2d a = from->second;
+      const cv::Point2d b = to->second;
       cv::line(frame, a, b, lit, 2, cv::LINE_AA);
+      // An active step without the success is a failed attempt.
       const bool success = hop.success_step && *hop.success_step == step;
-      const bool failed_now = !success;
       const cv::Point2d mid = (a + b) * 0.5;
-      if (success) cv::circle(frame, b, 9, {60, 170, 60}, 3, cv::LINE_AA);
-      if (failed_now) {
+      if (success) {
+        cv::circle(frame, b, 9, {60, 170, 60}, 3, cv::LINE_AA);
+      } else {
         cv::line(frame, mid + cv::Point2d(-7, -7), mid + cv::Point2d(7, 7), {40, 40, 220}, 3, cv::LINE_AA);
         cv::line(frame, mid + cv::Point2d(-7, 7), mid + cv::Point2d(7, -7), {40, 40, 220}, 3, cv::LINE_AA);
       }
+    }
+    for (const BaseStationPosition& bs : run.base_stations) {
+      const cv::Point2d s = view.ToScreen(bs.x_m, bs.y_m);
+      const bool visible = s.x >= 20 && s.x <= kWidth - 20 && s.y >= 20 && s.y <= kHeight - 20;
+      const cv::Point p(static_cast<int>(drawn[bs.id].x), static_cast<int>(drawn[bs.id].y));
+      const std::vector<cv::Point> mast = {{p.x, p.y - 16}, {p.x - 11, p.y + 10}, {p.x + 11, p.y + 10}};
+      cv::fillConvexPoly(frame, mast, visible ? cv::Scalar(80, 80, 80) : cv::Scalar(160, 160, 160), cv::LINE_AA);
+      const double km = std::hypot(bs.x_m - view.centre_x, bs.y_m - view.centre_y) / 1000.0;
+      const std::string label = bs.id + (visible ? "" : Format(" (%.1f km away)", km));
+      cv::rectangle(frame, {p.x + 13, p.y - 10}, {p.x + 17 + 9 * static_cast<int>(label.size()), p.y + 9}, kGrass, cv::FILLED);
+      PutText(frame, label, {p.x + 14, p.y + 4}, 0.5, kInk, 1);
     }
     for (std::size_t v = 0; v < run.vehicles.size(); ++v) DrawVehicle(frame, view, run.vehicles[v], k, PaletteColor(v));
     DrawHud(frame, run, k);

@@ -38,3 +38,10 @@ target_compile_definitions(tandem_integration_tests PRIVATE
   SUMO_BINARY="${SUMO_BINARY}")
 add_dependencies(tandem_integration_tests tandem)
 gtest_discover_tests(tandem_integration_tests PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+
+# Rendering a committed fixture run folder (no SUMO).
+add_executable(tandem_render_tests render/render_test.cpp)
+target_link_libraries(tandem_render_tests PRIVATE tandem_render tandem_warnings GTest::gtest_main)
+target_include_directories(tandem_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(tandem_render_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(tandem_render_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
