@@ -353,11 +353,12 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
         steps_csv.Write(record);
       }
 
+      // Step k's rows are whole: it counts as done even if SUMO fails below.
+      summary.steps_done = k + 1;
       session.Step();
       if (scenario.sumo.loop) {
         for (const Member& m : members) session.ExtendLoopRoute(m.spec->id, scenario.sumo.route_edges);
       }
-      summary.steps_done = k + 1;
       progress.Update(k + 1);
     }
     RecordCollisions(session, scenario.steps, touching, summary.collisions);
