@@ -194,11 +194,11 @@ void PlotTable(const std::vector<RunData>& runs, const std::map<std::string, std
     rows.push_back(row);
   }
   const int columns = static_cast<int>(header.size());
-  const int width = std::min(1400, 220 + 180 * (columns - 1));
+  const int width = std::min(1500, 300 + 180 * (columns - 1));
   const int left = (canvas.cols - width) / 2;
   const int row_height = 56;
   const int top = 130;
-  auto cell_x = [&](int c) { return c == 0 ? left + 20 : left + 220 + 180 * (c - 1) + 150; };
+  auto cell_x = [&](int c) { return c == 0 ? left + 20 : left + 300 + 180 * (c - 1) + 150; };
   for (int c = 0; c < columns; ++c) {
     int baseline = 0;
     const cv::Size size = cv::getTextSize(header[static_cast<std::size_t>(c)], cv::FONT_HERSHEY_SIMPLEX, 0.8, 2, &baseline);
