@@ -6,6 +6,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <unistd.h>
+
 #include <fstream>
 #include <sstream>
 
@@ -27,7 +29,8 @@ std::filesystem::path FixtureCopy(const std::string& name) {
 class RenderedFixture : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = FixtureCopy("render_fixture");
+    // ctest runs each test in its own process, in parallel: one folder each.
+    dir_ = FixtureCopy("render_fixture_" + std::to_string(::getpid()));
     result_ = RenderFolder(dir_);
   }
   static std::filesystem::path dir_;

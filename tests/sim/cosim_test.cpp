@@ -46,7 +46,7 @@ class EveryScenario : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryScenario, HasNoCollisionUnderPredicted) {
   const Scenario scenario = Load(GetParam());
-  const RunSummary summary = RunScenario(scenario, Options(testing::FreshDir("cosim_" + scenario.name), Method::kPredicted));
+  const RunSummary summary = RunScenario(scenario, Options(testing::FreshDir("cosim_every_" + scenario.name), Method::kPredicted));
   EXPECT_TRUE(summary.completed);
   EXPECT_TRUE(summary.collisions.empty()) << summary.collisions.size() << " collisions";
 }
