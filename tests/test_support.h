@@ -2,6 +2,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,16 @@
 namespace tandem::testing {
 
 inline std::filesystem::path SourceDir() { return TANDEM_SOURCE_DIR; }
+
+// The file names of every scenario in scenarios/, sorted.
+inline std::vector<std::string> ShippedScenarioFiles() {
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(SourceDir() / "scenarios")) {
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path().filename().string());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
 
 // A fresh, empty folder for one test's outputs.
 inline std::filesystem::path FreshDir(const std::string& name) {

@@ -6,6 +6,7 @@
 #include "core/errors.h"
 #include "core/number_format.h"
 #include "core/stats.h"
+#include "sim/run_outputs.h"
 
 namespace tandem::sim {
 
@@ -60,12 +61,8 @@ std::vector<MethodResult> RunComparison(const Scenario& scenario, const CompareO
       run.show_progress = options.show_progress;
       r = RunModelPlant(scenario, *dmpc, run);
     }
-    nlohmann::ordered_json vehicles = nlohmann::ordered_json::array();
-    for (const VehicleMetrics& v : r.vehicles) {
-      vehicles.push_back({{"id", v.id}, {"cost", v.cost}, {"state_cost", v.state_cost}, {"input_cost", v.input_cost}});
-    }
     methods[r.method] = {{"total_cost", r.total_cost},
-                         {"vehicles", vehicles},
+                         {"vehicles", CostsJson(r.vehicles)},
                          {"collisions", r.collisions},
                          {"bound_violations", r.bound_violations},
                          {"max_violation", r.max_violation},

@@ -153,10 +153,7 @@ MethodResult RunModelPlant(const Scenario& scenario, DmpcMethod method, const Mo
   for (const VehicleMetrics& v : result.vehicles) result.total_cost += v.cost;
   WritePacketsCsv(options.out_dir / "packets.csv", network);
   WriteHopsCsv(options.out_dir / "hops.csv", network);
-  nlohmann::ordered_json vehicles_json = nlohmann::ordered_json::array();
-  for (const VehicleMetrics& v : result.vehicles) {
-    vehicles_json.push_back({{"id", v.id}, {"cost", v.cost}, {"state_cost", v.state_cost}, {"input_cost", v.input_cost}});
-  }
+  const nlohmann::ordered_json vehicles_json = CostsJson(result.vehicles);
   nlohmann::ordered_json summary = {
       {"scenario", scenario.name},     {"method", result.method},
       {"plant", "model"},              {"seed", scenario.seed},

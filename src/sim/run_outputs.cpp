@@ -52,6 +52,14 @@ void TimingCsv::Write(int k, const std::string& vehicle, double stage1_ms, doubl
   writer_.Write(row);
 }
 
+nlohmann::ordered_json CostsJson(const std::vector<VehicleMetrics>& vehicles) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const VehicleMetrics& v : vehicles) {
+    list.push_back({{"id", v.id}, {"cost", v.cost}, {"state_cost", v.state_cost}, {"input_cost", v.input_cost}});
+  }
+  return list;
+}
+
 void WriteSummaryJson(const std::filesystem::path& path, const RunSummary& s) {
   nlohmann::ordered_json vehicles = nlohmann::ordered_json::array();
   for (const VehicleMetrics& v : s.vehicles) {

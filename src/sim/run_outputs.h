@@ -5,6 +5,8 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "core/csv_writer.h"
 #include "sim/run.h"
 
@@ -59,6 +61,10 @@ class TimingCsv {
  private:
   CsvWriter writer_;
 };
+
+// [{id, cost, state_cost, input_cost}] in platoon order, as comparison.json
+// and the model plant's summary.json list them.
+nlohmann::ordered_json CostsJson(const std::vector<VehicleMetrics>& vehicles);
 
 void WriteSummaryJson(const std::filesystem::path& path, const RunSummary& summary);
 

@@ -51,16 +51,8 @@ TEST_P(EveryScenario, HasNoCollisionUnderPredicted) {
   EXPECT_TRUE(summary.collisions.empty()) << summary.collisions.size() << " collisions";
 }
 
-std::vector<std::string> ScenarioFiles() {
-  std::vector<std::string> files;
-  for (const auto& entry : std::filesystem::directory_iterator(testing::SourceDir() / "scenarios")) {
-    if (entry.path().extension() == ".yaml") files.push_back(entry.path().filename().string());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, EveryScenario, ::testing::ValuesIn(ScenarioFiles()),
+INSTANTIATE_TEST_SUITE_P(Scenarios, EveryScenario, ::testing::ValuesIn(testing::ShippedScenarioFiles()),
                          [](const ::testing::TestParamInfo<std::string>& param_info) {
                            return param_info.param.substr(0, param_info.param.find('.'));
                          });
