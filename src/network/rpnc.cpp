@@ -10,9 +10,13 @@
 namespace tandem::network {
 namespace {
 
+bool IsBaseStation(const Topology& topology, int node);
+
+}  // namespace
+
 // A packet as one MILP solve sees it: a real packet, or one that a periodic
 // flow will send within the horizon (method.md 1.5, known future traffic).
-struct PlanPacket {
+struct RpncNetwork::PlanPacket {
   int record{-1};  // index into packets_, or -1 for a future packet
   int flow{};
   int sent_step{};
@@ -22,7 +26,7 @@ struct PlanPacket {
   std::optional<int> promise;            // relative step it must arrive by (consistency)
 };
 
-struct HopVariable {
+struct RpncNetwork::HopVariable {
   int plan_packet{};
   int link{};
   int start{};
@@ -30,6 +34,14 @@ struct HopVariable {
   int column{};
   bool into_destination{false};
 };
+
+struct RpncNetwork::ScheduleMilp {
+  MilpProblem problem;
+  std::vector<HopVariable> hops;
+  std::vector<std::pair<int, int>> slacks;  // (plan packet, slack column)
+};
+
+namespace {
 
 bool IsBaseStation(const Topology& topology, int node) {
   return topology.nodes()[static_cast<std::size_t>(node)].kind == NodeKind::kBaseStation;
@@ -159,11 +171,10 @@ std::vector<std::vector<int>> RpncNetwork::RepetitionTable(const std::vector<Nod
   return table;
 }
 
-void RpncNetwork::Schedule(int k, const std::vector<std::vector<int>>& reps) {
+std::vector<std::vector<int>> RpncNetwork::Occupancy(int k) const {
   const int horizon = config_.horizon_steps;
   const auto& links = topology_.links();
   const auto& groups = topology_.groups();
-
   // Reservations of hops already under way stay fixed (processability).
   std::vector<std::vector<int>> occupied(groups.size(), std::vector<int>(static_cast<std::size_t>(horizon), 0));
   for (const InFlight& hop : in_flight_) {
@@ -173,6 +184,12 @@ void RpncNetwork::Schedule(int k, const std::vector<std::vector<int>>& reps) {
     }
   }
 
+  return occupied;
+}
+
+std::vector<RpncNetwork::PlanPacket> RpncNetwork::CollectPlan(int k) const {
+  const int horizon = config_.horizon_steps;
+  const auto& links = topology_.links();
   // The packets of this solve.
   std::vector<PlanPacket> plan;
   for (int id : active_) {
@@ -217,9 +234,20 @@ void RpncNetwork::Schedule(int k, const std::vector<std::vector<int>>& reps) {
     }
   }
 
+  return plan;
+}
+
+RpncNetwork::ScheduleMilp RpncNetwork::BuildMilp(int k, const std::vector<std::vector<int>>& reps,
+                                                  const std::vector<PlanPacket>& plan,
+                                                  const std::vector<std::vector<int>>& occupied) const {
+  const int horizon = config_.horizon_steps;
+  const auto& links = topology_.links();
+  const auto& groups = topology_.groups();
+  ScheduleMilp milp;
+  MilpProblem& problem = milp.problem;
+  std::vector<HopVariable>& hops = milp.hops;
+  std::vector<std::pair<int, int>>& slacks = milp.slacks;
   // Variables: y = 1 if the packet starts a hop over the link at step t.
-  MilpProblem problem;
-  std::vector<HopVariable> hops;
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const PlanPacket& p = plan[i];
     if (p.fixed_arrival) continue;
@@ -311,7 +339,6 @@ void RpncNetwork::Schedule(int k, const std::vector<std::vector<int>>& reps) {
   // Consistency: information at least as new as each promised packet must
   // reach its destination by the promised step; a penalised slack keeps the
   // problem solvable when a worsened channel makes that impossible.
-  std::vector<std::pair<int, int>> slacks;  // (plan packet, slack column)
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const PlanPacket& p = plan[i];
     if (!p.promise || *p.promise < 1) continue;
@@ -344,6 +371,15 @@ void RpncNetwork::Schedule(int k, const std::vector<std::vector<int>>& reps) {
     slacks.push_back({static_cast<int>(i), slack});
   }
 
+  return milp;
+}
+
+void RpncNetwork::Schedule(int k, const std::vector<std::vector<int>>& reps) {
+  const std::vector<PlanPacket> plan = CollectPlan(k);
+  const ScheduleMilp milp = BuildMilp(k, reps, plan, Occupancy(k));
+  const MilpProblem& problem = milp.problem;
+  const std::vector<HopVariable>& hops = milp.hops;
+  const std::vector<std::pair<int, int>>& slacks = milp.slacks;
   RpncStepStats stats;
   stats.binaries = static_cast<int>(hops.size());
   stats.rows = problem.rows();
@@ -414,6 +450,11 @@ void RpncNetwork::Schedule(int k, const std::vector<std::vector<int>>& reps) {
     in_flight_.push_back({p.record, static_cast<int>(hops_.size()) - 1, h->link, k, h->reps, 0, false});
   }
 
+  Publish(k);
+}
+
+void RpncNetwork::Publish(int k) {
+  const int horizon = config_.horizon_steps;
   // Publish (method.md 1.6).
   for (std::size_t f = 0; f < config_.flows.size(); ++f) {
     const FlowConfig& flow = config_.flows[f];

@@ -160,9 +160,20 @@ class RpncNetwork {
     bool promise_active{true};  // false once the channel broke the promise
   };
 
+  struct PlanPacket;
+  struct HopVariable;
+  struct ScheduleMilp;
+
   void CreatePackets(int k);
   std::vector<std::vector<int>> RepetitionTable(const std::vector<NodePosition>& positions) const;
+  // One solve: the packets it plans, the groups already reserved, the MILP,
+  // then promises and hops from its solution, then the predictions.
   void Schedule(int k, const std::vector<std::vector<int>>& repetitions);
+  std::vector<PlanPacket> CollectPlan(int k) const;
+  std::vector<std::vector<int>> Occupancy(int k) const;
+  ScheduleMilp BuildMilp(int k, const std::vector<std::vector<int>>& repetitions, const std::vector<PlanPacket>& plan,
+                         const std::vector<std::vector<int>>& occupied) const;
+  void Publish(int k);
   void Transmit(int k, const std::vector<NodePosition>& positions);
   void DropObsolete();
   void CheckCapacity(int k);
