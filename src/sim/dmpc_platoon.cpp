@@ -45,9 +45,7 @@ DmpcPlatoon::DmpcPlatoon(const Scenario& scenario, DmpcMethod method, std::vecto
   params_.desired_gap_m = c.desired_gap_m;
   params_.leader_box_mps2 = c.leader_box_mps2;
 
-  const DoubleIntegrator model(scenario.step_length_s);
   const auto h = static_cast<std::size_t>(c.horizon_steps);
-  std::vector<std::string> ids;
   for (const Platoon& platoon : scenario.platoons) {
     for (std::size_t i = 0; i < platoon.vehicles.size(); ++i) {
       const VehicleSpec& v = platoon.vehicles[i];
@@ -56,21 +54,7 @@ DmpcPlatoon::DmpcPlatoon(const Scenario& scenario, DmpcMethod method, std::vecto
       m.length_m = v.length_m;
       m.predecessor = i == 0 ? -1 : static_cast<int>(members_.size()) - 1;
       m.has_follower = i + 1 < platoon.vehicles.size();
-      if (i == 0) {
-        m.reference_inputs.assign(static_cast<std::size_t>(scenario.steps), 0.0);
-        for (const ReferenceProfile& profile : scenario.references) {
-          if (profile.vehicle == v.id) {
-            m.profile = &profile;
-            m.reference_inputs = ReferenceInputs(profile, scenario.steps, scenario.step_length_s);
-          }
-        }
-        VehicleState x{v.initial_position_m, v.initial_speed_mps};
-        for (double u : m.reference_inputs) {
-          m.reference_states.push_back({x.position_m, x.speed_mps});
-          x = model.Step(x, u);
-        }
-        m.reference_states.push_back({x.position_m, x.speed_mps});
-      }
+      if (i == 0) m.reference = ReferenceOf(scenario, v);
       members_.push_back(m);
       // The common initial knowledge, as a message sent at -1: cruising, no
       // input planned and none allowed (every box 0) until it expires.
@@ -132,10 +116,11 @@ std::vector<VehicleControl> DmpcPlatoon::Step(int k, const std::vector<PlantStat
       in.position_m = states[i].position_m;
       in.speed_mps = states[i].speed_mps;
       const auto kk = static_cast<std::size_t>(k);
-      in.reference_position_m = m.reference_states[kk].position_m;
-      in.reference_speed_mps = m.reference_states[kk].speed_mps;
+      in.reference_position_m = m.reference.states[kk].position_m;
+      in.reference_speed_mps = m.reference.states[kk].speed_mps;
       for (int l = 0; l < h; ++l) {
-        in.reference_inputs.push_back(m.profile ? KnownReferenceInput(*m.profile, m.reference_inputs, k, l) : 0.0);
+        in.reference_inputs.push_back(
+            m.reference.profile ? KnownReferenceInput(*m.reference.profile, m.reference.inputs, k, l) : 0.0);
       }
       in.own_previous = own_previous;
       in.has_follower = m.has_follower;

@@ -9,6 +9,7 @@
 #include "control/qp/qp_solver.h"
 #include "network/rpnc.h"
 #include "scenario/scenario.h"
+#include "sim/reference_signal.h"
 
 namespace tandem::sim {
 
@@ -56,9 +57,7 @@ class DmpcPlatoon {
     double length_m{5.0};
     int flow_in{-1};   // flow predecessor -> this vehicle
     int flow_out{-1};  // flow this vehicle -> its follower
-    std::vector<double> reference_inputs;
-    std::vector<PlantState> reference_states;
-    const ReferenceProfile* profile{nullptr};
+    LeaderReference reference;  // leaders only
     std::optional<int> predicted_age_now;  // d_{k|k-1}: what it counted on for this step
   };
   const control::Message& MessageOf(int vehicle, int sent_step) const;

@@ -55,21 +55,9 @@ MethodResult RunModelPlant(const Scenario& scenario, DmpcMethod method, const Mo
   const auto& box = scenario.control.relative_state_bounds;
   ProgressBar progress(scenario.name + " " + result.method, scenario.steps, options.show_progress);
   // The leader's reference trajectory, for its deviation.
-  std::vector<std::vector<double>> reference_inputs(vehicles.size());
-  std::vector<std::vector<VehicleState>> reference_states(vehicles.size());
+  std::vector<LeaderReference> references(vehicles.size());
   for (std::size_t i = 0; i < vehicles.size(); ++i) {
-    if (vehicles[i].predecessor >= 0) continue;
-    reference_inputs[i].assign(static_cast<std::size_t>(scenario.steps), 0.0);
-    for (const ReferenceProfile& profile : scenario.references) {
-      if (profile.vehicle == vehicles[i].spec->id) {
-        reference_inputs[i] = ReferenceInputs(profile, scenario.steps, scenario.step_length_s);
-      }
-    }
-    VehicleState x{states[i].position_m, states[i].speed_mps};
-    for (double u : reference_inputs[i]) {
-      reference_states[i].push_back(x);
-      x = model.Step(x, u);
-    }
+    if (vehicles[i].predecessor < 0) references[i] = ReferenceOf(scenario, *vehicles[i].spec);
   }
 
   const std::size_t flows = setup.config.flows.size();
@@ -113,12 +101,12 @@ MethodResult RunModelPlant(const Scenario& scenario, DmpcMethod method, const Mo
       deviation.accel_mps2 = u;
       if (vehicles[i].predecessor < 0) {
         const auto kk = static_cast<std::size_t>(k);
-        deviation.position_error_m = states[i].position_m - reference_states[i][kk].position_m;
-        deviation.speed_error_mps = states[i].speed_mps - reference_states[i][kk].speed_mps;
-        deviation.input_error_mps2 = u - reference_inputs[i][kk];
+        deviation.position_error_m = states[i].position_m - references[i].states[kk].position_m;
+        deviation.speed_error_mps = states[i].speed_mps - references[i].states[kk].speed_mps;
+        deviation.input_error_mps2 = u - references[i].inputs[kk];
         deviation.gap_m = kNan;
         record.gap_m = kNan;
-        record.reference_accel_mps2 = reference_inputs[i][kk];
+        record.reference_accel_mps2 = references[i].inputs[kk];
       } else {
         const auto pred = static_cast<std::size_t>(vehicles[i].predecessor);
         const double gap = states[pred].position_m - vehicles[pred].spec->length_m - states[i].position_m;

@@ -38,4 +38,23 @@ double KnownReferenceInput(const ReferenceProfile& profile, const std::vector<do
   return known;
 }
 
+LeaderReference ReferenceOf(const Scenario& scenario, const VehicleSpec& leader) {
+  LeaderReference reference;
+  reference.inputs.assign(static_cast<std::size_t>(scenario.steps), 0.0);
+  for (const ReferenceProfile& profile : scenario.references) {
+    if (profile.vehicle == leader.id) {
+      reference.profile = &profile;
+      reference.inputs = ReferenceInputs(profile, scenario.steps, scenario.step_length_s);
+    }
+  }
+  const DoubleIntegrator model(scenario.step_length_s);
+  VehicleState x{leader.initial_position_m, leader.initial_speed_mps};
+  for (double u : reference.inputs) {
+    reference.states.push_back(x);
+    x = model.Step(x, u);
+  }
+  reference.states.push_back(x);
+  return reference;
+}
+
 }  // namespace tandem::sim

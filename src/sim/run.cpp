@@ -30,13 +30,11 @@ struct Member {
   const Platoon* platoon{};
   int predecessor{-1};  // index into the member list; -1 for a leader
   int leader{-1};       // the platoon's leader
-  std::vector<double> reference_inputs;  // leaders only: u_ref[k]
-  std::vector<VehicleState> reference_states;  // leaders only: the trajectory u_ref generates
+  LeaderReference reference;  // leaders only
 };
 
 std::vector<Member> Flatten(const Scenario& scenario) {
   std::vector<Member> members;
-  const DoubleIntegrator model(scenario.step_length_s);
   for (const Platoon& platoon : scenario.platoons) {
     const int leader = static_cast<int>(members.size());
     for (std::size_t i = 0; i < platoon.vehicles.size(); ++i) {
@@ -45,19 +43,7 @@ std::vector<Member> Flatten(const Scenario& scenario) {
       m.platoon = &platoon;
       m.leader = leader;
       m.predecessor = i == 0 ? -1 : static_cast<int>(members.size()) - 1;
-      if (i == 0) {
-        m.reference_inputs.assign(static_cast<std::size_t>(scenario.steps), 0.0);
-        for (const ReferenceProfile& profile : scenario.references) {
-          if (profile.vehicle == m.spec->id) {
-            m.reference_inputs = ReferenceInputs(profile, scenario.steps, scenario.step_length_s);
-          }
-        }
-        VehicleState x{m.spec->initial_position_m, m.spec->initial_speed_mps};
-        for (double u : m.reference_inputs) {
-          m.reference_states.push_back(x);
-          x = model.Step(x, u);
-        }
-      }
+      if (i == 0) m.reference = ReferenceOf(scenario, *m.spec);
       members.push_back(std::move(m));
     }
   }
@@ -81,7 +67,7 @@ std::vector<double> CaccInputs(const Scenario& scenario, const std::vector<Membe
     const Member& m = members[i];
     double u = 0.0;
     if (m.predecessor < 0) {
-      u = m.reference_inputs[static_cast<std::size_t>(k)];
+      u = m.reference.inputs[static_cast<std::size_t>(k)];
     } else {
       const auto pred = static_cast<std::size_t>(m.predecessor);
       const auto lead = static_cast<std::size_t>(m.leader);
@@ -325,13 +311,13 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
         deviation.accel_mps2 = inputs[i];
         if (m.predecessor < 0) {
           const auto kk = static_cast<std::size_t>(k);
-          const VehicleState& ref = m.reference_states[kk];
+          const VehicleState& ref = m.reference.states[kk];
           deviation.position_error_m = observed[i].position_m - ref.position_m;
           deviation.speed_error_mps = observed[i].reading.speed_mps - ref.speed_mps;
-          deviation.input_error_mps2 = inputs[i] - m.reference_inputs[kk];
+          deviation.input_error_mps2 = inputs[i] - m.reference.inputs[kk];
           deviation.gap_m = kNan;
           record.gap_m = kNan;
-          record.reference_accel_mps2 = m.reference_inputs[kk];
+          record.reference_accel_mps2 = m.reference.inputs[kk];
         } else {
           const auto pred = static_cast<std::size_t>(m.predecessor);
           const double gap_m = observed[pred].position_m - members[pred].spec->length_m - observed[i].position_m;
