@@ -225,6 +225,7 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   sumo_options.log_file = options.out_dir / "sumo.log";
   sumo_options.traci_port = options.traci_port;
   sumo_options.traci_host = options.traci_host;
+  sumo_options.quiet = !options.show_progress;
 
   auto finish = [&] {
     summary.vehicles = metrics.Finish();

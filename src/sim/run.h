@@ -25,7 +25,7 @@ struct RunOptions {
   std::filesystem::path out_dir;
   std::optional<int> traci_port;
   std::string traci_host{"localhost"};
-  bool show_progress{true};
+  bool show_progress{true};  // false (--quiet) also keeps SUMO's warnings off the console
   std::string qp_backend{"clp"};
 };
 

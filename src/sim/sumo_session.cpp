@@ -53,8 +53,11 @@ std::vector<std::string> SumoArguments(const SumoOptions& options) {
   }
   if (options.log_file) {
     args.insert(args.end(), {"--message-log", options.log_file->string(), "--error-log",
-                             options.log_file->string(), "--no-warnings", "false"});
+                             options.log_file->string()});
   }
+  // SUMO prints warnings (collisions among them) on the console as well as
+  // in its log; a quiet run counts them in summary.json instead.
+  args.insert(args.end(), {"--no-warnings", options.quiet ? "true" : "false"});
   return args;
 }
 

@@ -15,6 +15,7 @@ struct SumoOptions {
   std::optional<std::filesystem::path> fcd_output;  // SUMO's own FCD output
   std::optional<std::filesystem::path> log_file;    // SUMO's messages, warnings and errors
   std::optional<int> traci_port;                    // connect with libtraci instead of libsumo
+  bool quiet{false};                                // no SUMO warnings on the console (collisions are counted anyway)
   std::string traci_host{"localhost"};
 };
 
