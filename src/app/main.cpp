@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
   RunFlags compare_flags;
   std::string compare_plant = "sumo";
   std::string compare_backend = "clp";
-  CLI::App* compare = app.add_subcommand("compare", "Run every DMPC method on the same seed and print the table");
+  CLI::App* compare = app.add_subcommand("compare", "Run every method on the same seed (SUMO or the model plant) and print the table");
   AddRunFlags(*compare, compare_flags);
   compare->add_option("--plant", compare_plant, "Plant: sumo, or model (the exact vehicle model)")
       ->check(CLI::IsMember({"sumo", "model"}))
