@@ -66,6 +66,13 @@ TEST(Cli, RunWritesEveryOutput) {
   }
 }
 
+TEST(Cli, RenderOfAFolderWithoutARunIsAnInputError) {
+  const auto dir = testing::FreshDir("cli_render_empty");
+  const auto result = testing::RunCommand(kTandem + " render " + dir.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("summary.json"), std::string::npos) << result.output;
+}
+
 TEST(Cli, SumoArgsPrintsACommandForATraciServer) {
   const auto result = testing::RunCommand(kTandem + " sumo-args " + Scenario("quickstart.yaml") + " --port 9999");
   EXPECT_EQ(result.exit_code, 0) << result.output;
