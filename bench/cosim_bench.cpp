@@ -9,7 +9,7 @@
 
 namespace {
 
-void BM_CosimRun(benchmark::State& state, const char* scenario_name, tandem::sim::Method method) {
+void BM_CosimRun(benchmark::State& state, const char* scenario_name, tandem::control::Method method) {
   const tandem::Scenario scenario =
       tandem::LoadScenario(std::filesystem::path(TANDEM_SOURCE_DIR) / "scenarios" / scenario_name);
   tandem::sim::RunOptions options;
@@ -31,8 +31,8 @@ void BM_CosimRun(benchmark::State& state, const char* scenario_name, tandem::sim
   state.counters["real_time_factor"] = simulated_s / wall_s;
 }
 
-BENCHMARK_CAPTURE(BM_CosimRun, paper_cacc, "paper.yaml", tandem::sim::Method::kCacc)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_CosimRun, quickstart_cacc, "quickstart.yaml", tandem::sim::Method::kCacc)
+BENCHMARK_CAPTURE(BM_CosimRun, paper_cacc, "paper.yaml", tandem::control::Method::kCacc)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CosimRun, quickstart_cacc, "quickstart.yaml", tandem::control::Method::kCacc)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -36,7 +36,7 @@ FollowerInputs Problem(const DmpcParams& p, int age) {
   return in;
 }
 
-void BM_FollowerStep(benchmark::State& state, const char* backend) {
+void BM_FollowerStep(benchmark::State& state, QpBackend backend) {
   DmpcParams p;
   p.horizon_steps = static_cast<int>(state.range(0));
   const int age = static_cast<int>(state.range(1));
@@ -58,12 +58,12 @@ void BM_FollowerStep(benchmark::State& state, const char* backend) {
   state.counters["solved_share"] = static_cast<double>(solved) / static_cast<double>(both.size());
 }
 
-BENCHMARK_CAPTURE(BM_FollowerStep, clp, "clp")
+BENCHMARK_CAPTURE(BM_FollowerStep, clp, QpBackend::kClp)
     ->ArgNames({"H", "d"})
     ->ArgsProduct({{5, 10, 20}, {0, 1, 2, 3, 4}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(100);
-BENCHMARK_CAPTURE(BM_FollowerStep, ipopt, "ipopt")
+BENCHMARK_CAPTURE(BM_FollowerStep, ipopt, QpBackend::kIpopt)
     ->ArgNames({"H", "d"})
     ->ArgsProduct({{5, 10, 20}, {0, 2, 4}})
     ->Unit(benchmark::kMillisecond)

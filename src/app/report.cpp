@@ -10,7 +10,10 @@ namespace tandem::app {
 
 void PrintRunReport(std::ostream& out, const sim::RunSummary& summary, const std::filesystem::path& out_dir) {
   out << summary.scenario << " / " << summary.method << ": " << summary.steps_done << " steps of "
-      << FormatDouble(summary.step_length_s) << " s on " << summary.sumo_backend << " (" << summary.sumo_version << ")\n";
+      << FormatDouble(summary.step_length_s) << " s on "
+      << (summary.plant == "model" ? std::string("the exact vehicle model")
+                                   : summary.sumo_backend + " (" + summary.sumo_version + ")")
+      << "\n";
   out << std::left << std::setw(12) << "vehicle" << std::right << std::setw(12) << "cost" << std::setw(14)
       << "rms e_p [m]" << std::setw(14) << "min gap [m]" << '\n';
   double total = 0.0;
@@ -28,12 +31,13 @@ void PrintRunReport(std::ostream& out, const sim::RunSummary& summary, const std
   out << std::left << std::setw(12) << "total" << std::right << std::setw(12) << total << '\n';
   out << "collisions: " << summary.collisions.size() << ", speed clamps: " << summary.speed_clamps
       << ", real-time factor: " << std::setprecision(1) << summary.real_time_factor << "x\n";
-  out << "outputs: " << out_dir.string() << "/{steps.csv, timing.csv, summary.json, fcd.xml, sumo.log"
+  out << "outputs: " << out_dir.string() << "/{steps.csv, timing.csv, summary.json"
+      << (summary.plant == "model" ? "" : ", fcd.xml, sumo.log")
       << (summary.method == "cacc" ? "" : ", packets.csv, hops.csv") << "}\n";
   out.unsetf(std::ios::floatfield);
 }
 
-void PrintComparison(std::ostream& out, const Scenario& scenario, const std::vector<sim::MethodResult>& results,
+void PrintComparison(std::ostream& out, const Scenario& scenario, const std::vector<sim::RunSummary>& results,
                      const std::filesystem::path& out_dir, const std::string& plant) {
   out << scenario.name << ": " << scenario.steps << " steps of " << FormatDouble(scenario.step_length_s)
       << " s, plant: " << (plant == "model" ? "exact vehicle model" : "SUMO") << ", seed " << scenario.seed << "\n";
@@ -42,10 +46,10 @@ void PrintComparison(std::ostream& out, const Scenario& scenario, const std::vec
   for (std::size_t v = 0; v < vehicles; ++v) out << std::right << std::setw(11) << results.front().vehicles[v].id;
   out << std::setw(11) << "total" << std::setw(8) << "fallb." << std::setw(8) << "viol." << '\n';
   out << std::fixed << std::setprecision(2);
-  for (const sim::MethodResult& r : results) {
+  for (const sim::RunSummary& r : results) {
     out << std::left << std::setw(22) << ("tandem " + r.method) << std::right;
     for (const sim::VehicleMetrics& v : r.vehicles) out << std::setw(11) << v.cost;
-    out << std::setw(11) << r.total_cost << std::setw(8) << r.fallbacks << std::setw(8) << r.bound_violations << '\n';
+    out << std::setw(11) << r.total_cost() << std::setw(8) << r.fallbacks << std::setw(8) << r.bound_violations << '\n';
   }
   if (scenario.name == "paper") {
     for (const sim::PaperRow& row : sim::PaperTable()) {
@@ -54,34 +58,38 @@ void PrintComparison(std::ostream& out, const Scenario& scenario, const std::vec
       out << std::setw(11) << row.total << '\n';
     }
   }
-  for (const sim::MethodResult& r : results) {
+  for (const sim::RunSummary& r : results) {
     if (r.method != "worst-case") continue;
-    for (const sim::MethodResult& p : results) {
-      if (p.method == "predicted" && r.total_cost > 0.0) {
-        out << "predicted / worst-case total: " << std::setprecision(3) << p.total_cost / r.total_cost << "\n";
+    for (const sim::RunSummary& p : results) {
+      if (p.method == "predicted" && r.total_cost() > 0.0) {
+        out << "predicted / worst-case total: " << std::setprecision(3) << p.total_cost() / r.total_cost() << "\n";
       }
     }
   }
   out << "leader (" << (results.empty() ? "" : results.front().vehicles.front().id)
       << "): state and input deviation from its reference; input-only:";
-  for (const sim::MethodResult& r : results) out << " " << r.method << " " << std::setprecision(2) << r.vehicles.front().input_cost;
+  for (const sim::RunSummary& r : results) out << " " << r.method << " " << std::setprecision(2) << r.vehicles.front().input_cost;
   out << "\noutputs: " << out_dir.string() << "/{comparison.json, <method>/steps.csv, ...}\n";
   out.unsetf(std::ios::floatfield);
 }
 void PrintSweep(std::ostream& out, const Scenario& scenario, const std::vector<sim::SweepCell>& cells,
                 const std::filesystem::path& out_dir) {
   out << scenario.name << ": total cost by input weight r and speed weight q_v (position weight "
-      << FormatDouble(scenario.control.weights.position) << "), plant: exact vehicle model\n";
-  out << std::right << std::setw(6) << "r" << std::setw(6) << "q_v" << std::setw(12) << "predicted" << std::setw(12)
-      << "worst-case" << std::setw(12) << "zero-delay" << std::setw(12) << "pred/wc" << '\n';
+      << FormatDouble(scenario.control.weights.position) << "), plant: "
+      << (cells.empty() || cells.front().results.empty() ? "" : cells.front().results.front().plant) << "\n";
+  out << std::right << std::setw(6) << "r" << std::setw(6) << "q_v";
+  if (!cells.empty()) {
+    for (const sim::RunSummary& r : cells.front().results) out << std::setw(12) << r.method;
+  }
+  out << std::setw(12) << "pred/wc" << '\n';
   for (const sim::SweepCell& cell : cells) {
     out << std::setw(6) << FormatDouble(cell.input_weight) << std::setw(6) << FormatDouble(cell.speed_weight);
     out << std::fixed << std::setprecision(2);
     double predicted = 0.0, worst = 0.0;
-    for (const sim::MethodResult& r : cell.results) {
-      out << std::setw(12) << r.total_cost;
-      if (r.method == "predicted") predicted = r.total_cost;
-      if (r.method == "worst-case") worst = r.total_cost;
+    for (const sim::RunSummary& r : cell.results) {
+      out << std::setw(12) << r.total_cost();
+      if (r.method == "predicted") predicted = r.total_cost();
+      if (r.method == "worst-case") worst = r.total_cost();
     }
     out << std::setw(12) << std::setprecision(3) << (worst > 0.0 ? predicted / worst : 0.0) << '\n';
     out.unsetf(std::ios::floatfield);

@@ -5,7 +5,6 @@
 
 #include "scenario/scenario.h"
 #include "sim/compare.h"
-#include "sim/model_plant.h"
 #include "sim/run.h"
 
 namespace tandem::app {
@@ -15,7 +14,7 @@ void PrintRunReport(std::ostream& out, const sim::RunSummary& summary, const std
 
 // The results table of `tandem compare`: per vehicle and total for every
 // method, with the paper's rows beside them for the paper's scenario.
-void PrintComparison(std::ostream& out, const Scenario& scenario, const std::vector<sim::MethodResult>& results,
+void PrintComparison(std::ostream& out, const Scenario& scenario, const std::vector<sim::RunSummary>& results,
                      const std::filesystem::path& out_dir, const std::string& plant);
 
 // The sensitivity table of `tandem compare --sweep-weights`.

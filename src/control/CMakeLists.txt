@@ -1,7 +1,11 @@
-# The control realm (method.md 2). Depends on core alone; the solvers stay in
-# the .cpp files of qp/.
+# The control realm (docs/method.md 2). Depends on core alone; the solvers
+# stay in the .cpp files of qp/.
 add_library(tandem_control
+  delay_policy.cpp
   dmpc.cpp
+  follower_qp.cpp
+  mailbox.cpp
+  method.cpp
   path_cacc.cpp
   qp/clp_qp_solver.cpp
   qp/ipopt_qp_solver.cpp

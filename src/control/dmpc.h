@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "control/qp/qp_solver.h"
+#include "core/message.h"
 
 // The delay-aware two-stage robust distributed MPC of method.md 2, as pure
 // functions of plain data: no SUMO and no network types. Coordinates are
@@ -28,16 +29,9 @@ struct DmpcParams {
   double full_range_mps2() const { return std::max(-input_min_mps2, input_max_mps2); }
 };
 
-// What vehicle j sends at step k (method.md 2.2): its state, its nominal
-// input plan for k..k+H-1 (the first entry is what it applies now) and the
-// half-widths of the boxes it promises around them (box[0] = 0).
-struct Message {
-  int sent_step{};
-  double position_m{};
-  double speed_mps{};
-  std::vector<double> plan;
-  std::vector<double> box;
-};
+// The message a vehicle sends (docs/method.md 2.2), shared with the network
+// that carries it.
+using Message = tandem::Message;
 
 // A vehicle's own last promise, to nest the next one in (method.md 2.2).
 using Promise = Message;

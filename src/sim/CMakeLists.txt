@@ -1,17 +1,23 @@
 add_library(tandem_sim
+  cacc_platoon.cpp
+  compare.cpp
+  cosim_loop.cpp
+  dmpc_platoon.cpp
   libsumo_backend.cpp
   libtraci_backend.cpp
-  compare.cpp
-  dmpc_platoon.cpp
   metrics.cpp
   model_plant.cpp
   network_outputs.cpp
   network_run.cpp
   network_setup.cpp
+  platoon_members.cpp
   progress.cpp
+  recorder.cpp
   reference_signal.cpp
   run.cpp
-  run_outputs.cpp
+  run_summary.cpp
+  step_files.cpp
+  sumo_plant.cpp
   sumo_session.cpp)
 target_link_libraries(tandem_sim
   PUBLIC tandem_core tandem_scenario tandem_network tandem_control nlohmann_json::nlohmann_json

@@ -1,36 +1,36 @@
 #pragma once
 
-#include <filesystem>
-#include <string>
 #include <vector>
 
+#include "core/vehicle_model.h"
 #include "scenario/scenario.h"
-#include "sim/dmpc_platoon.h"
-#include "sim/metrics.h"
+#include "sim/plant.h"
+#include "sim/platoon_members.h"
 
 namespace tandem::sim {
 
-struct MethodResult {
-  std::string method;
-  std::vector<VehicleMetrics> vehicles;
-  double total_cost{};
-  int collisions{};         // steps at which a gap was negative
-  int bound_violations{};   // follower-steps outside the relative-state box
-  double max_violation{};   // the largest excess over the box seen
-  int fallbacks{};          // vehicle-steps that needed the soft re-solve or the previous plan
-  int prediction_failures{};
-  std::vector<double> dmpc_ms;  // per vehicle per step, both stages
-};
+// The exact vehicle model of docs/method.md 2.1 as the plant: this is not
+// SUMO. Every vehicle drives along x (y = 0) from its initial state; speeds
+// may go negative, as the model allows. A contact is a follower whose
+// bumper-to-bumper gap to its predecessor is negative.
+class ModelPlant : public Plant {
+ public:
+  ModelPlant(const Scenario& scenario, const std::vector<Member>& members);
 
-struct ModelPlantOptions {
-  std::filesystem::path out_dir;  // steps.csv and summary.json go here
-  std::string qp_backend{"clp"};
-  bool show_progress{true};
-};
+  std::string kind() const override { return "model"; }
+  std::string backend() const override { return ""; }
+  std::string version() const override { return ""; }
+  double state_time_s() const override;
+  std::vector<VehicleObservation> Observe() override;
+  std::vector<Contact> Contacts() const override;
+  double Command(std::size_t vehicle, double speed_mps, double accel_mps2) override;
+  void Advance() override;
 
-// One method on the exact vehicle model (method.md 2.1) as the plant: this
-// run is not SUMO. The network is the scenario's R-PNC, with the vehicles at
-// their model positions (x along the route, y = 0); zero-delay uses none.
-MethodResult RunModelPlant(const Scenario& scenario, DmpcMethod method, const ModelPlantOptions& options);
+ private:
+  const std::vector<Member>& members_;
+  DoubleIntegrator model_;
+  std::vector<VehicleState> states_;
+  std::vector<double> commands_;
+};
 
 }  // namespace tandem::sim

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "scenario/scenario.h"
+#include "sim/run_summary.h"
 
 namespace tandem::sim {
 
@@ -11,17 +12,13 @@ struct NetworkRunOptions {
   bool show_progress{true};
 };
 
-struct NetworkRunResult {
-  int steps{};
-  double wall_s{};
-  double on_time_fraction{};  // NaN when nothing was promised
-  int promised{};
-};
-
-// `tandem network`: the communication realm alone, for the scenario's steps.
-// Vehicles move in straight lines along x from their initial positions at
-// their initial speeds (y = 0); base stations stand where the scenario puts
-// them. Writes topology.json, packets.csv, hops.csv and summary.json.
-NetworkRunResult RunNetworkOnly(const Scenario& scenario, const NetworkRunOptions& options);
+// `tandem network`: the communication realm alone, for the scenario's steps,
+// through the same loop as every run. The plant is the exact vehicle model
+// with no input, so vehicles move in straight lines along x from their
+// initial positions at their initial speeds (y = 0); base stations stand
+// where the scenario puts them; packets carry empty messages. Writes
+// topology.json, packets.csv, hops.csv, steps.csv and summary.json
+// (method "network").
+RunSummary RunNetworkOnly(const Scenario& scenario, const NetworkRunOptions& options);
 
 }  // namespace tandem::sim

@@ -120,9 +120,9 @@ TEST(Cli, NetworkAloneWritesItsFilesAndIsReproducible) {
   EXPECT_EQ(topology.at("links").size(), 6u);
   EXPECT_EQ(topology.at("groups").size(), 8u);  // each vehicle's tx and rx, the base station's rx and tx
   const auto summary = nlohmann::json::parse(testing::ReadFile(a / "summary.json"));
-  EXPECT_EQ(summary.at("packets").at("phi"), 0.99);
-  EXPECT_EQ(summary.at("schedule").at("capacity_violations"), 0);
-  EXPECT_GE(summary.at("solve_ms").at("p95").get<double>(), summary.at("solve_ms").at("median").get<double>());
+  EXPECT_EQ(summary.at("network_packets").at("phi"), 0.99);
+  EXPECT_EQ(summary.at("network_schedule").at("capacity_violations"), 0);
+  EXPECT_GE(summary.at("network_solve_ms").at("p95").get<double>(), summary.at("network_solve_ms").at("median").get<double>());
 }
 
 }  // namespace

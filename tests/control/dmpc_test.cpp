@@ -81,7 +81,7 @@ FollowerInputs RandomFollower(Rng& rng, const DmpcParams& p) {
 // random samples inside it, on randomised follower problems.
 TEST(Dmpc, RobustConstraintsHoldAtEveryVertexAndInside) {
   const DmpcParams p;
-  const auto solver = MakeQpSolver("clp");
+  const auto solver = MakeQpSolver(QpBackend::kClp);
   Rng rng = MakeRng(31, RngStream::kTest);
   int solved = 0;
   for (int trial = 0; trial < 60; ++trial) {
@@ -118,7 +118,7 @@ TEST(Dmpc, TheVertexCheckCatchesAPlanWithoutFeedback) {
   DmpcParams tight = p;
   tight.box_position_m = 2.0;
   tight.box_speed_mps = 2.0;
-  DmpcDecision d = SolveFollower(tight, in, *MakeQpSolver("clp"));
+  DmpcDecision d = SolveFollower(tight, in, *MakeQpSolver(QpBackend::kClp));
   ASSERT_EQ(d.stage1, StageStatus::kSolved);
   const auto u = PredecessorUncertainty(tight, in.predecessor, in.k);
   std::vector<double> worst;
@@ -147,7 +147,7 @@ TEST(Dmpc, FeedbackFollowsThePredictedAges) {
   in.predecessor = Message{8, 115.0 - 2 * 0.3 * 25.0, 25.0, {0, 1, 1, 1, 1}, {0, 0.5, 0.5, 0.5, 0.5}};
   in.ages = ages;
   in.has_follower = true;
-  const DmpcDecision d = SolveFollower(p, in, *MakeQpSolver("clp"));
+  const DmpcDecision d = SolveFollower(p, in, *MakeQpSolver(QpBackend::kClp));
   std::set<std::pair<int, int>> used;
   for (const auto& g : d.feedback) used.insert({g.m, g.step});
   EXPECT_EQ(used, expected);
@@ -155,7 +155,7 @@ TEST(Dmpc, FeedbackFollowsThePredictedAges) {
 
 TEST(Dmpc, StageTwoLeavesTheNominalPlanUnchanged) {
   const DmpcParams p;
-  const auto solver = MakeQpSolver("clp");
+  const auto solver = MakeQpSolver(QpBackend::kClp);
   Rng rng = MakeRng(8, RngStream::kTest);
   int checked = 0;
   for (int trial = 0; trial < 30; ++trial) {
@@ -172,8 +172,8 @@ TEST(Dmpc, StageTwoLeavesTheNominalPlanUnchanged) {
 
 TEST(Dmpc, ClpAndIpoptAgreeOnFollowerProblems) {
   const DmpcParams p;
-  const auto clp = MakeQpSolver("clp");
-  const auto ipopt = MakeQpSolver("ipopt");
+  const auto clp = MakeQpSolver(QpBackend::kClp);
+  const auto ipopt = MakeQpSolver(QpBackend::kIpopt);
   Rng rng = MakeRng(12, RngStream::kTest);
   int compared = 0;
   for (int trial = 0; trial < 15; ++trial) {
@@ -197,10 +197,10 @@ TEST(Dmpc, LeaderTightensWhileItsFollowerCannotHearIt) {
   in.reference_inputs = {0, 0, 0, 0, 0};
   in.has_follower = true;
   in.tau_out_steps = 2;
-  const DmpcDecision predicted = SolveLeader(p, in, *MakeQpSolver("clp"));
+  const DmpcDecision predicted = SolveLeader(p, in, *MakeQpSolver(QpBackend::kClp));
   EXPECT_EQ(predicted.box, (std::vector<double>{0.0, 0.0, 0.0, 1.5, 1.5}));
   in.run_stage2 = false;  // worst-case: b_lead wherever nesting allows
-  const DmpcDecision worst = SolveLeader(p, in, *MakeQpSolver("clp"));
+  const DmpcDecision worst = SolveLeader(p, in, *MakeQpSolver(QpBackend::kClp));
   EXPECT_EQ(worst.box, (std::vector<double>{0.0, 1.5, 1.5, 1.5, 1.5}));
   EXPECT_EQ(worst.stage2, StageStatus::kSkipped);
 }
@@ -222,7 +222,7 @@ TEST(Dmpc, AnInfeasibleStartFallsBackToTheSoftReSolve) {
   in.speed_mps = 25.0;
   in.predecessor = Message{9, 115.0 - 0.3 * 25.0, 25.0, {0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}};
   in.ages = {1, 1, 1, 1, 1};
-  const DmpcDecision d = SolveFollower(p, in, *MakeQpSolver("clp"));
+  const DmpcDecision d = SolveFollower(p, in, *MakeQpSolver(QpBackend::kClp));
   EXPECT_EQ(d.stage1, StageStatus::kFallbackSoft);
   EXPECT_GT(d.max_box_slack, 1.0);
   for (double v : d.plan) {

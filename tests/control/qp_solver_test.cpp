@@ -111,7 +111,7 @@ std::vector<CatalogueEntry> Catalogue() {
 class QpBackend : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(QpBackend, SolvesTheCatalogueToItsKnownOptima) {
-  const auto solver = MakeQpSolver(GetParam());
+  const auto solver = MakeQpSolver(*ParseQpBackend(GetParam()));
   for (const CatalogueEntry& entry : Catalogue()) {
     const QpProblem problem = entry.build();
     const QpResult result = solver->Solve(problem);
@@ -131,14 +131,14 @@ TEST_P(QpBackend, ReportsAnInfeasibleProblem) {
   p.AddConstraint(a, 0, 1.0);
   const int b = p.AddRow(-kQpInfinity, 0.0);
   p.AddConstraint(b, 0, 1.0);
-  EXPECT_NE(MakeQpSolver(GetParam())->Solve(p).status, QpStatus::kOptimal);
+  EXPECT_NE(MakeQpSolver(*ParseQpBackend(GetParam()))->Solve(p).status, QpStatus::kOptimal);
 }
 
 TEST_P(QpBackend, RejectsMisuseBeforeSolving) {
   QpProblem p;
   p.AddVariable(1.0, 0.0, 1.0);
   p.hessian.push_back({0, 3, 1.0});
-  EXPECT_THROW(MakeQpSolver(GetParam())->Solve(p), std::invalid_argument);
+  EXPECT_THROW(MakeQpSolver(*ParseQpBackend(GetParam()))->Solve(p), std::invalid_argument);
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, QpBackend, ::testing::Values("clp", "ipopt"),

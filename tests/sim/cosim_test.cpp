@@ -14,7 +14,7 @@ namespace {
 
 Scenario Load(const std::string& file) { return LoadScenario(testing::SourceDir() / "scenarios" / file); }
 
-RunOptions Options(const std::filesystem::path& out, Method method) {
+RunOptions Options(const std::filesystem::path& out, control::Method method) {
   RunOptions options;
   options.out_dir = out;
   options.method = method;
@@ -33,9 +33,9 @@ TEST(Cosim, PaperScenarioOnSumoHasThePapersShape) {
   ASSERT_EQ(results[1].method, "worst-case");
   ASSERT_EQ(results[2].method, "zero-delay");
   ASSERT_EQ(results[3].method, "cacc");
-  EXPECT_LE(results[0].total_cost, 0.7 * results[1].total_cost);
+  EXPECT_LE(results[0].total_cost(), 0.7 * results[1].total_cost());
   EXPECT_GE(results[0].vehicles[0].cost, results[1].vehicles[0].cost);
-  EXPECT_LE(results[2].total_cost, results[0].total_cost);
+  EXPECT_LE(results[2].total_cost(), results[0].total_cost());
   const auto json = nlohmann::json::parse(testing::ReadFile(options.out_dir / "comparison.json"));
   EXPECT_EQ(json.at("plant"), "sumo");
   EXPECT_EQ(json.at("methods").size(), 4u);
@@ -46,7 +46,7 @@ class EveryScenario : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryScenario, HasNoCollisionUnderPredicted) {
   const Scenario scenario = Load(GetParam());
-  const RunSummary summary = RunScenario(scenario, Options(testing::FreshDir("cosim_every_" + scenario.name), Method::kPredicted));
+  const RunSummary summary = RunScenario(scenario, Options(testing::FreshDir("cosim_every_" + scenario.name), control::Method::kPredicted));
   EXPECT_TRUE(summary.completed);
   EXPECT_TRUE(summary.collisions.empty()) << summary.collisions.size() << " collisions";
 }
@@ -77,8 +77,8 @@ TEST(Cosim, TheSameSeedGivesByteIdenticalOutputs) {
   const Scenario scenario = Load("shared_cell.yaml");
   const auto a = testing::FreshDir("cosim_same_a");
   const auto b = testing::FreshDir("cosim_same_b");
-  RunScenario(scenario, Options(a, Method::kPredicted));
-  RunScenario(scenario, Options(b, Method::kPredicted));
+  RunScenario(scenario, Options(a, control::Method::kPredicted));
+  RunScenario(scenario, Options(b, control::Method::kPredicted));
   const auto first = DeterministicOutputs(a);
   const auto second = DeterministicOutputs(b);
   for (const auto& [name, content] : first) {
@@ -93,7 +93,7 @@ TEST(Cosim, TheSameSeedGivesByteIdenticalOutputs) {
 TEST(Cosim, ALatePredictionIsRecordedAndTheRunGoesOn) {
   const Scenario scenario = Load("ring.yaml");
   const auto out = testing::FreshDir("cosim_late");
-  const RunSummary summary = RunScenario(scenario, Options(out, Method::kPredicted));
+  const RunSummary summary = RunScenario(scenario, Options(out, control::Method::kPredicted));
   EXPECT_TRUE(summary.completed);
   ASSERT_GT(summary.prediction_failures, 0) << "the ring's cell produces late arrivals";
   const auto rows = testing::ReadCsv(out / "steps.csv");

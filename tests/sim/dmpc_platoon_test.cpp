@@ -4,58 +4,78 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
+#include <string>
 
 #include "core/vehicle_model.h"
 #include "scenario/scenario_loader.h"
 #include "sim/compare.h"
+#include "sim/cosim_loop.h"
+#include "sim/model_plant.h"
 #include "sim/network_setup.h"
+#include "sim/platoon_members.h"
+#include "sim/recorder.h"
 
 namespace tandem::sim {
 namespace {
 
 Scenario Paper() { return LoadScenario(std::filesystem::path(TANDEM_SOURCE_DIR) / "scenarios/paper.yaml"); }
 
-// Runs a method and hands every step's controls to `check`.
+// Hands every step's DMPC decisions to `check`, then passes them on.
 template <typename Check>
-void ClosedLoop(const Scenario& scenario, DmpcMethod method, Check check) {
+class Checked : public Controllers {
+ public:
+  Checked(Controllers& inner, Check& check) : inner_(inner), check_(check) {}
+  std::vector<VehicleCommand> Decide(int k, const std::vector<VehicleObservation>& observed,
+                                     const std::vector<DelayPrediction>* predictions) override {
+    std::vector<VehicleCommand> commands = inner_.Decide(k, observed, predictions);
+    std::vector<DmpcTrace> traces;
+    for (const VehicleCommand& c : commands) traces.push_back(*c.dmpc);
+    check_(k, traces);
+    return commands;
+  }
+  std::vector<Message> Outbox() const override { return inner_.Outbox(); }
+  void Receive(const std::vector<network::Delivery>& deliveries) override { inner_.Receive(deliveries); }
+
+ private:
+  Controllers& inner_;
+  Check& check_;
+};
+
+// Runs a method through the co-simulation loop on the exact vehicle model
+// and hands every step's decisions to `check`.
+template <typename Check>
+void ClosedLoop(const Scenario& scenario, control::Method method, Check check) {
+  const std::vector<Member> members = PlatoonMembers(scenario);
   NetworkSetup setup = BuildNetworkSetup(scenario);
   network::RpncNetwork network(setup.topology, setup.config, scenario.seed);
-  DmpcPlatoon platoon(scenario, method, setup.config.flows);
-  const DoubleIntegrator model(scenario.step_length_s);
-  std::vector<PlantState> states;
-  for (const auto& v : scenario.platoons[0].vehicles) states.push_back({v.initial_position_m, v.initial_speed_mps});
-  std::vector<network::NodePosition> positions(setup.topology.nodes().size());
-  positions.back() = setup.base_station_positions.front();
-  for (int k = 0; k < scenario.steps; ++k) {
-    std::vector<std::optional<int>> held;
-    for (std::size_t f = 0; f < setup.config.flows.size(); ++f) held.push_back(network.NewestDeliveredSentStep(static_cast<int>(f)));
-    for (std::size_t v = 0; v < states.size(); ++v) positions[v] = {states[v].position_m, 0.0};
-    network.Step(k, positions);
-    const auto controls = platoon.Step(k, states, held, &network);
-    check(k, controls);
-    for (std::size_t v = 0; v < states.size(); ++v) {
-      const VehicleState next = model.Step({states[v].position_m, states[v].speed_mps}, controls[v].decision.input_mps2);
-      states[v] = {next.position_m, next.speed_mps};
-    }
-  }
+  DmpcPlatoon platoon(scenario, members, method, control::QpBackend::kClp);
+  Checked<Check> checked(platoon, check);
+  ModelPlant plant(scenario, members);
+  const auto out = std::filesystem::temp_directory_path() /
+                   ("tandem_closed_loop_" + std::to_string(::getpid()) + "_" + control::MethodName(method));
+  std::filesystem::create_directories(out);
+  Recorder recorder(scenario, members, out, control::MethodName(method), plant.kind());
+  RunLoop({plant, checked, &network, recorder, setup.base_station_positions}, scenario.steps, "", false);
 }
 
 // Each new box lies inside the previous one for the same step (method.md
 // 2.2), for every vehicle that a follower listens to, across the whole run.
 TEST(DmpcPlatoon, PromisesStayNestedInClosedLoop) {
-  for (DmpcMethod method : {DmpcMethod::kPredicted, DmpcMethod::kWorstCase}) {
+  for (control::Method method : {control::Method::kPredicted, control::Method::kWorstCase}) {
     std::vector<std::vector<double>> previous_plan(3), previous_box(3);
     int checked = 0;
-    ClosedLoop(Paper(), method, [&](int k, const std::vector<VehicleControl>& controls) {
+    ClosedLoop(Paper(), method, [&](int k, const std::vector<DmpcTrace>& controls) {
       for (std::size_t v = 0; v + 1 < controls.size(); ++v) {  // the last vehicle is not bound
         const auto& d = controls[v].decision;
         if (k > 0) {
           for (std::size_t m = 0; m + 1 < d.plan.size(); ++m) {
             const double lo = previous_plan[v][m + 1] - previous_box[v][m + 1];
             const double hi = previous_plan[v][m + 1] + previous_box[v][m + 1];
-            ASSERT_GE(d.plan[m] - d.box[m], lo - 1e-7) << DmpcMethodName(method) << " vehicle " << v << " k " << k;
-            ASSERT_LE(d.plan[m] + d.box[m], hi + 1e-7) << DmpcMethodName(method) << " vehicle " << v << " k " << k;
+            ASSERT_GE(d.plan[m] - d.box[m], lo - 1e-7) << control::MethodName(method) << " vehicle " << v << " k " << k;
+            ASSERT_LE(d.plan[m] + d.box[m], hi + 1e-7) << control::MethodName(method) << " vehicle " << v << " k " << k;
             ++checked;
           }
           // What it applies now lies in what it promised a step ago.
@@ -72,7 +92,7 @@ TEST(DmpcPlatoon, PromisesStayNestedInClosedLoop) {
 
 TEST(DmpcPlatoon, WorstCaseIsASingleStage) {
   int decisions = 0;
-  ClosedLoop(Paper(), DmpcMethod::kWorstCase, [&](int, const std::vector<VehicleControl>& controls) {
+  ClosedLoop(Paper(), control::Method::kWorstCase, [&](int, const std::vector<DmpcTrace>& controls) {
     for (const auto& c : controls) {
       EXPECT_EQ(c.decision.stage2, control::StageStatus::kSkipped);
       EXPECT_EQ(c.decision.stage2_ms, 0.0);
@@ -85,7 +105,7 @@ TEST(DmpcPlatoon, WorstCaseIsASingleStage) {
 TEST(DmpcPlatoon, PredictedUsesTheAgesTheNetworkDelivers) {
   // The paper's point: at k = 14 the second vehicle holds what the leader
   // sent at k = 10 (forced delays for 10..13).
-  ClosedLoop(Paper(), DmpcMethod::kPredicted, [&](int k, const std::vector<VehicleControl>& controls) {
+  ClosedLoop(Paper(), control::Method::kPredicted, [&](int k, const std::vector<DmpcTrace>& controls) {
     if (k == 14) {
       EXPECT_EQ(controls[1].info_age_used, 4);
     }
@@ -101,20 +121,20 @@ TEST(PaperScenario, ModelPlantReproducesTheShapeOfThePapersTable) {
   CompareOptions options;
   options.out_dir = std::filesystem::temp_directory_path() / "tandem_test_paper_shape";
   options.show_progress = false;
-  options.plant = Plant::kModel;
+  options.plant = PlantKind::kModel;
   const auto results = RunComparison(Paper(), options);
-  ASSERT_EQ(results.size(), 3u);
-  const MethodResult& predicted = results[0];
-  const MethodResult& worst = results[1];
-  const MethodResult& zero = results[2];
+  ASSERT_EQ(results.size(), 4u);
+  const RunSummary& predicted = results[0];
+  const RunSummary& worst = results[1];
+  const RunSummary& zero = results[2];
   ASSERT_EQ(predicted.method, "predicted");
   ASSERT_EQ(worst.method, "worst-case");
   ASSERT_EQ(zero.method, "zero-delay");
-  EXPECT_LE(predicted.total_cost, 0.7 * worst.total_cost);
+  EXPECT_LE(predicted.total_cost(), 0.7 * worst.total_cost());
   EXPECT_GE(predicted.vehicles[0].cost, worst.vehicles[0].cost) << "the leader does no better under predicted";
-  EXPECT_LE(zero.total_cost, predicted.total_cost);
+  EXPECT_LE(zero.total_cost(), predicted.total_cost());
   for (const auto* r : {&predicted, &worst, &zero}) {
-    EXPECT_EQ(r->collisions, 0) << r->method;
+    EXPECT_EQ(r->collisions.size(), 0u) << r->method;
     EXPECT_EQ(r->bound_violations, 0) << r->method;
   }
 }

@@ -189,13 +189,13 @@ class SumoServer {
 
 TEST(Run, TraciGivesTheSameStepsAsLibsumo) {
   const Scenario scenario = Quickstart();
-  for (Method method : {Method::kCacc, Method::kPredicted}) {
-    const auto embedded = testing::FreshDir("run_libsumo_" + MethodName(method));
+  for (control::Method method : {control::Method::kCacc, control::Method::kPredicted}) {
+    const auto embedded = testing::FreshDir("run_libsumo_" + control::MethodName(method));
     RunOptions local = OptionsFor(embedded);
     local.method = method;
     RunScenario(scenario, local);
 
-    const auto remote = testing::FreshDir("run_traci_" + MethodName(method));
+    const auto remote = testing::FreshDir("run_traci_" + control::MethodName(method));
     SumoServer server(scenario, remote);
     ASSERT_TRUE(server.started());
     RunOptions options = OptionsFor(remote);
@@ -203,7 +203,7 @@ TEST(Run, TraciGivesTheSameStepsAsLibsumo) {
     options.traci_port = server.port();
     const RunSummary summary = RunScenario(scenario, options);
     EXPECT_EQ(summary.sumo_backend, "traci");
-    EXPECT_EQ(testing::ReadFile(embedded / "steps.csv"), testing::ReadFile(remote / "steps.csv")) << MethodName(method);
+    EXPECT_EQ(testing::ReadFile(embedded / "steps.csv"), testing::ReadFile(remote / "steps.csv")) << control::MethodName(method);
   }
 }
 

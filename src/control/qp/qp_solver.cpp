@@ -37,10 +37,29 @@ QpResult QpSolver::Solve(const QpProblem& problem) const {
   return DoSolve(problem);
 }
 
-std::unique_ptr<QpSolver> MakeQpSolver(const std::string& name) {
-  if (name == "clp") return MakeClpSolver();
-  if (name == "ipopt") return MakeIpoptSolver();
-  throw std::invalid_argument("QP solver: expected clp or ipopt, got '" + name + "'");
+std::string QpBackendName(QpBackend backend) {
+  switch (backend) {
+    case QpBackend::kClp: return "clp";
+    case QpBackend::kIpopt: return "ipopt";
+  }
+  return "clp";
+}
+
+std::optional<QpBackend> ParseQpBackend(const std::string& name) {
+  for (QpBackend backend : {QpBackend::kClp, QpBackend::kIpopt}) {
+    if (QpBackendName(backend) == name) return backend;
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> QpBackendNames() { return {"clp", "ipopt"}; }
+
+std::unique_ptr<QpSolver> MakeQpSolver(QpBackend backend) {
+  switch (backend) {
+    case QpBackend::kClp: return MakeClpSolver();
+    case QpBackend::kIpopt: return MakeIpoptSolver();
+  }
+  return MakeClpSolver();
 }
 
 }  // namespace tandem::control

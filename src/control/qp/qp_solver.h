@@ -1,7 +1,9 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "control/qp/qp_problem.h"
 
@@ -26,9 +28,14 @@ class QpSolver {
   virtual QpResult DoSolve(const QpProblem& problem) const = 0;
 };
 
+// The backends a run can choose (--qp).
+enum class QpBackend { kClp, kIpopt };
+std::string QpBackendName(QpBackend backend);
+std::optional<QpBackend> ParseQpBackend(const std::string& name);
+std::vector<std::string> QpBackendNames();
+
 std::unique_ptr<QpSolver> MakeClpSolver();
 std::unique_ptr<QpSolver> MakeIpoptSolver(const IpoptOptions& options = {});
-// "clp" or "ipopt"; throws std::invalid_argument otherwise.
-std::unique_ptr<QpSolver> MakeQpSolver(const std::string& name);
+std::unique_ptr<QpSolver> MakeQpSolver(QpBackend backend);
 
 }  // namespace tandem::control

@@ -5,10 +5,7 @@
 #include <optional>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 #include "core/csv_writer.h"
-#include "sim/run.h"
 
 namespace tandem::sim {
 
@@ -61,11 +58,5 @@ class TimingCsv {
  private:
   CsvWriter writer_;
 };
-
-// [{id, cost, state_cost, input_cost}] in platoon order, as comparison.json
-// and the model plant's summary.json list them.
-nlohmann::ordered_json CostsJson(const std::vector<VehicleMetrics>& vehicles);
-
-void WriteSummaryJson(const std::filesystem::path& path, const RunSummary& summary);
 
 }  // namespace tandem::sim

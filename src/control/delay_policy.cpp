@@ -1,0 +1,59 @@
+#include "control/delay_policy.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace tandem::control {
+
+DelayPolicy::DelayPolicy(Method method, int horizon_steps, int worst_case_age_steps)
+    : method_(method), horizon_steps_(horizon_steps), worst_case_age_steps_(worst_case_age_steps) {
+  if (!IsDmpc(method)) throw std::invalid_argument("delay policy: expected a DMPC method, got " + MethodName(method));
+  if (horizon_steps < 1) throw std::invalid_argument("delay policy horizon: expected >= 1 step");
+}
+
+InformationUsed DelayPolicy::Choose(int k, const Mailbox& mailbox, const DelayPrediction* prediction) {
+  const auto h = static_cast<std::size_t>(horizon_steps_);
+  const int newest = mailbox.Newest().sent_step;
+  InformationUsed used;
+  switch (method_) {
+    case Method::kZeroDelay:
+      // The predecessor's message of this very step, over an ideal link.
+      used.message = &mailbox.Newest();
+      used.ages.assign(h, 0);
+      break;
+    case Method::kWorstCase: {
+      // As through a constant-delay buffer: the newest information sent
+      // the worst case ago.
+      const int wanted = k - worst_case_age_steps_;
+      used.message = &mailbox.NewestSentBy(std::min(newest, wanted));
+      used.prediction_failed = newest < wanted;
+      used.ages.assign(h, std::max(worst_case_age_steps_, k - used.message->sent_step));
+      break;
+    }
+    case Method::kCacc:  // the constructor rejects it; planned as predicted, were it not
+    case Method::kPredicted: {
+      used.message = &mailbox.Newest();
+      used.ages.assign(h, k - newest);
+      if (prediction) {
+        const auto& ages = prediction->age_steps;
+        for (std::size_t l = 1; l < h && l < ages.size(); ++l) used.ages[l] = ages[l];
+      }
+      break;
+    }
+  }
+  used.ages[0] = k - used.message->sent_step;
+  if (method_ == Method::kPredicted) {
+    // A realised age above the one it planned with last step: the plan it
+    // made then counted on information that has not come.
+    used.prediction_failed = counted_age_ && used.ages[0] > *counted_age_;
+    counted_age_ = h > 1 ? std::optional<int>(used.ages[1]) : std::nullopt;
+  }
+  return used;
+}
+
+int DelayPolicy::OutgoingDelay(Method method, const DelayPrediction* outgoing, int tau_bar_steps) {
+  if (method != Method::kPredicted) return 0;
+  return outgoing && outgoing->tau_steps ? *outgoing->tau_steps : tau_bar_steps;
+}
+
+}  // namespace tandem::control

@@ -1,0 +1,51 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "control/mailbox.h"
+#include "control/method.h"
+#include "core/message.h"
+
+namespace tandem::control {
+
+// What a follower plans with at step k: one message from its mailbox and
+// the information ages at k + l, l = 0..H-1, that it may count on (the
+// sparsity of its feedback follows them, docs/method.md 2.4).
+struct InformationUsed {
+  const Message* message{nullptr};  // points into the mailbox
+  std::vector<int> ages;            // ages[0] = k - message->sent_step
+  // It holds older information than the method counts on at k: for
+  // predicted, an age above the one it planned with at k - 1; for
+  // worst-case, nothing delivered as new as the worst case (docs/method.md 2.5a).
+  bool prediction_failed{false};
+};
+
+// How one method turns a follower's mailbox and the network's prediction
+// for its incoming flow into the message and ages it plans with, and what it
+// counts on for its own outgoing message (docs/method.md 2.6). One policy per
+// follower: predicted remembers what it counted on for the next step.
+class DelayPolicy {
+ public:
+  // worst_case_age_steps: the flow's worst case, tau_bar for a scheduled
+  // flow and the fixed delay for a pinned one.
+  DelayPolicy(Method method, int horizon_steps, int worst_case_age_steps);
+
+  // `prediction`: what the network published at k for the incoming flow,
+  // or nullptr where there is none.
+  InformationUsed Choose(int k, const Mailbox& mailbox, const DelayPrediction* prediction);
+
+  // tau_out: the predicted delay of the vehicle's own message, which its
+  // stage 2 tightens its promise for. Only predicted counts on one:
+  // R-PNC's tau_k, or tau_bar where the packet has no predicted arrival.
+  static int OutgoingDelay(Method method, const DelayPrediction* outgoing, int tau_bar_steps);
+  static bool RunsStage2(Method method) { return method != Method::kWorstCase; }
+
+ private:
+  Method method_;
+  int horizon_steps_;
+  int worst_case_age_steps_;
+  std::optional<int> counted_age_;  // d_{k|k-1}: what it counted on for this step
+};
+
+}  // namespace tandem::control

@@ -1,0 +1,183 @@
+#include <algorithm>
+#include <map>
+
+#include "network/schedule.h"
+
+// The receding-horizon MILP of docs/method.md 1.5: variables, then the
+// paper's constraint families (processability, constituency and
+// reliability, consistency), each in its own function.
+namespace tandem::network {
+namespace {
+
+struct MilpContext {
+  const Topology& topology;
+  const RpncConfig& config;
+  const RpncState& state;
+  int k;
+  const std::vector<PlanPacket>& plan;
+};
+
+// A packet's weight in the objective: fresh packets and stale flows first.
+double PacketWeight(const MilpContext& c, const PlanPacket& p) {
+  const int horizon = c.config.horizon_steps;
+  const double staleness = std::min(c.k - c.state.held_sent_step(p.flow), 2 * horizon);
+  return 1.0 + c.config.freshness_weight * (p.sent_step - c.k + horizon) + c.config.staleness_weight * staleness;
+}
+
+// Vehicles do not relay: a packet moves from its origin or a base station,
+// to a base station or its destination.
+bool MayCarry(const Topology& topology, const FlowConfig& flow, const Link& link) {
+  const bool from_ok = link.from == flow.origin || IsBaseStation(topology, link.from);
+  const bool to_ok = link.to == flow.destination || IsBaseStation(topology, link.to);
+  return from_ok && to_ok && link.to != flow.origin && link.from != flow.destination;
+}
+
+// A promised packet may keep the repetitions of the hop it was promised
+// with. That hop met phi when the promise was made; a later look at the
+// channel can only change which hops are best, not what was promised.
+// Re-planning it with repetitions from a worse state would break promises
+// that the original hop would have kept.
+int CommittedRepetitions(const MilpContext& c, const PlanPacket& p, int link, int t, int reps) {
+  if (!p.promise) return reps;
+  const auto found = c.state.committed.find({p.flow, p.sent_step});
+  if (found == c.state.committed.end()) return reps;
+  for (const PlannedHop& planned : found->second) {
+    if (planned.link == link && planned.start_step == c.k + t && (reps < 1 || planned.reps < reps)) reps = planned.reps;
+  }
+  return reps;
+}
+
+void AddHopVariables(const MilpContext& c, const RepetitionTable& reps, ScheduleMilp& milp) {
+  const int horizon = c.config.horizon_steps;
+  const auto& links = c.topology.links();
+  for (std::size_t i = 0; i < c.plan.size(); ++i) {
+    const PlanPacket& p = c.plan[i];
+    if (p.fixed_arrival) continue;
+    const FlowConfig& flow = c.config.flows[static_cast<std::size_t>(p.flow)];
+    const double weight = PacketWeight(c, p);
+    for (std::size_t j = 0; j < links.size(); ++j) {
+      const Link& link = links[j];
+      if (!MayCarry(c.topology, flow, link)) continue;
+      const int earliest = p.available + (link.from == p.node ? 0 : 1);
+      for (int t = earliest; t < horizon; ++t) {
+        const int r = CommittedRepetitions(c, p, static_cast<int>(j), t, reps[j][static_cast<std::size_t>(t)]);
+        if (r < 1 || t + r > horizon) continue;
+        const bool into_destination = link.to == flow.destination;
+        // The packet costs 1 per step until it arrives, H + 1 if it does not
+        // (a constant dropped here), so arriving at t + r saves H + 1 - (t + r).
+        double cost = c.config.hop_step_cost * r;
+        if (into_destination) cost -= weight * (horizon + 1 - (t + r));
+        const int column = milp.problem.AddColumn(cost, 0.0, 1.0, true);
+        milp.hops.push_back({static_cast<int>(i), static_cast<int>(j), t, r, column, into_destination});
+      }
+    }
+  }
+}
+
+// Processability: a packet departs a node by t at most as often as it has
+// arrived there by t (or starts there).
+void AddProcessability(const MilpContext& c, ScheduleMilp& milp) {
+  const auto& links = c.topology.links();
+  std::map<std::pair<int, int>, std::vector<const HopVariable*>> departures;  // (plan packet, node)
+  std::map<std::pair<int, int>, std::vector<const HopVariable*>> arrivals;
+  for (const HopVariable& h : milp.hops) {
+    departures[{h.plan_packet, links[static_cast<std::size_t>(h.link)].from}].push_back(&h);
+    arrivals[{h.plan_packet, links[static_cast<std::size_t>(h.link)].to}].push_back(&h);
+  }
+  for (const auto& [key, leaving] : departures) {
+    const PlanPacket& p = c.plan[static_cast<std::size_t>(key.first)];
+    std::vector<int> starts;
+    for (const HopVariable* h : leaving) starts.push_back(h->start);
+    std::sort(starts.begin(), starts.end());
+    starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
+    for (int t : starts) {
+      const double initially_here = (p.node == key.second && p.available <= t) ? 1.0 : 0.0;
+      const int row = milp.problem.AddRow(-kMilpInfinity, initially_here);
+      for (const HopVariable* h : leaving) {
+        if (h->start <= t) milp.problem.Add(row, h->column, 1.0);
+      }
+      for (const HopVariable* h : arrivals[key]) {
+        if (h->end() <= t) milp.problem.Add(row, h->column, -1.0);
+      }
+    }
+  }
+}
+
+// Constituency and reliability: a hop occupies its groups for all its
+// repetitions (docs/method.md 1.5, constraint 1).
+void AddConstituency(const MilpContext& c, const std::vector<std::vector<int>>& occupied, ScheduleMilp& milp) {
+  const auto& links = c.topology.links();
+  const auto& groups = c.topology.groups();
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    for (int t = 0; t < c.config.horizon_steps; ++t) {
+      std::vector<int> columns;
+      for (const HopVariable& h : milp.hops) {
+        const auto& link_groups = links[static_cast<std::size_t>(h.link)].groups;
+        if (h.start <= t && t < h.end() &&
+            std::find(link_groups.begin(), link_groups.end(), static_cast<int>(g)) != link_groups.end()) {
+          columns.push_back(h.column);
+        }
+      }
+      if (columns.empty()) continue;
+      const double free = groups[g].capacity - occupied[g][static_cast<std::size_t>(t)];
+      const int row = milp.problem.AddRow(-kMilpInfinity, std::max(0.0, free));
+      for (int column : columns) milp.problem.Add(row, column, 1.0);
+    }
+  }
+}
+
+// Whether information at least as new as `p` reaches its destination by
+// its promise whatever the solve decides: a hop under way, or a pinned or
+// forced packet.
+bool PromiseAlreadyMet(const MilpContext& c, const PlanPacket& p) {
+  for (const PlanPacket& newer : c.plan) {
+    if (newer.flow != p.flow || newer.sent_step < p.sent_step) continue;
+    if (newer.fixed_arrival && *newer.fixed_arrival <= *p.promise) return true;
+  }
+  for (int id : c.state.active) {
+    const PacketRecord& record = c.state.packet(id);
+    if (record.flow == p.flow && record.sent_step >= p.sent_step && !record.scheduled() &&
+        *record.current_promise_step - c.k <= *p.promise) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Consistency: information at least as new as each promised packet must
+// reach its destination by the promised step; a penalised slack keeps the
+// problem solvable when a worsened channel makes that impossible.
+void AddConsistency(const MilpContext& c, ScheduleMilp& milp) {
+  for (std::size_t i = 0; i < c.plan.size(); ++i) {
+    const PlanPacket& p = c.plan[i];
+    if (!p.promise || *p.promise < 1 || PromiseAlreadyMet(c, p)) continue;
+    std::vector<int> columns;
+    for (const HopVariable& h : milp.hops) {
+      const PlanPacket& newer = c.plan[static_cast<std::size_t>(h.plan_packet)];
+      if (h.into_destination && newer.flow == p.flow && newer.sent_step >= p.sent_step && h.end() <= *p.promise) {
+        columns.push_back(h.column);
+      }
+    }
+    const int slack = milp.problem.AddColumn(c.config.consistency_penalty, 0.0, 1.0, false);
+    const int row = milp.problem.AddRow(1.0, kMilpInfinity);
+    milp.problem.Add(row, slack, 1.0);
+    for (int column : columns) milp.problem.Add(row, column, 1.0);
+    milp.slacks.push_back({static_cast<int>(i), slack});
+  }
+}
+
+}  // namespace
+
+ScheduleMilp BuildScheduleMilp(const Topology& topology, const RpncConfig& config, const RpncState& state, int k,
+                               const RepetitionTable& reps, const std::vector<PlanPacket>& plan,
+                               const std::vector<std::vector<int>>& occupied) {
+  const MilpContext context{topology, config, state, k, plan};
+  ScheduleMilp milp;
+  AddHopVariables(context, reps, milp);
+  AddProcessability(context, milp);
+  AddConstituency(context, occupied, milp);
+  AddConsistency(context, milp);
+  return milp;
+}
+
+}  // namespace tandem::network

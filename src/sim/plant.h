@@ -1,0 +1,51 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace tandem::sim {
+
+// What the loop reads of one vehicle at the start of a step.
+struct VehicleObservation {
+  double position_m{};  // front bumper, along the route
+  double speed_mps{};
+  double x_m{};  // map coordinates, for the channel's distances and the video
+  double y_m{};
+  double angle_deg{};
+  std::string lane;
+  double lane_position_m{};
+};
+
+// Two vehicles in contact at a step: "a collision". Each plant says what
+// contact means (docs/outputs.md); the recorder counts a pair once per
+// contact, at its first step.
+struct Contact {
+  std::string collider;
+  std::string victim;
+  std::string lane;
+};
+
+// The vehicles' world: SUMO, or the exact vehicle model. The loop reads it,
+// commands accelerations for one step, and advances it.
+class Plant {
+ public:
+  virtual ~Plant() = default;
+  virtual std::string kind() const = 0;     // "sumo" or "model"
+  virtual std::string backend() const = 0;  // "libsumo", "traci"; empty for the model
+  virtual std::string version() const = 0;  // SUMO's version; empty for the model
+  // The time the plant gives the current states (SUMO's FCD label); NaN
+  // where it has no clock of its own.
+  virtual double state_time_s() const = 0;
+  // Every member's state now, in member order.
+  virtual std::vector<VehicleObservation> Observe() = 0;
+  // The contacts in the current state.
+  virtual std::vector<Contact> Contacts() const = 0;
+  // Commands member `vehicle` to accelerate at accel_mps2 over the next
+  // step; returns what the plant will apply (less where the speed would go
+  // below zero).
+  virtual double Command(std::size_t vehicle, double speed_mps, double accel_mps2) = 0;
+  // Moves every vehicle one step on.
+  virtual void Advance() = 0;
+};
+
+}  // namespace tandem::sim

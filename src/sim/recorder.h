@@ -1,0 +1,61 @@
+#pragma once
+
+#include <chrono>
+#include <filesystem>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "network/rpnc.h"
+#include "scenario/scenario.h"
+#include "sim/controllers.h"
+#include "sim/metrics.h"
+#include "sim/plant.h"
+#include "sim/platoon_members.h"
+#include "sim/run_summary.h"
+#include "sim/step_files.h"
+
+namespace tandem::sim {
+
+// A follower-step is outside the relative-state box when its error exceeds
+// the bound by more than this (rounding in the plant's arithmetic).
+constexpr double kViolationTolerance = 1e-6;
+
+// The one recorder of a run: steps.csv, timing.csv, the performance
+// measure, the violations and collisions, and at the end packets.csv,
+// hops.csv and summary.json (docs/outputs.md).
+class Recorder {
+ public:
+  Recorder(const Scenario& scenario, const std::vector<Member>& members, const std::filesystem::path& out_dir,
+           std::string method, std::string plant);
+
+  void SetPlantInfo(const std::string& backend, const std::string& version);
+  // The contacts in the state of step k; a pair counts once per contact.
+  void NoteContacts(int k, const std::vector<Contact>& contacts);
+  // Step k's rows: what was observed, commanded and applied. Once written,
+  // the step counts as done, also if the plant fails right after.
+  void Record(int k, double state_time_s, const std::vector<VehicleObservation>& observed,
+              const std::vector<VehicleCommand>& commands, const std::vector<double>& applied, double rpnc_ms);
+  void NoteSpeedClamp() { ++summary_.speed_clamps; }
+  // Writes the network's files (if one ran) and summary.json; `failure`
+  // is empty for a run that completed.
+  const RunSummary& Finish(const network::RpncNetwork* network, const std::string& failure);
+
+ private:
+  StepRecord RowOf(int k, double state_time_s, std::size_t i, const std::vector<VehicleObservation>& observed,
+                   double applied);
+  void NoteDmpc(int k, std::size_t i, const DmpcTrace& trace, double rpnc_ms, StepRecord& row);
+
+  const Scenario& scenario_;
+  const std::vector<Member>& members_;
+  std::filesystem::path out_dir_;
+  std::chrono::steady_clock::time_point start_;
+  RunSummary summary_;
+  MetricsAccumulator metrics_;
+  StepsCsv steps_csv_;
+  TimingCsv timing_csv_;
+  std::set<std::pair<std::string, std::string>> touching_;
+};
+
+}  // namespace tandem::sim

@@ -1,0 +1,63 @@
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "scenario/scenario.h"
+#include "sim/metrics.h"
+
+namespace tandem::sim {
+
+struct CollisionEvent {
+  int step{};
+  std::string collider;
+  std::string victim;
+  std::string lane_id;
+};
+
+// The one result of a run, whatever its plant and method: what summary.json
+// says (docs/outputs.md), and what compare tabulates.
+struct RunSummary {
+  std::string scenario;
+  std::filesystem::path scenario_file;
+  std::string method;
+  std::string plant;  // "sumo" or "model"
+  std::uint64_t seed{};
+  int steps_planned{};
+  int steps_done{};
+  double step_length_s{};
+  std::string sumo_backend;  // empty on the model plant
+  std::string sumo_version;
+  std::vector<VehicleMetrics> vehicles;
+  std::vector<BaseStation> base_stations;  // where the scenario puts them, for renderers
+  std::vector<CollisionEvent> collisions;
+  int speed_clamps{};          // commands that would have taken a speed below zero
+  int fallbacks{};             // DMPC vehicle-steps that needed the soft re-solve or the previous plan
+  int bound_violations{};      // follower-steps outside the relative-state box
+  double max_violation{};
+  int prediction_failures{};   // follower-steps holding older information than counted on
+  std::vector<double> dmpc_ms;  // per vehicle per step, both stages
+  std::vector<double> rpnc_ms;  // per step
+  std::optional<nlohmann::ordered_json> network;  // NetworkSummary, where a network ran
+  bool completed{false};
+  std::string failure;  // why the run stopped early, when it did
+  double wall_s{};
+  double real_time_factor{};  // simulated time / wall time
+
+  double total_cost() const;
+};
+
+// summary.json: the one schema, for every plant and method (docs/outputs.md).
+void WriteSummaryJson(const std::filesystem::path& path, const RunSummary& summary);
+
+// One method's entry in a compare folder's comparison.json (docs/outputs.md).
+nlohmann::ordered_json ComparisonEntryJson(const RunSummary& summary);
+
+void WriteJsonFile(const std::filesystem::path& path, const nlohmann::ordered_json& json);
+
+}  // namespace tandem::sim

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "scenario/scenario.h"
+#include "sim/plant.h"
+#include "sim/platoon_members.h"
+#include "sim/sumo_session.h"
+
+namespace tandem::sim {
+
+struct SumoPlantOptions {
+  std::filesystem::path out_dir;  // fcd.xml and sumo.log go here
+  std::optional<int> traci_port;
+  std::string traci_host{"localhost"};
+  bool quiet{false};
+};
+
+// SUMO as the plant (docs/method.md 3): it owns the SumoSession, inserts the
+// platoons on the scenario's route, and reads positions as the initial
+// position plus SUMO's odometer. Contacts are SUMO's own collision events.
+class SumoPlant : public Plant {
+ public:
+  SumoPlant(const Scenario& scenario, const std::vector<Member>& members, const SumoPlantOptions& options);
+
+  std::string kind() const override { return "sumo"; }
+  std::string backend() const override { return session_.backend_name(); }
+  std::string version() const override { return session_.sumo_version(); }
+  double state_time_s() const override { return session_.state_time_s(); }
+  std::vector<VehicleObservation> Observe() override;
+  std::vector<Contact> Contacts() const override;
+  double Command(std::size_t vehicle, double speed_mps, double accel_mps2) override;
+  void Advance() override;
+
+ private:
+  const Scenario& scenario_;
+  const std::vector<Member>& members_;
+  SumoSession session_;
+};
+
+SumoOptions SumoOptionsFor(const Scenario& scenario, const SumoPlantOptions& options);
+
+}  // namespace tandem::sim
