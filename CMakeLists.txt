@@ -15,6 +15,7 @@ option(TANDEM_BUILD_BENCH "Build the benchmarks" ON)
 
 include(cmake/TandemDependencies.cmake)
 include(cmake/TandemWarnings.cmake)
+include(cmake/TandemLayering.cmake)
 
 add_subdirectory(src)
 add_subdirectory(render)

@@ -1,4 +1,4 @@
-// One follower's DMPC step (method.md 2.5): stage 1, stage 2 and both, per
+// One follower's DMPC step (docs/method.md 2.5): stage 1, stage 2 and both, per
 // QP backend, over horizon H = 5, 10, 20 and information age d = 0..4.
 #include <benchmark/benchmark.h>
 

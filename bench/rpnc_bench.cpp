@@ -1,4 +1,4 @@
-// The R-PNC step (method.md 1.5): build and solve the MILP, publish, transmit.
+// The R-PNC step (docs/method.md 1.5): build and solve the MILP, publish, transmit.
 // One platoon of N vehicles with a flow per predecessor-follower pair through
 // one base station, for N = 3, 5, 10, 20 and H_net = 5, 10, 20.
 #include <benchmark/benchmark.h>

@@ -7,7 +7,7 @@ add_library(tandem_render
   run_data.cpp
   table_file.cpp
   video.cpp)
-target_include_directories(tandem_render PUBLIC ${PROJECT_SOURCE_DIR})
+tandem_expose_headers(tandem_render)
 target_link_libraries(tandem_render
   PUBLIC tandem_core ${OpenCV_LIBS}
   PRIVATE tandem_warnings nlohmann_json::nlohmann_json)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <cstdio>
 #include <limits>
 
@@ -91,47 +92,60 @@ cv::Scalar PaletteColor(std::size_t index) {
   return kColors[index % (sizeof kColors / sizeof kColors[0])];
 }
 
-cv::Rect DrawPanel(cv::Mat& canvas, const Panel& panel) {
-  const cv::Rect plot = PlotArea(panel.area);
-  auto [x_lo, x_hi] = Extent(panel.series, true);
-  auto [y_lo, y_hi] = panel.y_range.value_or(Extent(panel.series, false));
-  const double y_pad = 0.06 * (y_hi - y_lo);
-  if (!panel.y_range) {
-    y_lo -= y_pad;
-    y_hi += y_pad;
-  }
-  auto to_px = [&](double x, double y) {
+namespace {
+
+// A panel's data range mapped onto its plot area.
+struct Axes {
+  cv::Rect plot;
+  double x_lo{}, x_hi{}, y_lo{}, y_hi{};
+  cv::Point2d ToPx(double x, double y) const {
     return cv::Point2d(plot.x + (x - x_lo) / (x_hi - x_lo) * plot.width,
                        plot.y + plot.height - (y - y_lo) / (y_hi - y_lo) * plot.height);
-  };
+  }
+};
 
-  // Grid and ticks.
-  const double x_step = NiceStep(x_hi - x_lo, 8);
-  const double y_step = NiceStep(y_hi - y_lo, 6);
-  for (double x = std::ceil(x_lo / x_step) * x_step; x <= x_hi + 1e-9; x += x_step) {
-    const int px = static_cast<int>(std::lround(to_px(x, y_lo).x));
+Axes AxesOf(const Panel& panel) {
+  Axes axes;
+  axes.plot = PlotArea(panel.area);
+  std::tie(axes.x_lo, axes.x_hi) = Extent(panel.series, true);
+  std::tie(axes.y_lo, axes.y_hi) = panel.y_range.value_or(Extent(panel.series, false));
+  const double y_pad = 0.06 * (axes.y_hi - axes.y_lo);
+  if (!panel.y_range) {
+    axes.y_lo -= y_pad;
+    axes.y_hi += y_pad;
+  }
+  return axes;
+}
+
+void DrawGrid(cv::Mat& canvas, const Axes& a) {
+  const cv::Rect& plot = a.plot;
+  const double x_step = NiceStep(a.x_hi - a.x_lo, 8);
+  const double y_step = NiceStep(a.y_hi - a.y_lo, 6);
+  int baseline = 0;
+  for (double x = std::ceil(a.x_lo / x_step) * x_step; x <= a.x_hi + 1e-9; x += x_step) {
+    const int px = static_cast<int>(std::lround(a.ToPx(x, a.y_lo).x));
     cv::line(canvas, {px, plot.y}, {px, plot.y + plot.height}, kGrid, 1, cv::LINE_AA);
     cv::line(canvas, {px, plot.y + plot.height}, {px, plot.y + plot.height + 6}, kBlack, 1, cv::LINE_AA);
     const std::string label = TickLabel(x, x_step);
-    int baseline = 0;
     const cv::Size size = cv::getTextSize(label, kFont, 0.5, 1, &baseline);
     PutText(canvas, label, {px - size.width / 2, plot.y + plot.height + 24}, 0.5, kGrey);
   }
-  for (double y = std::ceil(y_lo / y_step) * y_step; y <= y_hi + 1e-9; y += y_step) {
-    const int py = static_cast<int>(std::lround(to_px(x_lo, y).y));
+  for (double y = std::ceil(a.y_lo / y_step) * y_step; y <= a.y_hi + 1e-9; y += y_step) {
+    const int py = static_cast<int>(std::lround(a.ToPx(a.x_lo, y).y));
     cv::line(canvas, {plot.x, py}, {plot.x + plot.width, py}, kGrid, 1, cv::LINE_AA);
     cv::line(canvas, {plot.x - 6, py}, {plot.x, py}, kBlack, 1, cv::LINE_AA);
     const std::string label = TickLabel(y, y_step);
-    int baseline = 0;
     const cv::Size size = cv::getTextSize(label, kFont, 0.5, 1, &baseline);
     PutText(canvas, label, {plot.x - 10 - size.width, py + 5}, 0.5, kGrey);
   }
   cv::rectangle(canvas, plot, kBlack, 1, cv::LINE_AA);
+}
 
-  // Series, drawn into the plot area only.
-  cv::Mat inside = canvas(plot);
-  const cv::Point2d origin(plot.x, plot.y);
-  for (const Series& s : panel.series) {
+// Series, drawn into the plot area only; a non-finite value breaks a line.
+void DrawSeries(cv::Mat& canvas, const Axes& a, const std::vector<Series>& series) {
+  cv::Mat inside = canvas(a.plot);
+  const cv::Point2d origin(a.plot.x, a.plot.y);
+  for (const Series& s : series) {
     std::vector<cv::Point> run;
     auto flush = [&] {
       if (run.size() > 1 && !s.markers) cv::polylines(inside, run, false, s.color, s.thickness, cv::LINE_AA);
@@ -142,15 +156,16 @@ cv::Rect DrawPanel(cv::Mat& canvas, const Panel& panel) {
         flush();
         continue;
       }
-      const cv::Point2d p = to_px(s.x[i], s.y[i]) - origin;
+      const cv::Point2d p = a.ToPx(s.x[i], s.y[i]) - origin;
       const cv::Point q(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
       if (s.markers) cv::circle(inside, q, s.rings ? 6 : 3, s.color, s.rings ? 2 : cv::FILLED, cv::LINE_AA);
       run.push_back(q);
     }
     flush();
   }
+}
 
-  // Title and axis labels.
+void DrawLabels(cv::Mat& canvas, const Panel& panel, const cv::Rect& plot) {
   PutText(canvas, panel.title, {plot.x, panel.area.y + 28}, 0.65, kBlack, 1);
   int baseline = 0;
   const cv::Size x_size = cv::getTextSize(panel.x_label, kFont, 0.55, 1, &baseline);
@@ -163,29 +178,43 @@ cv::Rect DrawPanel(cv::Mat& canvas, const Panel& panel) {
   cv::rotate(strip, turned, cv::ROTATE_90_COUNTERCLOCKWISE);
   const int ty = std::max(panel.area.y, plot.y + (plot.height - turned.rows) / 2);
   const int tx = panel.area.x + 8;
-  if (ty + turned.rows <= canvas.rows && tx + turned.cols <= canvas.cols) turned.copyTo(canvas(cv::Rect(tx, ty, turned.cols, turned.rows)));
+  if (ty + turned.rows <= canvas.rows && tx + turned.cols <= canvas.cols) {
+    turned.copyTo(canvas(cv::Rect(tx, ty, turned.cols, turned.rows)));
+  }
+}
 
-  // Legend, inside the plot area, top right.
+// The legend, inside the plot area, top right.
+void DrawLegend(cv::Mat& canvas, const std::vector<Series>& series, const cv::Rect& plot) {
   std::vector<const Series*> labelled;
-  for (const Series& s : panel.series) {
+  for (const Series& s : series) {
     if (!s.label.empty()) labelled.push_back(&s);
   }
-  if (!labelled.empty()) {
-    int width = 0;
-    for (const Series* s : labelled) width = std::max(width, cv::getTextSize(s->label, kFont, 0.5, 1, &baseline).width);
-    const int row_height = 22;
-    const cv::Rect box(plot.width - width - 60, 8, width + 50, row_height * static_cast<int>(labelled.size()) + 8);
-    if (box.x > 0) {
-      cv::rectangle(inside, box, kWhite, cv::FILLED);
-      cv::rectangle(inside, box, kGrey, 1, cv::LINE_AA);
-      for (std::size_t i = 0; i < labelled.size(); ++i) {
-        const int y = box.y + 4 + row_height * static_cast<int>(i) + row_height / 2;
-        cv::line(inside, {box.x + 8, y}, {box.x + 34, y}, labelled[i]->color, 3, cv::LINE_AA);
-        PutText(inside, labelled[i]->label, {box.x + 40, y + 5}, 0.5, kBlack);
-      }
-    }
+  if (labelled.empty()) return;
+  int baseline = 0;
+  int width = 0;
+  for (const Series* s : labelled) width = std::max(width, cv::getTextSize(s->label, kFont, 0.5, 1, &baseline).width);
+  const int row_height = 22;
+  const cv::Rect box(plot.width - width - 60, 8, width + 50, row_height * static_cast<int>(labelled.size()) + 8);
+  if (box.x <= 0) return;
+  cv::Mat inside = canvas(plot);
+  cv::rectangle(inside, box, kWhite, cv::FILLED);
+  cv::rectangle(inside, box, kGrey, 1, cv::LINE_AA);
+  for (std::size_t i = 0; i < labelled.size(); ++i) {
+    const int y = box.y + 4 + row_height * static_cast<int>(i) + row_height / 2;
+    cv::line(inside, {box.x + 8, y}, {box.x + 34, y}, labelled[i]->color, 3, cv::LINE_AA);
+    PutText(inside, labelled[i]->label, {box.x + 40, y + 5}, 0.5, kBlack);
   }
-  return plot;
+}
+
+}  // namespace
+
+cv::Rect DrawPanel(cv::Mat& canvas, const Panel& panel) {
+  const Axes axes = AxesOf(panel);
+  DrawGrid(canvas, axes);
+  DrawSeries(canvas, axes, panel.series);
+  DrawLabels(canvas, panel, axes.plot);
+  DrawLegend(canvas, panel.series, axes.plot);
+  return axes.plot;
 }
 
 }  // namespace tandem::render

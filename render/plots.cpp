@@ -219,7 +219,7 @@ void PlotTable(const std::vector<RunData>& runs, const std::map<std::string, std
   }
   const int bottom = top + 18 + row_height * static_cast<int>(rows.size()) + 10;
   cv::line(canvas, {left, bottom}, {left + width, bottom}, {0, 0, 0}, 2, cv::LINE_AA);
-  PutText(canvas, "Sum over the run of the weighted quadratic deviations of J1 (method.md 2.7); grey: the paper's Table 1.",
+  PutText(canvas, "Sum over the run of the weighted quadratic deviations of J1 (docs/method.md 2.7); grey: the paper's Table 1.",
           {left, bottom + 40}, 0.6, {60, 60, 60});
   Save(canvas, file);
 }

@@ -40,9 +40,9 @@ double Nan() { return std::nan(""); }
 
 }  // namespace
 
-RunData ReadRun(const std::filesystem::path& dir) {
-  RunData run;
-  run.dir = dir;
+namespace {
+
+void ReadSummary(const std::filesystem::path& dir, RunData& run) {
   const auto summary_path = dir / "summary.json";
   const nlohmann::ordered_json summary = ReadJson(summary_path);
   run.scenario = Field<std::string>(summary, summary_path, "scenario");
@@ -62,7 +62,9 @@ RunData ReadRun(const std::filesystem::path& dir) {
       run.base_stations.push_back({it->value("id", std::string()), it->value("x_m", 0.0), it->value("y_m", 0.0)});
     }
   }
+}
 
+void ReadSteps(const std::filesystem::path& dir, RunData& run) {
   const TableFile steps = TableFile::Read(dir / "steps.csv");
   const std::size_t c_vehicle = steps.Column("vehicle"), c_platoon = steps.Column("platoon"),
                     c_time = steps.Column("time_s"), c_speed = steps.Column("speed_mps"),
@@ -94,7 +96,9 @@ RunData ReadRun(const std::filesystem::path& dir) {
     t.y_m.push_back(steps.Number(r, c_y));
     t.angle_deg.push_back(steps.Number(r, c_angle));
   }
+}
 
+void ReadNetworkFiles(const std::filesystem::path& dir, RunData& run) {
   if (std::filesystem::exists(dir / "packets.csv")) {
     const TableFile packets = TableFile::Read(dir / "packets.csv");
     const std::size_t c_flow = packets.Column("flow"), c_sent = packets.Column("sent_step"),
@@ -122,6 +126,16 @@ RunData ReadRun(const std::filesystem::path& dir) {
       run.hops.push_back(hop);
     }
   }
+}
+
+}  // namespace
+
+RunData ReadRun(const std::filesystem::path& dir) {
+  RunData run;
+  run.dir = dir;
+  ReadSummary(dir, run);
+  ReadSteps(dir, run);
+  ReadNetworkFiles(dir, run);
   return run;
 }
 

@@ -122,6 +122,107 @@ void DrawStripChart(cv::Mat& frame, const RunData& run, std::size_t k) {
   }
 }
 
+double PlatoonExtent(const RunData& run) {
+  double extent = 0.0;
+  const VehicleTrace& a = run.vehicles.front();
+  const VehicleTrace& b = run.vehicles.back();
+  for (std::size_t k = 0; k < a.x_m.size(); ++k) {
+    extent = std::max(extent, std::hypot(a.x_m[k] - b.x_m[k], a.y_m[k] - b.y_m[k]));
+  }
+  return extent;
+}
+
+// The road: every vehicle's path over the run, a lane wide.
+void DrawRoad(cv::Mat& frame, const View& view, const RunData& run) {
+  const int road_px = std::max(3, static_cast<int>(kLaneWidthM * view.scale));
+  for (const VehicleTrace& t : run.vehicles) {
+    std::vector<cv::Point> path;
+    for (std::size_t i = 0; i < t.x_m.size(); i += 2) {
+      const cv::Point2d s = view.ToScreen(t.x_m[i], t.y_m[i]);
+      if (s.x > -kWidth && s.x < 2 * kWidth && s.y > -kHeight && s.y < 2 * kHeight) {
+        path.emplace_back(static_cast<int>(s.x), static_cast<int>(s.y));
+      } else if (!path.empty()) {
+        cv::polylines(frame, path, false, kRoad, road_px, cv::LINE_AA);
+        path.clear();
+      }
+    }
+    if (path.size() > 1) cv::polylines(frame, path, false, kRoad, road_px, cv::LINE_AA);
+  }
+}
+
+// Packets in flight: a hop lights its link while it is active.
+void DrawHops(cv::Mat& frame, const RunData& run, std::size_t k, const std::map<std::string, cv::Point2d>& drawn) {
+  const cv::Scalar lit(0, 140, 255);
+  const int step = static_cast<int>(k);
+  for (const HopRow& hop : run.hops) {
+    if (step < hop.start_step || step >= hop.start_step + hop.attempts) continue;
+    const auto arrow = hop.link.find("->");
+    const auto from = drawn.find(hop.link.substr(0, arrow));
+    const auto to = drawn.find(hop.link.substr(arrow + 2));
+    if (from == drawn.end() || to == drawn.end()) continue;
+    const cv::Point2d a = from->second;
+    const cv::Point2d b = to->second;
+    cv::line(frame, a, b, lit, 2, cv::LINE_AA);
+    // An active step without the success is a failed attempt.
+    const bool success = hop.success_step && *hop.success_step == step;
+    const cv::Point2d mid = (a + b) * 0.5;
+    if (success) {
+      cv::circle(frame, b, 9, {60, 170, 60}, 3, cv::LINE_AA);
+    } else {
+      cv::line(frame, mid + cv::Point2d(-7, -7), mid + cv::Point2d(7, 7), {40, 40, 220}, 3, cv::LINE_AA);
+      cv::line(frame, mid + cv::Point2d(-7, 7), mid + cv::Point2d(7, -7), {40, 40, 220}, 3, cv::LINE_AA);
+    }
+  }
+}
+
+void DrawBaseStations(cv::Mat& frame, const View& view, const RunData& run,
+                      const std::map<std::string, cv::Point2d>& drawn) {
+  for (const BaseStationPosition& bs : run.base_stations) {
+    const cv::Point2d s = view.ToScreen(bs.x_m, bs.y_m);
+    const bool visible = s.x >= 20 && s.x <= kWidth - 20 && s.y >= 20 && s.y <= kHeight - 20;
+    const cv::Point2d at = drawn.at(bs.id);
+    const cv::Point p(static_cast<int>(at.x), static_cast<int>(at.y));
+    const std::vector<cv::Point> mast = {{p.x, p.y - 16}, {p.x - 11, p.y + 10}, {p.x + 11, p.y + 10}};
+    cv::fillConvexPoly(frame, mast, visible ? cv::Scalar(80, 80, 80) : cv::Scalar(160, 160, 160), cv::LINE_AA);
+    const double km = std::hypot(bs.x_m - view.centre_x, bs.y_m - view.centre_y) / 1000.0;
+    const std::string label = bs.id + (visible ? "" : Format(" (%.1f km away)", km));
+    cv::rectangle(frame, {p.x + 13, p.y - 10}, {p.x + 17 + 9 * static_cast<int>(label.size()), p.y + 9}, kGrass,
+                  cv::FILLED);
+    PutText(frame, label, {p.x + 14, p.y + 4}, 0.5, kInk, 1);
+  }
+}
+
+cv::Mat DrawFrame(const RunData& run, View view, std::size_t k) {
+  double cx = 0.0, cy = 0.0;
+  for (const VehicleTrace& t : run.vehicles) {
+    cx += t.x_m[k];
+    cy += t.y_m[k];
+  }
+  view.centre_x = cx / static_cast<double>(run.vehicles.size());
+  view.centre_y = cy / static_cast<double>(run.vehicles.size());
+  cv::Mat frame(kHeight, kWidth, CV_8UC3, kGrass);
+  DrawRoad(frame, view, run);
+  // Base stations on screen, or at the edge towards them when off it;
+  // links end where the station is drawn.
+  std::map<std::string, cv::Point2d> drawn;
+  for (const auto& [id, p] : NodePositions(run, k)) drawn[id] = view.ToScreen(p.x, p.y);
+  for (const BaseStationPosition& bs : run.base_stations) {
+    const cv::Point2d s = drawn[bs.id];
+    drawn[bs.id] = {std::clamp(s.x, 30.0, kWidth - 30.0), std::clamp(s.y, 30.0, kHeight - 30.0)};
+  }
+  DrawHops(frame, run, k, drawn);
+  DrawBaseStations(frame, view, run, drawn);
+  for (std::size_t v = 0; v < run.vehicles.size(); ++v) DrawVehicle(frame, view, run.vehicles[v], k, PaletteColor(v));
+  DrawHud(frame, run, k);
+  DrawStripChart(frame, run, k);
+  PutText(frame, "packets: orange link = hop active, green ring = delivered, red x = failed attempt",
+          {10, kHeight - 14}, 0.45, kInk, 1);
+  const int bar = static_cast<int>(10.0 * view.scale);
+  cv::line(frame, {10, kHeight - 40}, {10 + bar, kHeight - 40}, kInk, 3);
+  PutText(frame, "10 m", {18 + bar, kHeight - 35}, 0.45, kInk, 1);
+  return frame;
+}
+
 }  // namespace
 
 void RenderVideo(const RunData& run, const std::filesystem::path& file) {
@@ -129,93 +230,11 @@ void RenderVideo(const RunData& run, const std::filesystem::path& file) {
   std::filesystem::create_directories(file.parent_path());
   cv::VideoWriter writer(file.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), kVideoFps, {kWidth, kHeight});
   if (!writer.isOpened()) throw RuntimeFailure("OpenCV cannot write " + file.string() + " (no FFmpeg MP4 encoder?)");
-
   // The scale fits the longest platoon, with room around it.
-  double extent = 0.0;
-  const std::size_t frames = run.vehicles.front().x_m.size();
-  for (std::size_t k = 0; k < frames; ++k) {
-    const VehicleTrace& a = run.vehicles.front();
-    const VehicleTrace& b = run.vehicles.back();
-    extent = std::max(extent, std::hypot(a.x_m[k] - b.x_m[k], a.y_m[k] - b.y_m[k]));
-  }
   View view;
-  view.scale = std::clamp((kWidth - 260.0) / (extent + 60.0), 1.5, 12.0);
-  const cv::Scalar lit(0, 140, 255);
-  for (std::size_t k = 0; k < frames; ++k) {
-    double cx = 0.0, cy = 0.0;
-    for (const VehicleTrace& t : run.vehicles) {
-      cx += t.x_m[k];
-      cy += t.y_m[k];
-    }
-    view.centre_x = cx / static_cast<double>(run.vehicles.size());
-    view.centre_y = cy / static_cast<double>(run.vehicles.size());
-    cv::Mat frame(kHeight, kWidth, CV_8UC3, kGrass);
-    // The road: every vehicle's path over the run, a lane wide.
-    const int road_px = std::max(3, static_cast<int>(kLaneWidthM * view.scale));
-    for (const VehicleTrace& t : run.vehicles) {
-      std::vector<cv::Point> path;
-      for (std::size_t i = 0; i < t.x_m.size(); i += 2) {
-        const cv::Point2d s = view.ToScreen(t.x_m[i], t.y_m[i]);
-        if (s.x > -kWidth && s.x < 2 * kWidth && s.y > -kHeight && s.y < 2 * kHeight) {
-          path.emplace_back(static_cast<int>(s.x), static_cast<int>(s.y));
-        } else if (!path.empty()) {
-          cv::polylines(frame, path, false, kRoad, road_px, cv::LINE_AA);
-          path.clear();
-        }
-      }
-      if (path.size() > 1) cv::polylines(frame, path, false, kRoad, road_px, cv::LINE_AA);
-    }
-    const auto nodes = NodePositions(run, k);
-    // Base stations on screen, or at the edge towards them when off it;
-    // links end where the station is drawn.
-    std::map<std::string, cv::Point2d> drawn;
-    for (const auto& [id, p] : nodes) drawn[id] = view.ToScreen(p.x, p.y);
-    for (const BaseStationPosition& bs : run.base_stations) {
-      const cv::Point2d s = drawn[bs.id];
-      drawn[bs.id] = {std::clamp(s.x, 30.0, kWidth - 30.0), std::clamp(s.y, 30.0, kHeight - 30.0)};
-    }
-    // Packets in flight: a hop lights its link while it is active.
-    for (const HopRow& hop : run.hops) {
-      const int step = static_cast<int>(k);
-      if (step < hop.start_step || step >= hop.start_step + hop.attempts) continue;
-      const auto arrow = hop.link.find("->");
-      const auto from = drawn.find(hop.link.substr(0, arrow));
-      const auto to = drawn.find(hop.link.substr(arrow + 2));
-      if (from == drawn.end() || to == drawn.end()) continue;
-      const cv::Point2d a = from->second;
-      const cv::Point2d b = to->second;
-      cv::line(frame, a, b, lit, 2, cv::LINE_AA);
-      // An active step without the success is a failed attempt.
-      const bool success = hop.success_step && *hop.success_step == step;
-      const cv::Point2d mid = (a + b) * 0.5;
-      if (success) {
-        cv::circle(frame, b, 9, {60, 170, 60}, 3, cv::LINE_AA);
-      } else {
-        cv::line(frame, mid + cv::Point2d(-7, -7), mid + cv::Point2d(7, 7), {40, 40, 220}, 3, cv::LINE_AA);
-        cv::line(frame, mid + cv::Point2d(-7, 7), mid + cv::Point2d(7, -7), {40, 40, 220}, 3, cv::LINE_AA);
-      }
-    }
-    for (const BaseStationPosition& bs : run.base_stations) {
-      const cv::Point2d s = view.ToScreen(bs.x_m, bs.y_m);
-      const bool visible = s.x >= 20 && s.x <= kWidth - 20 && s.y >= 20 && s.y <= kHeight - 20;
-      const cv::Point p(static_cast<int>(drawn[bs.id].x), static_cast<int>(drawn[bs.id].y));
-      const std::vector<cv::Point> mast = {{p.x, p.y - 16}, {p.x - 11, p.y + 10}, {p.x + 11, p.y + 10}};
-      cv::fillConvexPoly(frame, mast, visible ? cv::Scalar(80, 80, 80) : cv::Scalar(160, 160, 160), cv::LINE_AA);
-      const double km = std::hypot(bs.x_m - view.centre_x, bs.y_m - view.centre_y) / 1000.0;
-      const std::string label = bs.id + (visible ? "" : Format(" (%.1f km away)", km));
-      cv::rectangle(frame, {p.x + 13, p.y - 10}, {p.x + 17 + 9 * static_cast<int>(label.size()), p.y + 9}, kGrass, cv::FILLED);
-      PutText(frame, label, {p.x + 14, p.y + 4}, 0.5, kInk, 1);
-    }
-    for (std::size_t v = 0; v < run.vehicles.size(); ++v) DrawVehicle(frame, view, run.vehicles[v], k, PaletteColor(v));
-    DrawHud(frame, run, k);
-    DrawStripChart(frame, run, k);
-    PutText(frame, "packets: orange link = hop active, green ring = delivered, red x = failed attempt",
-            {10, kHeight - 14}, 0.45, kInk, 1);
-    const int bar = static_cast<int>(10.0 * view.scale);
-    cv::line(frame, {10, kHeight - 40}, {10 + bar, kHeight - 40}, kInk, 3);
-    PutText(frame, "10 m", {18 + bar, kHeight - 35}, 0.45, kInk, 1);
-    writer.write(frame);
-  }
+  view.scale = std::clamp((kWidth - 260.0) / (PlatoonExtent(run) + 60.0), 1.5, 12.0);
+  const std::size_t frames = run.vehicles.front().x_m.size();
+  for (std::size_t k = 0; k < frames; ++k) writer.write(DrawFrame(run, view, k));
   writer.release();
 }
 

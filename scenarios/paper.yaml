@@ -1,12 +1,12 @@
 # The paper's scenario (Hahn et al., "Distributed MPC with Prediction of
-# Time-Varying Communication Delay", sec. 5; method.md 2.7).
+# Time-Varying Communication Delay", sec. 5; docs/method.md 2.7).
 #
 # Three vehicles, H = 5, tau_bar = 4, tau^{2,3} pinned to 1, and tau^{1,2}
 # from R-PNC, forced to 4 for the packets sent at k = 10..13 so that
-# d_14^{2,1} = 4 (method.md 2.7: forcing k = 10 alone is overtaken by later,
+# d_14^{2,1} = 4 (docs/method.md 2.7: forcing k = 10 alone is overtaken by later,
 # faster packets). "Everything starts at zero": the paper's positions and
 # speeds are deviations, here from a platoon cruising at 25 m/s with the
-# desired gap, because SUMO vehicles cannot drive backwards (method.md 3).
+# desired gap, because SUMO vehicles cannot drive backwards (docs/method.md 3).
 #
 # Weights and run length. The paper gives neither. They were fixed when this
 # file was written, before any method's comparison existed, and are not to be
@@ -52,7 +52,7 @@ control:
   input_bounds: {min_mps2: -4, max_mps2: 4}
   relative_state_bounds: {position_m: 10, speed_mps: 10}
   weights: {position: 1, speed: 1, input: 0.1, terminal_scale: 1}
-  # b_lead (method.md 2.5): at least the largest unannounced jump of the
+  # b_lead (docs/method.md 2.5): at least the largest unannounced jump of the
   # reference (1.5), so that the leader can follow it under worst-case.
   leader_box_mps2: 1.5
 
@@ -64,7 +64,7 @@ network:
     - {id: cn4, x_m: 300, y_m: 50}
   # A good cell, so that R-PNC can keep tau^{1,2} within tau_bar = 4 as the
   # paper assumes: in the good state one attempt per hop reaches sqrt(phi)
-  # (method.md 1.3; two hops through cn4), so the delay is mostly the two-step
+  # (docs/method.md 1.3; two hops through cn4), so the delay is mostly the two-step
   # minimum; a bad spell (one in fifty steps starts one, mean length 2 steps)
   # needs two or three attempts per hop.
   channel:

@@ -45,3 +45,4 @@ target_link_libraries(tandem_render_tests PRIVATE tandem_render tandem_warnings 
 target_include_directories(tandem_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(tandem_render_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tandem_render_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+add_subdirectory(layering)

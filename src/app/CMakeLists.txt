@@ -1,4 +1,5 @@
 add_library(tandem_app report.cpp)
+tandem_expose_headers(tandem_app)
 target_link_libraries(tandem_app
   PUBLIC tandem_sim
   PRIVATE tandem_warnings)

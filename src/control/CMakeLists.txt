@@ -11,6 +11,7 @@ add_library(tandem_control
   qp/ipopt_qp_solver.cpp
   qp/qp_problem.cpp
   qp/qp_solver.cpp)
+tandem_expose_headers(tandem_control)
 target_link_libraries(tandem_control
   PUBLIC tandem_core Eigen3::Eigen
   PRIVATE tandem_warnings PkgConfig::CLP PkgConfig::IPOPT)

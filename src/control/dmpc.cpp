@@ -16,7 +16,7 @@ double Milliseconds(std::chrono::steady_clock::time_point start) {
 }
 
 // The largest box around each planned input that the previous promise and
-// the input bounds allow (worst-case, method.md 2.5).
+// the input bounds allow (worst-case, docs/method.md 2.5).
 std::vector<double> LargestBoxes(const DmpcParams& p, int k, const std::vector<double>& plan,
                                  const std::optional<Promise>& previous, bool nested, double cap) {
   std::vector<double> boxes(plan.size(), 0.0);
@@ -36,7 +36,7 @@ std::vector<double> LargestBoxes(const DmpcParams& p, int k, const std::vector<d
 }
 
 // The fallback of last resort: the previous plan, shifted, which lies in the
-// boxes already promised (method.md 2.5a: never apply an unsolved plan).
+// boxes already promised (docs/method.md 2.5a: never apply an unsolved plan).
 DmpcDecision PreviousPlan(const DmpcParams& p, int k, const std::optional<Promise>& previous) {
   DmpcDecision d;
   const auto h = static_cast<std::size_t>(p.horizon_steps);
@@ -104,7 +104,7 @@ DmpcDecision SolveFollower(const DmpcParams& params, const FollowerInputs& in, c
   const auto h = static_cast<std::size_t>(params.horizon_steps);
   DmpcDecision decision;
 
-  // Stage 1: min J1 over (v, K); on failure the soft re-solve (method.md 2.5a).
+  // Stage 1: min J1 over (v, K); on failure the soft re-solve (docs/method.md 2.5a).
   auto start = std::chrono::steady_clock::now();
   FollowerQpSpec spec;
   FollowerQp stage1 = BuildFollowerQp(params, in, model, spec);
@@ -131,7 +131,7 @@ DmpcDecision SolveFollower(const DmpcParams& params, const FollowerInputs& in, c
   read_feedback(stage1, result);
 
   if (in.has_follower && in.run_stage2) {
-    // Stage 2: v fixed, min J2 over (K, b_Delta) (method.md 2.5).
+    // Stage 2: v fixed, min J2 over (K, b_Delta) (docs/method.md 2.5).
     start = std::chrono::steady_clock::now();
     spec.stage = FollowerStage::kTwo;
     spec.fixed_plan = decision.plan;

@@ -7,7 +7,7 @@
 #include "control/qp/qp_solver.h"
 #include "core/message.h"
 
-// The delay-aware two-stage robust distributed MPC of method.md 2, as pure
+// The delay-aware two-stage robust distributed MPC of docs/method.md 2, as pure
 // functions of plain data: no SUMO and no network types. Coordinates are
 // route positions (front bumpers) and speeds; inputs are accelerations.
 namespace tandem::control {
@@ -17,7 +17,7 @@ struct DmpcParams {
   int horizon_steps{5};
   double input_min_mps2{-4.0};
   double input_max_mps2{4.0};
-  double box_position_m{10.0};  // |relative position error| bound (method.md 2.1)
+  double box_position_m{10.0};  // |relative position error| bound (docs/method.md 2.1)
   double box_speed_mps{10.0};
   double weight_position{1.0};
   double weight_speed{1.0};
@@ -25,7 +25,7 @@ struct DmpcParams {
   double terminal_scale{1.0};
   double desired_gap_m{10.0};
   double leader_box_mps2{1.5};     // b_lead
-  double slack_penalty{1e4};       // fallback's quadratic penalty on box slack (method.md 2.5a)
+  double slack_penalty{1e4};       // fallback's quadratic penalty on box slack (docs/method.md 2.5a)
   double full_range_mps2() const { return std::max(-input_min_mps2, input_max_mps2); }
 };
 
@@ -33,7 +33,7 @@ struct DmpcParams {
 // that carries it.
 using Message = tandem::Message;
 
-// A vehicle's own last promise, to nest the next one in (method.md 2.2).
+// A vehicle's own last promise, to nest the next one in (docs/method.md 2.2).
 using Promise = Message;
 
 enum class StageStatus { kSolved, kFallbackSoft, kFallbackPreviousPlan, kSkipped };
@@ -59,7 +59,7 @@ struct DmpcDecision {
   std::vector<double> stage2_plan;  // v as stage 2 returned it (fixed: equal to plan)
 };
 
-// What a follower knows at step k (method.md 2.3, 2.4).
+// What a follower knows at step k (docs/method.md 2.3, 2.4).
 struct FollowerInputs {
   int k{};
   double position_m{};
@@ -82,7 +82,7 @@ struct LeaderInputs {
   double position_m{};
   double speed_mps{};
   // The reference state at k and the reference inputs the leader knows at
-  // k for k..k+H-1 (method.md 2.7).
+  // k for k..k+H-1 (docs/method.md 2.7).
   double reference_position_m{};
   double reference_speed_mps{};
   std::vector<double> reference_inputs;
@@ -105,7 +105,7 @@ struct Uncertainty {
 std::vector<Uncertainty> PredecessorUncertainty(const DmpcParams& params, const Message& message, int k);
 
 // The K entries the policy may use: (m, t) with s+1 <= t <= k+m - ages[m]
-// (method.md 2.4). Exposed for tests.
+// (docs/method.md 2.4). Exposed for tests.
 std::vector<std::pair<int, int>> FeedbackPattern(const DmpcParams& params, int k, int sent_step,
                                                  const std::vector<int>& ages);
 

@@ -2,5 +2,5 @@ add_library(tandem_core
   csv_writer.cpp
   number_format.cpp
   stats.cpp)
-target_include_directories(tandem_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+tandem_expose_headers(tandem_core)
 target_link_libraries(tandem_core PRIVATE tandem_warnings)

@@ -8,7 +8,7 @@ struct VehicleState {
   double speed_mps{0.0};
 };
 
-// The exact discrete-time vehicle model of method.md 2.1:
+// The exact discrete-time vehicle model of docs/method.md 2.1:
 //   x_{k+1} = A x_k + B u_k,  A = [[1, T], [0, 1]],  B = [T^2/2, T].
 // SUMO's ballistic position update is this same model.
 class DoubleIntegrator {

@@ -14,6 +14,7 @@ add_library(tandem_network
   time_graph.cpp
   topology.cpp
   traffic.cpp)
+tandem_expose_headers(tandem_network)
 target_link_libraries(tandem_network
   PUBLIC tandem_core Eigen3::Eigen
   PRIVATE tandem_warnings PkgConfig::CBC PkgConfig::CLP)

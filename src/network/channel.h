@@ -11,7 +11,7 @@
 namespace tandem::network {
 
 // The logistic path-loss factor 1 / (1 + exp((d - midpoint) / width)) that
-// multiplies every state's success probability (method.md 1.2).
+// multiplies every state's success probability (docs/method.md 1.2).
 struct PathLoss {
   bool enabled{false};
   double midpoint_m{1000.0};
@@ -23,7 +23,7 @@ struct PathLoss {
 // step, and one uniform draw per link per step that decides an attempt made
 // then. Both come from the channel's own RNG and are drawn whether or not a
 // link is used, so every control method meets the same luck (common random
-// numbers, method.md 1.2). No controller sees the draws.
+// numbers, docs/method.md 1.2). No controller sees the draws.
 class ChannelRealisation {
  public:
   ChannelRealisation(Dtmc chain, int link_count, std::uint64_t seed);

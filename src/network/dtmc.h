@@ -5,7 +5,7 @@
 namespace tandem::network {
 
 // A link's channel as a discrete-time Markov chain over channel states
-// (method.md 1.2): a row-stochastic transition matrix and, per state, the
+// (docs/method.md 1.2): a row-stochastic transition matrix and, per state, the
 // probability that one transmission attempt succeeds.
 struct Dtmc {
   Eigen::MatrixXd transition;           // P, n x n, rows sum to 1

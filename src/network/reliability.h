@@ -9,7 +9,7 @@
 namespace tandem::network {
 
 // P(all r consecutive attempts fail) when the first is made in a state drawn
-// from `distribution` (method.md 1.3):  pi_k D (P D)^(r-1) 1,
+// from `distribution` (docs/method.md 1.3):  pi_k D (P D)^(r-1) 1,
 // D = diag(1 - success probability per state).
 double AllAttemptsFailProbability(const Dtmc& chain, const Eigen::RowVectorXd& distribution, int attempts);
 

@@ -5,7 +5,7 @@
 
 namespace tandem::network {
 
-// A directed edge of the time-varying graph of method.md 1.4: a hop over it
+// A directed edge of the time-varying graph of docs/method.md 1.4: a hop over it
 // that starts at step t arrives at t + weights[t]. A weight < 1, or a step
 // beyond the list, means the edge cannot be started then.
 struct TimeVaryingEdge {

@@ -13,7 +13,7 @@ struct Node {
   NodeKind kind{NodeKind::kVehicle};
 };
 
-// A directed link a -> b (method.md 1.1).
+// A directed link a -> b (docs/method.md 1.1).
 struct Link {
   std::string id;
   int from{};

@@ -1,6 +1,7 @@
 add_library(tandem_scenario
   scenario_loader.cpp
   yaml_fields.cpp)
+tandem_expose_headers(tandem_scenario)
 target_link_libraries(tandem_scenario
   PUBLIC tandem_core
   PRIVATE tandem_warnings yaml-cpp::yaml-cpp)

@@ -35,13 +35,13 @@ struct InputBounds {
   double max_mps2{4.0};
 };
 
-// The box on x^i - x^{i-1} (method.md 2.1), symmetric: |.| <= bound.
+// The box on x^i - x^{i-1} (docs/method.md 2.1), symmetric: |.| <= bound.
 struct RelativeStateBounds {
   double position_m{10.0};
   double speed_mps{10.0};
 };
 
-// Weights of J1 (paper eq. V1, method.md 2.7): Q_x = diag(position, speed),
+// Weights of J1 (paper eq. V1, docs/method.md 2.7): Q_x = diag(position, speed),
 // Q_u = input, Q_T = terminal_scale * Q_x.
 struct CostWeights {
   double position{1.0};
@@ -56,7 +56,7 @@ struct ControlConfig {
   InputBounds input_bounds;
   RelativeStateBounds relative_state_bounds;
   CostWeights weights;
-  double leader_box_mps2{1.5};  // b_lead of method.md 2.5
+  double leader_box_mps2{1.5};  // b_lead of docs/method.md 2.5
 };
 
 // One step of a piecewise-constant input reference: from `step` on, the

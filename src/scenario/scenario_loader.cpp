@@ -192,7 +192,7 @@ ChannelConfig ReadChannel(MapReader reader) {
   return channel;
 }
 
-// Predecessor -> follower in every platoon (method.md 2.1's default topology).
+// Predecessor -> follower in every platoon (docs/method.md 2.1's default topology).
 std::vector<FlowSpec> DefaultFlows(const std::vector<Platoon>& platoons) {
   std::vector<FlowSpec> flows;
   for (const Platoon& platoon : platoons) {

@@ -19,6 +19,7 @@ add_library(tandem_sim
   step_files.cpp
   sumo_plant.cpp
   sumo_session.cpp)
+tandem_expose_headers(tandem_sim)
 target_link_libraries(tandem_sim
   PUBLIC tandem_core tandem_scenario tandem_network tandem_control nlohmann_json::nlohmann_json
   PRIVATE tandem_warnings Sumo::libsumo Sumo::libtraci)

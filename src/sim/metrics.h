@@ -8,7 +8,7 @@
 namespace tandem::sim {
 
 // One vehicle's deviations at one step, in the coordinates of J1
-// (method.md 2.1 and 2.7). For a follower: from its predecessor, shifted by
+// (docs/method.md 2.1 and 2.7). For a follower: from its predecessor, shifted by
 // the desired gap. For a leader: from the state trajectory its input
 // reference generates, and of its input from that reference.
 struct StepDeviation {
@@ -19,7 +19,7 @@ struct StepDeviation {
   double gap_m{};             // bumper to bumper; NaN for a leader
 };
 
-// Per-vehicle performance over a run. `cost` is method.md 2.7's performance
+// Per-vehicle performance over a run. `cost` is docs/method.md 2.7's performance
 // measure: the sum over the run of the weighted quadratic deviations of J1.
 struct VehicleMetrics {
   std::string id;

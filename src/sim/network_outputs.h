@@ -18,7 +18,7 @@ void WriteHopsCsv(const std::filesystem::path& path, const network::RpncNetwork&
 nlohmann::ordered_json NetworkSummary(const network::RpncNetwork& network);
 
 // Whether information at least as new as each packet reached its destination
-// by the packet's first promised step (method.md 1.5: only the newest
+// by the packet's first promised step (docs/method.md 1.5: only the newest
 // information of a flow matters); nothing for a packet never promised.
 std::vector<std::optional<bool>> OnTime(const network::RpncNetwork& network);
 

@@ -29,7 +29,7 @@ std::vector<std::string> SumoArguments(const SumoOptions& options) {
   std::vector<std::string> args = {
       "--net-file", options.network_file.string(),
       "--step-length", FormatDouble(options.step_length_s),
-      // SUMO's ballistic update is the exact model x+ = A x + B u (method.md 3).
+      // SUMO's ballistic update is the exact model x+ = A x + B u (docs/method.md 3).
       "--step-method.ballistic", "true",
       "--begin", "0",
       // Collisions are reported and counted, never resolved by teleporting or

@@ -82,7 +82,7 @@ class SumoSession {
   bool HasVehicle(const std::string& vehicle_id) const;
   SumoVehicleReading ReadVehicle(const std::string& vehicle_id) const;
   // Applies accel_mps2 over the next step exactly, by setting the next speed
-  // to v + T u (method.md 3: setAcceleration does not reproduce the model).
+  // to v + T u (docs/method.md 3: setAcceleration does not reproduce the model).
   // Returns the acceleration that SUMO will apply: the command, or less where
   // it would take the speed below zero.
   double CommandAcceleration(const std::string& vehicle_id, double current_speed_mps, double accel_mps2);

@@ -128,7 +128,7 @@ TEST(Dmpc, TheVertexCheckCatchesAPlanWithoutFeedback) {
   EXPECT_GT(WorstExcess(tight, in, d, u, worst), 0.1);
 }
 
-// K has exactly the pattern that the delay trajectory allows (method.md 2.4):
+// K has exactly the pattern that the delay trajectory allows (docs/method.md 2.4):
 // u_{k+m} may react to du_t only for t <= k + m - d_{k+m}.
 TEST(Dmpc, FeedbackFollowsThePredictedAges) {
   DmpcParams p;
@@ -211,7 +211,7 @@ TEST(Dmpc, LeaderTightensWhileItsFollowerCannotHearIt) {
 namespace tandem::control {
 namespace {
 
-// Infeasibility never crashes (method.md 2.5a): a follower that starts
+// Infeasibility never crashes (docs/method.md 2.5a): a follower that starts
 // outside the relative-state box gets the soft re-solve, which keeps the
 // input bounds hard and reports the size of the violation.
 TEST(Dmpc, AnInfeasibleStartFallsBackToTheSoftReSolve) {

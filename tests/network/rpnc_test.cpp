@@ -44,6 +44,47 @@ TEST(Topology, CellularBuilderMakesUplinksDownlinksAndGroups) {
   for (Eigen::Index j = 0; j < c.cols(); ++j) EXPECT_EQ(c.col(j).sum(), 2) << "every link occupies two groups";
 }
 
+// A packet carries a copy of the message its sender handed it: whatever
+// the sender does with its own record afterwards, the receiver gets what
+// left, on the step the packet arrives, and nothing that was not delivered.
+TEST(Rpnc, APacketCarriesTheMessageItWasHandedWhateverTheSenderDoesLater) {
+  PaperNetwork paper;
+  RpncNetwork network(paper.topology, paper.Config(GilbertElliott(0.9, 0.3, 0.1, 0.3)), 5);
+  std::map<std::pair<int, int>, double> handed;  // (flow, sent step) -> position it carried
+  int deliveries = 0;
+  for (int k = 0; k < 200; ++k) {
+    network.Plan(k, paper.positions);
+    std::vector<Message> outbox(2);
+    for (int f = 0; f < 2; ++f) {
+      outbox[static_cast<std::size_t>(f)] = {k, 1000.0 * f + k, 20.0, {0.1 * k}, {0.0}};
+      handed[{f, k}] = 1000.0 * f + k;
+    }
+    std::vector<Message> history = outbox;
+    const std::vector<Delivery> delivered = network.Send(k, history);
+    for (Message& m : history) {  // the sender rewrites its own record
+      m.position_m = -1.0;
+      m.plan.assign(1, 99.0);
+    }
+    for (const Delivery& d : delivered) {
+      ++deliveries;
+      EXPECT_EQ(d.arrival_step, k + 1);
+      EXPECT_LE(d.payload.sent_step, k);
+      EXPECT_EQ(d.payload.position_m, handed.at({d.flow, d.payload.sent_step}));
+      EXPECT_DOUBLE_EQ(d.payload.plan.at(0), 0.1 * d.payload.sent_step);
+      // The packet the network recorded as delivered then is this one.
+      bool recorded = false;
+      for (const PacketRecord& p : network.packets()) {
+        recorded |= p.flow == d.flow && p.sent_step == d.payload.sent_step && p.arrival_step == k + 1;
+      }
+      EXPECT_TRUE(recorded) << "flow " << d.flow << " sent " << d.payload.sent_step;
+    }
+  }
+  int recorded_deliveries = 0;
+  for (const PacketRecord& p : network.packets()) recorded_deliveries += p.arrival_step ? 1 : 0;
+  EXPECT_EQ(deliveries, recorded_deliveries);
+  EXPECT_GT(deliveries, 250);
+}
+
 TEST(Rpnc, PerfectChannelDeliversEveryPacketInTwoSteps) {
   PaperNetwork paper;
   RpncNetwork network(paper.topology, paper.Config(IndependentChannel(1.0)), 1);
@@ -99,7 +140,7 @@ TEST(Rpnc, DeliversByThePromiseWithReliabilityPhi) {
   for (int k = 0; k < kSteps; ++k) network.Step(k, positions);
 
   // A promise is met when information at least as new as the packet's
-  // reaches the destination by the promised step (method.md 1.5: only the
+  // reaches the destination by the promised step (docs/method.md 1.5: only the
   // newest information of a flow matters).
   std::map<int, std::map<int, int>> first_arrival_of_newer;  // flow -> sent -> arrival
   for (const PacketRecord& p : network.packets()) {

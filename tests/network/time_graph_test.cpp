@@ -7,7 +7,7 @@
 namespace tandem::network {
 namespace {
 
-// The paper's Fig. 2 (method.md 1.4): CN1 -> CN2 weighs 2, 2, 1, ...;
+// The paper's Fig. 2 (docs/method.md 1.4): CN1 -> CN2 weighs 2, 2, 1, ...;
 // CN2 -> CN3 3, 1, 1, ...; CN1 -> CN3 4, 3, 2, .... From step 0 the best
 // path is CN1 -> CN2 -> CN3, with delay 3.
 TEST(EarliestArrival, PaperFigure2GivesDelayThreeViaCn2) {

@@ -61,7 +61,54 @@ void ClosedLoop(const Scenario& scenario, control::Method method, Check check) {
   RunLoop({plant, checked, &network, recorder, setup.base_station_positions}, scenario.steps, "", false);
 }
 
-// Each new box lies inside the previous one for the same step (method.md
+// The receiver plans with what its packets carried, not with what the
+// sender holds: two identical platoons over one network, one receiving the
+// true packets and one receiving the same packets with a changed payload.
+// Their senders decide identically; only the followers that got the changed
+// payload decide differently, and only once it has arrived.
+TEST(DmpcPlatoon, AFollowerUsesWhatItsPacketsCarried) {
+  const Scenario scenario = Paper();
+  const std::vector<Member> members = PlatoonMembers(scenario);
+  NetworkSetup setup = BuildNetworkSetup(scenario);
+  network::RpncNetwork network(setup.topology, setup.config, scenario.seed);
+  DmpcPlatoon truthful(scenario, members, control::Method::kPredicted, control::QpBackend::kClp);
+  DmpcPlatoon misled(scenario, members, control::Method::kPredicted, control::QpBackend::kClp);
+  std::vector<VehicleObservation> observed;
+  std::vector<network::NodePosition> positions;
+  for (const Member& m : members) {
+    observed.push_back({m.spec->initial_position_m, m.spec->initial_speed_mps, m.spec->initial_position_m, 0.0, 90.0,
+                        "model", m.spec->initial_position_m});
+    positions.push_back({m.spec->initial_position_m, 0.0});
+  }
+  positions.insert(positions.end(), setup.base_station_positions.begin(), setup.base_station_positions.end());
+  std::optional<int> first_arrival;
+  int differing = 0;
+  for (int k = 0; k < 12; ++k) {
+    network.Plan(k, positions);
+    const auto a = truthful.Decide(k, observed, &network.predictions());
+    const auto b = misled.Decide(k, observed, &network.predictions());
+    EXPECT_EQ(a[0].input_mps2, b[0].input_mps2) << "the leaders decide alike, k " << k;
+    EXPECT_EQ(a[1].dmpc->info_age_used, b[1].dmpc->info_age_used);
+    if (!first_arrival) {
+      EXPECT_EQ(a[1].dmpc->decision.plan, b[1].dmpc->decision.plan) << "nothing changed has arrived yet, k " << k;
+    } else if (a[1].dmpc->decision.plan != b[1].dmpc->decision.plan) {
+      ++differing;
+    }
+    const std::vector<network::Delivery> deliveries = network.Send(k, truthful.Outbox());
+    std::vector<network::Delivery> changed = deliveries;
+    for (network::Delivery& d : changed) {
+      if (d.flow != members[1].flow_in) continue;
+      d.payload.speed_mps += 1.0;
+      if (!first_arrival) first_arrival = k + 1;
+    }
+    truthful.Receive(deliveries);
+    misled.Receive(changed);
+  }
+  ASSERT_TRUE(first_arrival.has_value());
+  EXPECT_GT(differing, 0);
+}
+
+// Each new box lies inside the previous one for the same step (docs/method.md
 // 2.2), for every vehicle that a follower listens to, across the whole run.
 TEST(DmpcPlatoon, PromisesStayNestedInClosedLoop) {
   for (control::Method method : {control::Method::kPredicted, control::Method::kWorstCase}) {
@@ -115,7 +162,7 @@ TEST(DmpcPlatoon, PredictedUsesTheAgesTheNetworkDelivers) {
   });
 }
 
-// The paper's table, in shape (method.md 2.7). If an honest implementation
+// The paper's table, in shape (docs/method.md 2.7). If an honest implementation
 // does not give this shape, the issue is told, not this test weakened.
 TEST(PaperScenario, ModelPlantReproducesTheShapeOfThePapersTable) {
   CompareOptions options;

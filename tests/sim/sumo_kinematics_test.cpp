@@ -1,5 +1,5 @@
 // SUMO as the plant: a vehicle driven with a random bounded input sequence
-// must follow x_{k+1} = A x_k + B u_k (method.md 2.1 and 3) to SUMO's
+// must follow x_{k+1} = A x_k + B u_k (docs/method.md 2.1 and 3) to SUMO's
 // numerical precision.
 #include <gtest/gtest.h>
 
