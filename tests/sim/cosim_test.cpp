@@ -1,7 +1,11 @@
 // The co-simulation on SUMO: the DMPC methods with R-PNC in the loop.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
+#include <string>
 #include <nlohmann/json.hpp>
 
 #include "scenario/scenario_loader.h"
@@ -85,6 +89,51 @@ TEST(Cosim, TheSameSeedGivesByteIdenticalOutputs) {
     EXPECT_FALSE(content.empty()) << name;
     EXPECT_EQ(content, second.at(name)) << name;
   }
+}
+
+// The key paths of a JSON document, objects followed down, arrays by
+// their first element.
+void KeyPaths(const nlohmann::json& json, const std::string& prefix, std::set<std::string>& paths) {
+  if (json.is_object()) {
+    for (auto it = json.begin(); it != json.end(); ++it) {
+      paths.insert(prefix + it.key());
+      KeyPaths(it.value(), prefix + it.key() + ".", paths);
+    }
+  } else if (json.is_array() && !json.empty()) {
+    KeyPaths(json.front(), prefix + "[].", paths);
+  }
+}
+
+// One summary.json schema: every method under both plants writes the same
+// keys (values that do not apply are null), and so does tandem network.
+TEST(Cosim, EveryMethodOnBothPlantsWritesTheSameSummaryKeys) {
+  const Scenario scenario = Load("paper.yaml");
+  std::map<std::string, std::set<std::string>> keys;
+  for (const PlantKind plant : {PlantKind::kSumo, PlantKind::kModel}) {
+    for (const control::Method method : control::AllMethods()) {
+      const std::string run = PlantKindName(plant) + "_" + control::MethodName(method);
+      RunOptions options = Options(testing::FreshDir("cosim_keys_" + run), method);
+      options.plant = plant;
+      RunScenario(scenario, options);
+      const auto summary = nlohmann::json::parse(testing::ReadFile(options.out_dir / "summary.json"));
+      // Where a network ran its blocks are filled, and null where none did.
+      EXPECT_EQ(summary.at("network_packets").is_object(), control::IsDmpc(method)) << run;
+      EXPECT_EQ(summary.at("timing").at("dmpc_ms").is_object(), control::IsDmpc(method)) << run;
+      EXPECT_EQ(summary.at("sumo").at("backend").is_string(), plant == PlantKind::kSumo) << run;
+      std::set<std::string> paths;
+      KeyPaths(summary, "", paths);
+      // A null block has no inner keys: compare what every run fills.
+      const std::vector<std::string> nullable = {"network_packets.", "network_schedule.", "network_solve_ms.",
+                                                 "timing.dmpc_ms.", "timing.rpnc_ms."};
+      std::erase_if(paths, [&](const std::string& p) {
+        return std::any_of(nullable.begin(), nullable.end(), [&](const std::string& n) { return p.rfind(n, 0) == 0; });
+      });
+      keys[run] = paths;
+    }
+  }
+  const auto& reference = keys.begin()->second;
+  EXPECT_GT(reference.size(), 30u);
+  for (const auto& [run, paths] : keys) EXPECT_EQ(paths, reference) << run;
 }
 
 // Where a realised information age exceeds what a follower planned with,
