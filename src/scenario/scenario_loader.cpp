@@ -1,9 +1,13 @@
 #include "scenario/scenario_loader.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <set>
 
 #include "core/errors.h"
+#include "core/number_format.h"
+#include "scenario/sumo_net.h"
 #include "scenario/yaml_fields.h"
 
 namespace tandem {
@@ -26,20 +30,74 @@ SumoSetup ReadSumo(MapReader reader, const std::filesystem::path& scenario_dir) 
   return sumo;
 }
 
+// The route against the network: every edge exists, each leads to the
+// next (SUMO would repair a gap silently), and a loop closes on itself.
+void CheckRoute(MapReader& sumo_reader, const SumoSetup& sumo, const SumoNet& net) {
+  const auto& route = sumo.route_edges;
+  for (std::size_t i = 0; i < route.size(); ++i) {
+    sumo_reader.Check(net.edges.count(route[i]) == 1, "route",
+                      "edges of the network ('" + route[i] + "' is not an edge of " + sumo.network_file.filename().string() + ")");
+    if (i > 0) {
+      sumo_reader.Check(net.Connects(route[i - 1], route[i]), "route",
+                        "edges that each lead to the next ('" + route[i - 1] + "' has no connection to '" + route[i] + "')");
+    }
+  }
+  if (sumo.loop) {
+    sumo_reader.Check(net.Connects(route.back(), route.front()), "loop",
+                      "false, or a route whose last edge '" + route.back() + "' leads back to its first '" +
+                          route.front() + "'");
+  }
+}
+
 // Vehicles start at the desired gap behind each other, at cruise speed, unless
 // the file gives their positions or speeds.
-Platoon ReadPlatoon(MapReader reader, double desired_gap_m, std::set<std::string>& seen_ids) {
+// What a platoon's vehicles must fit: the route as the network has it.
+// Without the network check every limit is open.
+struct RouteFacts {
+  std::string first_edge;
+  double first_edge_length_m{std::numeric_limits<double>::infinity()};
+  double length_m{std::numeric_limits<double>::infinity()};  // the whole route, one pass
+  double top_speed_limit_mps{0.0};                            // the highest limit along the route
+  int lanes{std::numeric_limits<int>::max()};                 // lanes that every edge of the route has
+  std::vector<double> first_lane_speed_limits_mps;            // by lane index, on the first edge
+  double SpeedLimit(int lane) const {
+    return lane < static_cast<int>(first_lane_speed_limits_mps.size())
+               ? first_lane_speed_limits_mps[static_cast<std::size_t>(lane)]
+               : std::numeric_limits<double>::infinity();
+  }
+};
+
+RouteFacts FactsOf(const SumoSetup& sumo, const SumoNet& net) {
+  RouteFacts facts;
+  facts.first_edge = sumo.route_edges.front();
+  const SumoEdge& first = net.edges.at(facts.first_edge);
+  facts.first_edge_length_m = first.length_m();
+  facts.length_m = 0.0;
+  for (const std::string& id : sumo.route_edges) {
+    const SumoEdge& edge = net.edges.at(id);
+    facts.lanes = std::min(facts.lanes, static_cast<int>(edge.lanes.size()));
+    facts.length_m += edge.length_m();
+    facts.top_speed_limit_mps = std::max(facts.top_speed_limit_mps, edge.speed_limit_mps());
+  }
+  for (const SumoLane& lane : first.lanes) facts.first_lane_speed_limits_mps.push_back(lane.speed_limit_mps);
+  return facts;
+}
+
+Platoon ReadPlatoon(MapReader reader, double desired_gap_m, std::set<std::string>& seen_ids, const RouteFacts& route) {
   Platoon platoon;
-  platoon.id = reader.Text("id");
+  platoon.id = reader.Name("id");
   platoon.lane = reader.Integer("lane", 0);
-  reader.Check(platoon.lane >= 0, "lane", "a lane index >= 0");
+  reader.Check(platoon.lane >= 0 && platoon.lane < route.lanes, "lane",
+               "a lane index from 0 to " + std::to_string(route.lanes - 1) + " (every edge of the route has " +
+                   std::to_string(route.lanes) + " lanes)");
+  const double speed_limit_mps = route.SpeedLimit(platoon.lane);
   const double leader_position_m = reader.Number("leader_position_m", kDefaultLeaderPositionM);
   const double cruise_speed_mps = reader.Number("cruise_speed_mps", kDefaultCruiseSpeedMps);
   reader.Check(cruise_speed_mps >= 0.0, "cruise_speed_mps", "a speed >= 0 (SUMO vehicles cannot reverse)");
 
   for (MapReader vehicle_reader : reader.ChildList("vehicles", true)) {
     VehicleSpec vehicle;
-    vehicle.id = vehicle_reader.Text("id");
+    vehicle.id = vehicle_reader.Name("id");
     vehicle_reader.Check(seen_ids.insert(vehicle.id).second, "id", "a vehicle id not used before");
     vehicle.length_m = vehicle_reader.Number("length_m", 5.0);
     vehicle_reader.Check(vehicle.length_m > 0.0, "length_m", "a length > 0");
@@ -50,14 +108,22 @@ Platoon ReadPlatoon(MapReader reader, double desired_gap_m, std::set<std::string
     }
     vehicle.initial_position_m = vehicle_reader.Number("position_m", default_position_m);
     vehicle.initial_speed_mps = vehicle_reader.Number("speed_mps", cruise_speed_mps);
-    vehicle_reader.Check(vehicle.initial_speed_mps >= 0.0, "speed_mps", "a speed >= 0");
-    vehicle_reader.Check(vehicle.initial_position_m - vehicle.length_m >= 0.0, "position_m",
-                         "a position >= the vehicle's length, so that it starts on the route");
+    vehicle_reader.Check(vehicle.initial_speed_mps >= 0.0 && vehicle.initial_speed_mps <= speed_limit_mps, "speed_mps",
+                         "a speed from 0 to the speed limit of lane " + std::to_string(platoon.lane) + " of '" +
+                             route.first_edge + "' (" + FormatDouble(speed_limit_mps) +
+                             " m/s; SUMO inserts no vehicle faster), set here or by the platoon's cruise_speed_mps");
+    vehicle_reader.Check(vehicle.initial_position_m - vehicle.length_m >= 0.0 &&
+                             vehicle.initial_position_m <= route.first_edge_length_m,
+                         "position_m",
+                         "a position from the vehicle's length to the length of the route's first edge '" +
+                             route.first_edge + "' (" + FormatDouble(route.first_edge_length_m) +
+                             " m), so that it starts on the route");
     if (!platoon.vehicles.empty()) {
       const VehicleSpec& ahead = platoon.vehicles.back();
-      vehicle_reader.Check(vehicle.initial_position_m <= ahead.initial_position_m - ahead.length_m,
-                           "position_m",
-                           "a position behind the rear of '" + ahead.id + "' (platoon order: leader first)");
+      vehicle_reader.Check(vehicle.initial_position_m < ahead.initial_position_m - ahead.length_m, "position_m",
+                           "a position behind the rear of '" + ahead.id +
+                               "' with a gap > 0 (platoon order: leader first; SUMO inserts no vehicle touching "
+                               "another; the default gap is control.desired_gap_m)");
     }
     vehicle_reader.Finish();
     platoon.vehicles.push_back(vehicle);
@@ -220,7 +286,7 @@ NetworkConfig ReadNetwork(std::optional<MapReader> maybe_reader, const Scenario&
   std::set<std::string> node_ids = vehicle_ids;
   for (MapReader bs_reader : reader.ChildList("base_stations", false)) {
     BaseStation bs;
-    bs.id = bs_reader.Text("id");
+    bs.id = bs_reader.Name("id");
     bs_reader.Check(node_ids.insert(bs.id).second, "id", "an id not used by a vehicle or another base station");
     bs.x_m = bs_reader.Number("x_m");
     bs.y_m = bs_reader.Number("y_m");
@@ -279,13 +345,65 @@ NetworkConfig ReadNetwork(std::optional<MapReader> maybe_reader, const Scenario&
   return network;
 }
 
+// Platoons that share a lane must not overlap, and the route must be long
+// enough for the run at the route's top speed limit (a loop always is).
+void CheckPlatoonsFit(MapReader& root, const Scenario& scenario, const RouteFacts& route) {
+  for (std::size_t a = 0; a < scenario.platoons.size(); ++a) {
+    for (std::size_t b = a + 1; b < scenario.platoons.size(); ++b) {
+      const Platoon& p = scenario.platoons[a];
+      const Platoon& q = scenario.platoons[b];
+      if (p.lane != q.lane) continue;
+      for (const VehicleSpec& u : p.vehicles) {
+        for (const VehicleSpec& v : q.vehicles) {
+          const bool apart = u.initial_position_m < v.initial_position_m - v.length_m ||
+                             v.initial_position_m < u.initial_position_m - u.length_m;
+          root.Check(apart, "platoons",
+                     "platoons that do not overlap on a lane ('" + u.id + "' of '" + p.id + "' and '" + v.id +
+                         "' of '" + q.id + "' overlap on lane " + std::to_string(p.lane) + ")");
+        }
+      }
+    }
+  }
+  if (scenario.sumo.loop || !std::isfinite(route.length_m)) return;
+  double front_m = 0.0;
+  for (const Platoon& p : scenario.platoons) front_m = std::max(front_m, p.vehicles.front().initial_position_m);
+  const double needed_m = front_m + route.top_speed_limit_mps * scenario.steps * scenario.step_length_s;
+  root.Check(needed_m <= route.length_m, "steps",
+             "a run that fits on the route: at its top speed limit (" + FormatDouble(route.top_speed_limit_mps) +
+                 " m/s) the leader would need " + FormatDouble(needed_m) + " m, and the route is " +
+                 FormatDouble(route.length_m) + " m long (fewer steps, a longer route, or sumo.loop on a ring)");
+}
+
+// Every follower hears its predecessor through a flow, and a scheduled flow
+// needs a base station or direct links to move on.
+void CheckNetworkServesThePlatoons(MapReader& root, const Scenario& scenario) {
+  const NetworkConfig& net = scenario.network;
+  const std::string field = root.Has("network") ? "network" : "platoons";
+  for (const Platoon& platoon : scenario.platoons) {
+    for (std::size_t i = 1; i < platoon.vehicles.size(); ++i) {
+      const std::string& from = platoon.vehicles[i - 1].id;
+      const std::string& to = platoon.vehicles[i].id;
+      const bool heard = std::any_of(net.flows.begin(), net.flows.end(),
+                                     [&](const FlowSpec& f) { return f.from == from && f.to == to; });
+      const bool reversed = std::any_of(net.flows.begin(), net.flows.end(),
+                                        [&](const FlowSpec& f) { return f.from == to && f.to == from; });
+      root.Check(heard, field,
+                 "a flow from each follower's predecessor to it in network.flows: '" + to + "' has none from '" +
+                     from + "'" + (reversed ? " (a flow runs the other way, from '" + to + "' to '" + from + "')" : ""));
+    }
+  }
+  const bool scheduled = std::any_of(net.flows.begin(), net.flows.end(), [](const FlowSpec& f) { return !f.fixed_delay_steps; });
+  root.Check(!scheduled || !net.base_stations.empty() || net.v2v_links, field,
+             "a base station in network.base_stations, or network.v2v_links: true, so that scheduled flows can move");
+}
+
 }  // namespace
 
-Scenario LoadScenario(const std::filesystem::path& file) {
+Scenario LoadScenario(const std::filesystem::path& file, const ScenarioLoadOptions& options) {
   MapReader root = scenario_detail::OpenYamlFile(file.string());
   Scenario scenario;
   scenario.source_file = file;
-  scenario.name = root.Text("name");
+  scenario.name = root.Name("name");
   scenario.description = root.Text("description", "");
   const int seed = root.Integer("seed");
   root.Check(seed >= 0, "seed", "a seed >= 0");
@@ -293,19 +411,30 @@ Scenario LoadScenario(const std::filesystem::path& file) {
   scenario.steps = root.Integer("steps");
   root.Check(scenario.steps >= 1, "steps", "a number of steps >= 1");
   scenario.step_length_s = root.Number("step_length_s");
-  root.Check(scenario.step_length_s > 0.0, "step_length_s", "a step length > 0 s");
+  // SUMO counts time in whole milliseconds.
+  const double milliseconds = scenario.step_length_s * 1000.0;
+  root.Check(scenario.step_length_s >= 0.001 && scenario.step_length_s <= 10.0 &&
+                 std::abs(milliseconds - std::round(milliseconds)) < 1e-6,
+             "step_length_s", "a whole number of milliseconds from 0.001 s (SUMO's resolution) to 10 s");
 
   const std::filesystem::path scenario_dir = std::filesystem::absolute(file).parent_path();
   auto sumo = root.Child("sumo");
   if (!sumo) root.Fail("sumo", "a mapping with 'network' and 'route'");
   scenario.sumo = ReadSumo(*sumo, scenario_dir);
+  RouteFacts route;
+  if (options.check_sumo_network) {
+    const SumoNet net = ReadSumoNet(scenario.sumo.network_file);
+    CheckRoute(*sumo, scenario.sumo, net);
+    route = FactsOf(scenario.sumo, net);
+  }
 
   // Control first: platoon defaults use its desired gap.
   scenario.control = ReadControl(root.Child("control"));
   std::set<std::string> vehicle_ids;
   for (MapReader platoon_reader : root.ChildList("platoons", true)) {
-    scenario.platoons.push_back(ReadPlatoon(platoon_reader, scenario.control.desired_gap_m, vehicle_ids));
+    scenario.platoons.push_back(ReadPlatoon(platoon_reader, scenario.control.desired_gap_m, vehicle_ids, route));
   }
+  CheckPlatoonsFit(root, scenario, route);
   std::set<std::string> leaders;
   for (MapReader reference_reader : root.ChildList("references", false)) {
     scenario.references.push_back(ReadReference(reference_reader, scenario, vehicle_ids));
@@ -314,6 +443,7 @@ Scenario LoadScenario(const std::filesystem::path& file) {
   }
   scenario.cacc = ReadCacc(root.Child("cacc"));
   scenario.network = ReadNetwork(root.Child("network"), scenario, vehicle_ids);
+  CheckNetworkServesThePlatoons(root, scenario);
   root.Finish();
   return scenario;
 }

@@ -1,6 +1,10 @@
 #include "scenario/yaml_fields.h"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
+#include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "core/errors.h"
@@ -174,17 +178,66 @@ void MapReader::Finish() const {
   }
 }
 
+namespace {
+
+// yaml-cpp keeps a mapping's duplicate keys and answers lookups with the
+// first: a second `seed:` would be ignored without a word. Every mapping,
+// however deep, may name a key once.
+void RejectDuplicateKeys(const YAML::Node& node, const std::string& path, const std::string& file) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) RejectDuplicateKeys(node[i], path + "[" + std::to_string(i) + "]", file);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int> first_line;
+  for (const auto& entry : node) {
+    const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "(a non-text key)";
+    const std::string field = path.empty() ? key : path + "." + key;
+    const auto [it, inserted] = first_line.emplace(key, LineOf(entry.first));
+    if (!inserted) {
+      throw InputError(file + ":" + std::to_string(LineOf(entry.first)) + ": field '" + field +
+                       "' is given again; expected each key once (first given on line " +
+                       std::to_string(it->second) + ")");
+    }
+    RejectDuplicateKeys(entry.second, field, file);
+  }
+}
+
+}  // namespace
+
 MapReader OpenYamlFile(const std::string& file) {
-  YAML::Node root;
+  std::error_code error_code;
+  if (std::filesystem::exists(file, error_code) && !std::filesystem::is_regular_file(file, error_code)) {
+    throw InputError(file + ": the scenario is not a regular file; expected a YAML file");
+  }
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::LoadFile(file);
+    documents = YAML::LoadAllFromFile(file);
   } catch (const YAML::BadFile&) {
     throw InputError(file + ": cannot open the scenario file");
   } catch (const YAML::ParserException& error) {
     throw InputError(file + ":" + std::to_string(error.mark.line + 1) + ": YAML syntax error: " + error.msg);
   }
-  if (!root.IsDefined() || root.IsNull()) throw InputError(file + ":1: the scenario file is empty");
-  return MapReader(root, "", file);
+  if (documents.empty() || !documents.front().IsDefined() || documents.front().IsNull()) {
+    throw InputError(file + ":1: the scenario file is empty");
+  }
+  if (documents.size() > 1) {
+    throw InputError(file + ":" + std::to_string(LineOf(documents[1])) + ": a second YAML document ('---'); expected " +
+                     "one scenario per file");
+  }
+  RejectDuplicateKeys(documents.front(), "", file);
+  return MapReader(documents.front(), "", file);
+}
+
+std::string MapReader::Name(const std::string& key, std::optional<std::string> fallback) {
+  const std::string value = Text(key, std::move(fallback));
+  const bool safe = value != "." && value != ".." && std::all_of(value.begin(), value.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+  });
+  if (!safe || value.size() > 64) {
+    Fail(key, "a name of at most 64 letters, digits and the characters _ - . (it names files and folders)");
+  }
+  return value;
 }
 
 }  // namespace tandem::scenario_detail

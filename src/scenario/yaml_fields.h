@@ -24,6 +24,9 @@ class MapReader {
   bool Boolean(const std::string& key, std::optional<bool> fallback = std::nullopt);
   std::string Text(const std::string& key, std::optional<std::string> fallback = std::nullopt);
   std::vector<std::string> TextList(const std::string& key);
+  // A text that is safe as a file or folder name and in a CSV cell: letters,
+  // digits and _ - . only, at most 64 of them, neither "." nor "..".
+  std::string Name(const std::string& key, std::optional<std::string> fallback = std::nullopt);
   // The text must be one of `choices`.
   std::string Choice(const std::string& key, const std::vector<std::string>& choices,
                      std::optional<std::string> fallback = std::nullopt);

@@ -18,7 +18,7 @@ std::vector<VehicleCommand> CaccPlatoon::Decide(int k, const std::vector<Vehicle
     const Member& m = members_[i];
     double u = 0.0;
     if (m.is_leader()) {
-      u = m.reference.inputs[static_cast<std::size_t>(k)];
+      u = m.reference.InputAt(k);
     } else {
       const auto pred = static_cast<std::size_t>(m.predecessor);
       const auto lead = static_cast<std::size_t>(m.leader);

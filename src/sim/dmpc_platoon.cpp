@@ -77,17 +77,14 @@ std::vector<VehicleCommand> DmpcPlatoon::Decide(int k, const std::vector<Vehicle
 
 DmpcTrace DmpcPlatoon::DecideLeader(int k, std::size_t i, const VehicleObservation& observed, int tau_out) {
   const Member& m = members_[i];
-  const auto kk = static_cast<std::size_t>(k);
+  const VehicleState reference = m.reference.StateAt(k);
   control::LeaderInputs in;
   in.k = k;
   in.position_m = observed.position_m;
   in.speed_mps = observed.speed_mps;
-  in.reference_position_m = m.reference.states[kk].position_m;
-  in.reference_speed_mps = m.reference.states[kk].speed_mps;
-  for (int l = 0; l < params_.horizon_steps; ++l) {
-    in.reference_inputs.push_back(
-        m.reference.profile ? KnownReferenceInput(*m.reference.profile, m.reference.inputs, k, l) : 0.0);
-  }
+  in.reference_position_m = reference.position_m;
+  in.reference_speed_mps = reference.speed_mps;
+  for (int l = 0; l < params_.horizon_steps; ++l) in.reference_inputs.push_back(m.reference.KnownInputAt(k, l));
   in.own_previous = last_sent_[i];
   in.has_follower = m.has_follower;
   in.tau_out_steps = tau_out;

@@ -82,14 +82,14 @@ StepRecord Recorder::RowOf(int k, double state_time_s, std::size_t i, const std:
   StepDeviation deviation;
   deviation.accel_mps2 = applied;
   if (m.is_leader()) {
-    const auto kk = static_cast<std::size_t>(k);
-    const VehicleState& ref = m.reference.states[kk];
+    const VehicleState ref = m.reference.StateAt(k);
+    const double ref_input = m.reference.InputAt(k);
     deviation.position_error_m = o.position_m - ref.position_m;
     deviation.speed_error_mps = o.speed_mps - ref.speed_mps;
-    deviation.input_error_mps2 = applied - m.reference.inputs[kk];
+    deviation.input_error_mps2 = applied - ref_input;
     deviation.gap_m = kNan;
     row.gap_m = kNan;
-    row.reference_accel_mps2 = m.reference.inputs[kk];
+    row.reference_accel_mps2 = ref_input;
   } else {
     const auto pred = static_cast<std::size_t>(m.predecessor);
     const double gap_m = observed[pred].position_m - members_[pred].spec->length_m - o.position_m;

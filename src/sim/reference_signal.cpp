@@ -6,30 +6,32 @@
 
 namespace tandem::sim {
 
-std::vector<double> ReferenceInputs(const ReferenceProfile& profile, int steps, double step_length_s) {
-  std::vector<double> inputs(static_cast<std::size_t>(steps), 0.0);
+double ReferenceInputAt(const ReferenceProfile& profile, int k, int steps, double step_length_s) {
+  k = std::min(k, steps - 1);
   if (profile.kind == ReferenceKind::kSteps) {
+    double u = 0.0;
     for (const ReferenceStep& step : profile.steps) {
-      for (int k = step.step; k < steps; ++k) inputs[static_cast<std::size_t>(k)] = step.accel_mps2;
+      if (step.step <= k) u = step.accel_mps2;
     }
-    return inputs;
+    return u;
   }
+  if (k < profile.start_step) return 0.0;
   // Speed deviation A sin(w t) has acceleration A w cos(w t); sampled at the
   // step's midpoint so that the discrete speed follows the sine closely.
   const double w = 2.0 * std::numbers::pi * profile.frequency_hz;
-  for (int k = profile.start_step; k < steps; ++k) {
-    const double t = (k - profile.start_step + 0.5) * step_length_s;
-    inputs[static_cast<std::size_t>(k)] = profile.amplitude_mps * w * std::cos(w * t);
-  }
+  const double t = (k - profile.start_step + 0.5) * step_length_s;
+  return profile.amplitude_mps * w * std::cos(w * t);
+}
+
+std::vector<double> ReferenceInputs(const ReferenceProfile& profile, int steps, double step_length_s) {
+  std::vector<double> inputs;
+  for (int k = 0; k < steps; ++k) inputs.push_back(ReferenceInputAt(profile, k, steps, step_length_s));
   return inputs;
 }
 
-double KnownReferenceInput(const ReferenceProfile& profile, const std::vector<double>& inputs, int k, int l) {
+double KnownReferenceInput(const ReferenceProfile& profile, int k, int l, int steps, double step_length_s) {
   const int target = k + l;
-  const int last = static_cast<int>(inputs.size()) - 1;
-  if (profile.kind == ReferenceKind::kSinusoid) {
-    return inputs[static_cast<std::size_t>(std::min(target, last))];
-  }
+  if (profile.kind == ReferenceKind::kSinusoid) return ReferenceInputAt(profile, target, steps, step_length_s);
   double known = 0.0;
   for (const ReferenceStep& step : profile.steps) {
     if (step.step > target) break;
@@ -38,23 +40,34 @@ double KnownReferenceInput(const ReferenceProfile& profile, const std::vector<do
   return known;
 }
 
+LeaderReference::LeaderReference(const ReferenceProfile* profile, int steps, double step_length_s, VehicleState initial)
+    : profile_(profile), steps_(steps), step_length_s_(step_length_s), initial_(initial), cached_state_(initial) {}
+
+double LeaderReference::InputAt(int k) const {
+  return profile_ ? ReferenceInputAt(*profile_, k, steps_, step_length_s_) : 0.0;
+}
+
+double LeaderReference::KnownInputAt(int k, int l) const {
+  return profile_ ? KnownReferenceInput(*profile_, k, l, steps_, step_length_s_) : 0.0;
+}
+
+VehicleState LeaderReference::StateAt(int k) const {
+  if (k < cached_step_) {
+    cached_step_ = 0;
+    cached_state_ = initial_;
+  }
+  const DoubleIntegrator model(step_length_s_);
+  for (; cached_step_ < k; ++cached_step_) cached_state_ = model.Step(cached_state_, InputAt(cached_step_));
+  return cached_state_;
+}
+
 LeaderReference ReferenceOf(const Scenario& scenario, const VehicleSpec& leader) {
-  LeaderReference reference;
-  reference.inputs.assign(static_cast<std::size_t>(scenario.steps), 0.0);
+  const ReferenceProfile* found = nullptr;
   for (const ReferenceProfile& profile : scenario.references) {
-    if (profile.vehicle == leader.id) {
-      reference.profile = &profile;
-      reference.inputs = ReferenceInputs(profile, scenario.steps, scenario.step_length_s);
-    }
+    if (profile.vehicle == leader.id) found = &profile;
   }
-  const DoubleIntegrator model(scenario.step_length_s);
-  VehicleState x{leader.initial_position_m, leader.initial_speed_mps};
-  for (double u : reference.inputs) {
-    reference.states.push_back(x);
-    x = model.Step(x, u);
-  }
-  reference.states.push_back(x);
-  return reference;
+  return LeaderReference(found, scenario.steps, scenario.step_length_s,
+                         {leader.initial_position_m, leader.initial_speed_mps});
 }
 
 }  // namespace tandem::sim

@@ -107,7 +107,7 @@ TEST_F(ScenarioFile, RejectsAnUnknownKeyWithItsLine) {
 
 TEST_F(ScenarioFile, RejectsANegativeStepLength) {
   const std::string message = ErrorFor(Replace(ValidText(), "step_length_s: 0.3", "step_length_s: -0.3"));
-  EXPECT_NE(message.find(":4: field 'step_length_s' has value '-0.3'; expected a step length > 0 s"),
+  EXPECT_NE(message.find(":4: field 'step_length_s' has value '-0.3'; expected a whole number of milliseconds from 0.001 s"),
             std::string::npos)
       << message;
 }

@@ -27,16 +27,16 @@ TEST(ReferenceSignal, StepsArePiecewiseConstant) {
 TEST(ReferenceSignal, AnUnannouncedStepIsUnknownUntilItHappens) {
   const auto profile = PaperProfile();
   const auto u = ReferenceInputs(profile, 60, 0.3);
-  EXPECT_EQ(KnownReferenceInput(profile, u, 9, 1), 0.0);   // k = 9 cannot see the step at 10
-  EXPECT_EQ(KnownReferenceInput(profile, u, 10, 0), 1.5);
+  EXPECT_EQ(KnownReferenceInput(profile, 9, 1, 60, 0.3), 0.0);   // k = 9 cannot see the step at 10
+  EXPECT_EQ(KnownReferenceInput(profile, 10, 0, 60, 0.3), 1.5);
 }
 
 TEST(ReferenceSignal, AnAnnouncedStepIsKnownAhead) {
   const auto profile = PaperProfile();
   const auto u = ReferenceInputs(profile, 60, 0.3);
-  EXPECT_EQ(KnownReferenceInput(profile, u, 34, 6), 1.5);  // announced at 35
-  EXPECT_EQ(KnownReferenceInput(profile, u, 35, 5), 0.0);
-  EXPECT_EQ(KnownReferenceInput(profile, u, 35, 4), 1.5);
+  EXPECT_EQ(KnownReferenceInput(profile, 34, 6, 60, 0.3), 1.5);  // announced at 35
+  EXPECT_EQ(KnownReferenceInput(profile, 35, 5, 60, 0.3), 0.0);
+  EXPECT_EQ(KnownReferenceInput(profile, 35, 4, 60, 0.3), 1.5);
 }
 
 TEST(ReferenceSignal, SinusoidIntegratesToTheSpeedAmplitude) {
