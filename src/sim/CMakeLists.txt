@@ -1,8 +1,10 @@
 add_library(tandem_sim
   cacc_platoon.cpp
+  child_process.cpp
   compare.cpp
   cosim_loop.cpp
   dmpc_platoon.cpp
+  interrupt.cpp
   libsumo_backend.cpp
   libtraci_backend.cpp
   metrics.cpp
@@ -15,6 +17,7 @@ add_library(tandem_sim
   recorder.cpp
   reference_signal.cpp
   run.cpp
+  run_folder.cpp
   run_summary.cpp
   step_files.cpp
   sumo_plant.cpp

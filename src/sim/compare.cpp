@@ -1,6 +1,7 @@
 #include "sim/compare.h"
 
 #include "core/number_format.h"
+#include "sim/run_folder.h"
 
 namespace tandem::sim {
 
@@ -9,7 +10,7 @@ std::vector<PaperRow> PaperTable() {
 }
 
 std::vector<RunSummary> RunComparison(const Scenario& scenario, const CompareOptions& options) {
-  std::filesystem::create_directories(options.out_dir);
+  const RunFolder folder(options.out_dir, options.force);
   std::vector<RunSummary> results;
   nlohmann::ordered_json methods = nlohmann::ordered_json::object();
   for (control::Method method : options.methods) {
@@ -41,6 +42,7 @@ std::vector<RunSummary> RunComparison(const Scenario& scenario, const CompareOpt
 }
 
 std::vector<SweepCell> RunWeightSweep(const Scenario& scenario, const CompareOptions& options) {
+  const RunFolder folder(options.out_dir, options.force);
   std::vector<SweepCell> cells;
   nlohmann::ordered_json table = nlohmann::ordered_json::array();
   for (double r : {0.01, 0.1, 1.0}) {

@@ -20,6 +20,7 @@ struct CompareOptions {
   bool show_progress{true};
   std::vector<control::Method> methods = control::AllMethods();
   std::optional<int> traci_port;
+  bool force{false};
 };
 
 // The paper's table (its Table 1), for the paper's scenario.

@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "sim/interrupt.h"
 #include "sim/progress.h"
 
 namespace tandem::sim {
@@ -43,6 +44,9 @@ void RunLoop(LoopParts parts, int steps, const std::string& progress_label, bool
     parts.recorder.Record(k, state_time_s, observed, commands, applied, rpnc_ms);
     parts.plant.Advance();
     progress.Update(k + 1);
+    if (const auto signal = PendingInterrupt()) {
+      throw Interrupted(*signal, "interrupted by " + SignalName(*signal) + " after step " + std::to_string(k));
+    }
   }
   parts.recorder.NoteContacts(steps, parts.plant.Contacts());
 }

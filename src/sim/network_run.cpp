@@ -8,11 +8,12 @@
 #include "sim/network_setup.h"
 #include "sim/platoon_members.h"
 #include "sim/recorder.h"
+#include "sim/run_folder.h"
 
 namespace tandem::sim {
 
 RunSummary RunNetworkOnly(const Scenario& scenario, const NetworkRunOptions& options) {
-  std::filesystem::create_directories(options.out_dir);
+  const RunFolder folder(options.out_dir, options.force);
   const std::vector<Member> members = PlatoonMembers(scenario);
   const NetworkSetup setup = BuildNetworkSetup(scenario);
   network::RpncNetwork network(setup.topology, setup.config, scenario.seed);

@@ -10,6 +10,7 @@ namespace tandem::sim {
 struct NetworkRunOptions {
   std::filesystem::path out_dir;
   bool show_progress{true};
+  bool force{false};
 };
 
 // `tandem network`: the communication realm alone, for the scenario's steps,

@@ -1,16 +1,21 @@
 #include "sim/run.h"
 
+#include <algorithm>
+#include <fstream>
 #include <memory>
 
 #include "core/errors.h"
 #include "network/rpnc.h"
+#include "scenario/scenario_loader.h"
 #include "sim/cacc_platoon.h"
 #include "sim/cosim_loop.h"
 #include "sim/dmpc_platoon.h"
+#include "sim/interrupt.h"
 #include "sim/model_plant.h"
 #include "sim/network_setup.h"
 #include "sim/platoon_members.h"
 #include "sim/recorder.h"
+#include "sim/run_folder.h"
 #include "sim/sumo_plant.h"
 
 namespace tandem::sim {
@@ -40,7 +45,10 @@ std::unique_ptr<Plant> MakePlant(const Scenario& scenario, const std::vector<Mem
 std::string PlantKindName(PlantKind plant) { return plant == PlantKind::kModel ? "model" : "sumo"; }
 
 RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
-  std::filesystem::create_directories(options.out_dir);
+  // A TraCI server writes its own fcd.xml and sumo.log into the folder.
+  const std::vector<std::string> keep = options.traci_port ? std::vector<std::string>{"fcd.xml", "sumo.log"}
+                                                           : std::vector<std::string>{};
+  const RunFolder folder(options.out_dir, options.force, keep);
   const std::vector<Member> members = PlatoonMembers(scenario);
   const std::unique_ptr<Controllers> controllers = MakeControllers(scenario, members, options);
   // The DMPC methods' messages cross the scenario's R-PNC network.
@@ -64,6 +72,31 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
     throw;
   }
   return recorder.Finish(network ? &*network : nullptr, "");
+}
+
+bool WriteSummaryAfterCrash(const Scenario& scenario, const RunOptions& options, int signal) {
+  const std::filesystem::path summary_file = options.out_dir / "summary.json";
+  if (!std::filesystem::exists(options.out_dir / "steps.csv") || std::filesystem::exists(summary_file)) return false;
+  std::ifstream steps(options.out_dir / "steps.csv");
+  long lines = 0;
+  for (std::string line; std::getline(steps, line);) ++lines;
+  const long vehicles = static_cast<long>(VehicleIds(scenario).size());
+  RunSummary summary;
+  summary.scenario = scenario.name;
+  summary.scenario_file = scenario.source_file;
+  summary.method = control::MethodName(options.method);
+  summary.plant = PlantKindName(options.plant);
+  summary.seed = scenario.seed;
+  summary.steps_planned = scenario.steps;
+  summary.steps_done = static_cast<int>(std::max(0L, lines - 1) / std::max(1L, vehicles));
+  summary.step_length_s = scenario.step_length_s;
+  summary.base_stations = scenario.network.base_stations;
+  const std::string when = summary.steps_done == 0 ? "before the first step"
+                                                   : "after step " + std::to_string(summary.steps_done - 1);
+  summary.failure = "the simulation process died by " + SignalName(signal) + " " + when +
+                    " (an abort inside SUMO, most likely; see sumo.log); costs were not computed";
+  WriteSummaryJson(summary_file, summary);
+  return true;
 }
 
 }  // namespace tandem::sim

@@ -22,6 +22,7 @@ struct RunOptions {
   std::string traci_host{"localhost"};
   bool show_progress{true};  // false (--quiet) also keeps SUMO's warnings off the console
   control::QpBackend qp_backend{control::QpBackend::kClp};
+  bool force{false};  // replace whatever out_dir holds (docs/reliability.md)
 };
 
 // Runs one method on a scenario, on SUMO or on the exact vehicle model, and
@@ -31,5 +32,11 @@ struct RunOptions {
 // connection, a SUMO error) still writes summary.json with completed =
 // false, keeps every row already written, then throws RuntimeFailure.
 RunSummary RunScenario(const Scenario& scenario, const RunOptions& options);
+
+// After the process that ran into options.out_dir died by `signal` before
+// it could finish (an abort inside SUMO): writes summary.json with
+// completed = false, the signal, and the steps whose rows steps.csv holds.
+// Does nothing where the run wrote its own summary. Returns whether it wrote.
+bool WriteSummaryAfterCrash(const Scenario& scenario, const RunOptions& options, int signal);
 
 }  // namespace tandem::sim

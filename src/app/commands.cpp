@@ -1,0 +1,194 @@
+#include "app/commands.h"
+
+#include <iostream>
+
+#include "app/report.h"
+#include "core/errors.h"
+#include "render/render.h"
+#include "scenario/scenario_loader.h"
+#include "sim/child_process.h"
+#include "sim/compare.h"
+#include "sim/interrupt.h"
+#include "sim/network_run.h"
+#include "sim/run.h"
+#include "sim/sumo_plant.h"
+#include "sim/sumo_session.h"
+
+namespace tandem::app {
+namespace {
+
+std::filesystem::path OutDir(const RunFlags& flags, const Scenario& scenario) {
+  return flags.out_dir.empty() ? std::filesystem::path("out") / scenario.name : std::filesystem::path(flags.out_dir);
+}
+
+Scenario LoadWithOverrides(const RunFlags& flags) {
+  ScenarioLoadOptions load;
+  load.check_sumo_network = !flags.no_network_check;
+  Scenario scenario = LoadScenario(flags.scenario_file, load);
+  if (flags.seed) scenario.seed = *flags.seed;
+  return scenario;
+}
+
+void RenderAndReport(const std::filesystem::path& dir, bool quiet) {
+  const render::RenderResult result = render::RenderFolder(dir);
+  if (quiet) return;
+  std::cout << "rendered " << result.plots.size() << " plots to " << (dir / "plots").string() << " and "
+            << result.videos.size() << " video to " << (dir / "video").string() << "\n";
+}
+
+sim::PlantKind PlantOf(const std::string& name) {
+  return name == "model" ? sim::PlantKind::kModel : sim::PlantKind::kSumo;
+}
+
+sim::RunOptions RunOptionsOf(const RunFlags& flags, const Scenario& scenario) {
+  sim::RunOptions options;
+  options.method = *control::ParseMethod(flags.method);  // CLI11 checked the name
+  options.out_dir = OutDir(flags, scenario);
+  options.plant = PlantOf(flags.plant);
+  options.qp_backend = *control::ParseQpBackend(flags.qp_backend);  // CLI11 checked the name
+  options.traci_port = flags.traci_port;
+  options.traci_host = flags.traci_host;
+  options.show_progress = !flags.quiet;
+  options.force = flags.force;
+  return options;
+}
+
+// Runs the simulating part of a command in a child process (docs/reliability.md):
+// when SUMO aborts, `after_crash` still writes the summaries, and the
+// command ends with exit 1 and one line that says what happened.
+int Isolated(const std::function<int()>& body, const std::function<void(int)>& after_crash) {
+  const sim::ChildOutcome outcome = sim::RunInChild([&] { return ExitCodeOf(body); });
+  if (!outcome.killed) return outcome.exit_code;
+  after_crash(outcome.signal);
+  std::cerr << "tandem: the simulation process died by " << sim::SignalName(outcome.signal)
+            << "; the outputs written so far are kept, and summary.json says completed: false\n";
+  return kExitRuntime;
+}
+
+}  // namespace
+
+int RunCommand(const RunFlags& flags) {
+  const Scenario scenario = LoadWithOverrides(flags);
+  const sim::RunOptions options = RunOptionsOf(flags, scenario);
+  return Isolated(
+      [&] {
+        sim::RunSummary summary;
+        try {
+          summary = sim::RunScenario(scenario, options);
+        } catch (const sim::Interrupted&) {
+          throw;
+        } catch (const RuntimeFailure& failure) {
+          throw RuntimeFailure(std::string(failure.what()) + "\nthe outputs written so far are in " +
+                               options.out_dir.string() + " (summary.json says completed: false)");
+        }
+        if (!flags.quiet) PrintRunReport(std::cout, summary, options.out_dir);
+        if (!flags.no_render) RenderAndReport(options.out_dir, flags.quiet);
+        return kExitOk;
+      },
+      [&](int signal) { sim::WriteSummaryAfterCrash(scenario, options, signal); });
+}
+
+int NetworkCommand(const RunFlags& flags) {
+  const Scenario scenario = LoadWithOverrides(flags);
+  sim::NetworkRunOptions options;
+  options.out_dir = flags.out_dir.empty() ? OutDir(flags, scenario) / "network" : std::filesystem::path(flags.out_dir);
+  options.show_progress = !flags.quiet;
+  options.force = flags.force;
+  return Isolated(
+      [&] {
+        const sim::RunSummary summary = sim::RunNetworkOnly(scenario, options);
+        if (flags.quiet) return kExitOk;
+        const auto& packets = summary.network->at("packets");
+        std::cout << scenario.name << " / network alone: " << summary.steps_done << " steps, "
+                  << packets.at("promised") << " packets promised, on time " << packets.at("on_time_fraction")
+                  << " (phi " << scenario.network.phi << "), " << summary.wall_s << " s\n"
+                  << "outputs: " << options.out_dir.string()
+                  << "/{topology.json, packets.csv, hops.csv, steps.csv, summary.json}\n";
+        return kExitOk;
+      },
+      [](int) {});
+}
+
+int CompareCommand(const CompareFlags& flags) {
+  const Scenario scenario = LoadWithOverrides(flags.run);
+  sim::CompareOptions options;
+  options.plant = PlantOf(flags.run.plant);
+  options.out_dir = flags.run.out_dir.empty()
+                        ? std::filesystem::path("out") / scenario.name / (flags.run.plant == "model" ? "compare-model" : "")
+                        : std::filesystem::path(flags.run.out_dir);
+  options.qp_backend = *control::ParseQpBackend(flags.run.qp_backend);  // CLI11 checked the name
+  options.show_progress = !flags.run.quiet;
+  options.traci_port = flags.run.traci_port;
+  options.force = flags.run.force;
+  if (!flags.methods.empty()) {
+    options.methods.clear();
+    for (const std::string& name : flags.methods) options.methods.push_back(*control::ParseMethod(name));
+  }
+  auto after_crash = [&](int signal) {
+    for (control::Method method : options.methods) {
+      sim::RunOptions run = RunOptionsOf(flags.run, scenario);
+      run.method = method;
+      run.plant = options.plant;
+      run.out_dir = options.out_dir / control::MethodName(method);
+      sim::WriteSummaryAfterCrash(scenario, run, signal);
+    }
+  };
+  return Isolated(
+      [&] {
+        if (flags.sweep) {
+          const auto cells = sim::RunWeightSweep(scenario, options);
+          if (!flags.run.quiet) PrintSweep(std::cout, scenario, cells, options.out_dir);
+          return kExitOk;
+        }
+        const auto results = sim::RunComparison(scenario, options);
+        if (!flags.run.quiet) PrintComparison(std::cout, scenario, results, options.out_dir, flags.run.plant);
+        if (!flags.run.no_render) RenderAndReport(options.out_dir, flags.run.quiet);
+        return kExitOk;
+      },
+      after_crash);
+}
+
+int ValidateCommand(const std::string& file, bool no_network_check) {
+  ScenarioLoadOptions load;
+  load.check_sumo_network = !no_network_check;
+  const Scenario scenario = LoadScenario(file, load);
+  std::cout << file << ": ok (" << scenario.name << ", " << scenario.steps << " steps of " << scenario.step_length_s
+            << " s, " << VehicleIds(scenario).size() << " vehicles)\n";
+  return kExitOk;
+}
+
+int SumoArgsCommand(const RunFlags& flags, int port) {
+  const Scenario scenario = LoadWithOverrides(flags);
+  sim::SumoPlantOptions plant;
+  plant.out_dir = std::filesystem::absolute(OutDir(flags, scenario));
+  const sim::SumoOptions options = sim::SumoOptionsFor(scenario, plant);
+  std::cout << "sumo";
+  for (const std::string& arg : sim::SumoArguments(options)) std::cout << ' ' << arg;
+  std::cout << " --remote-port " << port << '\n';
+  return kExitOk;
+}
+
+int RenderCommand(const std::string& dir) {
+  RenderAndReport(dir, false);
+  return kExitOk;
+}
+
+int ExitCodeOf(const std::function<int()>& command) {
+  try {
+    return command();
+  } catch (const InputError& error) {
+    std::cerr << "tandem: " << error.what() << '\n';
+    return kExitInput;
+  } catch (const sim::Interrupted& interrupted) {
+    std::cerr << "tandem: " << interrupted.what() << "; summary.json says completed: false\n";
+    return 128 + interrupted.signal();
+  } catch (const RuntimeFailure& error) {
+    std::cerr << "tandem: " << error.what() << '\n';
+    return kExitRuntime;
+  } catch (const std::exception& error) {
+    std::cerr << "tandem: internal error: " << error.what() << '\n';
+    return kExitRuntime;
+  }
+}
+
+}  // namespace tandem::app

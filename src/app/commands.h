@@ -1,0 +1,51 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+// The tandem subcommands, behind the command line's parsing (main.cpp).
+// Exit codes mean one thing each (docs/reliability.md): 0 success; 1 a
+// failure no input check could foresee (a SUMO crash, a lost connection);
+// 2 bad input or usage; 128 + the signal for SIGINT (130) and SIGTERM (143).
+namespace tandem::app {
+
+constexpr int kExitOk = 0;
+constexpr int kExitRuntime = 1;
+constexpr int kExitInput = 2;
+
+struct RunFlags {
+  std::string scenario_file;
+  std::string method{"predicted"};
+  std::string out_dir;
+  std::optional<std::uint64_t> seed;
+  std::optional<int> traci_port;
+  std::string traci_host{"localhost"};
+  bool no_render{false};
+  bool quiet{false};
+  bool force{false};
+  bool no_network_check{false};
+  std::string plant{"sumo"};
+  std::string qp_backend{"clp"};
+};
+
+struct CompareFlags {
+  RunFlags run;
+  bool sweep{false};
+  std::vector<std::string> methods;
+};
+
+int RunCommand(const RunFlags& flags);
+int NetworkCommand(const RunFlags& flags);
+int CompareCommand(const CompareFlags& flags);
+int ValidateCommand(const std::string& file, bool no_network_check);
+int SumoArgsCommand(const RunFlags& flags, int port);
+int RenderCommand(const std::string& dir);
+
+// Runs a command and turns what it throws into a message on stderr and the
+// exit code that the kind of failure has.
+int ExitCodeOf(const std::function<int()>& command);
+
+}  // namespace tandem::app

@@ -1,0 +1,41 @@
+#include "sim/interrupt.h"
+
+#include <csignal>
+#include <cstring>
+
+namespace tandem::sim {
+namespace {
+
+volatile std::sig_atomic_t pending_signal = 0;
+
+extern "C" void OnInterrupt(int signal) { pending_signal = signal; }
+
+}  // namespace
+
+void InstallInterruptHandlers() {
+  struct sigaction action {};
+  action.sa_handler = OnInterrupt;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+std::optional<int> PendingInterrupt() {
+  if (pending_signal == 0) return std::nullopt;
+  return static_cast<int>(pending_signal);
+}
+
+std::string SignalName(int signal) {
+  switch (signal) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+    case SIGABRT: return "SIGABRT";
+    case SIGSEGV: return "SIGSEGV";
+    case SIGKILL: return "SIGKILL";
+    case SIGBUS: return "SIGBUS";
+    case SIGFPE: return "SIGFPE";
+  }
+  return "signal " + std::to_string(signal);
+}
+
+}  // namespace tandem::sim
