@@ -7,6 +7,7 @@ add_executable(tandem_unit_tests
   core/csv_writer_test.cpp
   core/stats_test.cpp
   scenario/scenario_loader_test.cpp
+  scenario/scenario_network_check_test.cpp
   control/path_cacc_test.cpp
   control/qp_solver_test.cpp
   control/dmpc_test.cpp
@@ -28,7 +29,8 @@ add_executable(tandem_integration_tests
   sim/sumo_kinematics_test.cpp
   sim/run_test.cpp
   sim/cosim_test.cpp
-  app/cli_test.cpp)
+  app/cli_test.cpp
+  app/reliability_test.cpp)
 target_link_libraries(tandem_integration_tests PRIVATE
   tandem_core tandem_scenario tandem_sim tandem_warnings GTest::gtest_main nlohmann_json::nlohmann_json Threads::Threads)
 target_include_directories(tandem_integration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -21,9 +21,13 @@ constexpr double kDefaultCruiseSpeedMps = 25.0;
 SumoSetup ReadSumo(MapReader reader, const std::filesystem::path& scenario_dir) {
   SumoSetup sumo;
   const std::string network = reader.Text("network");
-  sumo.network_file = std::filesystem::weakly_canonical(scenario_dir / network);
-  reader.Check(std::filesystem::is_regular_file(sumo.network_file), "network",
-               "an existing SUMO network file (looked for " + sumo.network_file.string() + ")");
+  std::error_code error;
+  sumo.network_file = std::filesystem::weakly_canonical(scenario_dir / network, error);
+  if (error) sumo.network_file = scenario_dir / network;
+  const bool is_file = std::filesystem::is_regular_file(sumo.network_file, error) && !error;
+  reader.Check(is_file, "network",
+               "an existing SUMO network file (looked for " + sumo.network_file.string() +
+                   (error ? ": " + error.message() : std::string()) + ")");
   sumo.route_edges = reader.TextList("route");
   sumo.loop = reader.Boolean("loop", false);
   reader.Finish();
@@ -378,7 +382,9 @@ void CheckPlatoonsFit(MapReader& root, const Scenario& scenario, const RouteFact
 // needs a base station or direct links to move on.
 void CheckNetworkServesThePlatoons(MapReader& root, const Scenario& scenario) {
   const NetworkConfig& net = scenario.network;
-  const std::string field = root.Has("network") ? "network" : "platoons";
+  std::optional<MapReader> section = root.Child("network");
+  MapReader& reader = section ? *section : root;
+  const std::string prefix = section ? "" : "network.";
   for (const Platoon& platoon : scenario.platoons) {
     for (std::size_t i = 1; i < platoon.vehicles.size(); ++i) {
       const std::string& from = platoon.vehicles[i - 1].id;
@@ -387,14 +393,14 @@ void CheckNetworkServesThePlatoons(MapReader& root, const Scenario& scenario) {
                                      [&](const FlowSpec& f) { return f.from == from && f.to == to; });
       const bool reversed = std::any_of(net.flows.begin(), net.flows.end(),
                                         [&](const FlowSpec& f) { return f.from == to && f.to == from; });
-      root.Check(heard, field,
-                 "a flow from each follower's predecessor to it in network.flows: '" + to + "' has none from '" +
-                     from + "'" + (reversed ? " (a flow runs the other way, from '" + to + "' to '" + from + "')" : ""));
+      reader.Check(heard, prefix + "flows",
+                   "a flow from each follower's predecessor to it: '" + to + "' has none from '" + from + "'" +
+                       (reversed ? " (a flow runs the other way, from '" + to + "' to '" + from + "')" : ""));
     }
   }
   const bool scheduled = std::any_of(net.flows.begin(), net.flows.end(), [](const FlowSpec& f) { return !f.fixed_delay_steps; });
-  root.Check(!scheduled || !net.base_stations.empty() || net.v2v_links, field,
-             "a base station in network.base_stations, or network.v2v_links: true, so that scheduled flows can move");
+  reader.Check(!scheduled || !net.base_stations.empty() || net.v2v_links, prefix + "base_stations",
+               "a base station, or network.v2v_links: true, so that scheduled flows can move");
 }
 
 }  // namespace

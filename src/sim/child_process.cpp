@@ -25,10 +25,21 @@ extern "C" void ForwardToChild(int signal) {
 ChildOutcome RunInChild(const std::function<int()>& body) {
   std::cout.flush();
   std::fflush(nullptr);
+  // SIGINT and SIGTERM stay blocked across the fork until each side has its
+  // handler, so that none is lost in between: the parent's passes them on.
+  sigset_t interrupts, previous;
+  sigemptyset(&interrupts);
+  sigaddset(&interrupts, SIGINT);
+  sigaddset(&interrupts, SIGTERM);
+  sigprocmask(SIG_BLOCK, &interrupts, &previous);
   const pid_t pid = ::fork();
-  if (pid < 0) throw RuntimeFailure("cannot start the simulation process (fork failed)");
+  if (pid < 0) {
+    sigprocmask(SIG_SETMASK, &previous, nullptr);
+    throw RuntimeFailure("cannot start the simulation process (fork failed)");
+  }
   if (pid == 0) {
     InstallInterruptHandlers();
+    sigprocmask(SIG_SETMASK, &previous, nullptr);
     const int code = body();
     std::cout.flush();
     std::cerr.flush();
@@ -42,6 +53,7 @@ ChildOutcome RunInChild(const std::function<int()>& body) {
   struct sigaction old_int {}, old_term {};
   sigaction(SIGINT, &forward, &old_int);
   sigaction(SIGTERM, &forward, &old_term);
+  sigprocmask(SIG_SETMASK, &previous, nullptr);
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
