@@ -30,7 +30,8 @@ add_executable(tandem_integration_tests
   sim/run_test.cpp
   sim/cosim_test.cpp
   app/cli_test.cpp
-  app/reliability_test.cpp)
+  app/reliability_test.cpp
+  app/fuzz_test.cpp)
 target_link_libraries(tandem_integration_tests PRIVATE
   tandem_core tandem_scenario tandem_sim tandem_warnings GTest::gtest_main nlohmann_json::nlohmann_json Threads::Threads)
 target_include_directories(tandem_integration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

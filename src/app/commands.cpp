@@ -1,5 +1,6 @@
 #include "app/commands.h"
 
+#include <algorithm>
 #include <iostream>
 
 #include "app/report.h"
@@ -26,6 +27,8 @@ Scenario LoadWithOverrides(const RunFlags& flags) {
   load.check_sumo_network = !flags.no_network_check;
   Scenario scenario = LoadScenario(flags.scenario_file, load);
   if (flags.seed) scenario.seed = *flags.seed;
+  // A shorter run of the same scenario: what lies beyond is never reached.
+  if (flags.max_steps) scenario.steps = std::min(scenario.steps, *flags.max_steps);
   return scenario;
 }
 

@@ -27,6 +27,7 @@ struct RunFlags {
   bool quiet{false};
   bool force{false};
   bool no_network_check{false};
+  std::optional<int> max_steps;  // run only the first N steps of the scenario
   std::string plant{"sumo"};
   std::string qp_backend{"clp"};
 };

@@ -21,6 +21,8 @@ void AddRunFlags(CLI::App& command, RunFlags& flags) {
   command.add_option("SCENARIO", flags.scenario_file, "Scenario file (YAML, see docs/scenario.md)")->required();
   command.add_option("--out", flags.out_dir, "Output folder (default: out/<scenario name>)");
   command.add_option("--seed", flags.seed, "Seed, overriding the scenario's");
+  command.add_option("--max-steps", flags.max_steps, "Run only the first N steps of the scenario")
+      ->check(CLI::PositiveNumber);
   command.add_flag("--no-network-check", flags.no_network_check,
                    "Skip checking the scenario against its SUMO network (for a network the check misreads)");
 }
