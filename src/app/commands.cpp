@@ -80,6 +80,8 @@ int RunCommand(const RunFlags& flags) {
           summary = sim::RunScenario(scenario, options);
         } catch (const sim::Interrupted&) {
           throw;
+        } catch (const SumoUnavailable&) {
+          throw;
         } catch (const RuntimeFailure& failure) {
           throw RuntimeFailure(std::string(failure.what()) + "\nthe outputs written so far are in " +
                                options.out_dir.string() + " (summary.json says completed: false)");

@@ -20,4 +20,11 @@ class RuntimeFailure : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// No SUMO server to connect to: a RuntimeFailure before anything ran, told
+// in one line.
+class SumoUnavailable : public RuntimeFailure {
+ public:
+  using RuntimeFailure::RuntimeFailure;
+};
+
 }  // namespace tandem

@@ -17,6 +17,9 @@ using scenario_detail::MapReader;
 
 constexpr double kDefaultLeaderPositionM = 100.0;
 constexpr double kDefaultCruiseSpeedMps = 25.0;
+// SUMO 1.15 did not insert a vehicle less than about 0.25 m behind another
+// (measured with speed mode 0 and equal speeds); twice that is required.
+constexpr double kMinInsertionGapM = 0.5;
 
 SumoSetup ReadSumo(MapReader reader, const std::filesystem::path& scenario_dir) {
   SumoSetup sumo;
@@ -124,10 +127,11 @@ Platoon ReadPlatoon(MapReader reader, double desired_gap_m, std::set<std::string
                              " m), so that it starts on the route");
     if (!platoon.vehicles.empty()) {
       const VehicleSpec& ahead = platoon.vehicles.back();
-      vehicle_reader.Check(vehicle.initial_position_m < ahead.initial_position_m - ahead.length_m, "position_m",
-                           "a position behind the rear of '" + ahead.id +
-                               "' with a gap > 0 (platoon order: leader first; SUMO inserts no vehicle touching "
-                               "another; the default gap is control.desired_gap_m)");
+      vehicle_reader.Check(
+          vehicle.initial_position_m <= ahead.initial_position_m - ahead.length_m - kMinInsertionGapM, "position_m",
+          "a position behind the rear of '" + ahead.id + "' with a gap of at least " + FormatDouble(kMinInsertionGapM) +
+              " m (platoon order: leader first; SUMO 1.15 refused insertion below about 0.25 m; the default gap is "
+              "control.desired_gap_m)");
     }
     vehicle_reader.Finish();
     platoon.vehicles.push_back(vehicle);

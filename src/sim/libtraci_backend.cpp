@@ -50,7 +50,7 @@ std::unique_ptr<SumoBackend> MakeTraciBackend(int port, const std::string& host)
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
     while (!ListeningLocally(port)) {
       if (std::chrono::steady_clock::now() > deadline) {
-        throw RuntimeFailure("no SUMO server at " + host + ":" + std::to_string(port) +
+        throw SumoUnavailable("no SUMO server at " + host + ":" + std::to_string(port) +
                              " (nothing listens there; start sumo or sumo-gui with the options of "
                              "`tandem sumo-args` first)");
       }

@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -190,6 +191,7 @@ TEST(Reliability, ATraciPortWithNoServerIsOneLine) {
   EXPECT_EQ(result.exit_code, 1) << result.output;
   EXPECT_NE(result.output.find("no SUMO server at localhost:1"), std::string::npos) << result.output;
   EXPECT_EQ(result.output.find("Retrying"), std::string::npos) << result.output;
+  EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 1) << "one line: " << result.output;
 }
 
 }  // namespace

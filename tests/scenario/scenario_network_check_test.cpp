@@ -109,7 +109,7 @@ TEST_F(NetworkCheck, AFollowerWithoutAFlowFromItsPredecessor) {
 
 TEST_F(NetworkCheck, AGapOfZero) {
   ExpectError(Replace(Valid(), "desired_gap_m: 8", "desired_gap_m: 0"),
-              ":15: field 'platoons[0].vehicles[1].position_m'", "with a gap > 0");
+              ":15: field 'platoons[0].vehicles[1].position_m'", "with a gap of at least 0.5 m");
 }
 
 TEST_F(NetworkCheck, NoBaseStationForScheduledFlows) {
