@@ -7,6 +7,7 @@ add_library(tandem_control
   mailbox.cpp
   method.cpp
   path_cacc.cpp
+  ploeg_cacc.cpp
   qp/clp_qp_solver.cpp
   qp/ipopt_qp_solver.cpp
   qp/qp_problem.cpp

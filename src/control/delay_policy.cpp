@@ -15,30 +15,23 @@ InformationUsed DelayPolicy::Choose(int k, const Mailbox& mailbox, const DelayPr
   const auto h = static_cast<std::size_t>(horizon_steps_);
   const int newest = mailbox.Newest().sent_step;
   InformationUsed used;
-  switch (method_) {
-    case Method::kZeroDelay:
-      // The predecessor's message of this very step, over an ideal link.
-      used.message = &mailbox.Newest();
-      used.ages.assign(h, 0);
-      break;
-    case Method::kWorstCase: {
-      // As through a constant-delay buffer: the newest information sent
-      // the worst case ago.
-      const int wanted = k - worst_case_age_steps_;
-      used.message = &mailbox.NewestSentBy(std::min(newest, wanted));
-      used.prediction_failed = newest < wanted;
-      used.ages.assign(h, std::max(worst_case_age_steps_, k - used.message->sent_step));
-      break;
-    }
-    case Method::kCacc:  // the constructor rejects it; planned as predicted, were it not
-    case Method::kPredicted: {
-      used.message = &mailbox.Newest();
-      used.ages.assign(h, k - newest);
-      if (prediction) {
-        const auto& ages = prediction->age_steps;
-        for (std::size_t l = 1; l < h && l < ages.size(); ++l) used.ages[l] = ages[l];
-      }
-      break;
+  if (method_ == Method::kZeroDelay) {
+    // The predecessor's message of this very step, over an ideal link.
+    used.message = &mailbox.Newest();
+    used.ages.assign(h, 0);
+  } else if (method_ == Method::kWorstCase) {
+    // As through a constant-delay buffer: the newest information sent the
+    // worst case ago.
+    const int wanted = k - worst_case_age_steps_;
+    used.message = &mailbox.NewestSentBy(std::min(newest, wanted));
+    used.prediction_failed = newest < wanted;
+    used.ages.assign(h, std::max(worst_case_age_steps_, k - used.message->sent_step));
+  } else {  // predicted (the constructor admits no other method)
+    used.message = &mailbox.Newest();
+    used.ages.assign(h, k - newest);
+    if (prediction) {
+      const auto& ages = prediction->age_steps;
+      for (std::size_t l = 1; l < h && l < ages.size(); ++l) used.ages[l] = ages[l];
     }
   }
   used.ages[0] = k - used.message->sent_step;

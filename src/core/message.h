@@ -16,15 +16,27 @@ namespace tandem {
 // information of age k + 1 at step k.
 constexpr int kInitialKnowledgeSentStep = -1;
 
+// The platoon leader's beacon as a CACC follower last heard it: relayed down
+// the platoon in each vehicle's message, since the flows run from
+// predecessor to follower (docs/method.md 2.6).
+struct LeaderBeacon {
+  int sent_step{kInitialKnowledgeSentStep};
+  double speed_mps{};
+  double accel_mps2{};
+};
+
 // What vehicle j sends at step k (docs/method.md 2.2): its state, its nominal
 // input plan for k..k+H-1 (the first entry is what it applies now) and the
-// half-widths of the boxes it promises around them (box[0] = 0).
+// half-widths of the boxes it promises around them (box[0] = 0). A CACC
+// vehicle sends its speed and desired acceleration (plan[0]) the same way,
+// and the leader beacon it holds.
 struct Message {
   int sent_step{kInitialKnowledgeSentStep};
   double position_m{};
   double speed_mps{};
   std::vector<double> plan;
   std::vector<double> box;
+  std::optional<LeaderBeacon> leader;  // CACC only
 };
 
 // What the network tells a flow's two ends at step k (docs/method.md 1.6).

@@ -27,4 +27,24 @@ class DoubleIntegrator {
   double step_length_s_;
 };
 
+// The first-order lag between a vehicle's commanded and applied
+// acceleration, a_k = alpha u_k + (1 - alpha) a_{k-1}, alpha = T / (tau + T),
+// as Plexe's engine model; tau = 0 applies the command as it is.
+class ActuatorLag {
+ public:
+  ActuatorLag(double tau_s, double step_length_s) : alpha_(step_length_s / (tau_s + step_length_s)) {}
+
+  double Apply(double command_mps2) {
+    applied_mps2_ = alpha_ == 1.0 ? command_mps2 : alpha_ * command_mps2 + (1.0 - alpha_) * applied_mps2_;
+    return applied_mps2_;
+  }
+  // What the plant applied in the end (after, say, a stop at zero speed).
+  void Correct(double applied_mps2) { applied_mps2_ = applied_mps2; }
+  double applied_mps2() const { return applied_mps2_; }
+
+ private:
+  double alpha_;
+  double applied_mps2_{0.0};
+};
+
 }  // namespace tandem

@@ -89,6 +89,21 @@ struct CaccConfig {
   double omega_n_radps{0.2};
 };
 
+// Ploeg's CACC as Plexe ships it; defaults are Plexe's (SUMO's MSCFModel_CC).
+struct PloegConfig {
+  double headway_s{0.5};
+  double kp{0.2};
+  double kd{0.7};
+  double standstill_m{2.0};
+};
+
+// The vehicles' actuation: a first-order lag between the commanded and the
+// applied acceleration, a_k = a_{k-1} + T / (tau + T) (u_k - a_{k-1}), like
+// Plexe's engine model; 0 (the default) is the paper's exact model.
+struct VehicleDynamics {
+  double actuator_lag_s{0.0};
+};
+
 enum class ChannelKind { kGilbertElliott, kIid };
 
 // Success probability times a logistic path-loss factor
@@ -154,6 +169,8 @@ struct Scenario {
   std::vector<ReferenceProfile> references;
   ControlConfig control;
   CaccConfig cacc;
+  PloegConfig ploeg;
+  VehicleDynamics vehicle;
   NetworkConfig network;
 
   double duration_s() const { return steps * step_length_s; }

@@ -238,6 +238,33 @@ CaccConfig ReadCacc(std::optional<MapReader> maybe_reader) {
   return cacc;
 }
 
+PloegConfig ReadPloeg(std::optional<MapReader> maybe_reader) {
+  PloegConfig ploeg;
+  if (!maybe_reader) return ploeg;
+  MapReader& reader = *maybe_reader;
+  ploeg.headway_s = reader.Number("headway_s", ploeg.headway_s);
+  reader.Check(ploeg.headway_s > 0.0, "headway_s", "a time headway > 0 s");
+  ploeg.kp = reader.Number("kp", ploeg.kp);
+  reader.Check(ploeg.kp >= 0.0, "kp", "a gain >= 0");
+  ploeg.kd = reader.Number("kd", ploeg.kd);
+  reader.Check(ploeg.kd >= 0.0, "kd", "a gain >= 0");
+  ploeg.standstill_m = reader.Number("standstill_m", ploeg.standstill_m);
+  reader.Check(ploeg.standstill_m >= 0.0, "standstill_m", "a distance >= 0");
+  reader.Finish();
+  return ploeg;
+}
+
+VehicleDynamics ReadVehicle(std::optional<MapReader> maybe_reader) {
+  VehicleDynamics vehicle;
+  if (!maybe_reader) return vehicle;
+  MapReader& reader = *maybe_reader;
+  vehicle.actuator_lag_s = reader.Number("actuator_lag_s", vehicle.actuator_lag_s);
+  reader.Check(vehicle.actuator_lag_s >= 0.0 && vehicle.actuator_lag_s <= 10.0, "actuator_lag_s",
+               "a time constant from 0 to 10 s");
+  reader.Finish();
+  return vehicle;
+}
+
 double Probability(MapReader& reader, const std::string& key, double fallback) {
   const double p = reader.Number(key, fallback);
   reader.Check(p >= 0.0 && p <= 1.0, key, "a probability from 0 to 1");
@@ -452,6 +479,8 @@ Scenario LoadScenario(const std::filesystem::path& file, const ScenarioLoadOptio
                            "at most one reference per vehicle");
   }
   scenario.cacc = ReadCacc(root.Child("cacc"));
+  scenario.ploeg = ReadPloeg(root.Child("ploeg"));
+  scenario.vehicle = ReadVehicle(root.Child("vehicle"));
   scenario.network = ReadNetwork(root.Child("network"), scenario, vehicle_ids);
   CheckNetworkServesThePlatoons(root, scenario);
   root.Finish();

@@ -2,43 +2,58 @@
 
 #include <vector>
 
+#include "control/mailbox.h"
+#include "control/method.h"
 #include "scenario/scenario.h"
 #include "sim/controllers.h"
 #include "sim/platoon_members.h"
 
 namespace tandem::sim {
 
-// The cacc method: the leader applies its reference; each follower applies
-// the PATH CACC with its predecessor's and leader's inputs of this same
-// step, as over an ideal network (zero delay, no loss). It sends nothing
-// over the scenario's network.
+// The linear CACCs that Plexe ships (docs/method.md 2.6): the leader applies
+// its reference; each follower applies the PATH CACC (cacc*) or Ploeg's
+// (ploeg*) with what it knows of its predecessor and its leader:
+// - cacc, ploeg: the newest beacon its packets delivered over the scenario's
+//   network, scheduled and lost like the DMPC's messages; the leader's beacon
+//   is relayed down the platoon in each message. Before the first delivery it
+//   holds the common initial knowledge: the initial speed and no acceleration.
+// - cacc-ideal, ploeg-ideal: Plexe's ideal network, never lost, with Plexe's
+//   timing: the current speed and the acceleration applied over the last
+//   step, as SUMO's CC model reads them from the other vehicles.
+// - cacc-oracle: the beacons of this same step, which no causal network
+//   delivers (the PATH CACC with zero latency).
+// Gap and own speed come from the vehicle's own sensors; Ploeg's law takes
+// the predecessor's speed by radar too, as Plexe's does.
 class CaccPlatoon : public Controllers {
  public:
-  CaccPlatoon(const Scenario& scenario, const std::vector<Member>& members);
+  CaccPlatoon(const Scenario& scenario, const std::vector<Member>& members, control::Method method);
   std::vector<VehicleCommand> Decide(int k, const std::vector<VehicleObservation>& observed,
                                      const std::vector<DelayPrediction>* predictions) override;
-  std::vector<Message> Outbox() const override { return {}; }
-  void Receive(const std::vector<network::Delivery>&) override {}
+  std::vector<Message> Outbox() const override;
+  void Receive(const std::vector<network::Delivery>& deliveries) override;
 
  private:
+  // What a follower knows of another vehicle at step k.
+  struct Beacon {
+    int sent_step{kInitialKnowledgeSentStep};
+    double speed_mps{};
+    double accel_mps2{};
+  };
+  Beacon PredecessorBeacon(int k, std::size_t i, const std::vector<VehicleCommand>& commands,
+                           const std::vector<VehicleObservation>& observed) const;
+  Beacon LeaderBeacon(int k, std::size_t i, const std::vector<VehicleCommand>& commands,
+                      const std::vector<VehicleObservation>& observed) const;
+  double FollowerCommand(std::size_t i, const std::vector<VehicleObservation>& observed, const Beacon& predecessor,
+                         const Beacon& leader) const;
+
   const Scenario& scenario_;
   const std::vector<Member>& members_;
-};
-
-// `tandem network`: nobody controls anything. Every vehicle keeps its
-// initial speed, and the network carries empty messages.
-class Cruise : public Controllers {
- public:
-  explicit Cruise(std::size_t vehicles) : vehicles_(vehicles) {}
-  std::vector<VehicleCommand> Decide(int, const std::vector<VehicleObservation>&,
-                                     const std::vector<DelayPrediction>*) override {
-    return std::vector<VehicleCommand>(vehicles_);
-  }
-  std::vector<Message> Outbox() const override { return {}; }
-  void Receive(const std::vector<network::Delivery>&) override {}
-
- private:
-  std::size_t vehicles_;
+  control::Method method_;
+  bool ploeg_{false};
+  std::vector<control::Mailbox> mailboxes_;  // per member: what it holds from its predecessor
+  std::vector<Message> last_sent_;           // per member: its beacon of the last step
+  std::vector<double> last_command_;         // per member: u_{k-1}
+  std::vector<int> flow_senders_;            // per flow: the member that sends it
 };
 
 }  // namespace tandem::sim

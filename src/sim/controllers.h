@@ -22,7 +22,8 @@ struct DmpcTrace {
 // One vehicle's command at one step.
 struct VehicleCommand {
   double input_mps2{};
-  std::optional<DmpcTrace> dmpc;  // the DMPC methods only
+  std::optional<DmpcTrace> dmpc;      // the DMPC methods only
+  std::optional<int> info_age_used;   // a follower's: k minus the sending step of what it used
 };
 
 // Every platoon member's controller, run in platoon order each step. They

@@ -69,8 +69,11 @@ std::vector<VehicleCommand> DmpcPlatoon::Decide(int k, const std::vector<Vehicle
         m.flow_out >= 0 ? control::DelayPolicy::OutgoingDelay(method_, outgoing, scenario_.network.tau_bar_steps) : 0;
     DmpcTrace trace = m.is_leader() ? DecideLeader(k, i, observed[i], tau_out)
                                     : DecideFollower(k, i, observed[i], tau_out, predictions);
-    last_sent_[i] = {k, observed[i].position_m, observed[i].speed_mps, trace.decision.plan, trace.decision.box};
-    commands[i] = {trace.decision.input_mps2, std::move(trace)};
+    last_sent_[i] = {k, observed[i].position_m, observed[i].speed_mps, trace.decision.plan, trace.decision.box,
+                     std::nullopt};
+    std::optional<int> age;
+    if (!m.is_leader()) age = trace.info_age_used;
+    commands[i] = {trace.decision.input_mps2, std::move(trace), age};
   }
   return commands;
 }

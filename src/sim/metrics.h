@@ -25,6 +25,7 @@ struct VehicleMetrics {
   std::string id;
   bool is_leader{false};
   double cost{};        // state_cost + input_cost
+  double cost_scenario_gap{};  // the same with the scenario's desired gap, for methods that track another
   double state_cost{};  // sum of q_p e_p^2 + q_v e_v^2
   double input_cost{};  // sum of r e_u^2
   double rms_spacing_error_m{};

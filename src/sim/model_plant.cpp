@@ -5,7 +5,10 @@
 namespace tandem::sim {
 
 ModelPlant::ModelPlant(const Scenario& scenario, const std::vector<Member>& members)
-    : members_(members), model_(scenario.step_length_s), commands_(members.size(), 0.0) {
+    : members_(members),
+      model_(scenario.step_length_s),
+      commands_(members.size(), 0.0),
+      lags_(members.size(), ActuatorLag(scenario.vehicle.actuator_lag_s, scenario.step_length_s)) {
   for (const Member& m : members) states_.push_back({m.spec->initial_position_m, m.spec->initial_speed_mps});
 }
 
@@ -14,8 +17,9 @@ double ModelPlant::state_time_s() const { return std::numeric_limits<double>::qu
 std::vector<VehicleObservation> ModelPlant::Observe() {
   std::vector<VehicleObservation> observed;
   observed.reserve(states_.size());
-  for (const VehicleState& s : states_) {
-    observed.push_back({s.position_m, s.speed_mps, s.position_m, 0.0, 90.0, "model", s.position_m});
+  for (std::size_t i = 0; i < states_.size(); ++i) {
+    const VehicleState& s = states_[i];
+    observed.push_back({s.position_m, s.speed_mps, lags_[i].applied_mps2(), s.position_m, 0.0, 90.0, "model", s.position_m});
   }
   return observed;
 }
@@ -33,8 +37,8 @@ std::vector<Contact> ModelPlant::Contacts() const {
 }
 
 double ModelPlant::Command(std::size_t vehicle, double, double accel_mps2) {
-  commands_[vehicle] = accel_mps2;
-  return accel_mps2;
+  commands_[vehicle] = lags_[vehicle].Apply(accel_mps2);
+  return commands_[vehicle];
 }
 
 void ModelPlant::Advance() {

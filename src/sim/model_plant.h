@@ -31,6 +31,7 @@ class ModelPlant : public Plant {
   DoubleIntegrator model_;
   std::vector<VehicleState> states_;
   std::vector<double> commands_;
+  std::vector<ActuatorLag> lags_;
 };
 
 }  // namespace tandem::sim

@@ -1,7 +1,7 @@
 #include "sim/network_run.h"
 
 #include "network/rpnc.h"
-#include "sim/cacc_platoon.h"
+#include "sim/cruise.h"
 #include "sim/cosim_loop.h"
 #include "sim/model_plant.h"
 #include "sim/network_outputs.h"
@@ -19,7 +19,8 @@ RunSummary RunNetworkOnly(const Scenario& scenario, const NetworkRunOptions& opt
   network::RpncNetwork network(setup.topology, setup.config, scenario.seed);
   ModelPlant plant(scenario, members);
   Cruise cruise(members.size());
-  Recorder recorder(scenario, members, options.out_dir, "network", plant.kind());
+  Recorder recorder(scenario, members, options.out_dir, "network", plant.kind(),
+                    SpacingPolicy{scenario.control.desired_gap_m, 0.0});
   RunLoop({plant, cruise, &network, recorder, setup.base_station_positions}, scenario.steps,
           scenario.name + " network", options.show_progress);
   WriteTopologyJson(options.out_dir / "topology.json", network.topology());

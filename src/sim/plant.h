@@ -9,6 +9,7 @@ namespace tandem::sim {
 struct VehicleObservation {
   double position_m{};  // front bumper, along the route
   double speed_mps{};
+  double accel_mps2{};  // applied over the last step (0 before the first)
   double x_m{};  // map coordinates, for the channel's distances and the video
   double y_m{};
   double angle_deg{};
@@ -41,8 +42,9 @@ class Plant {
   // The contacts in the current state.
   virtual std::vector<Contact> Contacts() const = 0;
   // Commands member `vehicle` to accelerate at accel_mps2 over the next
-  // step; returns what the plant will apply (less where the speed would go
-  // below zero).
+  // step; returns what the plant will apply: the command through the
+  // actuator lag of the scenario (none by default), and less where the
+  // speed would go below zero.
   virtual double Command(std::size_t vehicle, double speed_mps, double accel_mps2) = 0;
   // Moves every vehicle one step on.
   virtual void Advance() = 0;

@@ -14,12 +14,14 @@ constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
 Recorder::Recorder(const Scenario& scenario, const std::vector<Member>& members, const std::filesystem::path& out_dir,
-                   std::string method, std::string plant)
+                   std::string method, std::string plant, SpacingPolicy spacing)
     : scenario_(scenario),
       members_(members),
       out_dir_(out_dir),
       start_(std::chrono::steady_clock::now()),
+      spacing_(spacing),
       metrics_(scenario.platoons, scenario.control.weights, scenario.step_length_s),
+      scenario_gap_metrics_(scenario.platoons, scenario.control.weights, scenario.step_length_s),
       steps_csv_(out_dir / "steps.csv"),
       timing_csv_(out_dir / "timing.csv") {
   summary_.scenario = scenario.name;
@@ -52,6 +54,7 @@ void Recorder::Record(int k, double state_time_s, const std::vector<VehicleObser
   if (!std::isnan(rpnc_ms)) summary_.rpnc_ms.push_back(rpnc_ms);
   for (std::size_t i = 0; i < members_.size(); ++i) {
     StepRecord row = RowOf(k, state_time_s, i, observed, applied[i]);
+    row.info_age_used = commands[i].info_age_used;
     if (commands[i].dmpc) NoteDmpc(k, i, *commands[i].dmpc, rpnc_ms, row);
     steps_csv_.Write(row);
   }
@@ -93,7 +96,8 @@ StepRecord Recorder::RowOf(int k, double state_time_s, std::size_t i, const std:
   } else {
     const auto pred = static_cast<std::size_t>(m.predecessor);
     const double gap_m = observed[pred].position_m - members_[pred].spec->length_m - o.position_m;
-    deviation.position_error_m = gap_m - scenario_.control.desired_gap_m;
+    row.desired_gap_m = spacing_.DesiredGap(o.speed_mps);
+    deviation.position_error_m = gap_m - row.desired_gap_m;
     deviation.speed_error_mps = observed[pred].speed_mps - o.speed_mps;
     deviation.input_error_mps2 = applied;
     deviation.gap_m = gap_m;
@@ -109,6 +113,9 @@ StepRecord Recorder::RowOf(int k, double state_time_s, std::size_t i, const std:
   }
   row.tracking_error = deviation.position_error_m;
   metrics_.Add(i, deviation);
+  StepDeviation at_scenario_gap = deviation;
+  if (!m.is_leader()) at_scenario_gap.position_error_m = deviation.gap_m - scenario_.control.desired_gap_m;
+  scenario_gap_metrics_.Add(i, at_scenario_gap);
   return row;
 }
 
@@ -131,6 +138,8 @@ void Recorder::NoteDmpc(int k, std::size_t i, const DmpcTrace& trace, double rpn
 
 const RunSummary& Recorder::Finish(const network::RpncNetwork* network, const std::string& failure) {
   summary_.vehicles = metrics_.Finish();
+  const std::vector<VehicleMetrics> at_scenario_gap = scenario_gap_metrics_.Finish();
+  for (std::size_t i = 0; i < summary_.vehicles.size(); ++i) summary_.vehicles[i].cost_scenario_gap = at_scenario_gap[i].cost;
   if (network) {
     WritePacketsCsv(out_dir_ / "packets.csv", *network);
     WriteHopsCsv(out_dir_ / "hops.csv", *network);

@@ -22,13 +22,23 @@ namespace tandem::sim {
 // the bound by more than this (rounding in the plant's arithmetic).
 constexpr double kViolationTolerance = 1e-6;
 
+// The gap a follower's controller tracks: constant (the scenario's desired
+// gap) or growing with its own speed (Ploeg's time headway).
+struct SpacingPolicy {
+  double constant_m{};
+  double headway_s{0.0};
+  double DesiredGap(double speed_mps) const { return constant_m + headway_s * speed_mps; }
+};
+
 // The one recorder of a run: steps.csv, timing.csv, the performance
 // measure, the violations and collisions, and at the end packets.csv,
 // hops.csv and summary.json (docs/outputs.md).
 class Recorder {
  public:
+  // `spacing`: what the method's followers track, for the performance
+  // measure; the measure at the scenario's desired gap is kept too.
   Recorder(const Scenario& scenario, const std::vector<Member>& members, const std::filesystem::path& out_dir,
-           std::string method, std::string plant);
+           std::string method, std::string plant, SpacingPolicy spacing);
 
   void SetPlantInfo(const std::string& backend, const std::string& version);
   // The contacts in the state of step k; a pair counts once per contact.
@@ -52,7 +62,9 @@ class Recorder {
   std::filesystem::path out_dir_;
   std::chrono::steady_clock::time_point start_;
   RunSummary summary_;
+  SpacingPolicy spacing_;
   MetricsAccumulator metrics_;
+  MetricsAccumulator scenario_gap_metrics_;  // followers against the scenario's desired gap
   StepsCsv steps_csv_;
   TimingCsv timing_csv_;
   std::set<std::pair<std::string, std::string>> touching_;

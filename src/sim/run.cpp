@@ -26,7 +26,7 @@ std::unique_ptr<Controllers> MakeControllers(const Scenario& scenario, const std
   if (control::IsDmpc(options.method)) {
     return std::make_unique<DmpcPlatoon>(scenario, members, options.method, options.qp_backend);
   }
-  return std::make_unique<CaccPlatoon>(scenario, members);
+  return std::make_unique<CaccPlatoon>(scenario, members, options.method);
 }
 
 std::unique_ptr<Plant> MakePlant(const Scenario& scenario, const std::vector<Member>& members,
@@ -42,6 +42,13 @@ std::unique_ptr<Plant> MakePlant(const Scenario& scenario, const std::vector<Mem
 
 }  // namespace
 
+SpacingPolicy SpacingOf(const Scenario& scenario, control::Method method) {
+  if (method == control::Method::kPloeg || method == control::Method::kPloegIdeal) {
+    return {scenario.ploeg.standstill_m, scenario.ploeg.headway_s};
+  }
+  return {scenario.control.desired_gap_m, 0.0};
+}
+
 std::string PlantKindName(PlantKind plant) { return plant == PlantKind::kModel ? "model" : "sumo"; }
 
 RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
@@ -51,15 +58,15 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   const RunFolder folder(options.out_dir, options.force, keep);
   const std::vector<Member> members = PlatoonMembers(scenario);
   const std::unique_ptr<Controllers> controllers = MakeControllers(scenario, members, options);
-  // The DMPC methods' messages cross the scenario's R-PNC network.
+  // The messages of the DMPC methods, cacc and ploeg cross the scenario's R-PNC network.
   std::optional<NetworkSetup> setup;
   std::optional<network::RpncNetwork> network;
-  if (control::IsDmpc(options.method)) {
+  if (control::UsesNetwork(options.method)) {
     setup = BuildNetworkSetup(scenario);
     network.emplace(setup->topology, setup->config, scenario.seed);
   }
   Recorder recorder(scenario, members, options.out_dir, control::MethodName(options.method),
-                    PlantKindName(options.plant));
+                    PlantKindName(options.plant), SpacingOf(scenario, options.method));
   try {
     // The plant closes, and SUMO flushes fcd.xml, before the summary is written.
     const std::unique_ptr<Plant> plant = MakePlant(scenario, members, options);

@@ -7,6 +7,7 @@
 #include "control/method.h"
 #include "control/qp/qp_solver.h"
 #include "scenario/scenario.h"
+#include "sim/recorder.h"
 #include "sim/run_summary.h"
 
 namespace tandem::sim {
@@ -15,7 +16,7 @@ enum class PlantKind { kSumo, kModel };
 std::string PlantKindName(PlantKind plant);
 
 struct RunOptions {
-  control::Method method{control::Method::kCacc};  // the CLI defaults to predicted
+  control::Method method{control::Method::kCaccOracle};  // the CLI defaults to predicted
   PlantKind plant{PlantKind::kSumo};
   std::filesystem::path out_dir;
   std::optional<int> traci_port;  // SUMO only
@@ -24,6 +25,9 @@ struct RunOptions {
   control::QpBackend qp_backend{control::QpBackend::kClp};
   bool force{false};  // replace whatever out_dir holds (docs/reliability.md)
 };
+
+// The gap a method's followers track (Ploeg's: time headway).
+SpacingPolicy SpacingOf(const Scenario& scenario, control::Method method);
 
 // Runs one method on a scenario, on SUMO or on the exact vehicle model, and
 // writes steps.csv, timing.csv and summary.json into options.out_dir; on

@@ -21,6 +21,7 @@ Json VehiclesJson(const std::vector<VehicleMetrics>& vehicles) {
     list.push_back({{"id", v.id},
                     {"role", v.is_leader ? "leader" : "follower"},
                     {"cost", Number(v.cost)},
+                    {"cost_scenario_gap", Number(v.cost_scenario_gap)},
                     {"state_cost", Number(v.state_cost)},
                     {"input_cost", Number(v.input_cost)},
                     {"rms_spacing_error_m", Number(v.rms_spacing_error_m)},
@@ -37,7 +38,11 @@ Json VehiclesJson(const std::vector<VehicleMetrics>& vehicles) {
 Json CostsJson(const std::vector<VehicleMetrics>& vehicles) {
   Json list = Json::array();
   for (const VehicleMetrics& v : vehicles) {
-    list.push_back({{"id", v.id}, {"cost", v.cost}, {"state_cost", v.state_cost}, {"input_cost", v.input_cost}});
+    list.push_back({{"id", v.id},
+                    {"cost", v.cost},
+                    {"state_cost", v.state_cost},
+                    {"input_cost", v.input_cost},
+                    {"cost_scenario_gap", v.cost_scenario_gap}});
   }
   return list;
 }
@@ -59,6 +64,12 @@ Json CollisionsJson(const std::vector<CollisionEvent>& collisions) {
 double RunSummary::total_cost() const {
   double total = 0.0;
   for (const VehicleMetrics& v : vehicles) total += v.cost;
+  return total;
+}
+
+double RunSummary::total_cost_scenario_gap() const {
+  double total = 0.0;
+  for (const VehicleMetrics& v : vehicles) total += v.cost_scenario_gap;
   return total;
 }
 
@@ -86,6 +97,7 @@ void WriteSummaryJson(const std::filesystem::path& path, const RunSummary& s) {
       {"vehicles", VehiclesJson(s.vehicles)},
       {"base_stations", stations},
       {"total_cost", Number(s.total_cost())},
+      {"total_cost_scenario_gap", Number(s.total_cost_scenario_gap())},
       {"collisions", s.collisions.size()},
       {"collision_events", CollisionsJson(s.collisions)},
       {"speed_clamps", s.speed_clamps},
@@ -109,6 +121,7 @@ void WriteSummaryJson(const std::filesystem::path& path, const RunSummary& s) {
 
 Json ComparisonEntryJson(const RunSummary& r) {
   return {{"total_cost", r.total_cost()},
+          {"total_cost_scenario_gap", r.total_cost_scenario_gap()},
           {"vehicles", CostsJson(r.vehicles)},
           {"collisions", r.collisions.size()},
           {"bound_violations", r.bound_violations},

@@ -50,6 +50,7 @@ struct RunSummary {
   double real_time_factor{};  // simulated time / wall time
 
   double total_cost() const;
+  double total_cost_scenario_gap() const;
 };
 
 // summary.json: the one schema, for every plant and method (docs/outputs.md).

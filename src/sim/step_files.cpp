@@ -15,7 +15,8 @@ StepsCsv::StepsCsv(const std::filesystem::path& path)
     : writer_(path, {"k", "time_s", "sumo_time_s", "vehicle", "platoon", "method", "position_m", "speed_mps",
                      "accel_mps2", "gap_m", "tracking_error", "reference_accel_mps2", "x_m", "y_m", "angle_deg",
                      "lane", "lane_position_m", "info_age_used", "predicted_age_head", "tau_out_steps",
-                     "promise_half_width_mps2", "stage1_status", "stage2_status", "prediction_failed"}) {}
+                     "promise_half_width_mps2", "stage1_status", "stage2_status", "prediction_failed",
+                     "desired_gap_m"}) {}
 
 void StepsCsv::Write(const StepRecord& r) {
   CsvWriter::Row row;
@@ -32,6 +33,7 @@ void StepsCsv::Write(const StepRecord& r) {
   r.stage1_status.empty() ? row.AddEmpty() : row.Add(r.stage1_status);
   r.stage2_status.empty() ? row.AddEmpty() : row.Add(r.stage2_status);
   r.prediction_failed ? row.Add(*r.prediction_failed) : row.AddEmpty();
+  AddOptional(row, r.desired_gap_m);
   writer_.Write(row);
 }
 

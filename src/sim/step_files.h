@@ -37,6 +37,7 @@ struct StepRecord {
   std::string stage1_status;
   std::string stage2_status;
   std::optional<int> prediction_failed;  // 1: it held older information than it had counted on
+  double desired_gap_m{std::numeric_limits<double>::quiet_NaN()};  // followers: the gap its controller tracks
 };
 
 class StepsCsv {

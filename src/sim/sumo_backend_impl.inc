@@ -16,7 +16,7 @@ class ApiBackend final : public SumoBackend {
   }
 
   void AddVehicleType(const SumoVehicleType& type) override {
-    api::VehicleType::copy("DEFAULT_VEHTYPE", type.id);
+    api::VehicleType::copy(type.copy_of, type.id);
     api::VehicleType::setLength(type.id, type.length_m);
     // Small gaps and hard braking let SUMO's insertion accept a tight platoon;
     // after insertion speed mode 0 bypasses the car-following model anyway.
@@ -34,8 +34,12 @@ class ApiBackend final : public SumoBackend {
   void AddVehicle(const SumoVehicleSpawn& spawn) override {
     api::Vehicle::add(spawn.id, spawn.route_id, spawn.type_id, "now", std::to_string(spawn.lane),
                       FormatDouble(spawn.position_m), FormatDouble(spawn.speed_mps));
-    api::Vehicle::setSpeedMode(spawn.id, 0);
+    if (spawn.commanded) api::Vehicle::setSpeedMode(spawn.id, 0);
     api::Vehicle::setLaneChangeMode(spawn.id, 0);
+  }
+
+  void SetParameter(const std::string& id, const std::string& key, const std::string& value) override {
+    api::Vehicle::setParameter(id, key, value);
   }
 
   void Step() override { api::Simulation::step(); }

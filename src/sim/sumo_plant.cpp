@@ -45,17 +45,21 @@ SumoOptions SumoOptionsFor(const Scenario& scenario, const SumoPlantOptions& opt
 }
 
 SumoPlant::SumoPlant(const Scenario& scenario, const std::vector<Member>& members, const SumoPlantOptions& options)
-    : scenario_(scenario), members_(members), session_(SumoOptionsFor(scenario, options)) {
+    : scenario_(scenario),
+      members_(members),
+      session_(SumoOptionsFor(scenario, options)),
+      lags_(members.size(), ActuatorLag(scenario.vehicle.actuator_lag_s, scenario.step_length_s)) {
   InsertVehicles(session_, scenario, members);
 }
 
 std::vector<VehicleObservation> SumoPlant::Observe() {
   std::vector<VehicleObservation> observed;
   observed.reserve(members_.size());
-  for (const Member& m : members_) {
+  for (std::size_t i = 0; i < members_.size(); ++i) {
+    const Member& m = members_[i];
     const SumoVehicleReading r = session_.ReadVehicle(m.spec->id);
-    observed.push_back({m.spec->initial_position_m + r.odometer_m, r.speed_mps, r.x_m, r.y_m, r.angle_deg, r.lane_id,
-                        r.lane_position_m});
+    observed.push_back({m.spec->initial_position_m + r.odometer_m, r.speed_mps, lags_[i].applied_mps2(), r.x_m, r.y_m,
+                        r.angle_deg, r.lane_id, r.lane_position_m});
   }
   return observed;
 }
@@ -67,7 +71,10 @@ std::vector<Contact> SumoPlant::Contacts() const {
 }
 
 double SumoPlant::Command(std::size_t vehicle, double speed_mps, double accel_mps2) {
-  return session_.CommandAcceleration(members_[vehicle].spec->id, speed_mps, accel_mps2);
+  ActuatorLag& lag = lags_[vehicle];
+  const double applied = session_.CommandAcceleration(members_[vehicle].spec->id, speed_mps, lag.Apply(accel_mps2));
+  lag.Correct(applied);
+  return applied;
 }
 
 void SumoPlant::Advance() {

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/vehicle_model.h"
 #include "scenario/scenario.h"
 #include "sim/plant.h"
 #include "sim/platoon_members.h"
@@ -41,6 +42,7 @@ class SumoPlant : public Plant {
   const Scenario& scenario_;
   const std::vector<Member>& members_;
   SumoSession session_;
+  std::vector<ActuatorLag> lags_;
 };
 
 SumoOptions SumoOptionsFor(const Scenario& scenario, const SumoPlantOptions& options);

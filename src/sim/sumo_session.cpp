@@ -47,6 +47,14 @@ std::vector<std::string> SumoArguments(const SumoOptions& options) {
       "--xml-validation", "never",
       "--xml-validation.net", "never",
   };
+  if (!options.additional_files.empty()) {
+    std::string files;
+    for (const auto& file : options.additional_files) {
+      if (!files.empty()) files.push_back(',');
+      files.append(file.string());
+    }
+    args.insert(args.end(), {"--additional-files", files});
+  }
   if (options.fcd_output) {
     args.insert(args.end(), {"--fcd-output", options.fcd_output->string(), "--fcd-output.acceleration", "true",
                              "--fcd-output.distance", "true"});
@@ -93,6 +101,10 @@ void SumoSession::AddRoute(const std::string& route_id, const std::vector<std::s
 
 void SumoSession::AddVehicleType(const SumoVehicleType& type) {
   Guarded("adding vehicle type '" + type.id + "'", [&] { backend_->AddVehicleType(type); });
+}
+
+void SumoSession::SetParameter(const std::string& vehicle_id, const std::string& key, const std::string& value) {
+  Guarded("setting " + key + " of vehicle '" + vehicle_id + "'", [&] { backend_->SetParameter(vehicle_id, key, value); });
 }
 
 void SumoSession::AddVehicle(const SumoVehicleSpawn& spawn) {

@@ -17,6 +17,7 @@ struct SumoOptions {
   std::optional<int> traci_port;                    // connect with libtraci instead of libsumo
   bool quiet{false};                                // no SUMO warnings on the console (collisions are counted anyway)
   std::string traci_host{"localhost"};
+  std::vector<std::filesystem::path> additional_files;  // SUMO's --additional-files (vehicle types, ...)
 };
 
 // The command-line options Tandem gives SUMO (without the binary name). A
@@ -27,6 +28,7 @@ std::vector<std::string> SumoArguments(const SumoOptions& options);
 struct SumoVehicleType {
   std::string id;
   double length_m{5.0};
+  std::string copy_of{"DEFAULT_VEHTYPE"};  // a type defined in SUMO, e.g. by an additional file
 };
 
 struct SumoVehicleSpawn {
@@ -36,6 +38,9 @@ struct SumoVehicleSpawn {
   int lane{0};
   double position_m{0.0};  // front bumper, on the route's first edge
   double speed_mps{0.0};
+  // Tandem commands its speed every step (speed mode 0). False leaves the
+  // vehicle to its type's car-following model (the peer tests' CC model).
+  bool commanded{true};
 };
 
 struct SumoVehicleReading {
@@ -87,6 +92,8 @@ class SumoSession {
   // it would take the speed below zero.
   double CommandAcceleration(const std::string& vehicle_id, double current_speed_mps, double accel_mps2);
   std::vector<SumoCollision> Collisions() const;  // those SUMO detected in the last step
+  // Sets a vehicle's parameter, e.g. "carFollowModel.ccpsa" of SUMO's CC model.
+  void SetParameter(const std::string& vehicle_id, const std::string& key, const std::string& value);
 
   // For a route that is a cycle (a ring road): when less than one lap is
   // left ahead of the vehicle, one more lap is appended, so the platoon can

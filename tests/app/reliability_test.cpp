@@ -124,11 +124,11 @@ TEST(Reliability, RunFoldersNeverMix) {
   Wait(pid);
 
   const auto again = testing::RunCommand(kTandem + " run " + Shipped("paper.yaml") +
-                                         " --method cacc --quiet --no-render --out " + out.string());
+                                         " --method cacc-oracle --quiet --no-render --out " + out.string());
   EXPECT_EQ(again.exit_code, 0) << again.output;
   EXPECT_FALSE(std::filesystem::exists(out / "packets.csv")) << "the earlier predicted run's files are gone";
   EXPECT_EQ(testing::ReadCsv(out / "steps.csv").size(), 60u * 3);
-  EXPECT_EQ(Summary(out).at("method"), "cacc");
+  EXPECT_EQ(Summary(out).at("method"), "cacc-oracle");
 
   const auto foreign = testing::FreshDir("rel_foreign");
   std::ofstream(foreign / "thesis.tex") << "mine";
@@ -165,7 +165,7 @@ TEST(Reliability, MemoryDoesNotGrowWithTheStepsPlanned) {
   const auto dir = testing::FreshDir("rel_memory");
   const auto scenario = Variant(dir, "ring.yaml", "steps: 2000", "steps: 100000000");
   const auto out = dir / "out";
-  const pid_t pid = Start("run " + scenario.string() + " --method cacc --quiet --no-render --out " + out.string());
+  const pid_t pid = Start("run " + scenario.string() + " --method cacc-oracle --quiet --no-render --out " + out.string());
   WaitForRows(out / "steps.csv", 200000);
   long peak_kb = 0;
   // The simulation runs in tandem's child process.

@@ -113,7 +113,7 @@ TEST(Dmpc, TheVertexCheckCatchesAPlanWithoutFeedback) {
   in.k = 10;
   in.position_m = 100.0;
   in.speed_mps = 25.0;
-  in.predecessor = Message{9, 115.0 - 0.3 * 25.0, 25.0, {0, 0, 0, 0, 0}, {0, 1.5, 1.5, 1.5, 1.5}};
+  in.predecessor = Message{9, 115.0 - 0.3 * 25.0, 25.0, {0, 0, 0, 0, 0}, {0, 1.5, 1.5, 1.5, 1.5}, std::nullopt};
   in.ages = {1, 1, 1, 1, 1};
   DmpcParams tight = p;
   tight.box_position_m = 2.0;
@@ -144,7 +144,7 @@ TEST(Dmpc, FeedbackFollowsThePredictedAges) {
   in.k = 10;
   in.position_m = 100.0;
   in.speed_mps = 25.0;
-  in.predecessor = Message{8, 115.0 - 2 * 0.3 * 25.0, 25.0, {0, 1, 1, 1, 1}, {0, 0.5, 0.5, 0.5, 0.5}};
+  in.predecessor = Message{8, 115.0 - 2 * 0.3 * 25.0, 25.0, {0, 1, 1, 1, 1}, {0, 0.5, 0.5, 0.5, 0.5}, std::nullopt};
   in.ages = ages;
   in.has_follower = true;
   const DmpcDecision d = SolveFollower(p, in, *MakeQpSolver(QpBackend::kClp));
@@ -220,7 +220,7 @@ TEST(Dmpc, AnInfeasibleStartFallsBackToTheSoftReSolve) {
   in.k = 10;
   in.position_m = 100.0 - 25.0;  // 25 m further back than desired: outside the 10 m box
   in.speed_mps = 25.0;
-  in.predecessor = Message{9, 115.0 - 0.3 * 25.0, 25.0, {0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}};
+  in.predecessor = Message{9, 115.0 - 0.3 * 25.0, 25.0, {0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}, std::nullopt};
   in.ages = {1, 1, 1, 1, 1};
   const DmpcDecision d = SolveFollower(p, in, *MakeQpSolver(QpBackend::kClp));
   EXPECT_EQ(d.stage1, StageStatus::kFallbackSoft);

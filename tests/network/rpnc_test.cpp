@@ -56,7 +56,7 @@ TEST(Rpnc, APacketCarriesTheMessageItWasHandedWhateverTheSenderDoesLater) {
     network.Plan(k, paper.positions);
     std::vector<Message> outbox(2);
     for (int f = 0; f < 2; ++f) {
-      outbox[static_cast<std::size_t>(f)] = {k, 1000.0 * f + k, 20.0, {0.1 * k}, {0.0}};
+      outbox[static_cast<std::size_t>(f)] = {k, 1000.0 * f + k, 20.0, {0.1 * k}, {0.0}, std::nullopt};
       handed[{f, k}] = 1000.0 * f + k;
     }
     std::vector<Message> history = outbox;

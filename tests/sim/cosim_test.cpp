@@ -32,7 +32,7 @@ TEST(Cosim, PaperScenarioOnSumoHasThePapersShape) {
   options.out_dir = testing::FreshDir("cosim_paper");
   options.show_progress = false;
   const auto results = RunComparison(Load("paper.yaml"), options);
-  ASSERT_EQ(results.size(), 4u);
+  ASSERT_EQ(results.size(), control::AllMethods().size());
   ASSERT_EQ(results[0].method, "predicted");
   ASSERT_EQ(results[1].method, "worst-case");
   ASSERT_EQ(results[2].method, "zero-delay");
@@ -42,7 +42,7 @@ TEST(Cosim, PaperScenarioOnSumoHasThePapersShape) {
   EXPECT_LE(results[2].total_cost(), results[0].total_cost());
   const auto json = nlohmann::json::parse(testing::ReadFile(options.out_dir / "comparison.json"));
   EXPECT_EQ(json.at("plant"), "sumo");
-  EXPECT_EQ(json.at("methods").size(), 4u);
+  EXPECT_EQ(json.at("methods").size(), control::AllMethods().size());
   EXPECT_TRUE(json.contains("paper"));
 }
 
@@ -117,7 +117,7 @@ TEST(Cosim, EveryMethodOnBothPlantsWritesTheSameSummaryKeys) {
       RunScenario(scenario, options);
       const auto summary = nlohmann::json::parse(testing::ReadFile(options.out_dir / "summary.json"));
       // Where a network ran its blocks are filled, and null where none did.
-      EXPECT_EQ(summary.at("network_packets").is_object(), control::IsDmpc(method)) << run;
+      EXPECT_EQ(summary.at("network_packets").is_object(), control::UsesNetwork(method)) << run;
       EXPECT_EQ(summary.at("timing").at("dmpc_ms").is_object(), control::IsDmpc(method)) << run;
       EXPECT_EQ(summary.at("sumo").at("backend").is_string(), plant == PlantKind::kSumo) << run;
       std::set<std::string> paths;

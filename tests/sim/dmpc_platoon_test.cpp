@@ -57,7 +57,7 @@ void ClosedLoop(const Scenario& scenario, control::Method method, Check check) {
   const auto out = std::filesystem::temp_directory_path() /
                    ("tandem_closed_loop_" + std::to_string(::getpid()) + "_" + control::MethodName(method));
   std::filesystem::create_directories(out);
-  Recorder recorder(scenario, members, out, control::MethodName(method), plant.kind());
+  Recorder recorder(scenario, members, out, control::MethodName(method), plant.kind(), SpacingOf(scenario, method));
   RunLoop({plant, checked, &network, recorder, setup.base_station_positions}, scenario.steps, "", false);
 }
 
@@ -76,7 +76,7 @@ TEST(DmpcPlatoon, AFollowerUsesWhatItsPacketsCarried) {
   std::vector<VehicleObservation> observed;
   std::vector<network::NodePosition> positions;
   for (const Member& m : members) {
-    observed.push_back({m.spec->initial_position_m, m.spec->initial_speed_mps, m.spec->initial_position_m, 0.0, 90.0,
+    observed.push_back({m.spec->initial_position_m, m.spec->initial_speed_mps, 0.0, m.spec->initial_position_m, 0.0, 90.0,
                         "model", m.spec->initial_position_m});
     positions.push_back({m.spec->initial_position_m, 0.0});
   }
@@ -170,7 +170,7 @@ TEST(PaperScenario, ModelPlantReproducesTheShapeOfThePapersTable) {
   options.show_progress = false;
   options.plant = PlantKind::kModel;
   const auto results = RunComparison(Paper(), options);
-  ASSERT_EQ(results.size(), 4u);
+  ASSERT_EQ(results.size(), control::AllMethods().size());
   const RunSummary& predicted = results[0];
   const RunSummary& worst = results[1];
   const RunSummary& zero = results[2];

@@ -111,7 +111,7 @@ TEST(Run, CaccFollowersTrackTheLeaderWithoutCollision) {
   // The leader follows its reference exactly, so its measure is zero.
   EXPECT_NEAR(summary.vehicles[0].cost, 0.0, 1e-9);
   const auto json = nlohmann::json::parse(testing::ReadFile(out / "summary.json"));
-  EXPECT_EQ(json.at("method"), "cacc");
+  EXPECT_EQ(json.at("method"), "cacc-oracle");
   EXPECT_EQ(json.at("steps"), 100);
   EXPECT_EQ(json.at("vehicles").size(), 3u);
   EXPECT_EQ(json.at("collisions"), 0);
