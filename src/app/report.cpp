@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iomanip>
 
+#include "control/method.h"
 #include "core/number_format.h"
 #include "sim/compare.h"
 
@@ -33,7 +34,7 @@ void PrintRunReport(std::ostream& out, const sim::RunSummary& summary, const std
       << ", real-time factor: " << std::setprecision(1) << summary.real_time_factor << "x\n";
   out << "outputs: " << out_dir.string() << "/{steps.csv, timing.csv, summary.json"
       << (summary.plant == "model" ? "" : ", fcd.xml, sumo.log")
-      << (summary.method == "cacc" ? "" : ", packets.csv, hops.csv") << "}\n";
+      << (summary.network ? ", packets.csv, hops.csv" : "") << "}\n";
   out.unsetf(std::ios::floatfield);
 }
 
@@ -44,12 +45,15 @@ void PrintComparison(std::ostream& out, const Scenario& scenario, const std::vec
   const std::size_t vehicles = results.empty() ? 0 : results.front().vehicles.size();
   out << std::left << std::setw(22) << "method";
   for (std::size_t v = 0; v < vehicles; ++v) out << std::right << std::setw(11) << results.front().vehicles[v].id;
-  out << std::setw(11) << "total" << std::setw(8) << "fallb." << std::setw(8) << "viol." << '\n';
+  out << std::setw(11) << "total" << std::setw(7) << "coll." << std::setw(7) << "fallb." << std::setw(7) << "viol."
+      << "  information\n";
   out << std::fixed << std::setprecision(2);
   for (const sim::RunSummary& r : results) {
     out << std::left << std::setw(22) << ("tandem " + r.method) << std::right;
     for (const sim::VehicleMetrics& v : r.vehicles) out << std::setw(11) << v.cost;
-    out << std::setw(11) << r.total_cost() << std::setw(8) << r.fallbacks << std::setw(8) << r.bound_violations << '\n';
+    const auto method = control::ParseMethod(r.method);
+    out << std::setw(11) << r.total_cost() << std::setw(7) << r.collisions.size() << std::setw(7) << r.fallbacks
+        << std::setw(7) << r.bound_violations << "  " << (method ? control::MethodInformation(*method) : "") << '\n';
   }
   if (scenario.name == "paper") {
     for (const sim::PaperRow& row : sim::PaperTable()) {
@@ -65,6 +69,12 @@ void PrintComparison(std::ostream& out, const Scenario& scenario, const std::vec
         out << "predicted / worst-case total: " << std::setprecision(3) << p.total_cost() / r.total_cost() << "\n";
       }
     }
+  }
+  for (const sim::RunSummary& r : results) {
+    if (r.method != "ploeg" && r.method != "ploeg-ideal") continue;
+    out << std::setprecision(2) << r.method << " tracks its own time-headway gap (" << FormatDouble(scenario.ploeg.standstill_m) << " m + "
+        << FormatDouble(scenario.ploeg.headway_s) << " s x speed); at the scenario's "
+        << FormatDouble(scenario.control.desired_gap_m) << " m gap its total is " << r.total_cost_scenario_gap() << "\n";
   }
   out << "leader (" << (results.empty() ? "" : results.front().vehicles.front().id)
       << "): state and input deviation from its reference; input-only:";

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "control/method.h"
 #include "core/errors.h"
 #include "core/stats.h"
 
@@ -120,7 +121,9 @@ void WriteSummaryJson(const std::filesystem::path& path, const RunSummary& s) {
 }
 
 Json ComparisonEntryJson(const RunSummary& r) {
-  return {{"total_cost", r.total_cost()},
+  const auto method = control::ParseMethod(r.method);
+  return {{"information", method ? control::MethodInformation(*method) : ""},
+          {"total_cost", r.total_cost()},
           {"total_cost_scenario_gap", r.total_cost_scenario_gap()},
           {"vehicles", CostsJson(r.vehicles)},
           {"collisions", r.collisions.size()},

@@ -191,3 +191,21 @@ TEST(SumoNet, ReadsTheShippedNetworks) {
 
 }  // namespace
 }  // namespace tandem
+
+namespace tandem {
+namespace {
+
+TEST_F(NetworkCheck, ThePloegAndVehicleSectionsAreRead) {
+  const std::string text = Valid() + "ploeg: {headway_s: 0.8, kp: 0.3, kd: 0.6, standstill_m: 3}\nvehicle: {actuator_lag_s: 0.4}\n";
+  path_ = std::filesystem::temp_directory_path() / "tandem_check_ploeg.yaml";
+  std::ofstream(path_) << text;
+  const Scenario scenario = LoadScenario(path_);
+  EXPECT_EQ(scenario.ploeg.headway_s, 0.8);
+  EXPECT_EQ(scenario.ploeg.standstill_m, 3.0);
+  EXPECT_EQ(scenario.vehicle.actuator_lag_s, 0.4);
+  ExpectError(Valid() + "vehicle: {actuator_lag_s: -1}\n", ":20: field 'vehicle.actuator_lag_s'", "from 0 to 10 s");
+  ExpectError(Valid() + "ploeg: {headway_s: 0}\n", ":20: field 'ploeg.headway_s'", "a time headway > 0 s");
+}
+
+}  // namespace
+}  // namespace tandem
