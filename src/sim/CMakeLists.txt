@@ -12,6 +12,7 @@ add_library(tandem_sim
   network_outputs.cpp
   network_run.cpp
   network_setup.cpp
+  platoon_mail.cpp
   platoon_members.cpp
   progress.cpp
   recorder.cpp

@@ -7,28 +7,27 @@
 
 namespace tandem::sim {
 
+namespace {
+
+// One entry of plan and box: a beacon carries the acceleration now.
+std::vector<Message> InitialBeacons(const std::vector<Member>& members, double step_length_s) {
+  std::vector<Message> initial;
+  for (const Member& m : members) {
+    initial.push_back(
+        control::CommonInitialKnowledge(m.spec->initial_position_m, m.spec->initial_speed_mps, 1, step_length_s));
+  }
+  return initial;
+}
+
+}  // namespace
+
 CaccPlatoon::CaccPlatoon(const Scenario& scenario, const std::vector<Member>& members, control::Method method)
     : scenario_(scenario),
       members_(members),
       method_(method),
       ploeg_(method == control::Method::kPloeg || method == control::Method::kPloegIdeal),
-      last_command_(members.size(), 0.0) {
-  for (const Member& m : members) {
-    // One entry of plan and box: a beacon carries the acceleration now.
-    last_sent_.push_back(control::CommonInitialKnowledge(m.spec->initial_position_m, m.spec->initial_speed_mps, 1,
-                                                         scenario.step_length_s));
-  }
-  for (const Member& m : members) {
-    mailboxes_.emplace_back(last_sent_[static_cast<std::size_t>(m.is_leader() ? m.leader : m.predecessor)]);
-  }
-  for (const FlowSpec& flow : scenario.network.flows) {
-    int sender = -1;
-    for (std::size_t i = 0; i < members.size(); ++i) {
-      if (members[i].spec->id == flow.from) sender = static_cast<int>(i);
-    }
-    flow_senders_.push_back(sender);
-  }
-}
+      mail_(scenario, members, InitialBeacons(members, scenario.step_length_s)),
+      last_command_(members.size(), 0.0) {}
 
 CaccPlatoon::Beacon CaccPlatoon::PredecessorBeacon(int k, std::size_t i, const std::vector<VehicleCommand>& commands,
                                                    const std::vector<VehicleObservation>& observed) const {
@@ -39,9 +38,9 @@ CaccPlatoon::Beacon CaccPlatoon::PredecessorBeacon(int k, std::size_t i, const s
     case control::Method::kPloegIdeal:
       // Plexe's ideal network, as its CC model's auto-feeding reads it: the
       // speed of now, the acceleration applied over the last step.
-      return {last_sent_[pred].sent_step, observed[pred].speed_mps, last_sent_[pred].plan.front()};
+      return {mail_.last_sent(pred).sent_step, observed[pred].speed_mps, mail_.last_sent(pred).plan.front()};
     default: {
-      const Message& m = mailboxes_[i].Newest();
+      const Message& m = mail_.mailbox(i).Newest();
       return {m.sent_step, m.speed_mps, m.plan.front()};
     }
   }
@@ -58,12 +57,12 @@ CaccPlatoon::Beacon CaccPlatoon::LeaderBeacon(int k, std::size_t i, const std::v
       if (m.predecessor == m.leader) return PredecessorBeacon(k, i, commands, observed);
       // Over the network the leader's beacon arrives relayed by the predecessor;
       // before any has, the follower holds the common initial knowledge.
-      const Message& newest = mailboxes_[i].Newest();
+      const Message& newest = mail_.mailbox(i).Newest();
       if (newest.leader) return {newest.leader->sent_step, newest.leader->speed_mps, newest.leader->accel_mps2};
       return {kInitialKnowledgeSentStep, members_[lead].spec->initial_speed_mps, 0.0};
     }
     default:  // ideal, as for the predecessor
-      return {last_sent_[lead].sent_step, observed[lead].speed_mps, last_sent_[lead].plan.front()};
+      return {mail_.last_sent(lead).sent_step, observed[lead].speed_mps, mail_.last_sent(lead).plan.front()};
   }
 }
 
@@ -119,24 +118,15 @@ std::vector<VehicleCommand> CaccPlatoon::Decide(int k, const std::vector<Vehicle
     sent[i] = {k, observed[i].position_m, observed[i].speed_mps, {commands[i].input_mps2}, {0.0}, relayed};
   }
   // The beacons of step k are what the ideal network delivers for k + 1.
-  last_sent_ = std::move(sent);
+  for (std::size_t i = 0; i < members_.size(); ++i) mail_.Sent(i, std::move(sent[i]));
   for (std::size_t i = 0; i < members_.size(); ++i) last_command_[i] = commands[i].input_mps2;
   return commands;
 }
 
 std::vector<Message> CaccPlatoon::Outbox() const {
-  if (!control::UsesNetwork(method_)) return {};
-  std::vector<Message> outbox;
-  for (int sender : flow_senders_) outbox.push_back(sender >= 0 ? last_sent_[static_cast<std::size_t>(sender)] : Message{});
-  return outbox;
+  return control::UsesNetwork(method_) ? mail_.Outbox() : std::vector<Message>{};
 }
 
-void CaccPlatoon::Receive(const std::vector<network::Delivery>& deliveries) {
-  for (const network::Delivery& delivery : deliveries) {
-    for (std::size_t i = 0; i < members_.size(); ++i) {
-      if (members_[i].flow_in == delivery.flow) mailboxes_[i].Receive(delivery.payload);
-    }
-  }
-}
+void CaccPlatoon::Receive(const std::vector<network::Delivery>& deliveries) { mail_.Receive(deliveries); }
 
 }  // namespace tandem::sim

@@ -2,10 +2,10 @@
 
 #include <vector>
 
-#include "control/mailbox.h"
 #include "control/method.h"
 #include "scenario/scenario.h"
 #include "sim/controllers.h"
+#include "sim/platoon_mail.h"
 #include "sim/platoon_members.h"
 
 namespace tandem::sim {
@@ -50,10 +50,8 @@ class CaccPlatoon : public Controllers {
   const std::vector<Member>& members_;
   control::Method method_;
   bool ploeg_{false};
-  std::vector<control::Mailbox> mailboxes_;  // per member: what it holds from its predecessor
-  std::vector<Message> last_sent_;           // per member: its beacon of the last step
-  std::vector<double> last_command_;         // per member: u_{k-1}
-  std::vector<int> flow_senders_;            // per flow: the member that sends it
+  PlatoonMail mail_;                  // a member's last message: its beacon of the last step
+  std::vector<double> last_command_;  // per member: u_{k-1}
 };
 
 }  // namespace tandem::sim

@@ -23,20 +23,29 @@ control::DmpcParams DmpcParamsOf(const Scenario& scenario) {
   return params;
 }
 
+namespace {
+
+std::vector<Message> InitialKnowledge(const std::vector<Member>& members, int horizon_steps, double step_length_s) {
+  std::vector<Message> initial;
+  for (const Member& m : members) {
+    initial.push_back(control::CommonInitialKnowledge(m.spec->initial_position_m, m.spec->initial_speed_mps,
+                                                      horizon_steps, step_length_s));
+  }
+  return initial;
+}
+
+}  // namespace
+
 DmpcPlatoon::DmpcPlatoon(const Scenario& scenario, const std::vector<Member>& members, control::Method method,
                          control::QpBackend backend)
     : scenario_(scenario),
       members_(members),
       method_(method),
       params_(DmpcParamsOf(scenario)),
-      solver_(control::MakeQpSolver(backend)) {
-  for (const Member& m : members) {
-    last_sent_.push_back(control::CommonInitialKnowledge(m.spec->initial_position_m, m.spec->initial_speed_mps,
-                                                         params_.horizon_steps, scenario.step_length_s));
-  }
+      solver_(control::MakeQpSolver(backend)),
+      mail_(scenario, members, InitialKnowledge(members, params_.horizon_steps, scenario.step_length_s)) {
   for (const Member& m : members) {
     if (m.is_leader()) {
-      mailboxes_.emplace_back(last_sent_[static_cast<std::size_t>(m.leader)]);  // unused: a leader hears no one
       policies_.emplace_back();
       continue;
     }
@@ -46,15 +55,7 @@ DmpcPlatoon::DmpcPlatoon(const Scenario& scenario, const std::vector<Member>& me
     }
     const FlowSpec& flow = scenario.network.flows[static_cast<std::size_t>(m.flow_in)];
     const int worst_age = flow.fixed_delay_steps.value_or(scenario.network.tau_bar_steps);
-    mailboxes_.emplace_back(last_sent_[static_cast<std::size_t>(m.predecessor)]);
     policies_.emplace_back(control::DelayPolicy(method, params_.horizon_steps, worst_age));
-  }
-  for (const FlowSpec& flow : scenario.network.flows) {
-    int sender = -1;
-    for (std::size_t i = 0; i < members.size(); ++i) {
-      if (members[i].spec->id == flow.from) sender = static_cast<int>(i);
-    }
-    flow_senders_.push_back(sender);
   }
 }
 
@@ -69,8 +70,8 @@ std::vector<VehicleCommand> DmpcPlatoon::Decide(int k, const std::vector<Vehicle
         m.flow_out >= 0 ? control::DelayPolicy::OutgoingDelay(method_, outgoing, scenario_.network.tau_bar_steps) : 0;
     DmpcTrace trace = m.is_leader() ? DecideLeader(k, i, observed[i], tau_out)
                                     : DecideFollower(k, i, observed[i], tau_out, predictions);
-    last_sent_[i] = {k, observed[i].position_m, observed[i].speed_mps, trace.decision.plan, trace.decision.box,
-                     std::nullopt};
+    mail_.Sent(i, {k, observed[i].position_m, observed[i].speed_mps, trace.decision.plan, trace.decision.box,
+                   std::nullopt});
     std::optional<int> age;
     if (!m.is_leader()) age = trace.info_age_used;
     commands[i] = {trace.decision.input_mps2, std::move(trace), age};
@@ -88,7 +89,7 @@ DmpcTrace DmpcPlatoon::DecideLeader(int k, std::size_t i, const VehicleObservati
   in.reference_position_m = reference.position_m;
   in.reference_speed_mps = reference.speed_mps;
   for (int l = 0; l < params_.horizon_steps; ++l) in.reference_inputs.push_back(m.reference.KnownInputAt(k, l));
-  in.own_previous = last_sent_[i];
+  in.own_previous = mail_.last_sent(i);
   in.has_follower = m.has_follower;
   in.tau_out_steps = tau_out;
   in.run_stage2 = control::DelayPolicy::RunsStage2(method_);
@@ -103,9 +104,9 @@ DmpcTrace DmpcPlatoon::DecideFollower(int k, std::size_t i, const VehicleObserva
   const Member& m = members_[i];
   const auto pred = static_cast<std::size_t>(m.predecessor);
   // Zero-delay: the predecessor, which decided first, reaches it now.
-  if (method_ == control::Method::kZeroDelay) mailboxes_[i].Receive(last_sent_[pred]);
+  if (method_ == control::Method::kZeroDelay) mail_.Hand(i, mail_.last_sent(pred));
   const DelayPrediction* incoming = predictions ? &(*predictions)[static_cast<std::size_t>(m.flow_in)] : nullptr;
-  const control::InformationUsed used = policies_[i]->Choose(k, mailboxes_[i], incoming);
+  const control::InformationUsed used = policies_[i]->Choose(k, mail_.mailbox(i), incoming);
   control::FollowerInputs in;
   in.k = k;
   in.position_m = observed.position_m;
@@ -113,7 +114,7 @@ DmpcTrace DmpcPlatoon::DecideFollower(int k, std::size_t i, const VehicleObserva
   in.predecessor = *used.message;
   in.predecessor_length_m = members_[pred].spec->length_m;
   in.ages = used.ages;
-  in.own_previous = last_sent_[i];
+  in.own_previous = mail_.last_sent(i);
   in.has_follower = m.has_follower;
   in.tau_out_steps = tau_out;
   in.run_stage2 = control::DelayPolicy::RunsStage2(method_);
@@ -126,18 +127,8 @@ DmpcTrace DmpcPlatoon::DecideFollower(int k, std::size_t i, const VehicleObserva
   return trace;
 }
 
-std::vector<Message> DmpcPlatoon::Outbox() const {
-  std::vector<Message> outbox;
-  for (int sender : flow_senders_) outbox.push_back(sender >= 0 ? last_sent_[static_cast<std::size_t>(sender)] : Message{});
-  return outbox;
-}
+std::vector<Message> DmpcPlatoon::Outbox() const { return mail_.Outbox(); }
 
-void DmpcPlatoon::Receive(const std::vector<network::Delivery>& deliveries) {
-  for (const network::Delivery& delivery : deliveries) {
-    for (std::size_t i = 0; i < members_.size(); ++i) {
-      if (members_[i].flow_in == delivery.flow) mailboxes_[i].Receive(delivery.payload);
-    }
-  }
-}
+void DmpcPlatoon::Receive(const std::vector<network::Delivery>& deliveries) { mail_.Receive(deliveries); }
 
 }  // namespace tandem::sim

@@ -5,11 +5,11 @@
 
 #include "control/delay_policy.h"
 #include "control/dmpc.h"
-#include "control/mailbox.h"
 #include "control/method.h"
 #include "control/qp/qp_solver.h"
 #include "scenario/scenario.h"
 #include "sim/controllers.h"
+#include "sim/platoon_mail.h"
 #include "sim/platoon_members.h"
 
 namespace tandem::sim {
@@ -44,10 +44,8 @@ class DmpcPlatoon : public Controllers {
   control::Method method_;
   control::DmpcParams params_;
   std::unique_ptr<control::QpSolver> solver_;
-  std::vector<control::Mailbox> mailboxes_;            // per member: what it holds from its predecessor
+  PlatoonMail mail_;  // a member's last message is its promise to nest the next one in
   std::vector<std::optional<control::DelayPolicy>> policies_;  // followers only
-  std::vector<Message> last_sent_;                     // per member: its newest message, its promise
-  std::vector<int> flow_senders_;                      // per flow: the member that sends it
 };
 
 }  // namespace tandem::sim
