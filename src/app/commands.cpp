@@ -33,6 +33,7 @@ Scenario LoadWithOverrides(const RunFlags& flags) {
 }
 
 void RenderAndReport(const std::filesystem::path& dir, bool quiet) {
+  sim::RestoreDefaultInterruptHandlers();  // rendering has no step to finish: Ctrl-C ends it
   const render::RenderResult result = render::RenderFolder(dir);
   if (quiet) return;
   std::cout << "rendered " << result.plots.size() << " plots to " << (dir / "plots").string() << " and "
@@ -60,6 +61,8 @@ sim::RunOptions RunOptionsOf(const RunFlags& flags, const Scenario& scenario) {
 // when SUMO aborts, `after_crash` still writes the summaries, and the
 // command ends with exit 1 and one line that says what happened.
 int Isolated(const std::function<int()>& body, const std::function<void(int)>& after_crash) {
+  // From here on SIGINT and SIGTERM ask the run to stop after its step.
+  sim::InstallInterruptHandlers();
   const sim::ChildOutcome outcome = sim::RunInChild([&] { return ExitCodeOf(body); });
   if (!outcome.killed) return outcome.exit_code;
   after_crash(outcome.signal);

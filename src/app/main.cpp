@@ -8,7 +8,6 @@
 #include "app/commands.h"
 #include "control/method.h"
 #include "control/qp/qp_solver.h"
-#include "sim/interrupt.h"
 
 namespace {
 
@@ -137,7 +136,5 @@ int main(int argc, char** argv) {
     const int code = app.exit(error);
     return code == 0 ? kExitOk : kExitInput;
   }
-  // From here on SIGINT and SIGTERM only ask a run to stop after its step.
-  tandem::sim::InstallInterruptHandlers();
   return tandem::app::ExitCodeOf([&] { return Dispatch(commands); });
 }

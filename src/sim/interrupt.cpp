@@ -20,6 +20,11 @@ void InstallInterruptHandlers() {
   sigaction(SIGTERM, &action, nullptr);
 }
 
+void RestoreDefaultInterruptHandlers() {
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
 std::optional<int> PendingInterrupt() {
   if (pending_signal == 0) return std::nullopt;
   return static_cast<int>(pending_signal);

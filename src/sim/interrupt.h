@@ -12,6 +12,9 @@ namespace tandem::sim {
 // (docs/reliability.md). The signal is kept in a process-wide flag: a signal
 // handler can reach nothing else.
 void InstallInterruptHandlers();
+// Back to the default: SIGINT and SIGTERM end the process (after a run, for
+// rendering, which has no step to finish).
+void RestoreDefaultInterruptHandlers();
 std::optional<int> PendingInterrupt();
 
 // Thrown by the loop once an interrupt is pending; the command line exits
