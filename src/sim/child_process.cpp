@@ -37,6 +37,9 @@ ChildOutcome RunInChild(const std::function<int()>& body) {
     sigprocmask(SIG_SETMASK, &previous, nullptr);
     throw RuntimeFailure("cannot start the simulation process (fork failed)");
   }
+  // Both sides hear SIGINT and SIGTERM afterwards, whatever the mask was.
+  sigdelset(&previous, SIGINT);
+  sigdelset(&previous, SIGTERM);
   if (pid == 0) {
     InstallInterruptHandlers();
     sigprocmask(SIG_SETMASK, &previous, nullptr);
