@@ -1,6 +1,7 @@
 #pragma once
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -26,9 +27,10 @@ inline std::vector<std::string> ShippedScenarioFiles() {
   return files;
 }
 
-// A fresh, empty folder for one test's outputs.
+// A fresh, empty folder for one test's outputs, of this process alone: two
+// test runs on one machine (parallel ctest, a second clone) never share one.
 inline std::filesystem::path FreshDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("tandem_test_" + name);
+  const auto dir = std::filesystem::temp_directory_path() / ("tandem_test_" + name + "_" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -35,11 +35,12 @@ nlohmann::json Summary(const std::filesystem::path& dir) {
   return nlohmann::json::parse(testing::ReadFile(dir / "summary.json"));
 }
 
-// Starts tandem in the background; returns its pid.
-pid_t Start(const std::string& arguments) {
+// Starts tandem in the background, its output into `log`; returns its pid.
+pid_t Start(const std::string& arguments, const std::filesystem::path& log = "/dev/null") {
   const pid_t pid = fork();
   if (pid == 0) {
-    execl("/bin/sh", "sh", "-c", ("exec " + kTandem + " " + arguments + " > /dev/null 2>&1").c_str(), nullptr);
+    execl("/bin/sh", "sh", "-c", ("exec " + kTandem + " " + arguments + " > " + log.string() + " 2>&1").c_str(),
+          nullptr);
     _exit(127);
   }
   return pid;
@@ -93,10 +94,14 @@ TEST(Reliability, AnAbortInsideSumoStillLeavesASummary) {
 TEST(Reliability, SignalsEndARunWithAWholeSummary) {
   for (const int signal : {SIGINT, SIGTERM}) {
     const auto out = testing::FreshDir("rel_signal_" + std::to_string(signal));
-    const pid_t pid = Start("run " + Shipped("ring.yaml") + " --quiet --no-render --out " + out.string());
+    const std::filesystem::path log = out.string() + ".log";
+    const pid_t pid = Start("run " + Shipped("ring.yaml") + " --quiet --no-render --out " + out.string(), log);
     WaitForRows(out / "steps.csv", 20000);
+    std::error_code missing;
+    const auto size_at_kill = std::filesystem::file_size(out / "steps.csv", missing);
     kill(pid, signal);
-    EXPECT_EQ(Wait(pid), 128 + signal);
+    EXPECT_EQ(Wait(pid), 128 + signal) << "steps.csv held " << size_at_kill << " bytes at the signal; tandem said: "
+                                       << testing::ReadFile(log);
     const auto summary = Summary(out);
     EXPECT_FALSE(summary.at("completed").get<bool>());
     EXPECT_NE(summary.at("failure").get<std::string>().find(signal == SIGINT ? "SIGINT" : "SIGTERM"),

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <fstream>
 #include <regex>
 #include <string>
@@ -47,7 +49,8 @@ class ScenarioFile : public ::testing::Test {
  protected:
   std::filesystem::path Write(const std::string& text) {
     path_ = std::filesystem::temp_directory_path() /
-            ("tandem_scenario_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".yaml");
+            ("tandem_scenario_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+             std::to_string(::getpid()) + ".yaml");
     std::ofstream(path_) << text;
     return path_;
   }

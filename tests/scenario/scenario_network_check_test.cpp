@@ -4,6 +4,8 @@
 // before anything runs.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <fstream>
 #include <string>
 
@@ -44,7 +46,8 @@ class NetworkCheck : public ::testing::Test {
  protected:
   std::string ErrorFor(const std::string& text) {
     path_ = std::filesystem::temp_directory_path() /
-            ("tandem_check_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".yaml");
+            ("tandem_check_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+             std::to_string(::getpid()) + ".yaml");
     std::ofstream(path_) << text;
     try {
       LoadScenario(path_);

@@ -166,7 +166,8 @@ TEST(DmpcPlatoon, PredictedUsesTheAgesTheNetworkDelivers) {
 // does not give this shape, the issue is told, not this test weakened.
 TEST(PaperScenario, ModelPlantReproducesTheShapeOfThePapersTable) {
   CompareOptions options;
-  options.out_dir = std::filesystem::temp_directory_path() / "tandem_test_paper_shape";
+  options.out_dir = std::filesystem::temp_directory_path() / ("tandem_test_paper_shape_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(options.out_dir);
   options.show_progress = false;
   options.plant = PlantKind::kModel;
   const auto results = RunComparison(Paper(), options);
