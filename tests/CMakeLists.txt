@@ -11,6 +11,7 @@ add_executable(tandem_unit_tests
   control/path_cacc_test.cpp
   control/qp_solver_test.cpp
   control/dmpc_test.cpp
+  control/delay_policy_test.cpp
   network/reliability_test.cpp
   network/time_graph_test.cpp
   network/rpnc_test.cpp

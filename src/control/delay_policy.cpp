@@ -26,6 +26,16 @@ InformationUsed DelayPolicy::Choose(int k, const Mailbox& mailbox, const DelayPr
     used.message = &mailbox.NewestSentBy(std::min(newest, wanted));
     used.prediction_failed = newest < wanted;
     used.ages.assign(h, std::max(worst_case_age_steps_, k - used.message->sent_step));
+  } else if (method_ == Method::kLatest) {
+    // The newest delivered message at its true age a; for step k + l the
+    // worst case that needs no prediction, min(a + l, tau_wc): what using
+    // fresh packets is worth without R-PNC's forecast (docs/method.md 2.6).
+    used.message = &mailbox.Newest();
+    const int age = k - newest;
+    used.prediction_failed = age > worst_case_age_steps_;
+    for (std::size_t l = 0; l < h; ++l) {
+      used.ages.push_back(l == 0 ? age : std::min(age + static_cast<int>(l), worst_case_age_steps_));
+    }
   } else {  // predicted (the constructor admits no other method)
     used.message = &mailbox.Newest();
     used.ages.assign(h, k - newest);

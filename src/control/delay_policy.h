@@ -39,7 +39,7 @@ class DelayPolicy {
   // stage 2 tightens its promise for. Only predicted counts on one:
   // R-PNC's tau_k, or tau_bar where the packet has no predicted arrival.
   static int OutgoingDelay(Method method, const DelayPrediction* outgoing, int tau_bar_steps);
-  static bool RunsStage2(Method method) { return method != Method::kWorstCase; }
+  static bool RunsStage2(Method method) { return method != Method::kWorstCase && method != Method::kLatest; }
 
  private:
   Method method_;

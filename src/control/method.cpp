@@ -7,6 +7,7 @@ std::string MethodName(Method method) {
     case Method::kPredicted: return "predicted";
     case Method::kWorstCase: return "worst-case";
     case Method::kZeroDelay: return "zero-delay";
+    case Method::kLatest: return "latest";
     case Method::kCacc: return "cacc";
     case Method::kCaccIdeal: return "cacc-ideal";
     case Method::kCaccOracle: return "cacc-oracle";
@@ -24,8 +25,8 @@ std::optional<Method> ParseMethod(const std::string& name) {
 }
 
 std::vector<Method> AllMethods() {
-  return {Method::kPredicted,  Method::kWorstCase,   Method::kZeroDelay, Method::kCacc,
-          Method::kCaccIdeal,  Method::kCaccOracle,  Method::kPloeg,     Method::kPloegIdeal};
+  return {Method::kPredicted,  Method::kWorstCase,  Method::kZeroDelay, Method::kLatest, Method::kCacc,
+          Method::kCaccIdeal,  Method::kCaccOracle, Method::kPloeg,     Method::kPloegIdeal};
 }
 
 std::vector<std::string> MethodNames() {
@@ -35,7 +36,8 @@ std::vector<std::string> MethodNames() {
 }
 
 bool IsDmpc(Method method) {
-  return method == Method::kPredicted || method == Method::kWorstCase || method == Method::kZeroDelay;
+  return method == Method::kPredicted || method == Method::kWorstCase || method == Method::kZeroDelay ||
+         method == Method::kLatest;
 }
 
 bool UsesNetwork(Method method) { return IsDmpc(method) || method == Method::kCacc || method == Method::kPloeg; }
@@ -45,6 +47,7 @@ std::string MethodInformation(Method method) {
     case Method::kPredicted: return "R-PNC cell, predicted delays";
     case Method::kWorstCase: return "R-PNC cell, delay tau_bar";
     case Method::kZeroDelay: return "same step, no loss (bound)";
+    case Method::kLatest: return "R-PNC cell, newest, no prediction";
     case Method::kCacc: return "R-PNC cell, newest beacon";
     case Method::kCaccIdeal: return "ideal, 1 step old";
     case Method::kCaccOracle: return "same step (acausal)";

@@ -8,7 +8,8 @@ namespace tandem::control {
 
 // The control methods Tandem runs side by side (docs/method.md 2.6): the
 // paper's DMPC with R-PNC's predicted delays, its worst-case-delay
-// baseline, a zero-delay bound, and the linear CACCs that Plexe ships as
+// baseline, a zero-delay bound, the newest delivered message without
+// prediction (latest), and the linear CACCs that Plexe ships as
 // familiar references: the PATH CACC and Ploeg's, each over the scenario's
 // network or over Plexe's ideal one, and the PATH CACC with same-step
 // (acausal) information.
@@ -16,6 +17,7 @@ enum class Method {
   kPredicted,
   kWorstCase,
   kZeroDelay,
+  kLatest,
   kCacc,
   kCaccIdeal,
   kCaccOracle,

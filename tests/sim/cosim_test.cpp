@@ -36,7 +36,8 @@ TEST(Cosim, PaperScenarioOnSumoHasThePapersShape) {
   ASSERT_EQ(results[0].method, "predicted");
   ASSERT_EQ(results[1].method, "worst-case");
   ASSERT_EQ(results[2].method, "zero-delay");
-  ASSERT_EQ(results[3].method, "cacc");
+  ASSERT_EQ(results[3].method, "latest");
+  ASSERT_EQ(results[4].method, "cacc");
   EXPECT_LE(results[0].total_cost(), 0.7 * results[1].total_cost());
   EXPECT_GE(results[0].vehicles[0].cost, results[1].vehicles[0].cost);
   EXPECT_LE(results[2].total_cost(), results[0].total_cost());

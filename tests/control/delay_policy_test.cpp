@@ -1,0 +1,57 @@
+// What each DMPC method plans with (docs/method.md 2.6), from one mailbox.
+#include "control/delay_policy.h"
+
+#include <gtest/gtest.h>
+
+namespace tandem::control {
+namespace {
+
+Message Sent(int step) { return {step, 0.0, 25.0, {0, 0, 0, 0, 0}, {0, 1, 1, 1, 1}, std::nullopt}; }
+
+// A follower at k = 20 that holds messages sent at 14 and 18.
+Mailbox Holding() {
+  Mailbox mailbox(CommonInitialKnowledge(0.0, 25.0, 5, 0.3));
+  mailbox.Receive(Sent(14));
+  mailbox.Receive(Sent(18));
+  return mailbox;
+}
+
+TEST(DelayPolicy, LatestUsesTheNewestAtItsTrueAgeAndTheWorstCaseAfter) {
+  DelayPolicy latest(Method::kLatest, 5, 4);
+  const InformationUsed used = latest.Choose(20, Holding(), nullptr);
+  EXPECT_EQ(used.message->sent_step, 18);
+  EXPECT_EQ(used.ages, (std::vector<int>{2, 3, 4, 4, 4}));
+  EXPECT_FALSE(used.prediction_failed);
+  EXPECT_FALSE(DelayPolicy::RunsStage2(Method::kLatest));
+  EXPECT_EQ(DelayPolicy::OutgoingDelay(Method::kLatest, nullptr, 4), 0);
+}
+
+TEST(DelayPolicy, LatestCountsAnAgeBeyondTheWorstCase) {
+  DelayPolicy latest(Method::kLatest, 5, 4);
+  const InformationUsed used = latest.Choose(25, Holding(), nullptr);
+  EXPECT_EQ(used.ages, (std::vector<int>{7, 4, 4, 4, 4}));
+  EXPECT_TRUE(used.prediction_failed);
+}
+
+TEST(DelayPolicy, WorstCaseUsesTheNewestDeliveredOneAsOldAsTheWorstCase) {
+  DelayPolicy worst(Method::kWorstCase, 5, 4);
+  const InformationUsed used = worst.Choose(20, Holding(), nullptr);
+  EXPECT_EQ(used.message->sent_step, 14) << "sent at 16 was never delivered: the newest older one";
+  EXPECT_EQ(used.ages, (std::vector<int>{6, 6, 6, 6, 6}));
+}
+
+TEST(DelayPolicy, PredictedUsesTheNewestAndThePublishedAges) {
+  DelayPolicy predicted(Method::kPredicted, 5, 4);
+  DelayPrediction prediction{2, {2, 1, 2, 3, 1}};
+  const InformationUsed used = predicted.Choose(20, Holding(), &prediction);
+  EXPECT_EQ(used.message->sent_step, 18);
+  EXPECT_EQ(used.ages, (std::vector<int>{2, 1, 2, 3, 1}));
+  EXPECT_EQ(DelayPolicy::OutgoingDelay(Method::kPredicted, &prediction, 4), 2);
+}
+
+TEST(DelayPolicy, RejectsTheCaccMethods) {
+  EXPECT_THROW(DelayPolicy(Method::kCacc, 5, 4), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tandem::control
