@@ -15,6 +15,7 @@ InformationUsed DelayPolicy::Choose(int k, const Mailbox& mailbox, const DelayPr
   const auto h = static_cast<std::size_t>(horizon_steps_);
   const int newest = mailbox.Newest().sent_step;
   InformationUsed used;
+  used.newest_age = k - newest;
   if (method_ == Method::kZeroDelay) {
     // The predecessor's message of this very step, over an ideal link.
     used.message = &mailbox.Newest();

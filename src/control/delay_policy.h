@@ -19,6 +19,7 @@ struct InformationUsed {
   // predicted, an age above the one it planned with at k - 1; for
   // worst-case, nothing delivered as new as the worst case (docs/method.md 2.5a).
   bool prediction_failed{false};
+  int newest_age{};  // k minus the sending step of the newest message held
 };
 
 // How one method turns a follower's mailbox and the network's prediction

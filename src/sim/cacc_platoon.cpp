@@ -113,6 +113,7 @@ std::vector<VehicleCommand> CaccPlatoon::Decide(int k, const std::vector<Vehicle
       commands[i].input_mps2 =
           std::clamp(FollowerCommand(i, observed, predecessor, leader), bounds.min_mps2, bounds.max_mps2);
       commands[i].info_age_used = k - predecessor.sent_step;
+      commands[i].newest_age = commands[i].info_age_used;  // a CACC uses the newest beacon it has
     }
     if (m.is_leader()) relayed = tandem::LeaderBeacon{k, observed[i].speed_mps, commands[i].input_mps2};
     sent[i] = {k, observed[i].position_m, observed[i].speed_mps, {commands[i].input_mps2}, {0.0}, relayed};

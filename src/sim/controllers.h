@@ -14,6 +14,7 @@ namespace tandem::sim {
 struct DmpcTrace {
   control::DmpcDecision decision;
   int info_age_used{};            // k minus the sending step of the message it used; 0 for a leader
+  int newest_age{};               // k minus the sending step of the newest message it holds
   int predicted_age_head{};       // d_{k+1} it planned with
   int tau_out_steps{};            // predicted delay of its own message
   bool prediction_failed{false};  // it held older information than the method counts on
@@ -24,6 +25,7 @@ struct VehicleCommand {
   double input_mps2{};
   std::optional<DmpcTrace> dmpc;      // the DMPC methods only
   std::optional<int> info_age_used;   // a follower's: k minus the sending step of what it used
+  std::optional<int> newest_age;      // a follower's: k minus the sending step of the newest it holds
 };
 
 // Every platoon member's controller, run in platoon order each step. They

@@ -72,9 +72,12 @@ std::vector<VehicleCommand> DmpcPlatoon::Decide(int k, const std::vector<Vehicle
                                     : DecideFollower(k, i, observed[i], tau_out, predictions);
     mail_.Sent(i, {k, observed[i].position_m, observed[i].speed_mps, trace.decision.plan, trace.decision.box,
                    std::nullopt});
-    std::optional<int> age;
-    if (!m.is_leader()) age = trace.info_age_used;
-    commands[i] = {trace.decision.input_mps2, std::move(trace), age};
+    std::optional<int> age, newest;
+    if (!m.is_leader()) {
+      age = trace.info_age_used;
+      newest = trace.newest_age;
+    }
+    commands[i] = {trace.decision.input_mps2, std::move(trace), age, newest};
   }
   return commands;
 }
@@ -122,6 +125,7 @@ DmpcTrace DmpcPlatoon::DecideFollower(int k, std::size_t i, const VehicleObserva
   trace.tau_out_steps = tau_out;
   trace.prediction_failed = used.prediction_failed;
   trace.info_age_used = used.ages[0];
+  trace.newest_age = used.newest_age;
   trace.predicted_age_head = used.ages.size() > 1 ? used.ages[1] : used.ages[0];
   trace.decision = control::SolveFollower(params_, in, *solver_);
   return trace;

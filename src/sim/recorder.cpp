@@ -32,6 +32,11 @@ Recorder::Recorder(const Scenario& scenario, const std::vector<Member>& members,
   summary_.steps_planned = scenario.steps;
   summary_.step_length_s = scenario.step_length_s;
   summary_.base_stations = scenario.network.base_stations;
+  for (const Member& m : members) {
+    if (m.flow_in < 0) continue;
+    const FlowSpec& flow = scenario.network.flows[static_cast<std::size_t>(m.flow_in)];
+    summary_.tau_bar_exceeded[flow.from + "->" + flow.to] = 0;
+  }
 }
 
 void Recorder::SetPlantInfo(const std::string& backend, const std::string& version) {
@@ -55,6 +60,7 @@ void Recorder::Record(int k, double state_time_s, const std::vector<VehicleObser
   for (std::size_t i = 0; i < members_.size(); ++i) {
     StepRecord row = RowOf(k, state_time_s, i, observed, applied[i]);
     row.info_age_used = commands[i].info_age_used;
+    NoteTauBar(i, commands[i].newest_age);
     if (commands[i].dmpc) NoteDmpc(k, i, *commands[i].dmpc, rpnc_ms, row);
     steps_csv_.Write(row);
   }
@@ -134,6 +140,15 @@ void Recorder::NoteDmpc(int k, std::size_t i, const DmpcTrace& trace, double rpn
   summary_.dmpc_ms.push_back(d.stage1_ms + d.stage2_ms);
   if (d.stage1 != control::StageStatus::kSolved) ++summary_.fallbacks;
   if (trace.prediction_failed) ++summary_.prediction_failures;
+}
+
+void Recorder::NoteTauBar(std::size_t i, const std::optional<int>& age) {
+  const Member& m = members_[i];
+  if (m.is_leader() || m.flow_in < 0 || !age) return;
+  const FlowSpec& flow = scenario_.network.flows[static_cast<std::size_t>(m.flow_in)];
+  const int guarantee = flow.fixed_delay_steps.value_or(scenario_.network.tau_bar_steps);
+  int& count = summary_.tau_bar_exceeded[flow.from + "->" + flow.to];
+  if (*age > guarantee) ++count;
 }
 
 const RunSummary& Recorder::Finish(const network::RpncNetwork* network, const std::string& failure) {

@@ -56,6 +56,7 @@ class Recorder {
   StepRecord RowOf(int k, double state_time_s, std::size_t i, const std::vector<VehicleObservation>& observed,
                    double applied);
   void NoteDmpc(int k, std::size_t i, const DmpcTrace& trace, double rpnc_ms, StepRecord& row);
+  void NoteTauBar(std::size_t i, const std::optional<int>& age);
 
   const Scenario& scenario_;
   const std::vector<Member>& members_;

@@ -68,6 +68,12 @@ double RunSummary::total_cost() const {
   return total;
 }
 
+double RunSummary::total_state_cost() const {
+  double total = 0.0;
+  for (const VehicleMetrics& v : vehicles) total += v.state_cost;
+  return total;
+}
+
 double RunSummary::total_cost_scenario_gap() const {
   double total = 0.0;
   for (const VehicleMetrics& v : vehicles) total += v.cost_scenario_gap;
@@ -99,6 +105,7 @@ void WriteSummaryJson(const std::filesystem::path& path, const RunSummary& s) {
       {"base_stations", stations},
       {"total_cost", Number(s.total_cost())},
       {"total_cost_scenario_gap", Number(s.total_cost_scenario_gap())},
+      {"total_state_cost", Number(s.total_state_cost())},
       {"collisions", s.collisions.size()},
       {"collision_events", CollisionsJson(s.collisions)},
       {"speed_clamps", s.speed_clamps},
@@ -106,6 +113,7 @@ void WriteSummaryJson(const std::filesystem::path& path, const RunSummary& s) {
       {"bound_violations", s.bound_violations},
       {"max_violation", s.max_violation},
       {"prediction_failures", s.prediction_failures},
+      {"tau_bar_exceeded", s.tau_bar_exceeded},
       {"wall_s", s.wall_s},
       {"real_time_factor", Number(s.real_time_factor)},
   };
@@ -131,6 +139,8 @@ Json ComparisonEntryJson(const RunSummary& r) {
           {"max_violation", r.max_violation},
           {"fallbacks", r.fallbacks},
           {"prediction_failures", r.prediction_failures},
+          {"tau_bar_exceeded", r.tau_bar_exceeded},
+          {"total_state_cost", r.total_state_cost()},
           {"timing", {{"dmpc_ms", {{"median", Median(r.dmpc_ms)}, {"p95", Quantile(r.dmpc_ms, 0.95)}}}}}};
 }
 

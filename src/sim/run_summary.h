@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,6 +42,10 @@ struct RunSummary {
   int bound_violations{};      // follower-steps outside the relative-state box
   double max_violation{};
   int prediction_failures{};   // follower-steps holding older information than counted on
+  // Per flow ("from->to"): follower-steps whose newest information from its
+  // predecessor was older than the flow's guarantee (tau_bar, or the pinned
+  // delay): the paper's assumption d <= tau_bar broken (docs/method.md 1.6).
+  std::map<std::string, int> tau_bar_exceeded;
   std::vector<double> dmpc_ms;  // per vehicle per step, both stages
   std::vector<double> rpnc_ms;  // per step
   std::optional<nlohmann::ordered_json> network;  // NetworkSummary, where a network ran
@@ -51,6 +56,7 @@ struct RunSummary {
 
   double total_cost() const;
   double total_cost_scenario_gap() const;
+  double total_state_cost() const;  // the state-only measure (docs/method.md 2.7)
 };
 
 // summary.json: the one schema, for every plant and method (docs/outputs.md).

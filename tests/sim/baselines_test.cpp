@@ -76,3 +76,27 @@ TEST(Baselines, AnActuatorLagActsOnEveryMethod) {
 
 }  // namespace
 }  // namespace tandem::sim
+
+namespace tandem::sim {
+namespace {
+
+// The tau_bar contract (docs/method.md 1.6): a breach is a follower-step
+// whose newest information is older than its flow's guarantee. It is the
+// same count for every method on one cell, and worst-case sees it as its
+// prediction failures.
+TEST(Baselines, TauBarBreachesAreCountedAlikeForEveryMethod) {
+  CompareOptions options;
+  options.out_dir = testing::FreshDir("baselines_tau_bar");
+  options.show_progress = false;
+  options.methods = {control::Method::kPredicted, control::Method::kWorstCase, control::Method::kLatest};
+  const auto results = RunComparison(Load("bad_cell.yaml"), options);
+  int breaches = 0;
+  for (const auto& [flow, count] : results[1].tau_bar_exceeded) breaches += count;
+  EXPECT_GT(breaches, 0);
+  EXPECT_EQ(breaches, results[1].prediction_failures);
+  EXPECT_EQ(results[0].tau_bar_exceeded, results[1].tau_bar_exceeded);
+  EXPECT_EQ(results[2].tau_bar_exceeded, results[1].tau_bar_exceeded);
+}
+
+}  // namespace
+}  // namespace tandem::sim
