@@ -147,7 +147,7 @@ DmpcDecision SolveFollower(const DmpcParams& params, const FollowerInputs& in, c
       decision.stage2 = StageStatus::kFallbackPreviousPlan;  // stage 1's boxes stand: they are feasible
     }
   } else if (in.has_follower) {
-    decision.box = LargestBoxes(params, in.k, decision.plan, in.own_previous, true, params.full_range_mps2());
+    decision.box = LargestBoxes(params, in.k, decision.plan, in.own_previous, in.nest_promises, params.full_range_mps2());
   }
   for (double& b : decision.box) b = std::max(0.0, b);
   decision.box[0] = 0.0;
@@ -164,7 +164,7 @@ DmpcDecision SolveLeader(const DmpcParams& params, const LeaderInputs& in, const
   // Stage 1: track the reference. z_m = v_m - u_ref_m; e_l = e0 + ev0 l T + sum g z.
   QpProblem prob;
   std::vector<int> z;
-  const bool nested = in.has_follower && in.own_previous.has_value();
+  const bool nested = in.has_follower && in.nest_promises && in.own_previous.has_value();
   for (int m = 0; m < h; ++m) {
     double lo = params.input_min_mps2;
     double hi = params.input_max_mps2;

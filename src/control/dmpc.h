@@ -71,6 +71,7 @@ struct FollowerInputs {
   std::vector<int> ages;
   std::optional<Promise> own_previous;  // nesting applies when set
   bool has_follower{false};             // stage 2 and nesting only then
+  bool nest_promises{true};             // false: zero-delay, whose follower never holds an old promise
   int tau_out_steps{0};                 // predicted delay of its own message
   bool run_stage2{true};                // false: worst-case, largest boxes instead
 };
@@ -88,6 +89,7 @@ struct LeaderInputs {
   std::vector<double> reference_inputs;
   std::optional<Promise> own_previous;
   bool has_follower{false};
+  bool nest_promises{true};  // false: zero-delay
   int tau_out_steps{0};
   bool run_stage2{true};  // false: worst-case, b_lead wherever nesting allows
 };

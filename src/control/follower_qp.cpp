@@ -104,7 +104,7 @@ void AddPromise(const DmpcParams& p, const FollowerInputs& in, const FollowerMod
     }
   }
   for (int m = 0; m < h; ++m) AddBoxWithin(prob, qp.v[At(m)], qp.box[At(m)], p.input_min_mps2, p.input_max_mps2);
-  if (!in.has_follower || !in.own_previous) return;
+  if (!in.has_follower || !in.nest_promises || !in.own_previous) return;
   const Promise& prev = *in.own_previous;
   for (int m = 0; m < h; ++m) {
     const int index = in.k + m - prev.sent_step;

@@ -94,6 +94,9 @@ DmpcTrace DmpcPlatoon::DecideLeader(int k, std::size_t i, const VehicleObservati
   for (int l = 0; l < params_.horizon_steps; ++l) in.reference_inputs.push_back(m.reference.KnownInputAt(k, l));
   in.own_previous = mail_.last_sent(i);
   in.has_follower = m.has_follower;
+  // Nothing is delayed under zero-delay: a follower never holds an old
+  // promise, so none needs nesting (docs/method.md 2.6).
+  in.nest_promises = method_ != control::Method::kZeroDelay;
   in.tau_out_steps = tau_out;
   in.run_stage2 = control::DelayPolicy::RunsStage2(method_);
   DmpcTrace trace;
@@ -119,6 +122,9 @@ DmpcTrace DmpcPlatoon::DecideFollower(int k, std::size_t i, const VehicleObserva
   in.ages = used.ages;
   in.own_previous = mail_.last_sent(i);
   in.has_follower = m.has_follower;
+  // Nothing is delayed under zero-delay: a follower never holds an old
+  // promise, so none needs nesting (docs/method.md 2.6).
+  in.nest_promises = method_ != control::Method::kZeroDelay;
   in.tau_out_steps = tau_out;
   in.run_stage2 = control::DelayPolicy::RunsStage2(method_);
   DmpcTrace trace;

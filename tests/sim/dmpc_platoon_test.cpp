@@ -189,3 +189,29 @@ TEST(PaperScenario, ModelPlantReproducesTheShapeOfThePapersTable) {
 
 }  // namespace
 }  // namespace tandem::sim
+
+namespace tandem::sim {
+namespace {
+
+// A zero-delay bound that is a bound (docs/method.md 2.6): with nothing
+// delayed it nests no promises, and on the weight grid of docs/method.md
+// 2.7 no DMPC method does better. The model plant, for speed.
+TEST(ZeroDelay, IsALowerBoundOfTheDmpcMethodsOnTheWeightGrid) {
+  CompareOptions options;
+  options.out_dir = std::filesystem::temp_directory_path() / ("tandem_test_zero_bound_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(options.out_dir);
+  options.show_progress = false;
+  options.plant = PlantKind::kModel;
+  options.methods = {control::Method::kPredicted, control::Method::kWorstCase, control::Method::kLatest,
+                     control::Method::kZeroDelay};
+  for (const SweepCell& cell : RunWeightSweep(Paper(), options)) {
+    const double zero = cell.results[3].total_cost();
+    for (std::size_t m = 0; m < 3; ++m) {
+      EXPECT_LE(zero, cell.results[m].total_cost() + 1e-9)
+          << cell.results[m].method << " at r " << cell.input_weight << ", q_v " << cell.speed_weight;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tandem::sim
