@@ -26,6 +26,7 @@ struct DmpcParams {
   double desired_gap_m{10.0};
   double leader_box_mps2{1.5};     // b_lead
   double slack_penalty{1e4};       // fallback's quadratic penalty on box slack (docs/method.md 2.5a)
+  bool disturbance_feedback{true};  // false: K = 0, an ablation
   double full_range_mps2() const { return std::max(-input_min_mps2, input_max_mps2); }
 };
 

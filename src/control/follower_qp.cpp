@@ -215,7 +215,7 @@ FollowerModel BuildFollowerModel(const DmpcParams& p, const FollowerInputs& in) 
   FollowerModel model;
   model.s = msg.sent_step;
   model.uncertainty = PredecessorUncertainty(p, msg, in.k);
-  model.pattern = FeedbackPattern(p, in.k, msg.sent_step, in.ages);
+  if (p.disturbance_feedback) model.pattern = FeedbackPattern(p, in.k, msg.sent_step, in.ages);
   model.nominal = Nominal(p, in);
   for (int l = 0; l < p.horizon_steps; ++l) {
     const int index = in.k + l - msg.sent_step;

@@ -57,6 +57,9 @@ struct ControlConfig {
   RelativeStateBounds relative_state_bounds;
   CostWeights weights;
   double leader_box_mps2{1.5};  // b_lead of docs/method.md 2.5
+  // The disturbance feedback K of docs/method.md 2.4; false plans with K = 0
+  // (an ablation: what the feedback, and so the predicted ages, are worth).
+  bool disturbance_feedback{true};
 };
 
 // One step of a piecewise-constant input reference: from `step` on, the

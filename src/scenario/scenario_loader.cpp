@@ -194,6 +194,7 @@ ControlConfig ReadControl(std::optional<MapReader> maybe_reader) {
   reader.Check(control.horizon_steps >= 1, "horizon_steps", "a horizon >= 1 step");
   control.desired_gap_m = reader.Number("desired_gap_m", control.desired_gap_m);
   reader.Check(control.desired_gap_m >= 0.0, "desired_gap_m", "a gap >= 0");
+  control.disturbance_feedback = reader.Boolean("disturbance_feedback", control.disturbance_feedback);
   control.leader_box_mps2 = reader.Number("leader_box_mps2", control.leader_box_mps2);
   reader.Check(control.leader_box_mps2 >= 0.0, "leader_box_mps2", "a half-width >= 0");
   if (auto bounds = reader.Child("input_bounds")) {

@@ -20,6 +20,7 @@ control::DmpcParams DmpcParamsOf(const Scenario& scenario) {
   params.terminal_scale = c.weights.terminal_scale;
   params.desired_gap_m = c.desired_gap_m;
   params.leader_box_mps2 = c.leader_box_mps2;
+  params.disturbance_feedback = c.disturbance_feedback;
   return params;
 }
 

@@ -100,3 +100,39 @@ TEST(Baselines, TauBarBreachesAreCountedAlikeForEveryMethod) {
 
 }  // namespace
 }  // namespace tandem::sim
+
+namespace tandem::sim {
+namespace {
+
+RunSummary RunWith(const Scenario& scenario, control::Method method, const std::string& name) {
+  RunOptions options;
+  options.method = method;
+  options.show_progress = false;
+  options.out_dir = testing::FreshDir(name);
+  return RunScenario(scenario, options);
+}
+
+// tight_box.yaml is where the robust rows bind: there the disturbance
+// feedback changes the result; on paper.yaml (a box of +-10 m) it changes
+// nothing (docs/results.md).
+TEST(Baselines, TheDisturbanceFeedbackMattersWhereTheBoxBinds) {
+  Scenario tight = Load("tight_box.yaml");
+  Scenario tight_without = tight;
+  tight_without.control.disturbance_feedback = false;
+  const RunSummary with = RunWith(tight, control::Method::kWorstCase, "feedback_tight_on");
+  const RunSummary without = RunWith(tight_without, control::Method::kWorstCase, "feedback_tight_off");
+  EXPECT_GT(with.fallbacks, 0) << "the robust rows bind";
+  EXPECT_GT(without.total_cost(), 1.5 * with.total_cost());
+  EXPECT_GT(without.fallbacks, with.fallbacks);
+
+  Scenario paper = Load("paper.yaml");
+  Scenario paper_without = paper;
+  paper_without.control.disturbance_feedback = false;
+  const RunSummary loose = RunWith(paper, control::Method::kWorstCase, "feedback_paper_on");
+  const RunSummary loose_without = RunWith(paper_without, control::Method::kWorstCase, "feedback_paper_off");
+  EXPECT_EQ(loose.fallbacks, 0);
+  EXPECT_NEAR(loose_without.total_cost(), loose.total_cost(), 1e-6);
+}
+
+}  // namespace
+}  // namespace tandem::sim
