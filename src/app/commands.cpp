@@ -165,13 +165,32 @@ int ValidateCommand(const std::string& file, bool no_network_check) {
   return kExitOk;
 }
 
+namespace {
+
+// A word for a POSIX shell: as it is when it holds nothing the shell would
+// split or expand, else in single quotes.
+std::string ShellWord(const std::string& word) {
+  const bool plain = !word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                                             "0123456789_-.,/:=+@%") == std::string::npos;
+  if (plain) return word;
+  std::string quoted = "'";
+  for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+}  // namespace
+
 int SumoArgsCommand(const RunFlags& flags, int port) {
   const Scenario scenario = LoadWithOverrides(flags);
   sim::SumoPlantOptions plant;
   plant.out_dir = std::filesystem::absolute(OutDir(flags, scenario));
+  // The server writes fcd.xml and sumo.log there before tandem connects.
+  std::error_code error;
+  std::filesystem::create_directories(plant.out_dir, error);
+  if (error) throw InputError("--out " + plant.out_dir.string() + ": cannot create the folder (" + error.message() + ")");
   const sim::SumoOptions options = sim::SumoOptionsFor(scenario, plant);
   std::cout << "sumo";
-  for (const std::string& arg : sim::SumoArguments(options)) std::cout << ' ' << arg;
+  for (const std::string& arg : sim::SumoArguments(options)) std::cout << ' ' << ShellWord(arg);
   std::cout << " --remote-port " << port << '\n';
   return kExitOk;
 }

@@ -41,6 +41,7 @@ SumoOptions SumoOptionsFor(const Scenario& scenario, const SumoPlantOptions& opt
   sumo.traci_port = options.traci_port;
   sumo.traci_host = options.traci_host;
   sumo.quiet = options.quiet;
+  sumo.seed = scenario.seed;
   return sumo;
 }
 

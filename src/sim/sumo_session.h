@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -18,6 +19,7 @@ struct SumoOptions {
   bool quiet{false};                                // no SUMO warnings on the console (collisions are counted anyway)
   std::string traci_host{"localhost"};
   std::vector<std::filesystem::path> additional_files;  // SUMO's --additional-files (vehicle types, ...)
+  std::uint64_t seed{0};  // SUMO's own RNG (Tandem's runs draw nothing from it: no driver imperfection)
 };
 
 // The command-line options Tandem gives SUMO (without the binary name). A

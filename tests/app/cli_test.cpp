@@ -127,3 +127,33 @@ TEST(Cli, NetworkAloneWritesItsFilesAndIsReproducible) {
 
 }  // namespace
 }  // namespace tandem
+
+namespace tandem {
+namespace {
+
+// The README's TraCI recipe from a fresh folder: sumo-args creates the
+// output folder, passes the seed, and a sumo started with its words serves
+// a tandem run to completion.
+TEST(Cli, TheReadmesTraciRecipeWorksFromAFreshFolder) {
+  const auto out = testing::FreshDir("cli_traci_recipe") / "run";  // does not exist yet
+  const int port = testing::FreeLoopbackPort();
+  const auto args = testing::RunCommand(kTandem + " sumo-args " + Scenario("quickstart.yaml") + " --port " +
+                                        std::to_string(port) + " --seed 7 --out " + out.string());
+  ASSERT_EQ(args.exit_code, 0) << args.output;
+  EXPECT_TRUE(std::filesystem::is_directory(out)) << "sumo-args creates the folder the server writes into";
+  EXPECT_NE(args.output.find("--seed 7 "), std::string::npos) << args.output;
+  const std::string words = args.output.substr(args.output.find(' ') + 1, args.output.find('\n') - args.output.find(' ') - 1);
+  const std::string server = std::string(SUMO_BINARY) + " " + words + " > /dev/null 2>&1 &";
+  ASSERT_EQ(std::system(server.c_str()), 0);
+  const auto run = testing::RunCommand(kTandem + " run " + Scenario("quickstart.yaml") + " --traci " +
+                                       std::to_string(port) + " --method cacc-oracle --quiet --no-render --out " +
+                                       out.string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  const auto summary = nlohmann::json::parse(testing::ReadFile(out / "summary.json"));
+  EXPECT_EQ(summary.at("sumo").at("backend"), "traci");
+  EXPECT_TRUE(summary.at("completed").get<bool>());
+  EXPECT_NE(testing::ReadFile(out / "fcd.xml").find("</fcd-export>"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tandem

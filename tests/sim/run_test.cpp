@@ -143,7 +143,7 @@ TEST(Run, CollisionsAreDetectedAndCounted) {
 class SumoServer {
  public:
   SumoServer(const Scenario& scenario, const std::filesystem::path& out, std::vector<std::string> extra = {}) {
-    port_ = FreePort();
+    port_ = testing::FreeLoopbackPort();
     SumoOptions options;
     options.network_file = scenario.sumo.network_file;
     options.step_length_s = scenario.step_length_s;
@@ -171,18 +171,6 @@ class SumoServer {
   bool started() const { return pid_ > 0; }
 
  private:
-  static int FreePort() {
-    const int fd = socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in address{};
-    address.sin_family = AF_INET;
-    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    address.sin_port = 0;
-    bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address);
-    socklen_t length = sizeof address;
-    getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
-    close(fd);
-    return ntohs(address.sin_port);
-  }
   int port_{0};
   pid_t pid_{-1};
 };
