@@ -60,39 +60,37 @@ struct DmpcDecision {
   std::vector<double> stage2_plan;  // v as stage 2 returned it (fixed: equal to plan)
 };
 
-// What a follower knows at step k (docs/method.md 2.3, 2.4).
-struct FollowerInputs {
+// What every vehicle's DMPC knows of itself at step k, and how its method
+// has it promise.
+struct OwnInputs {
   int k{};
   double position_m{};
   double speed_mps{};
+  std::optional<Promise> own_previous;  // nesting applies when set
+  bool has_follower{false};             // stage 2 and nesting only then
+  bool nest_promises{true};             // false: zero-delay, whose follower never holds an old promise
+  int tau_out_steps{0};                 // predicted delay of its own message
+  bool run_stage2{true};                // false: worst-case and latest, largest boxes instead
+};
+
+// What a follower knows at step k (docs/method.md 2.3, 2.4).
+struct FollowerInputs : OwnInputs {
   Message predecessor;            // the message it uses, sent at s = k - d_k
   double predecessor_length_m{5.0};
   // Information age at k + l, l = 0..H-1, that the policy may count on: the
   // sparsity of K follows it. ages[0] = k - predecessor.sent_step.
   std::vector<int> ages;
-  std::optional<Promise> own_previous;  // nesting applies when set
-  bool has_follower{false};             // stage 2 and nesting only then
-  bool nest_promises{true};             // false: zero-delay, whose follower never holds an old promise
-  int tau_out_steps{0};                 // predicted delay of its own message
-  bool run_stage2{true};                // false: worst-case, largest boxes instead
 };
 
 DmpcDecision SolveFollower(const DmpcParams& params, const FollowerInputs& inputs, const QpSolver& solver);
 
-struct LeaderInputs {
-  int k{};
-  double position_m{};
-  double speed_mps{};
+struct LeaderInputs : OwnInputs {
   // The reference state at k and the reference inputs the leader knows at
-  // k for k..k+H-1 (docs/method.md 2.7).
+  // k for k..k+H-1 (docs/method.md 2.7). Without stage 2 it promises b_lead
+  // wherever nesting allows.
   double reference_position_m{};
   double reference_speed_mps{};
   std::vector<double> reference_inputs;
-  std::optional<Promise> own_previous;
-  bool has_follower{false};
-  bool nest_promises{true};  // false: zero-delay
-  int tau_out_steps{0};
-  bool run_stage2{true};  // false: worst-case, b_lead wherever nesting allows
 };
 
 DmpcDecision SolveLeader(const DmpcParams& params, const LeaderInputs& inputs, const QpSolver& solver);

@@ -83,23 +83,29 @@ std::vector<VehicleCommand> DmpcPlatoon::Decide(int k, const std::vector<Vehicle
   return commands;
 }
 
+control::OwnInputs DmpcPlatoon::OwnOf(int k, std::size_t i, const VehicleObservation& observed, int tau_out) const {
+  control::OwnInputs own;
+  own.k = k;
+  own.position_m = observed.position_m;
+  own.speed_mps = observed.speed_mps;
+  own.own_previous = mail_.last_sent(i);
+  own.has_follower = members_[i].has_follower;
+  // Nothing is delayed under zero-delay: a follower never holds an old
+  // promise, so none needs nesting (docs/method.md 2.6).
+  own.nest_promises = method_ != control::Method::kZeroDelay;
+  own.tau_out_steps = tau_out;
+  own.run_stage2 = control::DelayPolicy::RunsStage2(method_);
+  return own;
+}
+
 DmpcTrace DmpcPlatoon::DecideLeader(int k, std::size_t i, const VehicleObservation& observed, int tau_out) {
   const Member& m = members_[i];
   const VehicleState reference = m.reference.StateAt(k);
   control::LeaderInputs in;
-  in.k = k;
-  in.position_m = observed.position_m;
-  in.speed_mps = observed.speed_mps;
+  static_cast<control::OwnInputs&>(in) = OwnOf(k, i, observed, tau_out);
   in.reference_position_m = reference.position_m;
   in.reference_speed_mps = reference.speed_mps;
   for (int l = 0; l < params_.horizon_steps; ++l) in.reference_inputs.push_back(m.reference.KnownInputAt(k, l));
-  in.own_previous = mail_.last_sent(i);
-  in.has_follower = m.has_follower;
-  // Nothing is delayed under zero-delay: a follower never holds an old
-  // promise, so none needs nesting (docs/method.md 2.6).
-  in.nest_promises = method_ != control::Method::kZeroDelay;
-  in.tau_out_steps = tau_out;
-  in.run_stage2 = control::DelayPolicy::RunsStage2(method_);
   DmpcTrace trace;
   trace.tau_out_steps = tau_out;
   trace.decision = control::SolveLeader(params_, in, *solver_);
@@ -115,19 +121,10 @@ DmpcTrace DmpcPlatoon::DecideFollower(int k, std::size_t i, const VehicleObserva
   const DelayPrediction* incoming = predictions ? &(*predictions)[static_cast<std::size_t>(m.flow_in)] : nullptr;
   const control::InformationUsed used = policies_[i]->Choose(k, mail_.mailbox(i), incoming);
   control::FollowerInputs in;
-  in.k = k;
-  in.position_m = observed.position_m;
-  in.speed_mps = observed.speed_mps;
+  static_cast<control::OwnInputs&>(in) = OwnOf(k, i, observed, tau_out);
   in.predecessor = *used.message;
   in.predecessor_length_m = members_[pred].spec->length_m;
   in.ages = used.ages;
-  in.own_previous = mail_.last_sent(i);
-  in.has_follower = m.has_follower;
-  // Nothing is delayed under zero-delay: a follower never holds an old
-  // promise, so none needs nesting (docs/method.md 2.6).
-  in.nest_promises = method_ != control::Method::kZeroDelay;
-  in.tau_out_steps = tau_out;
-  in.run_stage2 = control::DelayPolicy::RunsStage2(method_);
   DmpcTrace trace;
   trace.tau_out_steps = tau_out;
   trace.prediction_failed = used.prediction_failed;

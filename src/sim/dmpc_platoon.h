@@ -35,6 +35,7 @@ class DmpcPlatoon : public Controllers {
   const control::DmpcParams& params() const { return params_; }
 
  private:
+  control::OwnInputs OwnOf(int k, std::size_t i, const VehicleObservation& observed, int tau_out) const;
   DmpcTrace DecideLeader(int k, std::size_t i, const VehicleObservation& observed, int tau_out);
   DmpcTrace DecideFollower(int k, std::size_t i, const VehicleObservation& observed, int tau_out,
                            const std::vector<DelayPrediction>* predictions);
