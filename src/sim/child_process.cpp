@@ -43,6 +43,7 @@ ChildOutcome RunInChild(const std::function<int()>& body) {
   if (pid == 0) {
     InstallInterruptHandlers();
     sigprocmask(SIG_SETMASK, &previous, nullptr);
+    HoldInterrupts();
     const int code = body();
     std::cout.flush();
     std::cerr.flush();

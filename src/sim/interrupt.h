@@ -12,6 +12,10 @@ namespace tandem::sim {
 // (docs/reliability.md). The signal is kept in a process-wide flag: a signal
 // handler can reach nothing else.
 void InstallInterruptHandlers();
+// For the simulation process: SIGINT and SIGTERM stay blocked and are
+// polled between steps. libsumo swaps in its own SIGINT handler while it
+// works, and a signal it caught would be lost to Tandem; a blocked one waits.
+void HoldInterrupts();
 // Back to the default: SIGINT and SIGTERM end the process (after a run, for
 // rendering, which has no step to finish).
 void RestoreDefaultInterruptHandlers();

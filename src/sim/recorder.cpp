@@ -33,9 +33,13 @@ Recorder::Recorder(const Scenario& scenario, const std::vector<Member>& members,
   summary_.step_length_s = scenario.step_length_s;
   summary_.base_stations = scenario.network.base_stations;
   for (const Member& m : members) {
-    if (m.flow_in < 0) continue;
+    // Per member: its incoming flow's counter and guarantee, found once.
+    breach_counters_.push_back(nullptr);
+    breach_guarantees_.push_back(0);
+    if (m.is_leader() || m.flow_in < 0) continue;
     const FlowSpec& flow = scenario.network.flows[static_cast<std::size_t>(m.flow_in)];
-    summary_.tau_bar_exceeded[flow.from + "->" + flow.to] = 0;
+    breach_counters_.back() = &summary_.tau_bar_exceeded[flow.from + "->" + flow.to];
+    breach_guarantees_.back() = flow.fixed_delay_steps.value_or(scenario.network.tau_bar_steps);
   }
 }
 
@@ -143,12 +147,7 @@ void Recorder::NoteDmpc(int k, std::size_t i, const DmpcTrace& trace, double rpn
 }
 
 void Recorder::NoteTauBar(std::size_t i, const std::optional<int>& age) {
-  const Member& m = members_[i];
-  if (m.is_leader() || m.flow_in < 0 || !age) return;
-  const FlowSpec& flow = scenario_.network.flows[static_cast<std::size_t>(m.flow_in)];
-  const int guarantee = flow.fixed_delay_steps.value_or(scenario_.network.tau_bar_steps);
-  int& count = summary_.tau_bar_exceeded[flow.from + "->" + flow.to];
-  if (*age > guarantee) ++count;
+  if (breach_counters_[i] && age && *age > breach_guarantees_[i]) ++*breach_counters_[i];
 }
 
 const RunSummary& Recorder::Finish(const network::RpncNetwork* network, const std::string& failure) {

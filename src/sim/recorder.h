@@ -69,6 +69,8 @@ class Recorder {
   StepsCsv steps_csv_;
   TimingCsv timing_csv_;
   std::set<std::pair<std::string, std::string>> touching_;
+  std::vector<int*> breach_counters_;  // per member: its flow's tau_bar_exceeded entry (std::map keeps it in place)
+  std::vector<int> breach_guarantees_;
 };
 
 }  // namespace tandem::sim

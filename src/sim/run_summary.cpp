@@ -62,23 +62,19 @@ Json CollisionsJson(const std::vector<CollisionEvent>& collisions) {
 
 }  // namespace
 
-double RunSummary::total_cost() const {
+namespace {
+
+double Sum(const std::vector<VehicleMetrics>& vehicles, double VehicleMetrics::*field) {
   double total = 0.0;
-  for (const VehicleMetrics& v : vehicles) total += v.cost;
+  for (const VehicleMetrics& v : vehicles) total += v.*field;
   return total;
 }
 
-double RunSummary::total_state_cost() const {
-  double total = 0.0;
-  for (const VehicleMetrics& v : vehicles) total += v.state_cost;
-  return total;
-}
+}  // namespace
 
-double RunSummary::total_cost_scenario_gap() const {
-  double total = 0.0;
-  for (const VehicleMetrics& v : vehicles) total += v.cost_scenario_gap;
-  return total;
-}
+double RunSummary::total_cost() const { return Sum(vehicles, &VehicleMetrics::cost); }
+double RunSummary::total_state_cost() const { return Sum(vehicles, &VehicleMetrics::state_cost); }
+double RunSummary::total_cost_scenario_gap() const { return Sum(vehicles, &VehicleMetrics::cost_scenario_gap); }
 
 void WriteJsonFile(const std::filesystem::path& path, const Json& json) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);

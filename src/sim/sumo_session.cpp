@@ -1,9 +1,6 @@
 #include "sim/sumo_session.h"
 
-#include <pthread.h>
-
 #include <algorithm>
-#include <csignal>
 #include <cmath>
 #include <exception>
 
@@ -116,34 +113,8 @@ void SumoSession::AddVehicle(const SumoVehicleSpawn& spawn) {
           [&] { backend_->AddVehicle(spawn); });
 }
 
-namespace {
-
-// SUMO swaps in its own SIGINT handler while it steps, and a signal that
-// arrives then is SUMO's, lost to Tandem. Held back for the step, it
-// reaches Tandem's handler right after (docs/reliability.md).
-class InterruptsHeld {
- public:
-  InterruptsHeld() {
-    sigset_t interrupts;
-    sigemptyset(&interrupts);
-    sigaddset(&interrupts, SIGINT);
-    sigaddset(&interrupts, SIGTERM);
-    pthread_sigmask(SIG_BLOCK, &interrupts, &previous_);
-  }
-  ~InterruptsHeld() { pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
-  InterruptsHeld(const InterruptsHeld&) = delete;
-  InterruptsHeld& operator=(const InterruptsHeld&) = delete;
-
- private:
-  sigset_t previous_{};
-};
-
-}  // namespace
-
 void SumoSession::Step() {
-  const std::string what = "stepping at t = " + FormatDouble(time_s()) + " s";
-  const InterruptsHeld held;
-  Guarded(what, [&] { backend_->Step(); });
+  Guarded("stepping at t = " + FormatDouble(time_s()) + " s", [&] { backend_->Step(); });
 }
 
 double SumoSession::time_s() const {
