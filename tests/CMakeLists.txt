@@ -8,6 +8,7 @@ add_executable(tandem_unit_tests
   core/stats_test.cpp
   scenario/scenario_loader_test.cpp
   scenario/scenario_network_check_test.cpp
+  scenario/scenario_override_test.cpp
   control/path_cacc_test.cpp
   control/qp_solver_test.cpp
   control/dmpc_test.cpp

@@ -22,9 +22,15 @@ std::filesystem::path OutDir(const RunFlags& flags, const Scenario& scenario) {
   return flags.out_dir.empty() ? std::filesystem::path("out") / scenario.name : std::filesystem::path(flags.out_dir);
 }
 
-Scenario LoadWithOverrides(const RunFlags& flags) {
+ScenarioLoadOptions LoadOptions(bool no_network_check, const std::vector<std::string>& sets) {
   ScenarioLoadOptions load;
-  load.check_sumo_network = !flags.no_network_check;
+  load.check_sumo_network = !no_network_check;
+  for (const std::string& set : sets) load.overrides.push_back(ParseSetFlag(set));
+  return load;
+}
+
+Scenario LoadWithOverrides(const RunFlags& flags) {
+  const ScenarioLoadOptions load = LoadOptions(flags.no_network_check, flags.set);
   Scenario scenario = LoadScenario(flags.scenario_file, load);
   if (flags.seed) scenario.seed = *flags.seed;
   // A shorter run of the same scenario: what lies beyond is never reached.
@@ -156,10 +162,8 @@ int CompareCommand(const CompareFlags& flags) {
       after_crash);
 }
 
-int ValidateCommand(const std::string& file, bool no_network_check) {
-  ScenarioLoadOptions load;
-  load.check_sumo_network = !no_network_check;
-  const Scenario scenario = LoadScenario(file, load);
+int ValidateCommand(const std::string& file, bool no_network_check, const std::vector<std::string>& sets) {
+  const Scenario scenario = LoadScenario(file, LoadOptions(no_network_check, sets));
   std::cout << file << ": ok (" << scenario.name << ", " << scenario.steps << " steps of " << scenario.step_length_s
             << " s, " << VehicleIds(scenario).size() << " vehicles)\n";
   return kExitOk;

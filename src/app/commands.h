@@ -30,6 +30,7 @@ struct RunFlags {
   std::optional<int> max_steps;  // run only the first N steps of the scenario
   std::string plant{"sumo"};
   std::string qp_backend{"clp"};
+  std::vector<std::string> set;  // --set PATH=VALUE, in order
 };
 
 struct CompareFlags {
@@ -41,7 +42,7 @@ struct CompareFlags {
 int RunCommand(const RunFlags& flags);
 int NetworkCommand(const RunFlags& flags);
 int CompareCommand(const CompareFlags& flags);
-int ValidateCommand(const std::string& file, bool no_network_check);
+int ValidateCommand(const std::string& file, bool no_network_check, const std::vector<std::string>& sets);
 int SumoArgsCommand(const RunFlags& flags, int port);
 int RenderCommand(const std::string& dir);
 

@@ -16,6 +16,12 @@ using tandem::app::kExitInput;
 using tandem::app::kExitOk;
 using tandem::app::RunFlags;
 
+void AddSetOption(CLI::App& command, std::vector<std::string>& sets) {
+  command.add_option("--set", sets, "Replace a scenario field: PATH=VALUE, e.g. control.weights.input=1 (repeatable)")
+      ->take_all()
+      ->allow_extra_args(false);
+}
+
 void AddRunFlags(CLI::App& command, RunFlags& flags) {
   command.add_option("SCENARIO", flags.scenario_file, "Scenario file (YAML, see docs/scenario.md)")->required();
   command.add_option("--out", flags.out_dir, "Output folder (default: out/<scenario name>)");
@@ -24,6 +30,7 @@ void AddRunFlags(CLI::App& command, RunFlags& flags) {
       ->check(CLI::PositiveNumber);
   command.add_flag("--no-network-check", flags.no_network_check,
                    "Skip checking the scenario against its SUMO network (for a network the check misreads)");
+  AddSetOption(command, flags.set);
 }
 
 void AddOutputFlags(CLI::App& command, RunFlags& flags) {
@@ -39,6 +46,7 @@ struct Commands {
   std::string render_dir;
   std::string validate_file;
   bool validate_no_network_check{false};
+  std::vector<std::string> validate_sets;
   int sumo_port{8813};
   CLI::App* run_command{};
   CLI::App* network_command{};
@@ -102,6 +110,7 @@ void AddOtherCommands(CLI::App& app, Commands& c) {
   c.validate_command->add_option("FILE", c.validate_file, "Scenario file")->required();
   c.validate_command->add_flag("--no-network-check", c.validate_no_network_check,
                                "Skip checking the scenario against its SUMO network");
+  AddSetOption(*c.validate_command, c.validate_sets);
 
   c.sumo_command = app.add_subcommand(
       "sumo-args", "Print the sumo command line that a TraCI server for this scenario needs");
@@ -112,7 +121,7 @@ void AddOtherCommands(CLI::App& app, Commands& c) {
 int Dispatch(const Commands& c) {
   using namespace tandem::app;
   if (*c.run_command) return RunCommand(c.run);
-  if (*c.validate_command) return ValidateCommand(c.validate_file, c.validate_no_network_check);
+  if (*c.validate_command) return ValidateCommand(c.validate_file, c.validate_no_network_check, c.validate_sets);
   if (*c.render_command) return RenderCommand(c.render_dir);
   if (*c.network_command) return NetworkCommand(c.network);
   if (*c.compare_command) return CompareCommand(c.compare);

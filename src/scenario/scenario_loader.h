@@ -1,10 +1,24 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "scenario/scenario.h"
 
 namespace tandem {
+
+// One field of a scenario replaced: `path` is dotted (control.weights.input,
+// platoons[0].lane), `value` is YAML text, and `origin` is what an error
+// names instead of the file's line ("--set ...", "campaign.yaml:12").
+struct ScenarioOverride {
+  std::string path;
+  std::string value;
+  std::string origin;
+};
+
+// Parses `PATH=VALUE` as `--set` takes it; throws InputError otherwise.
+ScenarioOverride ParseSetFlag(const std::string& text);
 
 struct ScenarioLoadOptions {
   // Check the scenario against its SUMO network: the network reads, its
@@ -12,6 +26,9 @@ struct ScenarioLoadOptions {
   // run, lanes, positions and speeds fit the route (docs/reliability.md).
   // Off only with `--no-network-check`, for a network the check misreads.
   bool check_sumo_network{true};
+  // Values put in place of the file's before it is read, and validated as
+  // if the file said them (`--set`, a campaign's grid): docs/scenario.md.
+  std::vector<ScenarioOverride> overrides;
 };
 
 // Parses and validates a scenario file (schema: docs/scenario.md). Throws

@@ -39,8 +39,9 @@ int LineOf(const YAML::Node& node) { return node.Mark().line + 1; }
 
 }  // namespace
 
-MapReader::MapReader(YAML::Node node, std::string path, std::string file)
-    : node_(std::move(node)), path_(std::move(path)), file_(std::move(file)) {
+MapReader::MapReader(YAML::Node node, std::string path, std::string file,
+                     std::shared_ptr<const OverrideOrigins> origins)
+    : node_(std::move(node)), path_(std::move(path)), file_(std::move(file)), origins_(std::move(origins)) {
   if (!node_.IsMap()) {
     FailAt(LineOf(node_), path_.empty() ? "(top level)" : path_, ShowValue(node_), "a mapping of keys to values");
   }
@@ -71,9 +72,18 @@ YAML::Node MapReader::Required(const std::string& key) const {
 void MapReader::FailAt(int line, const std::string& field, const std::string& value,
                        const std::string& expected) const {
   std::ostringstream message;
-  message << file_ << ":" << line << ": field '" << field << "' has value " << value << "; expected "
-          << expected;
+  message << Location(line, field) << ": field '" << field << "' has value " << value << "; expected " << expected;
   throw InputError(message.str());
+}
+
+std::string MapReader::Location(int line, const std::string& field) const {
+  if (origins_) {
+    for (const auto& [path, origin] : *origins_) {
+      const bool inside = field == path || field.rfind(path + ".", 0) == 0 || field.rfind(path + "[", 0) == 0;
+      if (inside) return origin;
+    }
+  }
+  return file_ + ":" + std::to_string(line);
 }
 
 void MapReader::Fail(const std::string& key, const std::string& expected) const {
@@ -148,7 +158,7 @@ std::string MapReader::Choice(const std::string& key, const std::vector<std::str
 std::optional<MapReader> MapReader::Child(const std::string& key) {
   read_keys_.insert(key);
   if (!Has(key)) return std::nullopt;
-  return MapReader(node_[key], FieldPath(key), file_);
+  return MapReader(node_[key], FieldPath(key), file_, origins_);
 }
 
 std::vector<MapReader> MapReader::ChildList(const std::string& key, bool required) {
@@ -161,7 +171,7 @@ std::vector<MapReader> MapReader::ChildList(const std::string& key, bool require
   if (!child.IsSequence() || (required && child.size() == 0)) Fail(key, "a non-empty list");
   std::vector<MapReader> items;
   for (std::size_t i = 0; i < child.size(); ++i) {
-    items.emplace_back(child[i], FieldPath(key) + "[" + std::to_string(i) + "]", file_);
+    items.emplace_back(child[i], FieldPath(key) + "[" + std::to_string(i) + "]", file_, origins_);
   }
   return items;
 }
@@ -205,28 +215,152 @@ void RejectDuplicateKeys(const YAML::Node& node, const std::string& path, const 
 
 }  // namespace
 
-MapReader OpenYamlFile(const std::string& file) {
+YAML::Node LoadYamlTree(const std::string& file, const std::string& kind) {
   std::error_code error_code;
   if (std::filesystem::exists(file, error_code) && !std::filesystem::is_regular_file(file, error_code)) {
-    throw InputError(file + ": the scenario is not a regular file; expected a YAML file");
+    throw InputError(file + ": the " + kind + " is not a regular file; expected a YAML file");
   }
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAllFromFile(file);
   } catch (const YAML::BadFile&) {
-    throw InputError(file + ": cannot open the scenario file");
+    throw InputError(file + ": cannot open the " + kind + " file");
   } catch (const YAML::ParserException& error) {
     throw InputError(file + ":" + std::to_string(error.mark.line + 1) + ": YAML syntax error: " + error.msg);
   }
   if (documents.empty() || !documents.front().IsDefined() || documents.front().IsNull()) {
-    throw InputError(file + ":1: the scenario file is empty");
+    throw InputError(file + ":1: the " + kind + " file is empty");
   }
   if (documents.size() > 1) {
     throw InputError(file + ":" + std::to_string(LineOf(documents[1])) + ": a second YAML document ('---'); expected " +
-                     "one scenario per file");
+                     "one " + kind + " per file");
   }
   RejectDuplicateKeys(documents.front(), "", file);
-  return MapReader(documents.front(), "", file);
+  return documents.front();
+}
+
+namespace {
+
+struct PathStep {
+  std::string key;                   // a mapping key, or
+  std::optional<std::size_t> index;  // a list item
+};
+
+std::vector<PathStep> SplitPath(const TreeOverride& change) {
+  auto fail = [&](const std::string& why) -> std::vector<PathStep> {
+    throw InputError(change.origin + ": the path '" + change.path + "' " + why +
+                     "; expected dotted keys, list items as [i] (e.g. control.weights.input, platoons[0].lane)");
+  };
+  std::vector<PathStep> steps;
+  std::string word;
+  auto flush = [&] {
+    if (word.empty()) return false;
+    const bool digits = std::all_of(word.begin(), word.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+    steps.push_back(digits ? PathStep{"", std::stoul(word)} : PathStep{word, std::nullopt});
+    word.clear();
+    return true;
+  };
+  for (std::size_t i = 0; i < change.path.size(); ++i) {
+    const char c = change.path[i];
+    if (c == '.') {
+      if (!flush() && (steps.empty() || change.path[i - 1] != ']')) return fail("has an empty key");
+    } else if (c == '[') {
+      if (!flush() && steps.empty()) return fail("starts with a list item");
+      const std::size_t close = change.path.find(']', i);
+      if (close == std::string::npos) return fail("has an unclosed [");
+      word = change.path.substr(i + 1, close - i - 1);
+      if (word.empty() || !std::all_of(word.begin(), word.end(), [](char d) { return std::isdigit(static_cast<unsigned char>(d)); })) {
+        return fail("has a list item that is not a whole number");
+      }
+      flush();
+      i = close;
+      if (i + 1 < change.path.size() && change.path[i + 1] != '.' && change.path[i + 1] != '[') {
+        return fail("has text right after ]");
+      }
+    } else {
+      word += c;
+    }
+  }
+  if (!flush() && (change.path.empty() || change.path.back() != ']')) return fail("ends without a key");
+  return steps;
+}
+
+std::string StepText(const std::vector<PathStep>& steps, std::size_t count) {
+  std::string text;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (steps[i].index) {
+      text += '[';
+      text += std::to_string(*steps[i].index);
+      text += ']';
+    } else {
+      if (!text.empty()) text += '.';
+      text += steps[i].key;
+    }
+  }
+  return text;
+}
+
+YAML::Node ParseValue(const TreeOverride& change) {
+  if (change.value.empty()) {
+    throw InputError(change.origin + ": no value for '" + change.path + "'; expected PATH=VALUE");
+  }
+  try {
+    return YAML::Load(change.value);
+  } catch (const YAML::ParserException& error) {
+    throw InputError(change.origin + ": the value '" + change.value + "' is not YAML (" + error.msg + ")");
+  }
+}
+
+// Puts the override's value in the tree, and records the field paths it
+// made (as MapReader::FieldPath spells them) with the override's origin.
+void Apply(YAML::Node root, const TreeOverride& change, OverrideOrigins& origins) {
+  const std::vector<PathStep> steps = SplitPath(change);
+  YAML::Node node = root;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const PathStep& step = steps[i];
+    const bool last = i + 1 == steps.size();
+    if (step.index) {
+      if (!node.IsSequence() || *step.index >= node.size()) {
+        throw InputError(change.origin + ": '" + StepText(steps, i + 1) + "' does not exist (" +
+                         (node.IsSequence() ? "the list has " + std::to_string(node.size()) + " items"
+                                            : "'" + StepText(steps, i) + "' is not a list") +
+                         "); expected a path into the scenario");
+      }
+    } else if (!node.IsMap() && !(node.IsNull() && i > 0)) {
+      throw InputError(change.origin + ": '" + StepText(steps, i) + "' is not a mapping, so it has no key '" +
+                       step.key + "'; expected a path into the scenario");
+    }
+    if (last) {
+      if (step.index) {
+        node[*step.index] = ParseValue(change);
+      } else {
+        node[step.key] = ParseValue(change);
+      }
+      origins[StepText(steps, steps.size())] = change.origin;
+      return;
+    }
+    YAML::Node next = step.index ? node[*step.index] : node[step.key];
+    if (!next.IsDefined() || next.IsNull()) {
+      if (step.index) {
+        node[*step.index] = YAML::Node(YAML::NodeType::Map);
+      } else {
+        node[step.key] = YAML::Node(YAML::NodeType::Map);
+      }
+      next.reset(step.index ? node[*step.index] : node[step.key]);
+      origins.emplace(StepText(steps, i + 1), change.origin);
+    }
+    node.reset(next);
+  }
+}
+
+}  // namespace
+
+MapReader OpenYamlFile(const std::string& file, const std::vector<TreeOverride>& overrides) {
+  YAML::Node root = LoadYamlTree(file, "scenario");
+  if (!root.IsMap()) return MapReader(root, "", file);  // throws: the top level is not a mapping
+  auto origins = std::make_shared<OverrideOrigins>();
+  for (const TreeOverride& change : overrides) Apply(root, change, *origins);
+  return MapReader(root, "", file, std::move(origins));
 }
 
 std::string MapReader::Name(const std::string& key, std::optional<std::string> fallback) {

@@ -3,20 +3,27 @@
 #include <yaml-cpp/yaml.h>
 
 #include <functional>
+#include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
-// Strict, located reading of YAML mappings for the scenario loader. Every
-// failure names the file, the line, the field, the value and what was
-// expected, and throws InputError. Keys that are never read are errors.
-// Private to the scenario module.
+// Strict, located reading of YAML mappings for the scenario and campaign
+// readers. Every failure names the file, the line, the field, the value and
+// what was expected, and throws InputError. Keys that are never read are
+// errors. A value that an override put in place is blamed on the override
+// (`--set PATH=VALUE`, or the campaign line), not on the file.
 namespace tandem::scenario_detail {
+
+// Field path (as FieldPath writes it) -> where the value came from.
+using OverrideOrigins = std::map<std::string, std::string>;
 
 class MapReader {
  public:
-  MapReader(YAML::Node node, std::string path, std::string file);
+  MapReader(YAML::Node node, std::string path, std::string file,
+            std::shared_ptr<const OverrideOrigins> origins = nullptr);
 
   bool Has(const std::string& key) const;
   double Number(const std::string& key, std::optional<double> fallback = std::nullopt);
@@ -47,17 +54,31 @@ class MapReader {
 
  private:
   YAML::Node Required(const std::string& key) const;
+  std::string Location(int line, const std::string& field) const;  // file:line, or the override
   [[noreturn]] void FailAt(int line, const std::string& field, const std::string& value,
                            const std::string& expected) const;
 
   YAML::Node node_;
   std::string path_;
   std::string file_;
+  std::shared_ptr<const OverrideOrigins> origins_;
   std::set<std::string> read_keys_;
 };
 
+// One change to a YAML tree before it is read: `path` is dotted, with list
+// items as `[i]` (platoons[0].lane) or `.i`; `value` is YAML text.
+struct TreeOverride {
+  std::string path;
+  std::string value;
+  std::string origin;  // what an error names instead of file:line
+};
+
 // Reads the top-level mapping of a YAML file; throws InputError on a syntax
-// error or a missing file.
-MapReader OpenYamlFile(const std::string& file);
+// error or a missing file. `overrides` are applied in order; a path may end
+// in a key the file lacks, and mappings on the way are made as needed.
+MapReader OpenYamlFile(const std::string& file, const std::vector<TreeOverride>& overrides = {});
+
+// The YAML tree of a file, strictly read (no duplicate keys, one document).
+YAML::Node LoadYamlTree(const std::string& file, const std::string& kind);  // kind: "scenario", "campaign"
 
 }  // namespace tandem::scenario_detail
