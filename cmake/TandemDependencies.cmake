@@ -6,6 +6,8 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(Threads REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(MPI REQUIRED COMPONENTS CXX)
 
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)

@@ -1,6 +1,7 @@
 # Plots and video from a run's output files, with OpenCV. Reads only files;
 # depends on core for its error types.
 add_library(tandem_render
+  campaign_plots.cpp
   chart.cpp
   plots.cpp
   render.cpp

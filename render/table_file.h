@@ -16,6 +16,8 @@ class TableFile {
 
   std::size_t rows() const { return cells_.size(); }
   bool HasColumn(const std::string& name) const;
+  std::size_t columns() const { return header_.size(); }
+  const std::string& Header(std::size_t column) const { return header_.at(column); }
   // Throws InputError when the column is missing.
   std::size_t Column(const std::string& name) const;
   const std::string& Text(std::size_t row, std::size_t column) const;

@@ -11,6 +11,7 @@ packages=(
   libopencv-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  openmpi-bin libopenmpi-dev libsqlite3-dev sqlite3
 )
 
 missing=()

@@ -1,7 +1,7 @@
-add_library(tandem_app commands.cpp report.cpp)
+add_library(tandem_app campaign_command.cpp commands.cpp report.cpp)
 tandem_expose_headers(tandem_app)
 target_link_libraries(tandem_app
-  PUBLIC tandem_sim tandem_render
+  PUBLIC tandem_sim tandem_campaign tandem_render
   PRIVATE tandem_warnings)
 
 add_executable(tandem main.cpp)

@@ -5,9 +5,11 @@
 #include <string>
 #include <vector>
 
+#include "app/campaign_command.h"
 #include "app/commands.h"
 #include "control/method.h"
 #include "control/qp/qp_solver.h"
+#include "core/errors.h"
 
 namespace {
 
@@ -54,7 +56,27 @@ struct Commands {
   CLI::App* render_command{};
   CLI::App* validate_command{};
   CLI::App* sumo_command{};
+  tandem::app::CampaignFlags campaign;
+  std::string campaign_report_dir;
+  CLI::App* campaign_command{};
+  CLI::App* campaign_report_command{};
 };
+
+void AddCampaignCommand(CLI::App& app, Commands& c) {
+  CLI::App* campaign = c.campaign_command = app.add_subcommand(
+      "campaign", "Run many runs of one scenario (methods x seeds x a grid) into SQLite; see docs/campaigns.md");
+  campaign->add_option("CAMPAIGN", c.campaign.file, "Campaign file (YAML, see docs/campaigns.md)");
+  campaign->add_option("--out", c.campaign.out_dir, "Campaign folder (default: out/campaigns/<name>)");
+  campaign->add_option("--jobs", c.campaign.jobs, "Runs at once on this machine (default: the number of cores; "
+                                                  "1 per rank under mpirun)")
+      ->check(CLI::Range(1, 1024));
+  campaign->add_flag("--resume", c.campaign.resume, "Continue the campaign in the folder: run only what it lacks");
+  campaign->add_flag("--force", c.campaign.force, "Replace the campaign the folder holds");
+  campaign->add_flag("--quiet", c.campaign.quiet, "Print nothing but errors; no progress bar");
+  c.campaign_report_command = campaign->add_subcommand(
+      "report", "Statistics, report.csv, runs.csv and plots of a campaign folder");
+  c.campaign_report_command->add_option("DIR", c.campaign_report_dir, "A folder that tandem campaign wrote")->required();
+}
 
 void AddRunCommand(CLI::App& app, Commands& c) {
   CLI::App* run = c.run_command = app.add_subcommand("run", "Run a scenario with one control method (SUMO by default)");
@@ -126,6 +148,11 @@ int Dispatch(const Commands& c) {
   if (*c.network_command) return NetworkCommand(c.network);
   if (*c.compare_command) return CompareCommand(c.compare);
   if (*c.sumo_command) return SumoArgsCommand(c.sumo, c.sumo_port);
+  if (*c.campaign_report_command) return CampaignReportCommand(c.campaign_report_dir, false);
+  if (*c.campaign_command) {
+    if (c.campaign.file.empty()) throw tandem::InputError("campaign: a CAMPAIGN file is required (or: campaign report DIR)");
+    return CampaignCommand(c.campaign);
+  }
   return kExitInput;
 }
 
@@ -139,6 +166,7 @@ int main(int argc, char** argv) {
   AddRunCommand(app, commands);
   AddOtherCommands(app, commands);
   AddCompareCommand(app, commands);
+  AddCampaignCommand(app, commands);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

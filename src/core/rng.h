@@ -38,7 +38,7 @@ class Rng {
 };
 
 // Stream ids, one per consumer of randomness.
-enum class RngStream : std::uint64_t { kChannel = 1, kTraffic = 2, kTest = 100 };
+enum class RngStream : std::uint64_t { kChannel = 1, kTraffic = 2, kBootstrap = 3, kTest = 100 };
 
 inline Rng MakeRng(std::uint64_t seed, RngStream stream) {
   return Rng(seed, static_cast<std::uint64_t>(stream));

@@ -155,6 +155,49 @@ std::string MapReader::Choice(const std::string& key, const std::vector<std::str
   Fail(key, expected);
 }
 
+namespace {
+
+std::string YamlText(const YAML::Node& node) {
+  if (node.IsScalar()) return node.Scalar();
+  YAML::Emitter flow;
+  flow << YAML::Flow << node;
+  return flow.c_str();
+}
+
+}  // namespace
+
+std::pair<std::string, int> MapReader::ValueText(const std::string& key) {
+  read_keys_.insert(key);
+  const YAML::Node child = Required(key);
+  if (child.IsScalar() && child.Scalar().empty()) Fail(key, "a value");
+  return {YamlText(child), LineOf(child)};
+}
+
+std::vector<std::pair<std::string, int>> MapReader::ItemTexts(const std::string& key) {
+  read_keys_.insert(key);
+  const YAML::Node child = Required(key);
+  if (!child.IsSequence() || child.size() == 0) Fail(key, "a non-empty list");
+  std::vector<std::pair<std::string, int>> items;
+  for (const auto& item : child) {
+    if (item.IsNull() || (item.IsScalar() && item.Scalar().empty())) {
+      FailAt(LineOf(item), FieldPath(key), ShowValue(item), "a value");
+    }
+    items.emplace_back(YamlText(item), LineOf(item));
+  }
+  return items;
+}
+
+bool MapReader::IsMapping(const std::string& key) const { return node_[key].IsMap(); }
+
+std::vector<std::string> MapReader::Keys() {
+  std::vector<std::string> keys;
+  for (const auto& entry : node_) {
+    keys.push_back(entry.first.Scalar());
+    read_keys_.insert(keys.back());
+  }
+  return keys;
+}
+
 std::optional<MapReader> MapReader::Child(const std::string& key) {
   read_keys_.insert(key);
   if (!Has(key)) return std::nullopt;

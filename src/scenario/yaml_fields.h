@@ -38,6 +38,15 @@ class MapReader {
   std::string Choice(const std::string& key, const std::vector<std::string>& choices,
                      std::optional<std::string> fallback = std::nullopt);
 
+  // The items of a non-empty list, each as YAML text with its line (a
+  // campaign's grid values and methods).
+  std::vector<std::pair<std::string, int>> ItemTexts(const std::string& key);
+  // A required value of any kind, as YAML text, with its line.
+  std::pair<std::string, int> ValueText(const std::string& key);
+  bool IsMapping(const std::string& key) const;
+  // Every key of this mapping, in the file's order; all count as read.
+  std::vector<std::string> Keys();
+
   std::optional<MapReader> Child(const std::string& key);
   std::vector<MapReader> ChildList(const std::string& key, bool required);
 
@@ -51,10 +60,11 @@ class MapReader {
   const std::string& path() const { return path_; }
   std::string FieldPath(const std::string& key) const;
   int Line(const std::string& key) const;  // 1-based; the mapping's line if the key is absent
+  // Where a field's value came from: file:line, or the override that set it.
+  std::string Location(int line, const std::string& field) const;
 
  private:
   YAML::Node Required(const std::string& key) const;
-  std::string Location(int line, const std::string& field) const;  // file:line, or the override
   [[noreturn]] void FailAt(int line, const std::string& field, const std::string& value,
                            const std::string& expected) const;
 

@@ -1,0 +1,268 @@
+#include "render/campaign_plots.h"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <set>
+#include <string>
+
+#include "core/errors.h"
+#include "core/stats.h"
+#include "render/chart.h"
+#include "render/table_file.h"
+
+namespace tandem::render {
+namespace {
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+constexpr std::size_t kMaxPanels = 4;
+
+void Save(const cv::Mat& canvas, const std::filesystem::path& file) {
+  std::filesystem::create_directories(file.parent_path());
+  if (!cv::imwrite(file.string(), canvas)) throw RuntimeFailure("cannot write " + file.string());
+}
+
+// The grid paths: report.csv's columns between `variant` and `method`.
+std::vector<std::string> GridPaths(const TableFile& report) {
+  std::vector<std::string> paths;
+  for (std::size_t c = report.Column("variant") + 1; c < report.Column("method"); ++c) {
+    paths.push_back(report.Header(c));
+  }
+  return paths;
+}
+
+std::vector<std::string> Methods(const TableFile& table) {
+  std::vector<std::string> methods;
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    const std::string& method = table.Text(r, table.Column("method"));
+    if (std::find(methods.begin(), methods.end(), method) == methods.end()) methods.push_back(method);
+  }
+  return methods;
+}
+
+// A swept value on the x axis: log10 where the values span two decades.
+struct XAxis {
+  bool log{false};
+  bool numeric{true};
+  std::vector<std::string> values;  // distinct, in first-seen order
+  double At(const std::string& text) const {
+    const auto at = std::find(values.begin(), values.end(), text);
+    if (!numeric) return static_cast<double>(at - values.begin());
+    const double value = std::stod(text);
+    return log ? std::log10(value) : value;
+  }
+};
+
+XAxis AxisOf(const TableFile& report, std::size_t column) {
+  XAxis axis;
+  double low = std::numeric_limits<double>::infinity();
+  double high = -low;
+  for (std::size_t r = 0; r < report.rows(); ++r) {
+    const std::string& text = report.Text(r, column);
+    if (std::find(axis.values.begin(), axis.values.end(), text) == axis.values.end()) axis.values.push_back(text);
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0') {
+      axis.numeric = false;
+      continue;
+    }
+    low = std::min(low, value);
+    high = std::max(high, value);
+  }
+  axis.log = axis.numeric && low > 0 && high / low >= 100.0;
+  return axis;
+}
+
+// The other grid paths' values of a row: which panel it belongs in.
+std::string OtherValues(const TableFile& report, std::size_t row, const std::vector<std::string>& paths,
+                        const std::string& swept) {
+  std::string key;
+  for (const std::string& path : paths) {
+    if (path == swept) continue;
+    if (!key.empty()) key += ", ";
+    key += path + "=" + report.Text(row, report.Column(path));
+  }
+  return key;
+}
+
+Panel RatioPanel(const TableFile& report, const std::vector<std::size_t>& rows, const std::vector<std::string>& methods,
+                 const XAxis& axis, const std::string& swept, const std::string& measure) {
+  Panel panel;
+  panel.x_label = axis.log ? "log10 " + swept : (axis.numeric ? swept : swept + " (value number)");
+  panel.y_label = measure == "ratio_to_worst_case" ? "total / worst-case" : "state-only total / worst-case";
+  for (std::size_t m = 0; m < methods.size(); ++m) {
+    if (methods[m] == "worst-case") continue;
+    Series median{methods[m], PaletteColor(m), {}, {}, false, false, 2};
+    Series low{"", PaletteColor(m), {}, {}, false, false, 1};
+    Series high{"", PaletteColor(m), {}, {}, false, false, 1};
+    Series dots{"", PaletteColor(m), {}, {}, true, false, 2};
+    Series bars{"", PaletteColor(m), {}, {}, false, false, 1};
+    for (std::size_t r : rows) {
+      if (report.Text(r, report.Column("method")) != methods[m]) continue;
+      const double x = axis.At(report.Text(r, report.Column(swept)));
+      const auto mid = report.OptionalNumber(r, report.Column(measure + "_median"));
+      const auto lo = report.OptionalNumber(r, report.Column(measure + "_ci_low"));
+      const auto hi = report.OptionalNumber(r, report.Column(measure + "_ci_high"));
+      median.x.push_back(x);
+      median.y.push_back(mid.value_or(kNan));
+      low.x.push_back(x);
+      low.y.push_back(lo.value_or(kNan));
+      high.x.push_back(x);
+      high.y.push_back(hi.value_or(kNan));
+      dots.x.push_back(x);
+      dots.y.push_back(mid.value_or(kNan));
+      bars.x.insert(bars.x.end(), {x, x, kNan});
+      bars.y.insert(bars.y.end(), {lo.value_or(kNan), hi.value_or(kNan), kNan});
+    }
+    if (median.x.empty()) continue;
+    for (Series* s : {&median, &low, &high, &dots, &bars}) panel.series.push_back(*s);
+  }
+  // The line where a method does as well as worst-case.
+  if (!axis.values.empty()) {
+    double x_low = std::numeric_limits<double>::infinity();
+    double x_high = -x_low;
+    for (const std::string& value : axis.values) {
+      x_low = std::min(x_low, axis.At(value));
+      x_high = std::max(x_high, axis.At(value));
+    }
+    panel.series.push_back({"", cv::Scalar(120, 120, 120), {x_low, x_high}, {1.0, 1.0}, false, false, 1});
+  }
+  return panel;
+}
+
+std::filesystem::path DrawRatioFigure(const TableFile& report, const std::filesystem::path& dir,
+                                      const std::vector<std::string>& paths, const std::string& swept) {
+  const XAxis axis = AxisOf(report, report.Column(swept));
+  const std::vector<std::string> methods = Methods(report);
+  std::vector<std::string> groups;
+  std::map<std::string, std::vector<std::size_t>> rows_of;
+  for (std::size_t r = 0; r < report.rows(); ++r) {
+    const std::string key = OtherValues(report, r, paths, swept);
+    if (!rows_of.count(key)) groups.push_back(key);
+    rows_of[key].push_back(r);
+  }
+  if (groups.size() > kMaxPanels) groups.resize(kMaxPanels);
+  cv::Mat canvas = NewCanvas();
+  DrawHeading(canvas, "Cost / worst-case against " + swept + " (median over seeds, 95 % bootstrap interval)");
+  const auto areas = Grid(canvas, 2, static_cast<int>(groups.size()));
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    for (int measure = 0; measure < 2; ++measure) {
+      Panel panel = RatioPanel(report, rows_of[groups[g]], methods, axis, swept,
+                               measure == 0 ? "ratio_to_worst_case" : "state_ratio_to_worst_case");
+      panel.area = areas[static_cast<std::size_t>(measure) * groups.size() + g];
+      panel.title = (measure == 0 ? "full measure" : "state-only measure") +
+                    (groups[g].empty() ? std::string() : " | " + groups[g]);
+      DrawPanel(canvas, panel);
+    }
+  }
+  std::string name = swept;
+  std::replace(name.begin(), name.end(), '.', '_');
+  const std::filesystem::path file = dir / ("ratio_vs_" + name + ".png");
+  Save(canvas, file);
+  return file;
+}
+
+// Box (quartiles), whiskers (the farthest runs within 1.5 IQR) and the
+// median, at x = position; outliers as rings.
+void AddBox(Panel& panel, const std::string& label, const cv::Scalar& color, double position, std::vector<double> values) {
+  if (values.empty()) return;
+  const double q1 = Quantile(values, 0.25), q2 = Median(values), q3 = Quantile(values, 0.75);
+  const double reach = 1.5 * (q3 - q1);
+  double lo = q2, hi = q2;
+  Series outliers{"", color, {}, {}, true, true, 2};
+  for (double v : values) {
+    if (v < q1 - reach || v > q3 + reach) {
+      outliers.x.push_back(position);
+      outliers.y.push_back(v);
+      continue;
+    }
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  const double w = 0.3;
+  Series box{label, color, {}, {}, false, false, 2};
+  box.x = {position - w, position + w, position + w, position - w, position - w, kNan, position - w, position + w, kNan,
+           position, position, kNan, position, position, kNan, position - w / 2, position + w / 2, kNan,
+           position - w / 2, position + w / 2};
+  box.y = {q1, q1, q3, q3, q1, kNan, q2, q2, kNan, q3, hi, kNan, q1, lo, kNan, hi, hi, kNan, lo, lo};
+  panel.series.push_back(box);
+  if (!outliers.x.empty()) panel.series.push_back(outliers);
+}
+
+// "v03: path=value, ...", from runs.csv's grid columns (between method and status).
+std::string VariantLabel(const TableFile& runs, const std::string& variant) {
+  std::string label = variant;
+  for (std::size_t r = 0; r < runs.rows(); ++r) {
+    if (runs.Text(r, runs.Column("variant")) != variant) continue;
+    for (std::size_t c = runs.Column("method") + 1; c < runs.Column("status"); ++c) {
+      label += c == runs.Column("method") + 1 ? ": " : ", ";
+      label += runs.Header(c);
+      label += '=';
+      label += runs.Text(r, c);
+    }
+    break;
+  }
+  return label;
+}
+
+std::filesystem::path DrawBoxFigure(const TableFile& runs, const std::filesystem::path& dir) {
+  const std::vector<std::string> methods = Methods(runs);
+  std::vector<std::string> variants;
+  for (std::size_t r = 0; r < runs.rows(); ++r) {
+    const std::string& variant = runs.Text(r, runs.Column("variant"));
+    if (std::find(variants.begin(), variants.end(), variant) == variants.end()) variants.push_back(variant);
+  }
+  const std::size_t shown = std::min<std::size_t>(variants.size(), 6);
+  cv::Mat canvas = NewCanvas();
+  DrawHeading(canvas, "Total cost over seeds (box: quartiles, whiskers: 1.5 IQR, rings: outliers)" +
+                          std::string(variants.size() > shown ? ", first 6 variants" : ""));
+  const int columns = shown <= 1 ? 1 : (shown <= 4 ? 2 : 3);
+  const int rows = static_cast<int>((shown + static_cast<std::size_t>(columns) - 1) / static_cast<std::size_t>(columns));
+  const auto areas = Grid(canvas, std::max(rows, 1), columns);
+  for (std::size_t v = 0; v < shown; ++v) {
+    Panel panel;
+    panel.area = areas[v];
+    panel.title = VariantLabel(runs, variants[v]);
+    panel.x_label = "method (legend order)";
+    panel.y_label = "total cost";
+    for (std::size_t m = 0; m < methods.size(); ++m) {
+      std::vector<double> totals;
+      for (std::size_t r = 0; r < runs.rows(); ++r) {
+        if (runs.Text(r, runs.Column("variant")) != variants[v] || runs.Text(r, runs.Column("method")) != methods[m] ||
+            runs.Text(r, runs.Column("status")) != "ok") {
+          continue;
+        }
+        if (const auto total = runs.OptionalNumber(r, runs.Column("total_cost"))) totals.push_back(*total);
+      }
+      AddBox(panel, methods[m], PaletteColor(m), static_cast<double>(m + 1), totals);
+    }
+    // Room beside the outer boxes: two lone points, which draw nothing.
+    panel.series.push_back({"", cv::Scalar(255, 255, 255), {0.4, kNan, static_cast<double>(methods.size()) + 0.6}, {kNan, kNan, kNan}});
+    if (!panel.series.empty() && !panel.series.front().y.empty()) {
+      const double y = panel.series.front().y.front();
+      panel.series.back().y = {y, kNan, y};
+    }
+    DrawPanel(canvas, panel);
+  }
+  const std::filesystem::path file = dir / "boxes.png";
+  Save(canvas, file);
+  return file;
+}
+
+}  // namespace
+
+std::vector<std::filesystem::path> DrawCampaignPlots(const std::filesystem::path& campaign_dir) {
+  const TableFile report = TableFile::Read(campaign_dir / "report.csv");
+  const TableFile runs = TableFile::Read(campaign_dir / "runs.csv");
+  const std::filesystem::path dir = campaign_dir / "plots";
+  std::vector<std::filesystem::path> files;
+  const std::vector<std::string> paths = GridPaths(report);
+  for (const std::string& swept : paths) files.push_back(DrawRatioFigure(report, dir, paths, swept));
+  if (runs.rows() > 0) files.push_back(DrawBoxFigure(runs, dir));
+  return files;
+}
+
+}  // namespace tandem::render

@@ -1,0 +1,21 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+// `tandem campaign` and `tandem campaign report` (docs/campaigns.md).
+namespace tandem::app {
+
+struct CampaignFlags {
+  std::string file;
+  std::string out_dir;      // default: out/campaigns/<name>
+  std::optional<int> jobs;  // default: the number of cores (1 per rank under MPI)
+  bool resume{false};
+  bool force{false};
+  bool quiet{false};
+};
+
+int CampaignCommand(const CampaignFlags& flags);
+int CampaignReportCommand(const std::string& dir, bool quiet);
+
+}  // namespace tandem::app

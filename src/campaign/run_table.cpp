@@ -1,0 +1,166 @@
+#include "campaign/run_table.h"
+
+#include <charconv>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/errors.h"
+
+namespace tandem::campaign {
+namespace {
+
+std::string FileText(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// FNV-1a, 64 bits: a stable name for a text, not a security measure.
+std::string Hash(const std::string& text) {
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) hash = (hash ^ c) * 0x100000001b3ULL;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  return hex;
+}
+
+// A grid value in its column: a number where it reads as one.
+Cell ValueCell(const std::string& text) {
+  double value = 0.0;
+  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (result.ec == std::errc() && result.ptr == text.data() + text.size()) return value;
+  return text;
+}
+
+Cell NumberOf(const nlohmann::json& json, const char* key) {
+  if (!json.contains(key) || !json.at(key).is_number()) return std::monostate{};
+  if (json.at(key).is_number_integer()) return json.at(key).get<std::int64_t>();
+  return json.at(key).get<double>();
+}
+
+const std::vector<Column> kHead = {{"run_id", "TEXT"}, {"variant", "TEXT"}, {"seed", "INTEGER"}, {"method", "TEXT"}};
+const std::vector<Column> kResult = {
+    {"status", "TEXT"},          {"reason", "TEXT"},          {"exit_code", "INTEGER"},
+    {"completed", "INTEGER"},    {"steps_done", "INTEGER"},   {"total_cost", "REAL"},
+    {"state_cost_total", "REAL"}};
+const std::vector<Column> kTail = {
+    {"collisions", "INTEGER"}, {"fallbacks", "INTEGER"},        {"bound_violations", "INTEGER"},
+    {"prediction_failures", "INTEGER"}, {"tau_bar_exceeded", "INTEGER"}, {"on_time_fraction", "REAL"},
+    {"wall_s", "REAL"},        {"host", "TEXT"},                {"run_dir", "TEXT"}};
+
+std::vector<Column> RunColumns(const Campaign& campaign, const std::vector<std::string>& vehicle_ids) {
+  std::vector<Column> columns = kHead;
+  for (const std::string& path : campaign.GridPaths()) columns.push_back({path, ""});  // any type: numbers or text
+  columns.insert(columns.end(), kResult.begin(), kResult.end());
+  for (const std::string& id : vehicle_ids) columns.push_back({"cost_" + id, "REAL"});
+  columns.insert(columns.end(), kTail.begin(), kTail.end());
+  return columns;
+}
+
+}  // namespace
+
+std::string Fingerprint(const Campaign& campaign, const std::vector<RunSpec>& runs) {
+  std::string text = FileText(campaign.file) + "\n--\n" + FileText(campaign.scenario_file) + "\n--\n";
+  for (const RunSpec& run : runs) text += run.run_id + "\n";
+  return Hash(text);
+}
+
+CampaignTables PrepareTables(ResultsDb& db, const Campaign& campaign, const std::vector<Variant>& variants,
+                             const std::vector<RunSpec>& runs) {
+  CampaignTables tables;
+  const std::string fingerprint = Fingerprint(campaign, runs);
+  if (db.HasTable("campaign")) {
+    const auto stored = db.Query("SELECT value FROM campaign WHERE key='fingerprint'");
+    if (stored.empty() || std::get<std::string>(stored.front().front()) != fingerprint) {
+      throw InputError("the campaign folder holds another campaign, or this one's campaign or scenario file "
+                       "changed since it started; expected the same files (use a new --out, or --force to start again)");
+    }
+    tables.run_columns = db.ColumnNames("runs");
+    for (const std::string& column : tables.run_columns) {
+      if (column.rfind("cost_", 0) == 0) tables.vehicle_ids.push_back(column.substr(5));
+    }
+    return tables;
+  }
+  const Scenario scenario = LoadScenario(campaign.scenario_file, LoadOptionsOf(campaign, variants.front()));
+  tables.vehicle_ids = VehicleIds(scenario);
+  db.Execute("BEGIN");
+  db.CreateTable("campaign", {{"key", "TEXT"}, {"value", "TEXT"}}, "key");
+  const std::vector<std::string> pair = {"key", "value"};
+  db.Insert("campaign", pair, {std::string("name"), campaign.name});
+  db.Insert("campaign", pair, {std::string("fingerprint"), fingerprint});
+  db.Insert("campaign", pair, {std::string("campaign_file"), FileText(campaign.file)});
+  db.Insert("campaign", pair, {std::string("scenario_file"), campaign.scenario_file.string()});
+  db.Insert("campaign", pair, {std::string("scenario_text"), FileText(campaign.scenario_file)});
+  db.Insert("campaign", pair, {std::string("runs"), static_cast<std::int64_t>(runs.size())});
+  std::vector<Column> variant_columns = {{"variant", "TEXT"}, {"label", "TEXT"}};
+  std::vector<std::string> variant_names = {"variant", "label"};
+  for (const std::string& path : campaign.GridPaths()) {
+    variant_columns.push_back({path, ""});
+    variant_names.push_back(path);
+  }
+  db.CreateTable("variants", variant_columns, "variant");
+  for (const Variant& variant : variants) {
+    Row row = {variant.id, variant.Label()};
+    for (const auto& [path, value] : variant.values) row.push_back(ValueCell(value));
+    db.Insert("variants", variant_names, row);
+  }
+  const std::vector<Column> columns = RunColumns(campaign, tables.vehicle_ids);
+  db.CreateTable("runs", columns, "run_id");
+  db.Execute("COMMIT");
+  for (const Column& column : columns) tables.run_columns.push_back(column.name);
+  return tables;
+}
+
+std::set<std::string> RecordedRunIds(ResultsDb& db) {
+  std::set<std::string> ids;
+  for (const Row& row : db.Query("SELECT run_id FROM runs")) ids.insert(std::get<std::string>(row.front()));
+  return ids;
+}
+
+Row RunRow(const CampaignTables& tables, const Variant& variant, const RunSpec& run, const RunOutcome& outcome,
+           const std::string& run_dir) {
+  nlohmann::json summary = nlohmann::json::object();
+  if (!outcome.summary_json.empty()) {
+    summary = nlohmann::json::parse(outcome.summary_json, nullptr, false);
+    if (summary.is_discarded()) summary = nlohmann::json::object();
+  }
+  std::map<std::string, Cell> cells;
+  cells["run_id"] = run.run_id;
+  cells["variant"] = variant.id;
+  cells["seed"] = static_cast<std::int64_t>(run.seed);
+  cells["method"] = run.method;
+  for (const auto& [path, value] : variant.values) cells[path] = ValueCell(value);
+  cells["status"] = outcome.status;
+  cells["reason"] = outcome.reason;
+  cells["exit_code"] = static_cast<std::int64_t>(outcome.exit_code);
+  if (summary.contains("completed")) cells["completed"] = static_cast<std::int64_t>(summary.at("completed").get<bool>());
+  cells["steps_done"] = NumberOf(summary, "steps");
+  cells["total_cost"] = NumberOf(summary, "total_cost");
+  cells["state_cost_total"] = NumberOf(summary, "total_state_cost");
+  if (summary.contains("vehicles")) {
+    for (const auto& vehicle : summary.at("vehicles")) cells["cost_" + vehicle.at("id").get<std::string>()] = NumberOf(vehicle, "cost");
+  }
+  for (const char* key : {"collisions", "fallbacks", "bound_violations", "prediction_failures"}) cells[key] = NumberOf(summary, key);
+  if (summary.contains("tau_bar_exceeded")) {
+    std::int64_t breaches = 0;
+    for (const auto& [flow, count] : summary.at("tau_bar_exceeded").items()) breaches += count.get<std::int64_t>();
+    cells["tau_bar_exceeded"] = breaches;
+  }
+  if (summary.contains("network_packets") && summary.at("network_packets").is_object()) {
+    cells["on_time_fraction"] = NumberOf(summary.at("network_packets"), "on_time_fraction");
+  }
+  cells["wall_s"] = outcome.wall_s;
+  cells["host"] = outcome.host;
+  cells["run_dir"] = run_dir;
+  Row row;
+  for (const std::string& column : tables.run_columns) {
+    const auto found = cells.find(column);
+    row.push_back(found == cells.end() ? Cell{} : found->second);
+  }
+  return row;
+}
+
+}  // namespace tandem::campaign

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "campaign/campaign_file.h"
+#include "campaign/results_db.h"
+#include "campaign/run_process.h"
+
+// What the campaign database holds, and how a run's outcome becomes its
+// row in `runs` (columns: docs/campaigns.md).
+namespace tandem::campaign {
+
+struct CampaignTables {
+  std::vector<std::string> run_columns;
+  std::vector<std::string> vehicle_ids;  // the scenario's, for the cost_<id> columns
+};
+
+// A fingerprint of what the campaign runs: the campaign file, the scenario
+// file and the expanded run list. A resumed campaign must match it.
+std::string Fingerprint(const Campaign& campaign, const std::vector<RunSpec>& runs);
+
+// Creates the tables of a new database, or checks that an existing one
+// belongs to this campaign (InputError otherwise).
+CampaignTables PrepareTables(ResultsDb& db, const Campaign& campaign, const std::vector<Variant>& variants,
+                             const std::vector<RunSpec>& runs);
+
+std::set<std::string> RecordedRunIds(ResultsDb& db);
+
+// The run's row, in `tables.run_columns` order. `run_dir` is relative to
+// the campaign folder, so rows do not depend on where it lies.
+Row RunRow(const CampaignTables& tables, const Variant& variant, const RunSpec& run, const RunOutcome& outcome,
+           const std::string& run_dir);
+
+}  // namespace tandem::campaign
