@@ -35,14 +35,16 @@ add_executable(tandem_integration_tests
   sim/baselines_test.cpp
   app/cli_test.cpp
   app/reliability_test.cpp
-  app/fuzz_test.cpp)
+  app/fuzz_test.cpp
+  campaign/campaign_test.cpp)
 target_link_libraries(tandem_integration_tests PRIVATE
-  tandem_core tandem_scenario tandem_sim tandem_warnings GTest::gtest_main nlohmann_json::nlohmann_json Threads::Threads)
+  tandem_core tandem_scenario tandem_sim tandem_campaign tandem_warnings GTest::gtest_main nlohmann_json::nlohmann_json Threads::Threads)
 target_include_directories(tandem_integration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(tandem_integration_tests PRIVATE
   TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TANDEM_EXECUTABLE="$<TARGET_FILE:tandem>"
-  SUMO_BINARY="${SUMO_BINARY}")
+  SUMO_BINARY="${SUMO_BINARY}"
+  MPIEXEC_EXECUTABLE="${MPIEXEC_EXECUTABLE}")
 add_dependencies(tandem_integration_tests tandem)
 gtest_discover_tests(tandem_integration_tests PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
 

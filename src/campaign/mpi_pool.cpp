@@ -9,6 +9,10 @@
 
 #include "core/errors.h"
 
+// Every call goes through MPI's profiling names (PMPI_*), which the MPI
+// standard defines alongside MPI_*: Ipopt's sequential MUMPS, linked into
+// the same executable ahead of libmpi, exports stub MPI_Init, MPI_Send ...
+// of its own, and a plain MPI_Init would bind to that stub.
 namespace tandem::campaign {
 namespace {
 
@@ -44,16 +48,16 @@ bool LaunchedByMpi() {
 }
 
 MpiSession::MpiSession() {
-  if (MPI_Init(nullptr, nullptr) != MPI_SUCCESS) throw RuntimeFailure("MPI_Init failed");
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  if (PMPI_Init(nullptr, nullptr) != MPI_SUCCESS) throw RuntimeFailure("MPI_Init failed");
+  PMPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  PMPI_Comm_size(MPI_COMM_WORLD, &size_);
 }
 
-MpiSession::~MpiSession() { MPI_Finalize(); }
+MpiSession::~MpiSession() { PMPI_Finalize(); }
 
 bool MpiSession::AgreeToStart(bool start) const {
   int go = start ? 1 : 0;
-  MPI_Bcast(&go, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  PMPI_Bcast(&go, 1, MPI_INT, 0, MPI_COMM_WORLD);
   return go == 1;
 }
 
@@ -64,12 +68,12 @@ std::vector<std::pair<int, RunOutcome>> MpiWorkerPool::Pump() {
   while (true) {
     int waiting = 0;
     MPI_Status status;
-    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &waiting, &status);
+    PMPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &waiting, &status);
     if (!waiting) break;
     int length = 0;
-    MPI_Get_count(&status, MPI_CHAR, &length);
+    PMPI_Get_count(&status, MPI_CHAR, &length);
     std::string text(static_cast<std::size_t>(length), '\0');
-    MPI_Recv(text.data(), length, MPI_CHAR, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    PMPI_Recv(text.data(), length, MPI_CHAR, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (status.MPI_TAG == kResult) {
       results.push_back(Deserialise(text));
       busy_.erase(status.MPI_SOURCE);
@@ -87,7 +91,7 @@ std::optional<int> MpiWorkerPool::TakeIdle() {
 }
 
 void MpiWorkerPool::Assign(int worker, int run_index) {
-  MPI_Send(&run_index, 1, MPI_INT, worker, kWork, MPI_COMM_WORLD);
+  PMPI_Send(&run_index, 1, MPI_INT, worker, kWork, MPI_COMM_WORLD);
   busy_.insert(worker);
 }
 
@@ -102,7 +106,7 @@ void MpiWorkerPool::StopAll() {
     idle_.clear();
   }
   int none = 0;
-  for (int worker = 1; worker < size_; ++worker) MPI_Send(&none, 1, MPI_INT, worker, kStop, MPI_COMM_WORLD);
+  for (int worker = 1; worker < size_; ++worker) PMPI_Send(&none, 1, MPI_INT, worker, kStop, MPI_COMM_WORLD);
 }
 
 void ServeAsWorker(const Campaign& campaign, const std::filesystem::path& out_dir) {
@@ -110,17 +114,17 @@ void ServeAsWorker(const Campaign& campaign, const std::filesystem::path& out_di
   const std::vector<RunSpec> runs = ExpandRuns(campaign, variants);
   const std::filesystem::path executable = SelfExecutable();
   char nothing = 0;
-  MPI_Send(&nothing, 0, MPI_CHAR, 0, kAsk, MPI_COMM_WORLD);
+  PMPI_Send(&nothing, 0, MPI_CHAR, 0, kAsk, MPI_COMM_WORLD);
   while (true) {
     int index = 0;
     MPI_Status status;
-    MPI_Recv(&index, 1, MPI_INT, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
+    PMPI_Recv(&index, 1, MPI_INT, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
     if (status.MPI_TAG == kStop) return;
     const RunSpec& run = runs.at(static_cast<std::size_t>(index));
     const auto args = RunArguments(campaign, variants.at(static_cast<std::size_t>(run.variant)), run, RunDir(out_dir, run));
     const RunOutcome outcome = RunToEnd(executable, args, RunDir(out_dir, run), LogFile(out_dir, run));
     const std::string text = Serialise(index, outcome);
-    MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, kResult, MPI_COMM_WORLD);
+    PMPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, kResult, MPI_COMM_WORLD);
   }
 }
 

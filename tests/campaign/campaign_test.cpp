@@ -1,0 +1,192 @@
+// `tandem campaign` end to end: the executable, real runs on SUMO, the
+// SQLite database. Campaigns here are tiny (few runs, few steps).
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <set>
+#include <thread>
+
+#include "campaign/results_db.h"
+#include "test_support.h"
+
+namespace tandem {
+namespace {
+
+using testing::FreshDir;
+using testing::RunCommand;
+using testing::SourceDir;
+
+const std::string kTandem = TANDEM_EXECUTABLE;
+
+// Two weights x two seeds x two methods, 20 steps of paper.yaml.
+std::string TinyCampaign(const std::string& extra = "") {
+  return "name: tiny\n"
+         "scenario: " + (SourceDir() / "scenarios/paper.yaml").string() + "\n"
+         "methods: [predicted, worst-case]\n"
+         "seeds: {first: 1, count: 2}\n"
+         "max_steps: 20\n"
+         "grid:\n"
+         "  control.weights.input: [0.1, 1]\n" + extra;
+}
+
+std::filesystem::path WriteCampaign(const std::filesystem::path& dir, const std::string& text) {
+  const auto file = dir / "campaign.yaml";
+  std::ofstream(file) << text;
+  return file;
+}
+
+// Every row of `runs` but the columns that time a run or name its machine.
+std::vector<std::string> StableRows(const std::filesystem::path& out) {
+  campaign::ResultsDb db(out / "campaign.sqlite");
+  std::string columns;
+  for (const std::string& column : db.ColumnNames("runs")) {
+    if (column == "wall_s" || column == "host") continue;
+    columns += (columns.empty() ? "" : ", ") + campaign::Quoted(column);
+  }
+  std::vector<std::string> rows;
+  for (const campaign::Row& row : db.Query("SELECT " + columns + " FROM runs ORDER BY run_id")) {
+    std::string line;
+    for (const campaign::Cell& cell : row) {
+      if (const auto* text = std::get_if<std::string>(&cell)) line += *text;
+      if (const auto* integer = std::get_if<std::int64_t>(&cell)) line += std::to_string(*integer);
+      if (const auto* real = std::get_if<double>(&cell)) line += std::to_string(*real);
+      line += "|";
+    }
+    rows.push_back(line);
+  }
+  return rows;
+}
+
+std::string MpiRun() {
+  std::string command = std::string(MPIEXEC_EXECUTABLE) + " --oversubscribe";
+  if (::getuid() == 0) command += " --allow-run-as-root";
+  return command;
+}
+
+TEST(Campaign, OneAndTwoWorkersAndTwoMpiRanksGiveTheSameRows) {
+  const auto dir = FreshDir("campaign_same_rows");
+  const auto file = WriteCampaign(dir, TinyCampaign());
+  const auto one = RunCommand(kTandem + " campaign " + file.string() + " --quiet --jobs 1 --out " + (dir / "one").string());
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  const auto two = RunCommand(kTandem + " campaign " + file.string() + " --quiet --jobs 2 --out " + (dir / "two").string());
+  ASSERT_EQ(two.exit_code, 0) << two.output;
+  const auto mpi = RunCommand(MpiRun() + " -n 2 " + kTandem + " campaign " + file.string() + " --quiet --out " +
+                              (dir / "mpi").string());
+  ASSERT_EQ(mpi.exit_code, 0) << mpi.output;
+  const auto rows = StableRows(dir / "one");
+  ASSERT_EQ(rows.size(), 8u);
+  EXPECT_EQ(StableRows(dir / "two"), rows);
+  EXPECT_EQ(StableRows(dir / "mpi"), rows);
+  for (const std::string& row : rows) EXPECT_NE(row.find("|ok|"), std::string::npos) << row;
+  // The report and its plots come with a finished campaign.
+  EXPECT_TRUE(std::filesystem::exists(dir / "one/report.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "one/runs.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "one/plots/ratio_vs_control_weights_input.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "one/plots/boxes.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "one/runs/v00-s0001-predicted/summary.json"));
+}
+
+int CountRows(const std::filesystem::path& db_file) {
+  if (!std::filesystem::exists(db_file)) return 0;
+  try {
+    campaign::ResultsDb db(db_file);
+    if (!db.HasTable("runs")) return 0;
+    return static_cast<int>(std::get<std::int64_t>(db.Query("SELECT COUNT(*) FROM runs").front().front()));
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
+TEST(Campaign, AKilledCampaignResumesToTheSameRowsWithoutDuplicates) {
+  const auto dir = FreshDir("campaign_resume");
+  const auto file = WriteCampaign(dir, TinyCampaign());
+  const auto reference = RunCommand(kTandem + " campaign " + file.string() + " --quiet --jobs 1 --out " +
+                                    (dir / "reference").string());
+  ASSERT_EQ(reference.exit_code, 0) << reference.output;
+
+  const auto out = dir / "killed";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    ::execl(kTandem.c_str(), kTandem.c_str(), "campaign", file.c_str(), "--quiet", "--jobs", "1", "--out", out.c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (CountRows(out / "campaign.sqlite") < 3 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  const int before = CountRows(out / "campaign.sqlite");
+  ASSERT_GE(before, 3);
+  ASSERT_LT(before, 8) << "the campaign finished before it was killed: nothing to resume";
+
+  const auto again = RunCommand(kTandem + " campaign " + file.string() + " --jobs 1 --out " + out.string());
+  EXPECT_EQ(again.exit_code, 2) << "a folder with a campaign needs --resume or --force: " << again.output;
+  const auto resumed = RunCommand(kTandem + " campaign " + file.string() + " --resume --jobs 2 --out " + out.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("(" + std::to_string(before) + " recorded before)"), std::string::npos) << resumed.output;
+  EXPECT_EQ(StableRows(out), StableRows(dir / "reference"));
+  const auto done = RunCommand(kTandem + " campaign " + file.string() + " --resume --quiet --out " + out.string());
+  ASSERT_EQ(done.exit_code, 0) << done.output;
+  EXPECT_EQ(CountRows(out / "campaign.sqlite"), 8);
+}
+
+TEST(Campaign, AFailingVariantIsRecordedAndTheOthersComplete) {
+  const auto dir = FreshDir("campaign_failing");
+  // A network SUMO cannot load, past the checks that network_check: false skips.
+  std::ofstream(dir / "broken.net.xml") << "<net version=\"1.9\"><edge id=\"hw\"><lane id=\"hw_0\" index=\"0\" "
+                                           "speed=\"30\" length=\"100\" shape=\"0,0 100,0\"/></edge></net>\n";
+  const std::string text =
+      "name: failing\n"
+      "scenario: " + (SourceDir() / "scenarios/paper.yaml").string() + "\n"
+      "methods: [predicted]\n"
+      "seeds: [1]\n"
+      "max_steps: 10\n"
+      "network_check: false\n"
+      "grid:\n"
+      "  sumo.network: [" + (SourceDir() / "sumo_networks/highway/highway.net.xml").string() + ", " +
+      (dir / "broken.net.xml").string() + "]\n";
+  const auto file = WriteCampaign(dir, text);
+  const auto result = RunCommand(kTandem + " campaign " + file.string() + " --jobs 2 --out " + (dir / "out").string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("1 ok, 1 failed"), std::string::npos) << result.output;
+  campaign::ResultsDb db(dir / "out/campaign.sqlite");
+  const auto rows = db.Query("SELECT run_id, status, reason FROM runs ORDER BY run_id");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(std::get<std::string>(rows[0][1]), "ok");
+  EXPECT_EQ(std::get<std::string>(rows[1][1]), "failed");
+  EXPECT_NE(std::get<std::string>(rows[1][2]).find("SUMO failed while loading"), std::string::npos)
+      << std::get<std::string>(rows[1][2]);
+}
+
+TEST(Campaign, ABrokenCampaignFileGivesExit2WithItsLine) {
+  const auto dir = FreshDir("campaign_broken");
+  const auto unknown = RunCommand(kTandem + " campaign " +
+                                  WriteCampaign(dir, TinyCampaign() + "  control.weights.speed: [1, fast]\n").string() +
+                                  " --out " + (dir / "out").string());
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
+  EXPECT_NE(unknown.output.find("campaign.yaml:8 (grid control.weights.speed: fast): field 'control.weights.speed' "
+                                "has value 'fast'; expected a number"),
+            std::string::npos)
+      << unknown.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out/runs")) << "no run may start before every variant is checked";
+  const auto method = RunCommand(kTandem + " campaign " +
+                                 WriteCampaign(dir, "name: x\nscenario: " + (SourceDir() / "scenarios/paper.yaml").string() +
+                                                        "\nmethods: [predicted, telepathy]\nseeds: [1]\n")
+                                     .string());
+  EXPECT_EQ(method.exit_code, 2) << method.output;
+  EXPECT_NE(method.output.find("campaign.yaml:3: field 'methods' has value 'telepathy'; expected one of:"),
+            std::string::npos)
+      << method.output;
+}
+
+}  // namespace
+}  // namespace tandem
