@@ -76,12 +76,30 @@ XAxis AxisOf(const TableFile& report, std::size_t column) {
   return axis;
 }
 
-// The other grid paths' values of a row: which panel it belongs in.
+// Two grid paths of one zip group: each one's value fixes the other's.
+bool Coupled(const TableFile& report, const std::string& a, const std::string& b) {
+  std::set<std::string> as, bs, pairs;
+  for (std::size_t r = 0; r < report.rows(); ++r) {
+    const std::string& x = report.Text(r, report.Column(a));
+    const std::string& y = report.Text(r, report.Column(b));
+    as.insert(x);
+    bs.insert(y);
+    pairs.insert(x + "\n" + y);
+  }
+  return as.size() > 1 && pairs.size() == as.size() && pairs.size() == bs.size();
+}
+
+std::string Shortened(const std::string& text, std::size_t max_chars) {
+  return text.size() <= max_chars ? text : text.substr(0, max_chars - 3) + "...";
+}
+
+// The values of the grid paths that do not move with `swept`: which panel a
+// row belongs in.
 std::string OtherValues(const TableFile& report, std::size_t row, const std::vector<std::string>& paths,
                         const std::string& swept) {
   std::string key;
   for (const std::string& path : paths) {
-    if (path == swept) continue;
+    if (path == swept || Coupled(report, path, swept)) continue;
     if (!key.empty()) key += ", ";
     key += path + "=" + report.Text(row, report.Column(path));
   }
@@ -146,15 +164,17 @@ std::filesystem::path DrawRatioFigure(const TableFile& report, const std::filesy
   }
   if (groups.size() > kMaxPanels) groups.resize(kMaxPanels);
   cv::Mat canvas = NewCanvas();
-  DrawHeading(canvas, "Cost / worst-case against " + swept + " (median over seeds, 95 % bootstrap interval)");
+  DrawHeading(canvas, Shortened("Cost / worst-case against " + swept, 70) + " (median, 95 % interval)");
   const auto areas = Grid(canvas, 2, static_cast<int>(groups.size()));
   for (std::size_t g = 0; g < groups.size(); ++g) {
     for (int measure = 0; measure < 2; ++measure) {
       Panel panel = RatioPanel(report, rows_of[groups[g]], methods, axis, swept,
                                measure == 0 ? "ratio_to_worst_case" : "state_ratio_to_worst_case");
       panel.area = areas[static_cast<std::size_t>(measure) * groups.size() + g];
-      panel.title = (measure == 0 ? "full measure" : "state-only measure") +
-                    (groups[g].empty() ? std::string() : " | " + groups[g]);
+      const std::size_t room = 150 / groups.size();
+      panel.title = Shortened((measure == 0 ? "full measure" : "state-only measure") +
+                                  (groups[g].empty() ? std::string() : " | " + groups[g]),
+                              room);
       DrawPanel(canvas, panel);
     }
   }
@@ -260,7 +280,12 @@ std::vector<std::filesystem::path> DrawCampaignPlots(const std::filesystem::path
   const std::filesystem::path dir = campaign_dir / "plots";
   std::vector<std::filesystem::path> files;
   const std::vector<std::string> paths = GridPaths(report);
-  for (const std::string& swept : paths) files.push_back(DrawRatioFigure(report, dir, paths, swept));
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    // A zip group gets one figure, under its first path.
+    const bool follows = std::any_of(paths.begin(), paths.begin() + static_cast<std::ptrdiff_t>(i),
+                                     [&](const std::string& earlier) { return Coupled(report, earlier, paths[i]); });
+    if (!follows) files.push_back(DrawRatioFigure(report, dir, paths, paths[i]));
+  }
   if (runs.rows() > 0) files.push_back(DrawBoxFigure(runs, dir));
   return files;
 }

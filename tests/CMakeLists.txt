@@ -19,9 +19,10 @@ add_executable(tandem_unit_tests
   network/milp_test.cpp
   sim/metrics_test.cpp
   sim/reference_signal_test.cpp
-  sim/dmpc_platoon_test.cpp)
+  sim/dmpc_platoon_test.cpp
+  campaign/campaign_file_test.cpp)
 target_link_libraries(tandem_unit_tests PRIVATE
-  tandem_core tandem_scenario tandem_control tandem_network tandem_sim tandem_warnings GTest::gtest_main)
+  tandem_core tandem_scenario tandem_control tandem_network tandem_sim tandem_campaign tandem_warnings GTest::gtest_main)
 target_compile_definitions(tandem_unit_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tandem_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 

@@ -4,9 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <set>
 
 #include "campaign/engine.h"
 #include "campaign/results_db.h"
+#include "control/method.h"
 #include "core/csv_writer.h"
 #include "core/errors.h"
 #include "core/rng.h"
@@ -70,9 +72,16 @@ const Run* Find(const std::vector<Run>& runs, const std::string& variant, std::i
   return nullptr;
 }
 
+// The methods that ran, in Tandem's order of methods (control/method.h),
+// whatever order their runs finished in.
 std::vector<std::string> CampaignMethods(ResultsDb& db) {
+  std::set<std::string> ran;
+  for (const Row& row : db.Query("SELECT DISTINCT method FROM runs")) ran.insert(Text(row[0]));
   std::vector<std::string> methods;
-  for (const Row& row : db.Query("SELECT method FROM runs GROUP BY method ORDER BY MIN(rowid)")) methods.push_back(Text(row[0]));
+  for (const std::string& method : control::MethodNames()) {
+    if (ran.erase(method)) methods.push_back(method);
+  }
+  methods.insert(methods.end(), ran.begin(), ran.end());
   return methods;
 }
 

@@ -13,10 +13,13 @@ set(TANDEM_PROBES
   "tandem_scenario sim/run.h              forbidden"
   "tandem_render   sim/run_summary.h      forbidden"
   "tandem_sim      app/report.h           forbidden"
+  "tandem_sim      campaign/engine.h      forbidden"
+  "tandem_render   campaign/report.h      forbidden"
   "tandem_network  core/message.h         allowed"
   "tandem_control  core/message.h         allowed"
   "tandem_sim      network/rpnc.h         allowed"
-  "tandem_sim      control/dmpc.h         allowed")
+  "tandem_sim      control/dmpc.h         allowed"
+  "tandem_campaign sim/interrupt.h        allowed")
 
 set(index 0)
 foreach(probe IN LISTS TANDEM_PROBES)
