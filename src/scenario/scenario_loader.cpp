@@ -438,9 +438,7 @@ void CheckNetworkServesThePlatoons(MapReader& root, const Scenario& scenario) {
 }  // namespace
 
 Scenario LoadScenario(const std::filesystem::path& file, const ScenarioLoadOptions& options) {
-  std::vector<scenario_detail::TreeOverride> changes;
-  for (const ScenarioOverride& o : options.overrides) changes.push_back({o.path, o.value, o.origin});
-  MapReader root = scenario_detail::OpenYamlFile(file.string(), changes);
+  MapReader root = scenario_detail::OpenYamlFile(file.string(), options.overrides);
   Scenario scenario;
   scenario.source_file = file;
   scenario.name = root.Name("name");
@@ -488,14 +486,6 @@ Scenario LoadScenario(const std::filesystem::path& file, const ScenarioLoadOptio
   CheckNetworkServesThePlatoons(root, scenario);
   root.Finish();
   return scenario;
-}
-
-ScenarioOverride ParseSetFlag(const std::string& text) {
-  const std::size_t equals = text.find('=');
-  if (equals == std::string::npos || equals == 0) {
-    throw InputError("--set " + text + ": expected PATH=VALUE, e.g. --set control.weights.input=0.1");
-  }
-  return {text.substr(0, equals), text.substr(equals + 1), "--set " + text};
 }
 
 std::vector<std::string> VehicleIds(const Scenario& scenario) {

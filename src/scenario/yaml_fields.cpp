@@ -289,7 +289,7 @@ struct PathStep {
   std::optional<std::size_t> index;  // a list item
 };
 
-std::vector<PathStep> SplitPath(const TreeOverride& change) {
+std::vector<PathStep> SplitPath(const ScenarioOverride& change) {
   auto fail = [&](const std::string& why) -> std::vector<PathStep> {
     throw InputError(change.origin + ": the path '" + change.path + "' " + why +
                      "; expected dotted keys, list items as [i] (e.g. control.weights.input, platoons[0].lane)");
@@ -343,7 +343,7 @@ std::string StepText(const std::vector<PathStep>& steps, std::size_t count) {
   return text;
 }
 
-YAML::Node ParseValue(const TreeOverride& change) {
+YAML::Node ParseValue(const ScenarioOverride& change) {
   if (change.value.empty()) {
     throw InputError(change.origin + ": no value for '" + change.path + "'; expected PATH=VALUE");
   }
@@ -356,7 +356,7 @@ YAML::Node ParseValue(const TreeOverride& change) {
 
 // Puts the override's value in the tree, and records the field paths it
 // made (as MapReader::FieldPath spells them) with the override's origin.
-void Apply(YAML::Node root, const TreeOverride& change, OverrideOrigins& origins) {
+void Apply(YAML::Node root, const ScenarioOverride& change, OverrideOrigins& origins) {
   const std::vector<PathStep> steps = SplitPath(change);
   YAML::Node node = root;
   for (std::size_t i = 0; i < steps.size(); ++i) {
@@ -398,11 +398,11 @@ void Apply(YAML::Node root, const TreeOverride& change, OverrideOrigins& origins
 
 }  // namespace
 
-MapReader OpenYamlFile(const std::string& file, const std::vector<TreeOverride>& overrides) {
+MapReader OpenYamlFile(const std::string& file, const std::vector<ScenarioOverride>& overrides) {
   YAML::Node root = LoadYamlTree(file, "scenario");
   if (!root.IsMap()) return MapReader(root, "", file);  // throws: the top level is not a mapping
   auto origins = std::make_shared<OverrideOrigins>();
-  for (const TreeOverride& change : overrides) Apply(root, change, *origins);
+  for (const ScenarioOverride& change : overrides) Apply(root, change, *origins);
   return MapReader(root, "", file, std::move(origins));
 }
 
@@ -418,3 +418,16 @@ std::string MapReader::Name(const std::string& key, std::optional<std::string> f
 }
 
 }  // namespace tandem::scenario_detail
+
+namespace tandem {
+
+// Declared in scenario_loader.h: `--set` is parsed where overrides are applied.
+ScenarioOverride ParseSetFlag(const std::string& text) {
+  const std::size_t equals = text.find('=');
+  if (equals == std::string::npos || equals == 0) {
+    throw InputError("--set " + text + ": expected PATH=VALUE, e.g. --set control.weights.input=0.1");
+  }
+  return {text.substr(0, equals), text.substr(equals + 1), "--set " + text};
+}
+
+}  // namespace tandem

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "scenario/scenario_loader.h"
+
 // Strict, located reading of YAML mappings for the scenario and campaign
 // readers. Every failure names the file, the line, the field, the value and
 // what was expected, and throws InputError. Keys that are never read are
@@ -75,18 +77,11 @@ class MapReader {
   std::set<std::string> read_keys_;
 };
 
-// One change to a YAML tree before it is read: `path` is dotted, with list
-// items as `[i]` (platoons[0].lane) or `.i`; `value` is YAML text.
-struct TreeOverride {
-  std::string path;
-  std::string value;
-  std::string origin;  // what an error names instead of file:line
-};
-
 // Reads the top-level mapping of a YAML file; throws InputError on a syntax
-// error or a missing file. `overrides` are applied in order; a path may end
-// in a key the file lacks, and mappings on the way are made as needed.
-MapReader OpenYamlFile(const std::string& file, const std::vector<TreeOverride>& overrides = {});
+// error or a missing file. `overrides` are applied in order: a path is
+// dotted, with list items as `[i]` (platoons[0].lane) or `.i`; it may end in
+// a key the file lacks, and mappings on the way are made as needed.
+MapReader OpenYamlFile(const std::string& file, const std::vector<ScenarioOverride>& overrides = {});
 
 // The YAML tree of a file, strictly read (no duplicate keys, one document).
 YAML::Node LoadYamlTree(const std::string& file, const std::string& kind);  // kind: "scenario", "campaign"
