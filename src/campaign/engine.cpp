@@ -144,7 +144,7 @@ CampaignTally RunCampaign(const Campaign& campaign, const CampaignOptions& optio
         tally.interrupted_by = *signal;
         tally.not_run += static_cast<int>(pending.size());
         pending.clear();
-        for (const Local& run : local) run.process->Signal(SIGTERM);
+        for (Local& run : local) run.process->Signal(SIGTERM);
       }
     }
     while (static_cast<int>(local.size()) < options.jobs && !pending.empty()) {

@@ -112,10 +112,16 @@ std::optional<RunOutcome> RunProcess::Poll() {
     lost.exit_code = -1;
     return lost;
   }
-  return OutcomeOf(status);
+  RunOutcome outcome = OutcomeOf(status);
+  // A run stopped on the campaign's behalf did not fail: it has not run yet.
+  if (signalled_ && outcome.status != "ok") outcome.status = "interrupted";
+  return outcome;
 }
 
-void RunProcess::Signal(int signal) const { ::kill(pid_, signal); }
+void RunProcess::Signal(int signal) {
+  signalled_ = true;
+  ::kill(pid_, signal);
+}
 
 RunOutcome RunProcess::OutcomeOf(int wait_status) const {
   RunOutcome outcome;
@@ -124,7 +130,9 @@ RunOutcome RunProcess::OutcomeOf(int wait_status) const {
   outcome.summary_json = ReadText(run_dir_ / "summary.json");
   if (WIFSIGNALED(wait_status)) {
     outcome.exit_code = 128 + WTERMSIG(wait_status);
-    outcome.status = "crashed";
+    // Stopped by an interrupt before it could install its handlers.
+    const bool asked_to_stop = WTERMSIG(wait_status) == SIGINT || WTERMSIG(wait_status) == SIGTERM;
+    outcome.status = asked_to_stop ? "interrupted" : "crashed";
     outcome.reason = "the run process died by " + sim::SignalName(WTERMSIG(wait_status));
     return outcome;
   }
@@ -155,9 +163,13 @@ RunOutcome RunProcess::OutcomeOf(int wait_status) const {
 RunOutcome RunToEnd(const std::filesystem::path& executable, const std::vector<std::string>& arguments,
                     const std::filesystem::path& run_dir, const std::filesystem::path& log_file) {
   RunProcess process(executable, arguments, run_dir, log_file);
+  bool asked = false;
   while (true) {
     if (auto outcome = process.Poll()) return *outcome;
-    if (sim::PendingInterrupt()) process.Signal(SIGTERM);
+    if (sim::PendingInterrupt() && !asked) {
+      process.Signal(SIGTERM);
+      asked = true;
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
 }

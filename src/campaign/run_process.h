@@ -44,12 +44,15 @@ class RunProcess {
 
   // The outcome once the process has ended; nothing while it runs.
   std::optional<RunOutcome> Poll();
-  void Signal(int signal) const;
+  // Asks the run to stop (the campaign is being interrupted): whatever it
+  // then ends with, short of ok, is "interrupted" and left for --resume.
+  void Signal(int signal);
 
  private:
   RunOutcome OutcomeOf(int wait_status) const;
 
   pid_t pid_{-1};
+  bool signalled_{false};
   std::filesystem::path run_dir_;
   std::filesystem::path log_file_;
   std::chrono::steady_clock::time_point start_;
