@@ -11,8 +11,9 @@
 
 // Every call goes through MPI's profiling names (PMPI_*), which the MPI
 // standard defines alongside MPI_*: Ipopt's sequential MUMPS, linked into
-// the same executable ahead of libmpi, exports stub MPI_Init, MPI_Send ...
-// of its own, and a plain MPI_Init would bind to that stub.
+// the same executable ahead of libmpi, exports single-process MPI_Init,
+// MPI_Send ... of its own (MUMPS's libmpiseq), and a plain MPI_Init would
+// bind to those instead of OpenMPI's.
 namespace tandem::campaign {
 namespace {
 
