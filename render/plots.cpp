@@ -40,7 +40,7 @@ void PlotFigure3(const std::vector<RunData>& runs, const std::filesystem::path& 
     for (std::size_t v = 0; v < 2 && v < run.vehicles.size(); ++v) {
       const VehicleTrace& t = run.vehicles[v];
       panels[v].series.push_back({run.method, color, t.time_s, t.accel_mps2});
-      panels[2 + v].series.push_back({run.method, color, t.time_s, t.tracking_error});
+      panels[2 + v].series.push_back({run.method, color, t.time_s, t.error_m});
     }
   }
   const std::string leader = runs.empty() || runs.front().vehicles.empty() ? "leader" : runs.front().vehicles[0].id;

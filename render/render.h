@@ -1,6 +1,9 @@
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
+#include <functional>
+#include <string>
 #include <vector>
 
 // `tandem render`: plots and video from the files a run wrote, so any run,
@@ -10,11 +13,16 @@ namespace tandem::render {
 struct RenderResult {
   std::vector<std::filesystem::path> plots;
   std::vector<std::filesystem::path> videos;
+  std::vector<std::string> warnings;  // e.g. no H.264 encoder: the video fell back to MPEG-4 Part 2
 };
+
+// Told what is being drawn and how far it is (done of total), a few times per
+// figure and once per video frame; renders take a while on long runs.
+using RenderProgress = std::function<void(const std::string& what, std::size_t done, std::size_t total)>;
 
 // A run folder (steps.csv, summary.json, ...) or a compare folder
 // (comparison.json and one folder per method). Writes DIR/plots/*.png and
 // DIR/video/*.mp4. Throws InputError for missing or malformed files.
-RenderResult RenderFolder(const std::filesystem::path& dir);
+RenderResult RenderFolder(const std::filesystem::path& dir, const RenderProgress& progress = {});
 
 }  // namespace tandem::render

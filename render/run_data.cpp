@@ -69,10 +69,19 @@ void ReadSteps(const std::filesystem::path& dir, RunData& run) {
   const std::size_t c_vehicle = steps.Column("vehicle"), c_platoon = steps.Column("platoon"),
                     c_time = steps.Column("time_s"), c_speed = steps.Column("speed_mps"),
                     c_accel = steps.Column("accel_mps2"), c_gap = steps.Column("gap_m"),
-                    c_error = steps.Column("tracking_error"), c_x = steps.Column("x_m"), c_y = steps.Column("y_m"),
-                    c_angle = steps.Column("angle_deg");
-  const bool has_age = steps.HasColumn("info_age_used");
-  const std::size_t c_age = has_age ? steps.Column("info_age_used") : 0;
+                    c_x = steps.Column("x_m"), c_y = steps.Column("y_m"), c_angle = steps.Column("angle_deg");
+  // Schema 1 (before the split of tracking_error and the _steps suffixes)
+  // is still read, so that old run folders can be drawn again.
+  const bool schema1 = steps.HasColumn("tracking_error");
+  const std::size_t c_gap_error = steps.Column(schema1 ? "tracking_error" : "gap_error_m");
+  const std::size_t c_ref_error = steps.Column(schema1 ? "tracking_error" : "reference_error_m");
+  const std::string age_column = schema1 ? "info_age_used" : "info_age_used_steps";
+  const bool has_age = steps.HasColumn(age_column);
+  const std::size_t c_age = has_age ? steps.Column(age_column) : 0;
+  const bool has_length = steps.HasColumn("length_m");
+  const std::size_t c_length = has_length ? steps.Column("length_m") : 0;
+  const bool has_desired = steps.HasColumn("desired_gap_m");
+  const std::size_t c_desired = has_desired ? steps.Column("desired_gap_m") : 0;
   std::map<std::string, std::size_t> index;
   for (std::size_t r = 0; r < steps.rows(); ++r) {
     const std::string& id = steps.Text(r, c_vehicle);
@@ -83,6 +92,7 @@ void ReadSteps(const std::filesystem::path& dir, RunData& run) {
       trace.id = id;
       trace.platoon = steps.Text(r, c_platoon);
       trace.leader = steps.Text(r, c_gap).empty();
+      if (has_length) trace.length_m = steps.Number(r, c_length);
       run.vehicles.push_back(trace);
     }
     VehicleTrace& t = run.vehicles[found->second];
@@ -90,7 +100,8 @@ void ReadSteps(const std::filesystem::path& dir, RunData& run) {
     t.speed_mps.push_back(steps.Number(r, c_speed));
     t.accel_mps2.push_back(steps.Number(r, c_accel));
     t.gap_m.push_back(steps.OptionalNumber(r, c_gap).value_or(Nan()));
-    t.tracking_error.push_back(steps.Number(r, c_error));
+    t.error_m.push_back(steps.Number(r, t.leader ? c_ref_error : c_gap_error));
+    t.desired_gap_m.push_back(has_desired ? steps.OptionalNumber(r, c_desired).value_or(Nan()) : Nan());
     t.info_age.push_back(has_age ? steps.OptionalNumber(r, c_age).value_or(Nan()) : Nan());
     t.x_m.push_back(steps.Number(r, c_x));
     t.y_m.push_back(steps.Number(r, c_y));

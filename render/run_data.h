@@ -13,7 +13,10 @@ struct VehicleTrace {
   std::string id;
   std::string platoon;
   bool leader{false};
-  std::vector<double> time_s, speed_mps, accel_mps2, gap_m, tracking_error, info_age, x_m, y_m, angle_deg;
+  double length_m{5.0};
+  // error_m: a follower's gap minus its desired gap, a leader's position
+  // minus its reference position (gap_error_m / reference_error_m).
+  std::vector<double> time_s, speed_mps, accel_mps2, gap_m, desired_gap_m, error_m, info_age, x_m, y_m, angle_deg;
 };
 
 struct PacketRow {

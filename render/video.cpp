@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 
 #include "core/errors.h"
@@ -16,7 +17,6 @@ namespace {
 
 constexpr int kWidth = 1280;
 constexpr int kHeight = 720;
-constexpr double kVehicleLengthM = 5.0;
 constexpr double kVehicleWidthM = 1.9;
 constexpr double kLaneWidthM = 3.2;
 const cv::Scalar kRoad(200, 200, 200);
@@ -52,7 +52,7 @@ void DrawVehicle(cv::Mat& frame, const View& view, const VehicleTrace& t, std::s
   const cv::Point2d dir(std::sin(a), std::cos(a));
   const cv::Point2d side(dir.y, -dir.x);
   const cv::Point2d front(t.x_m[k], t.y_m[k]);
-  const cv::Point2d back = front - dir * kVehicleLengthM;
+  const cv::Point2d back = front - dir * t.length_m;
   const cv::Point2d corners[4] = {front + side * (kVehicleWidthM / 2), front - side * (kVehicleWidthM / 2),
                                   back - side * (kVehicleWidthM / 2), back + side * (kVehicleWidthM / 2)};
   std::vector<cv::Point> polygon;
@@ -225,17 +225,31 @@ cv::Mat DrawFrame(const RunData& run, View view, std::size_t k) {
 
 }  // namespace
 
-void RenderVideo(const RunData& run, const std::filesystem::path& file) {
+std::string RenderVideo(const RunData& run, const std::filesystem::path& file,
+                        const std::function<void(std::size_t, std::size_t)>& progress) {
   if (run.vehicles.empty()) throw InputError(run.dir.string() + "/steps.csv: no vehicles to draw");
   std::filesystem::create_directories(file.parent_path());
-  cv::VideoWriter writer(file.string(), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), kVideoFps, {kWidth, kHeight});
+  // H.264 ('avc1', through OpenCV's FFmpeg backend and libx264) plays in
+  // browsers; MPEG-4 Part 2 ('mp4v') is the fallback where it is missing.
+  std::string codec = "h264";
+  cv::VideoWriter writer(file.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), kVideoFps,
+                         {kWidth, kHeight});
+  if (!writer.isOpened()) {
+    codec = "mpeg4";
+    writer.open(file.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), kVideoFps,
+                {kWidth, kHeight});
+  }
   if (!writer.isOpened()) throw RuntimeFailure("OpenCV cannot write " + file.string() + " (no FFmpeg MP4 encoder?)");
   // The scale fits the longest platoon, with room around it.
   View view;
   view.scale = std::clamp((kWidth - 260.0) / (PlatoonExtent(run) + 60.0), 1.5, 12.0);
   const std::size_t frames = run.vehicles.front().x_m.size();
-  for (std::size_t k = 0; k < frames; ++k) writer.write(DrawFrame(run, view, k));
+  for (std::size_t k = 0; k < frames; ++k) {
+    writer.write(DrawFrame(run, view, k));
+    if (progress) progress(k + 1, frames);
+  }
   writer.release();
+  return codec;
 }
 
 }  // namespace tandem::render

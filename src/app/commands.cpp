@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <memory>
 
 #include "app/report.h"
 #include "core/errors.h"
@@ -11,6 +12,7 @@
 #include "sim/compare.h"
 #include "sim/interrupt.h"
 #include "sim/network_run.h"
+#include "sim/progress.h"
 #include "sim/run.h"
 #include "sim/sumo_plant.h"
 #include "sim/sumo_session.h"
@@ -40,7 +42,22 @@ Scenario LoadWithOverrides(const RunFlags& flags) {
 
 void RenderAndReport(const std::filesystem::path& dir, bool quiet) {
   sim::RestoreDefaultInterruptHandlers();  // rendering has no step to finish: Ctrl-C ends it
-  const render::RenderResult result = render::RenderFolder(dir);
+  // One line per figure, and a bar over a video's frames: a long run's video takes a minute.
+  std::string current;
+  std::unique_ptr<sim::ProgressBar> bar;
+  auto progress = [&](const std::string& what, std::size_t done, std::size_t total) {
+    if (what != current) {
+      bar.reset();
+      current = what;
+      std::cerr << "render: " << what << (total > 1 ? " (" + std::to_string(total) + " frames)" : "") << '\n';
+      if (total > 1) bar = std::make_unique<sim::ProgressBar>("render", static_cast<long>(total), true);
+    }
+    if (bar) bar->Update(static_cast<long>(done));
+  };
+  const render::RenderResult result =
+      quiet ? render::RenderFolder(dir) : render::RenderFolder(dir, render::RenderProgress(progress));
+  bar.reset();
+  for (const std::string& warning : result.warnings) std::cerr << "tandem: warning: " << warning << '\n';
   if (quiet) return;
   std::cout << "rendered " << result.plots.size() << " plots to " << (dir / "plots").string() << " and "
             << result.videos.size() << " video to " << (dir / "video").string() << "\n";

@@ -5,6 +5,7 @@ add_library(tandem_sim
   cosim_loop.cpp
   dmpc_platoon.cpp
   interrupt.cpp
+  log_tail.cpp
   libsumo_backend.cpp
   libtraci_backend.cpp
   metrics.cpp

@@ -44,6 +44,7 @@ void RunLoop(LoopParts parts, int steps, const std::string& progress_label, bool
     parts.recorder.Record(k, state_time_s, observed, commands, applied, rpnc_ms);
     parts.plant.Advance();
     progress.Update(k + 1);
+    for (const std::string& warning : parts.plant.TakeWarnings()) progress.PrintAbove(warning);
     if (const auto signal = PendingInterrupt()) {
       throw Interrupted(*signal, "interrupted by " + SignalName(*signal) + " after step " + std::to_string(k));
     }

@@ -17,7 +17,15 @@ ProgressBar::~ProgressBar() {
   if (drawn_) std::fputs("\n", stderr);
 }
 
+void ProgressBar::PrintAbove(const std::string& line) {
+  // "\r\033[K" returns to the line's start and clears it: the text takes the bar's place.
+  std::fprintf(stderr, "%s%s\n", drawn_ ? "\r\033[K" : "", line.c_str());
+  if (drawn_) Draw(done_);
+  std::fflush(stderr);
+}
+
 void ProgressBar::Update(long done) {
+  done_ = done;
   if (!enabled_) return;
   const auto now = std::chrono::steady_clock::now();
   // Short runs finish before the first draw and leave the terminal clean.

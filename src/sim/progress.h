@@ -12,11 +12,15 @@ class ProgressBar {
   ProgressBar(std::string label, long total, bool enabled);
   ~ProgressBar();
   void Update(long done);
+  // Prints one line of text above the bar (the bar is redrawn under it), or
+  // just the line on stderr when no bar is shown.
+  void PrintAbove(const std::string& line);
 
  private:
   void Draw(long done);
   std::string label_;
   long total_;
+  long done_{0};
   bool enabled_;
   bool drawn_{false};
   std::chrono::steady_clock::time_point start_;

@@ -90,6 +90,7 @@ StepRecord Recorder::RowOf(int k, double state_time_s, std::size_t i, const std:
   row.angle_deg = o.angle_deg;
   row.lane = o.lane;
   row.lane_position_m = o.lane_position_m;
+  row.length_m = m.spec->length_m;
   // The deviations of J1 (docs/method.md 2.7): a leader's from its
   // reference trajectory, a follower's from its predecessor.
   StepDeviation deviation;
@@ -102,6 +103,7 @@ StepRecord Recorder::RowOf(int k, double state_time_s, std::size_t i, const std:
     deviation.input_error_mps2 = applied - ref_input;
     deviation.gap_m = kNan;
     row.gap_m = kNan;
+    row.reference_error_m = deviation.position_error_m;
     row.reference_accel_mps2 = ref_input;
   } else {
     const auto pred = static_cast<std::size_t>(m.predecessor);
@@ -112,6 +114,7 @@ StepRecord Recorder::RowOf(int k, double state_time_s, std::size_t i, const std:
     deviation.input_error_mps2 = applied;
     deviation.gap_m = gap_m;
     row.gap_m = gap_m;
+    row.gap_error_m = deviation.position_error_m;
     row.reference_accel_mps2 = kNan;
     const auto& box = scenario_.control.relative_state_bounds;
     const double excess = std::max(std::abs(deviation.position_error_m) - box.position_m,
@@ -121,7 +124,6 @@ StepRecord Recorder::RowOf(int k, double state_time_s, std::size_t i, const std:
       summary_.max_violation = std::max(summary_.max_violation, excess);
     }
   }
-  row.tracking_error = deviation.position_error_m;
   metrics_.Add(i, deviation);
   StepDeviation at_scenario_gap = deviation;
   if (!m.is_leader()) at_scenario_gap.position_error_m = deviation.gap_m - scenario_.control.desired_gap_m;

@@ -6,6 +6,7 @@
 #include "control/method.h"
 #include "core/errors.h"
 #include "core/stats.h"
+#include "sim/step_files.h"
 
 namespace tandem::sim {
 namespace {
@@ -86,6 +87,7 @@ void WriteSummaryJson(const std::filesystem::path& path, const RunSummary& s) {
   Json stations = Json::array();
   for (const BaseStation& bs : s.base_stations) stations.push_back({{"id", bs.id}, {"x_m", bs.x_m}, {"y_m", bs.y_m}});
   Json summary = {
+      {"schema_version", kStepsSchemaVersion},
       {"scenario", s.scenario},
       {"scenario_file", s.scenario_file.filename().string()},
       {"method", s.method},

@@ -13,17 +13,19 @@ CsvWriter::Row& AddOptional(CsvWriter::Row& row, double value) {
 
 StepsCsv::StepsCsv(const std::filesystem::path& path)
     : writer_(path, {"k", "time_s", "sumo_time_s", "vehicle", "platoon", "method", "position_m", "speed_mps",
-                     "accel_mps2", "gap_m", "tracking_error", "reference_accel_mps2", "x_m", "y_m", "angle_deg",
-                     "lane", "lane_position_m", "info_age_used", "predicted_age_head", "tau_out_steps",
+                     "accel_mps2", "length_m", "gap_m", "gap_error_m", "reference_error_m", "reference_accel_mps2", "x_m",
+                     "y_m", "angle_deg", "lane", "lane_position_m", "info_age_used_steps", "predicted_age_head_steps",
+                     "tau_out_steps",
                      "promise_half_width_mps2", "stage1_status", "stage2_status", "prediction_failed",
                      "desired_gap_m"}) {}
 
 void StepsCsv::Write(const StepRecord& r) {
   CsvWriter::Row row;
   row.Add(r.k).Add(r.time_s).Add(r.sumo_time_s).Add(r.vehicle).Add(r.platoon).Add(r.method);
-  row.Add(r.position_m).Add(r.speed_mps).Add(r.accel_mps2);
+  row.Add(r.position_m).Add(r.speed_mps).Add(r.accel_mps2).Add(r.length_m);
   AddOptional(row, r.gap_m);
-  row.Add(r.tracking_error);
+  AddOptional(row, r.gap_error_m);
+  AddOptional(row, r.reference_error_m);
   AddOptional(row, r.reference_accel_mps2);
   row.Add(r.x_m).Add(r.y_m).Add(r.angle_deg).Add(r.lane).Add(r.lane_position_m);
   for (const auto& value : {r.info_age_used, r.predicted_age_head, r.tau_out_steps}) {

@@ -9,6 +9,9 @@
 
 namespace tandem::sim {
 
+// The version of steps.csv's columns; docs/outputs.md keeps the changelog.
+constexpr int kStepsSchemaVersion = 2;
+
 // One row of steps.csv: one vehicle at step k (docs/outputs.md). Fields that
 // do not apply (a leader's gap) are NaN and written as empty cells.
 struct StepRecord {
@@ -21,8 +24,10 @@ struct StepRecord {
   double position_m{};
   double speed_mps{};
   double accel_mps2{};
+  double length_m{};
   double gap_m{};
-  double tracking_error{};
+  double gap_error_m{std::numeric_limits<double>::quiet_NaN()};        // followers: gap_m - desired_gap_m
+  double reference_error_m{std::numeric_limits<double>::quiet_NaN()};  // leaders: position_m - reference position
   double reference_accel_mps2{};
   double x_m{};
   double y_m{};

@@ -40,7 +40,7 @@ SumoOptions SumoOptionsFor(const Scenario& scenario, const SumoPlantOptions& opt
   sumo.log_file = options.out_dir / "sumo.log";
   sumo.traci_port = options.traci_port;
   sumo.traci_host = options.traci_host;
-  sumo.quiet = options.quiet;
+  sumo.quiet = options.quiet || options.relay_warnings;
   sumo.seed = scenario.seed;
   return sumo;
 }
@@ -50,7 +50,12 @@ SumoPlant::SumoPlant(const Scenario& scenario, const std::vector<Member>& member
       members_(members),
       session_(SumoOptionsFor(scenario, options)),
       lags_(members.size(), ActuatorLag(scenario.vehicle.actuator_lag_s, scenario.step_length_s)) {
+  if (options.relay_warnings) log_tail_.emplace(options.out_dir / "sumo.log");
   InsertVehicles(session_, scenario, members);
+}
+
+std::vector<std::string> SumoPlant::TakeWarnings() {
+  return log_tail_ ? log_tail_->NewLines("Warning:") : std::vector<std::string>{};
 }
 
 std::vector<VehicleObservation> SumoPlant::Observe() {

@@ -9,6 +9,7 @@
 
 #include "core/vehicle_model.h"
 #include "scenario/scenario.h"
+#include "sim/log_tail.h"
 #include "sim/plant.h"
 #include "sim/platoon_members.h"
 #include "sim/sumo_session.h"
@@ -20,6 +21,9 @@ struct SumoPlantOptions {
   std::optional<int> traci_port;
   std::string traci_host{"localhost"};
   bool quiet{false};
+  // SUMO keeps its warnings off the console, and the plant hands them out
+  // from sumo.log (TakeWarnings) so that the loop prints them above its bar.
+  bool relay_warnings{false};
 };
 
 // SUMO as the plant (docs/method.md 3): it owns the SumoSession, inserts the
@@ -37,12 +41,14 @@ class SumoPlant : public Plant {
   std::vector<Contact> Contacts() const override;
   double Command(std::size_t vehicle, double speed_mps, double accel_mps2) override;
   void Advance() override;
+  std::vector<std::string> TakeWarnings() override;
 
  private:
   const Scenario& scenario_;
   const std::vector<Member>& members_;
   SumoSession session_;
   std::vector<ActuatorLag> lags_;
+  std::optional<LogTail> log_tail_;
 };
 
 SumoOptions SumoOptionsFor(const Scenario& scenario, const SumoPlantOptions& options);

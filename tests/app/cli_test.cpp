@@ -61,7 +61,7 @@ TEST(Cli, RunWritesEveryOutput) {
   const auto rows = testing::ReadCsv(out / "steps.csv");
   ASSERT_FALSE(rows.empty());
   for (const char* column : {"k", "time_s", "vehicle", "method", "position_m", "speed_mps", "accel_mps2", "gap_m",
-                             "tracking_error"}) {
+                             "length_m", "gap_error_m", "reference_error_m", "info_age_used_steps"}) {
     EXPECT_EQ(rows.front().count(column), 1u) << column;
   }
 }

@@ -40,7 +40,7 @@ TEST(Baselines, CaccOverABadCellPaysForItsNetwork) {
   const auto rows = testing::ReadCsv(options.out_dir / "cacc" / "steps.csv");
   int stale = 0;
   for (const auto& row : rows) {
-    if (!row.at("info_age_used").empty() && std::stoi(row.at("info_age_used")) > 1) ++stale;
+    if (!row.at("info_age_used_steps").empty() && std::stoi(row.at("info_age_used_steps")) > 1) ++stale;
   }
   EXPECT_GT(stale, 0) << "followers use beacons older than a step";
 }

@@ -151,7 +151,7 @@ TEST(Cosim, ALatePredictionIsRecordedAndTheRunGoesOn) {
   int outside = 0;
   for (const auto& row : rows) {
     if (row.at("prediction_failed") == "1") ++marked;
-    if (!row.at("gap_m").empty() && std::abs(std::stod(row.at("tracking_error"))) > scenario.control.relative_state_bounds.position_m + 1e-6) {
+    if (!row.at("gap_m").empty() && std::abs(std::stod(row.at("gap_error_m"))) > scenario.control.relative_state_bounds.position_m + 1e-6) {
       ++outside;
     }
   }
