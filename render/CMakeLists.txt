@@ -6,7 +6,9 @@ add_library(tandem_render
   plots.cpp
   render.cpp
   run_data.cpp
+  plot_window.cpp
   table_file.cpp
+  trace_plots.cpp
   video.cpp)
 tandem_expose_headers(tandem_render)
 target_link_libraries(tandem_render

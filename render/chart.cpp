@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <tuple>
+#include <cctype>
 #include <cstdio>
 #include <limits>
 
@@ -17,16 +18,6 @@ const cv::Scalar kGrid(225, 225, 225);
 const cv::Scalar kWhite(255, 255, 255);
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
-// A tick step of 1, 2 or 5 times a power of ten giving about `count` ticks.
-double NiceStep(double range, int count) {
-  const double raw = range / std::max(count, 1);
-  const double power = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0, 10.0}) {
-    if (raw <= m * power) return m * power;
-  }
-  return 10.0 * power;
-}
-
 std::string TickLabel(double value, double step) {
   char buffer[32];
   const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step)));
@@ -38,10 +29,13 @@ std::pair<double, double> Extent(const std::vector<Series>& series, bool x) {
   double lo = std::numeric_limits<double>::infinity();
   double hi = -lo;
   for (const Series& s : series) {
-    for (double v : x ? s.x : s.y) {
-      if (std::isfinite(v)) {
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
+    for (const auto* values : {&s.x, &s.y, &s.y_low, &s.y_high}) {
+      if (x != (values == &s.x)) continue;
+      for (double v : *values) {
+        if (std::isfinite(v)) {
+          lo = std::min(lo, v);
+          hi = std::max(hi, v);
+        }
       }
     }
   }
@@ -53,13 +47,91 @@ std::pair<double, double> Extent(const std::vector<Series>& series, bool x) {
   return {lo, hi};
 }
 
+// The text split at superscripts: (piece, raised), "m/s^2" -> ("m/s", no), ("2", yes).
+std::vector<std::pair<std::string, bool>> Pieces(const std::string& text) {
+  std::vector<std::pair<std::string, bool>> pieces;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const std::size_t caret = text.find('^', i);
+    if (caret == std::string::npos || caret + 1 >= text.size()) {
+      pieces.push_back({text.substr(i), false});
+      break;
+    }
+    if (caret > i) pieces.push_back({text.substr(i, caret - i), false});
+    std::size_t end = caret + 1;
+    if (text[end] == '-') ++end;
+    while (end < text.size() && std::isdigit(static_cast<unsigned char>(text[end])) != 0) ++end;
+    pieces.push_back({text.substr(caret + 1, end - caret - 1), true});
+    i = end;
+  }
+  return pieces;
+}
+
+constexpr double kSuperscriptScale = 0.65;
+
 }  // namespace
+
+double NiceStep(double range, int count) {
+  const double raw = range / std::max(count, 1);
+  const double power = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0}) {
+    if (raw <= m * power) return m * power;
+  }
+  return 10.0 * power;
+}
 
 cv::Mat NewCanvas(int width, int height) { return cv::Mat(height, width, CV_8UC3, kWhite); }
 
 void PutText(cv::Mat& canvas, const std::string& text, cv::Point origin, double scale, const cv::Scalar& color,
              int thickness) {
-  cv::putText(canvas, text, origin, kFont, scale, color, thickness, cv::LINE_AA);
+  int baseline = 0;
+  for (const auto& [piece, raised] : Pieces(text)) {
+    const double s = raised ? scale * kSuperscriptScale : scale;
+    const int lift = raised ? static_cast<int>(std::lround(12.0 * scale)) : 0;
+    cv::putText(canvas, piece, {origin.x, origin.y - lift}, kFont, s, color, thickness, cv::LINE_AA);
+    origin.x += cv::getTextSize(piece, kFont, s, thickness, &baseline).width;
+  }
+}
+
+cv::Size TextSize(const std::string& text, double scale, int thickness) {
+  int baseline = 0;
+  cv::Size total(0, 0);
+  for (const auto& [piece, raised] : Pieces(text)) {
+    const cv::Size size = cv::getTextSize(piece, kFont, raised ? scale * kSuperscriptScale : scale, thickness, &baseline);
+    total.width += size.width;
+    total.height = std::max(total.height, size.height);
+  }
+  return total;
+}
+
+Series Decimated(const Series& series, std::size_t buckets) {
+  const std::size_t n = std::min(series.x.size(), series.y.size());
+  if (buckets == 0 || n <= 2 * buckets) return series;
+  Series out = series;
+  out.x.clear();
+  out.y.clear();
+  out.y_low.clear();
+  out.y_high.clear();
+  out.steps = false;
+  for (std::size_t b = 0; b < buckets; ++b) {
+    const std::size_t begin = b * n / buckets;
+    const std::size_t end = (b + 1) * n / buckets;
+    double sum = 0.0, lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    std::size_t count = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+      if (!std::isfinite(series.y[i])) continue;
+      sum += series.y[i];
+      lo = std::min(lo, series.y[i]);
+      hi = std::max(hi, series.y[i]);
+      ++count;
+    }
+    out.x.push_back(0.5 * (series.x[begin] + series.x[end - 1]));
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    out.y.push_back(count > 0 ? sum / static_cast<double>(count) : nan);
+    out.y_low.push_back(count > 0 ? lo : nan);
+    out.y_high.push_back(count > 0 ? hi : nan);
+  }
+  return out;
 }
 
 void DrawHeading(cv::Mat& canvas, const std::string& text) {
@@ -141,10 +213,29 @@ void DrawGrid(cv::Mat& canvas, const Axes& a) {
   cv::rectangle(canvas, plot, kBlack, 1, cv::LINE_AA);
 }
 
+// The band of a decimated series, shaded and translucent so bands overlap legibly.
+void DrawBand(cv::Mat& inside, const Axes& a, const cv::Point2d& origin, const Series& s) {
+  if (s.y_low.size() != s.x.size() || s.y_high.size() != s.x.size()) return;
+  cv::Mat overlay = inside.clone();
+  for (std::size_t i = 0; i + 1 < s.x.size(); ++i) {
+    const double values[] = {s.y_low[i], s.y_high[i], s.y_low[i + 1], s.y_high[i + 1]};
+    if (!std::all_of(std::begin(values), std::end(values), [](double v) { return std::isfinite(v); })) continue;
+    auto at = [&](double x, double y) {
+      const cv::Point2d p = a.ToPx(x, y) - origin;
+      return cv::Point(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+    };
+    const std::vector<cv::Point> quad = {at(s.x[i], s.y_low[i]), at(s.x[i], s.y_high[i]), at(s.x[i + 1], s.y_high[i + 1]),
+                                         at(s.x[i + 1], s.y_low[i + 1])};
+    cv::fillConvexPoly(overlay, quad, s.color, cv::LINE_AA);
+  }
+  cv::addWeighted(overlay, 0.25, inside, 0.75, 0.0, inside);
+}
+
 // Series, drawn into the plot area only; a non-finite value breaks a line.
 void DrawSeries(cv::Mat& canvas, const Axes& a, const std::vector<Series>& series) {
   cv::Mat inside = canvas(a.plot);
   const cv::Point2d origin(a.plot.x, a.plot.y);
+  for (const Series& s : series) DrawBand(inside, a, origin, s);
   for (const Series& s : series) {
     std::vector<cv::Point> run;
     auto flush = [&] {
@@ -158,7 +249,14 @@ void DrawSeries(cv::Mat& canvas, const Axes& a, const std::vector<Series>& serie
       }
       const cv::Point2d p = a.ToPx(s.x[i], s.y[i]) - origin;
       const cv::Point q(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
-      if (s.markers) cv::circle(inside, q, s.rings ? 6 : 3, s.color, s.rings ? 2 : cv::FILLED, cv::LINE_AA);
+      if (s.markers && s.crosses) {
+        cv::line(inside, q + cv::Point(-8, -8), q + cv::Point(8, 8), s.color, 3, cv::LINE_AA);
+        cv::line(inside, q + cv::Point(-8, 8), q + cv::Point(8, -8), s.color, 3, cv::LINE_AA);
+      } else if (s.markers) {
+        cv::circle(inside, q, s.rings ? 6 : 3, s.color, s.rings ? 2 : cv::FILLED, cv::LINE_AA);
+      }
+      // A step function holds its value until the next sample's x.
+      if (s.steps && !run.empty()) run.push_back({q.x, run.back().y});
       run.push_back(q);
     }
     flush();
@@ -168,10 +266,10 @@ void DrawSeries(cv::Mat& canvas, const Axes& a, const std::vector<Series>& serie
 void DrawLabels(cv::Mat& canvas, const Panel& panel, const cv::Rect& plot) {
   PutText(canvas, panel.title, {plot.x, panel.area.y + 28}, 0.65, kBlack, 1);
   int baseline = 0;
-  const cv::Size x_size = cv::getTextSize(panel.x_label, kFont, 0.55, 1, &baseline);
+  const cv::Size x_size = TextSize(panel.x_label, 0.55);
   PutText(canvas, panel.x_label, {plot.x + (plot.width - x_size.width) / 2, plot.y + plot.height + 50}, 0.55, kBlack);
   // The y label, rotated: drawn on a strip, then turned.
-  const cv::Size y_size = cv::getTextSize(panel.y_label, kFont, 0.55, 1, &baseline);
+  const cv::Size y_size = TextSize(panel.y_label, 0.55);
   cv::Mat strip(y_size.height + baseline + 4, y_size.width + 4, CV_8UC3, kWhite);
   PutText(strip, panel.y_label, {2, y_size.height + 1}, 0.55, kBlack);
   cv::Mat turned;
@@ -190,9 +288,8 @@ void DrawLegend(cv::Mat& canvas, const std::vector<Series>& series, const cv::Re
     if (!s.label.empty()) labelled.push_back(&s);
   }
   if (labelled.empty()) return;
-  int baseline = 0;
   int width = 0;
-  for (const Series* s : labelled) width = std::max(width, cv::getTextSize(s->label, kFont, 0.5, 1, &baseline).width);
+  for (const Series* s : labelled) width = std::max(width, TextSize(s->label, 0.5).width);
   const int row_height = 22;
   const cv::Rect box(plot.width - width - 60, 8, width + 50, row_height * static_cast<int>(labelled.size()) + 8);
   if (box.x <= 0) return;
@@ -201,7 +298,12 @@ void DrawLegend(cv::Mat& canvas, const std::vector<Series>& series, const cv::Re
   cv::rectangle(inside, box, kGrey, 1, cv::LINE_AA);
   for (std::size_t i = 0; i < labelled.size(); ++i) {
     const int y = box.y + 4 + row_height * static_cast<int>(i) + row_height / 2;
-    cv::line(inside, {box.x + 8, y}, {box.x + 34, y}, labelled[i]->color, 3, cv::LINE_AA);
+    if (labelled[i]->markers && labelled[i]->crosses) {
+      cv::line(inside, {box.x + 15, y - 6}, {box.x + 27, y + 6}, labelled[i]->color, 3, cv::LINE_AA);
+      cv::line(inside, {box.x + 15, y + 6}, {box.x + 27, y - 6}, labelled[i]->color, 3, cv::LINE_AA);
+    } else {
+      cv::line(inside, {box.x + 8, y}, {box.x + 34, y}, labelled[i]->color, labelled[i]->thickness + 1, cv::LINE_AA);
+    }
     PutText(inside, labelled[i]->label, {box.x + 40, y + 5}, 0.5, kBlack);
   }
 }

@@ -19,7 +19,17 @@ struct Series {
   bool markers{false};    // dots instead of a line
   bool rings{false};      // with markers: open circles, larger, so dots show through
   int thickness{2};
+  bool crosses{false};  // with markers: crosses (events such as collisions)
+  bool steps{false};    // a step function: each value holds until the next x
+  // A shaded band from y_low to y_high (same x), drawn under the line: the
+  // range of a decimated series within each bucket.
+  std::vector<double> y_low{};
+  std::vector<double> y_high{};
 };
+
+// A long series reduced to `buckets` points: each bucket's mean, with its
+// minimum and maximum as the band. Short series are returned as they are.
+Series Decimated(const Series& series, std::size_t buckets);
 
 struct Panel {
   cv::Rect area;  // the whole panel on the canvas, margins included
@@ -43,7 +53,13 @@ cv::Rect PlotArea(const cv::Rect& area);
 cv::Scalar PaletteColor(std::size_t index);
 // Panel areas of a rows x columns grid below the heading.
 std::vector<cv::Rect> Grid(const cv::Mat& canvas, int rows, int columns);
+// Text in OpenCV's Hershey font, which has no superscripts: "^2" (or
+// "^-1") is drawn raised and smaller, so "m/s^2" reads as it should.
 void PutText(cv::Mat& canvas, const std::string& text, cv::Point origin, double scale, const cv::Scalar& color,
              int thickness = 1);
+// The width and height PutText takes for the text.
+cv::Size TextSize(const std::string& text, double scale, int thickness = 1);
+// A tick step of 1, 2 or 5 times a power of ten giving about `count` ticks.
+double NiceStep(double range, int count);
 
 }  // namespace tandem::render

@@ -10,6 +10,7 @@
 
 #include "core/errors.h"
 #include "render/chart.h"
+#include "render/plot_window.h"
 
 namespace tandem::render {
 namespace {
@@ -30,17 +31,23 @@ std::string Format(double value, int decimals) {
 void PlotFigure3(const std::vector<RunData>& runs, const std::filesystem::path& file) {
   cv::Mat canvas = NewCanvas();
   const std::string scenario = runs.empty() ? "" : runs.front().scenario;
-  DrawHeading(canvas, "Control input and distance to reference (" + scenario + ", cf. the paper's Fig. 3)");
+  // A long run is shown in a window, at full resolution, like its other plots.
+  const bool windowed = !runs.empty() && IsLongRun(runs.front());
+  const StepWindow window = windowed ? WindowOf(runs.front()) : StepWindow{};
+  const double t = runs.empty() ? 0.0 : runs.front().step_length_s;
+  const std::string span = windowed ? ", " + Format(window.begin * t, 0) + "-" + Format(window.end * t, 0) + " s" : "";
+  DrawHeading(canvas, "Control input and distance to reference (" + scenario + span + ", cf. the paper's Fig. 3)");
   const auto areas = Grid(canvas, 2, 2);
+  auto shown = [&](Series series) { return windowed ? InWindow(series, window, t) : series; };
   std::vector<Panel> panels(4);
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const RunData& run = runs[i];
     if (run.vehicles.empty()) continue;
     const cv::Scalar color = PaletteColor(i);
     for (std::size_t v = 0; v < 2 && v < run.vehicles.size(); ++v) {
-      const VehicleTrace& t = run.vehicles[v];
-      panels[v].series.push_back({run.method, color, t.time_s, t.accel_mps2});
-      panels[2 + v].series.push_back({run.method, color, t.time_s, t.error_m});
+      const VehicleTrace& trace = run.vehicles[v];
+      panels[v].series.push_back(shown({run.method, color, trace.time_s, trace.accel_mps2}));
+      panels[2 + v].series.push_back(shown({run.method, color, trace.time_s, trace.error_m}));
     }
   }
   const std::string leader = runs.empty() || runs.front().vehicles.empty() ? "leader" : runs.front().vehicles[0].id;
@@ -58,62 +65,6 @@ void PlotFigure3(const std::vector<RunData>& runs, const std::filesystem::path& 
   Save(canvas, file);
 }
 
-void PlotSpeedAndGap(const RunData& run, const std::filesystem::path& file) {
-  cv::Mat canvas = NewCanvas();
-  DrawHeading(canvas, "Speed and gap of every vehicle (" + run.scenario + ", " + run.method + ")");
-  const auto areas = Grid(canvas, 1, 2);
-  Panel speed{areas[0], "speed", "time [s]", "speed [m/s]", {}, std::nullopt};
-  Panel gap{areas[1], "bumper-to-bumper gap to the predecessor", "time [s]", "gap [m]", {}, std::nullopt};
-  for (std::size_t v = 0; v < run.vehicles.size(); ++v) {
-    const VehicleTrace& t = run.vehicles[v];
-    speed.series.push_back({t.id, PaletteColor(v), t.time_s, t.speed_mps});
-    if (!t.leader) gap.series.push_back({t.id, PaletteColor(v), t.time_s, t.gap_m});
-  }
-  DrawPanel(canvas, speed);
-  DrawPanel(canvas, gap);
-  Save(canvas, file);
-}
-
-bool PlotDelays(const RunData& run, const std::filesystem::path& file) {
-  if (run.packets.empty()) return false;
-  std::vector<std::string> flows;
-  for (const PacketRow& p : run.packets) {
-    if (std::find(flows.begin(), flows.end(), p.flow) == flows.end()) flows.push_back(p.flow);
-  }
-  const std::size_t shown = std::min<std::size_t>(flows.size(), 3);
-  cv::Mat canvas = NewCanvas();
-  DrawHeading(canvas, "Predicted and realised delays, and information age (" + run.scenario + ", " + run.method + ")");
-  const auto areas = Grid(canvas, 2, static_cast<int>(std::max<std::size_t>(shown, 1)));
-  for (std::size_t f = 0; f < shown; ++f) {
-    Panel panel{areas[f], "flow " + flows[f] + ": delay by sending step", "sending step", "delay [steps]", {}, std::nullopt};
-    Series predicted{"predicted", PaletteColor(0), {}, {}, true, true};
-    Series realised{"realised", PaletteColor(1), {}, {}, true};
-    for (const PacketRow& p : run.packets) {
-      if (p.flow != flows[f]) continue;
-      if (p.predicted_arrival_step) {
-        predicted.x.push_back(p.sent_step);
-        predicted.y.push_back(*p.predicted_arrival_step - p.sent_step);
-      }
-      if (p.arrival_step) {
-        realised.x.push_back(p.sent_step);
-        realised.y.push_back(*p.arrival_step - p.sent_step);
-      }
-    }
-    panel.series = {predicted, realised};
-    DrawPanel(canvas, panel);
-  }
-  // Information age of every follower, across the bottom row.
-  const cv::Rect bottom(areas[shown].x, areas[shown].y, canvas.cols, areas[shown].height);
-  Panel age{bottom, "information age used by each follower", "time [s]", "age [steps]", {}, std::nullopt};
-  for (std::size_t v = 0; v < run.vehicles.size(); ++v) {
-    const VehicleTrace& t = run.vehicles[v];
-    if (!t.leader) age.series.push_back({t.id, PaletteColor(v), t.time_s, t.info_age});
-  }
-  DrawPanel(canvas, age);
-  Save(canvas, file);
-  return true;
-}
-
 bool PlotSchedule(const RunData& run, const std::filesystem::path& file) {
   if (run.hops.empty()) return false;
   std::vector<std::string> groups;
@@ -124,17 +75,26 @@ bool PlotSchedule(const RunData& run, const std::filesystem::path& file) {
   }
   std::sort(groups.begin(), groups.end());
   cv::Mat canvas = NewCanvas();
-  DrawHeading(canvas, "Network schedule by conflict group (" + run.scenario + ", " + run.method + ")");
+  // A long run's schedule is a carpet: show a window of it, at a readable scale.
+  const bool windowed = IsLongRun(run);
+  const StepWindow window = windowed ? WindowOf(run) : StepWindow{0, std::max(run.steps, 1), ""};
+  const std::string span = windowed ? ", steps " + std::to_string(window.begin) + "-" + std::to_string(window.end) +
+                                          " " + window.why
+                                    : "";
+  DrawHeading(canvas, "Network schedule by conflict group (" + run.scenario + ", " + run.method + span + ")");
   const cv::Rect area(0, 55, canvas.cols, canvas.rows - 55);
   const cv::Rect plot(area.x + 150, area.y + 40, area.width - 180, area.height - 120);
-  const int last = std::max(run.steps, 1);
-  const double px_per_step = static_cast<double>(plot.width) / last;
+  const int first = window.begin;
+  const int shown_steps = std::max(window.end - window.begin, 1);
+  const double px_per_step = static_cast<double>(plot.width) / shown_steps;
   const double row = static_cast<double>(plot.height) / static_cast<double>(groups.size());
   cv::rectangle(canvas, plot, {0, 0, 0}, 1, cv::LINE_AA);
-  for (int s = 0; s <= last; s += std::max(1, last / 12)) {
-    const int x = plot.x + static_cast<int>(s * px_per_step);
+  const int tick = std::max(1, static_cast<int>(NiceStep(shown_steps, 12)));
+  for (int s = (first + tick - 1) / tick * tick; s <= window.end; s += tick) {
+    const int x = plot.x + static_cast<int>((s - first) * px_per_step);
     cv::line(canvas, {x, plot.y}, {x, plot.y + plot.height}, {225, 225, 225}, 1);
-    PutText(canvas, std::to_string(s), {x - 8, plot.y + plot.height + 22}, 0.5, {110, 110, 110});
+    const cv::Size size = TextSize(std::to_string(s), 0.5);
+    PutText(canvas, std::to_string(s), {x - size.width / 2, plot.y + plot.height + 22}, 0.5, {110, 110, 110});
   }
   PutText(canvas, "step", {plot.x + plot.width / 2 - 20, plot.y + plot.height + 50}, 0.55, {0, 0, 0});
   for (std::size_t g = 0; g < groups.size(); ++g) {
@@ -144,21 +104,22 @@ bool PlotSchedule(const RunData& run, const std::filesystem::path& file) {
   }
   cv::Mat inside = canvas(plot);
   for (const HopRow& h : run.hops) {
+    if (h.start_step + h.reserved_steps < first || h.start_step > window.end) continue;
     const cv::Scalar color = PaletteColor(static_cast<std::size_t>(h.packet_id));
     for (const auto& g : h.groups) {
       const auto gi = static_cast<double>(std::find(groups.begin(), groups.end(), g) - groups.begin());
       const int y0 = static_cast<int>(gi * row + row * 0.15);
       const int y1 = static_cast<int>((gi + 1) * row - row * 0.15);
-      const int x0 = static_cast<int>(h.start_step * px_per_step);
-      const int x_used = static_cast<int>((h.start_step + h.attempts) * px_per_step);
-      const int x_reserved = static_cast<int>((h.start_step + h.reserved_steps) * px_per_step);
+      const int x0 = static_cast<int>((h.start_step - first) * px_per_step);
+      const int x_used = static_cast<int>((h.start_step - first + h.attempts) * px_per_step);
+      const int x_reserved = static_cast<int>((h.start_step - first + h.reserved_steps) * px_per_step);
       // Reserved but freed after an early success: outlined only.
       cv::rectangle(inside, {x0, y0}, {std::max(x_reserved - 1, x0 + 1), y1}, color, 1, cv::LINE_AA);
       cv::rectangle(inside, {x0, y0}, {std::max(x_used - 1, x0 + 1), y1}, color, cv::FILLED, cv::LINE_AA);
       // Each failed attempt: a black cross on its step.
       const int failed = h.success_step ? h.attempts - 1 : h.attempts;
       for (int a = 0; a < failed; ++a) {
-        const int xa = static_cast<int>((h.start_step + a + 0.5) * px_per_step);
+        const int xa = static_cast<int>((h.start_step - first + a + 0.5) * px_per_step);
         const int ym = (y0 + y1) / 2;
         const int d = std::max(2, std::min(6, static_cast<int>(px_per_step / 3)));
         cv::line(inside, {xa - d, ym - d}, {xa + d, ym + d}, {0, 0, 0}, 1, cv::LINE_AA);
@@ -219,8 +180,9 @@ void PlotTable(const std::vector<RunData>& runs, const std::map<std::string, std
   }
   const int bottom = top + 18 + row_height * static_cast<int>(rows.size()) + 10;
   cv::line(canvas, {left, bottom}, {left + width, bottom}, {0, 0, 0}, 2, cv::LINE_AA);
-  PutText(canvas, "Sum over the run of the weighted quadratic deviations of J1 (docs/method.md 2.7); grey: the paper's Table 1.",
-          {left, bottom + 40}, 0.6, {60, 60, 60});
+  const std::string caption = "Sum over the run of the weighted quadratic deviations of J1 (docs/method.md 2.7)";
+  PutText(canvas, caption + (paper.empty() ? "." : "; grey: the paper's Table 1."), {left, bottom + 40}, 0.6,
+          {60, 60, 60});
   Save(canvas, file);
 }
 

@@ -58,6 +58,12 @@ struct RunData {
   };
   std::vector<Cost> costs;
   double total_cost{};
+  struct Collision {
+    int step{};
+    std::string collider;
+    std::string victim;
+  };
+  std::vector<Collision> collisions;  // summary.json's collision_events
 };
 
 // Reads steps.csv and summary.json, and packets.csv and hops.csv where the
