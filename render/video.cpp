@@ -68,20 +68,20 @@ void DrawVehicle(cv::Mat& frame, const View& view, const VehicleTrace& t, std::s
 
 void DrawHud(cv::Mat& frame, const RunData& run, std::size_t k) {
   const int rows = static_cast<int>(run.vehicles.size());
-  cv::rectangle(frame, {10, 10}, {330, 84 + 22 * rows}, {255, 255, 255}, cv::FILLED);
-  cv::rectangle(frame, {10, 10}, {330, 84 + 22 * rows}, {120, 120, 120}, 1);
+  cv::rectangle(frame, {10, 10}, {400, 84 + 22 * rows}, {255, 255, 255}, cv::FILLED);
+  cv::rectangle(frame, {10, 10}, {400, 84 + 22 * rows}, {120, 120, 120}, 1);
   PutText(frame, run.scenario + " / " + run.method, {20, 32}, 0.55, kInk, 1);
   const double t = k < run.vehicles.front().time_s.size() ? run.vehicles.front().time_s[k] : 0.0;
   PutText(frame, Format("t = %6.1f s", t) + "   k = " + std::to_string(k) + " / " + std::to_string(run.steps), {20, 54},
           0.5, kInk, 1);
-  PutText(frame, "vehicle  speed    gap    age", {20, 76}, 0.45, {90, 90, 90}, 1);
+  PutText(frame, "vehicle  speed [m/s]   gap [m]   age [steps]", {20, 76}, 0.45, {90, 90, 90}, 1);
   for (int v = 0; v < rows; ++v) {
     const VehicleTrace& tr = run.vehicles[static_cast<std::size_t>(v)];
     std::string line = tr.id;
     line.resize(8, ' ');
-    line += Format("%5.1f", tr.speed_mps[k]);
-    line += std::isnan(tr.gap_m[k]) ? "      -" : Format("%7.1f", tr.gap_m[k]);
-    line += std::isnan(tr.info_age[k]) ? "      -" : Format("%7.0f", tr.info_age[k]);
+    line += Format("%8.1f", tr.speed_mps[k]);
+    line += std::isnan(tr.gap_m[k]) ? "           -" : Format("%12.1f", tr.gap_m[k]);
+    line += std::isnan(tr.info_age[k]) ? "         -" : Format("%10.0f", tr.info_age[k]);
     PutText(frame, line, {20, 98 + 22 * v}, 0.45, PaletteColor(static_cast<std::size_t>(v)), 1);
   }
 }
