@@ -1,6 +1,7 @@
 add_library(tandem_scenario
   scenario_loader.cpp
   sumo_net.cpp
+  sumo_section.cpp
   yaml_fields.cpp)
 tandem_expose_headers(tandem_scenario)
 target_link_libraries(tandem_scenario

@@ -11,15 +11,31 @@
 // by LoadScenario, which checks it, so the rest of Tandem can trust it.
 namespace tandem {
 
+// SUMO's own outputs that a scenario can switch on; Tandem always writes
+// fcd.xml and sumo.log.
+struct SumoOutputs {
+  bool tripinfo{false};  // tripinfo.xml (with emissions when `emission` is on too)
+  bool emission{false};  // emission.xml, SUMO's HBEFA emission model per vehicle and step
+};
+
 struct SumoSetup {
   std::filesystem::path network_file;    // absolute, resolved against the scenario's folder
-  std::vector<std::string> route_edges;  // the edges every platoon drives, in order
+  std::vector<std::string> route_edges;  // the edges a platoon drives, in order, unless it has its own route
   bool loop{false};                      // route_edges form a cycle, driven for as long as the run lasts
+  // SUMO additional files (vehicle types, detectors, ...) and route files
+  // (background traffic), absolute, loaded by SUMO as they are.
+  std::vector<std::filesystem::path> additional_files;
+  std::vector<std::filesystem::path> route_files;
+  // Options passed to SUMO as they are, after Tandem's own; the options
+  // Tandem controls are refused by the loader (docs/scenario.md).
+  std::vector<std::string> extra_args;
+  SumoOutputs outputs;
 };
 
 struct VehicleSpec {
   std::string id;
   double length_m{5.0};
+  std::string vtype;  // a SUMO vehicle type (from an additional file) it is a copy of; empty: SUMO's default
   double initial_position_m{0.0};  // front bumper, along the route from its start
   double initial_speed_mps{0.0};
 };
@@ -27,6 +43,7 @@ struct VehicleSpec {
 struct Platoon {
   std::string id;
   int lane{0};
+  std::vector<std::string> route_edges;  // its own route; empty: the scenario's sumo.route
   std::vector<VehicleSpec> vehicles;  // platoon order: the leader first
 };
 
@@ -177,6 +194,10 @@ struct Scenario {
   NetworkConfig network;
 
   double duration_s() const { return steps * step_length_s; }
+  // The edges a platoon drives: its own route, or the scenario's.
+  const std::vector<std::string>& RouteOf(const Platoon& platoon) const {
+    return platoon.route_edges.empty() ? sumo.route_edges : platoon.route_edges;
+  }
 };
 
 }  // namespace tandem

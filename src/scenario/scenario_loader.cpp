@@ -2,18 +2,22 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <optional>
 #include <limits>
 #include <set>
 
 #include "core/errors.h"
 #include "core/number_format.h"
 #include "scenario/sumo_net.h"
+#include "scenario/sumo_section.h"
 #include "scenario/yaml_fields.h"
 
 namespace tandem {
 namespace {
 
 using scenario_detail::MapReader;
+using scenario_detail::RouteFacts;
 
 constexpr double kDefaultLeaderPositionM = 100.0;
 constexpr double kDefaultCruiseSpeedMps = 25.0;
@@ -21,78 +25,20 @@ constexpr double kDefaultCruiseSpeedMps = 25.0;
 // (measured with speed mode 0 and equal speeds); twice that is required.
 constexpr double kMinInsertionGapM = 0.5;
 
-SumoSetup ReadSumo(MapReader reader, const std::filesystem::path& scenario_dir) {
-  SumoSetup sumo;
-  const std::string network = reader.Text("network");
-  std::error_code error;
-  sumo.network_file = std::filesystem::weakly_canonical(scenario_dir / network, error);
-  if (error) sumo.network_file = scenario_dir / network;
-  const bool is_file = std::filesystem::is_regular_file(sumo.network_file, error) && !error;
-  reader.Check(is_file, "network",
-               "an existing SUMO network file (looked for " + sumo.network_file.string() +
-                   (error ? ": " + error.message() : std::string()) + ")");
-  sumo.route_edges = reader.TextList("route");
-  sumo.loop = reader.Boolean("loop", false);
-  reader.Finish();
-  return sumo;
-}
-
-// The route against the network: every edge exists, each leads to the
-// next (SUMO would repair a gap silently), and a loop closes on itself.
-void CheckRoute(MapReader& sumo_reader, const SumoSetup& sumo, const SumoNet& net) {
-  const auto& route = sumo.route_edges;
-  for (std::size_t i = 0; i < route.size(); ++i) {
-    sumo_reader.Check(net.edges.count(route[i]) == 1, "route",
-                      "edges of the network ('" + route[i] + "' is not an edge of " + sumo.network_file.filename().string() + ")");
-    if (i > 0) {
-      sumo_reader.Check(net.Connects(route[i - 1], route[i]), "route",
-                        "edges that each lead to the next ('" + route[i - 1] + "' has no connection to '" + route[i] + "')");
-    }
-  }
-  if (sumo.loop) {
-    sumo_reader.Check(net.Connects(route.back(), route.front()), "loop",
-                      "false, or a route whose last edge '" + route.back() + "' leads back to its first '" +
-                          route.front() + "'");
-  }
-}
-
 // Vehicles start at the desired gap behind each other, at cruise speed, unless
 // the file gives their positions or speeds.
-// What a platoon's vehicles must fit: the route as the network has it.
-// Without the network check every limit is open.
-struct RouteFacts {
-  std::string first_edge;
-  double first_edge_length_m{std::numeric_limits<double>::infinity()};
-  double length_m{std::numeric_limits<double>::infinity()};  // the whole route, one pass
-  double top_speed_limit_mps{0.0};                            // the highest limit along the route
-  int lanes{std::numeric_limits<int>::max()};                 // lanes that every edge of the route has
-  std::vector<double> first_lane_speed_limits_mps;            // by lane index, on the first edge
-  double SpeedLimit(int lane) const {
-    return lane < static_cast<int>(first_lane_speed_limits_mps.size())
-               ? first_lane_speed_limits_mps[static_cast<std::size_t>(lane)]
-               : std::numeric_limits<double>::infinity();
-  }
-};
+// The facts of the route a platoon drives, once its route is known.
+using RouteFactsOf = std::function<RouteFacts(MapReader&, const std::vector<std::string>&)>;
 
-RouteFacts FactsOf(const SumoSetup& sumo, const SumoNet& net) {
-  RouteFacts facts;
-  facts.first_edge = sumo.route_edges.front();
-  const SumoEdge& first = net.edges.at(facts.first_edge);
-  facts.first_edge_length_m = first.length_m();
-  facts.length_m = 0.0;
-  for (const std::string& id : sumo.route_edges) {
-    const SumoEdge& edge = net.edges.at(id);
-    facts.lanes = std::min(facts.lanes, static_cast<int>(edge.lanes.size()));
-    facts.length_m += edge.length_m();
-    facts.top_speed_limit_mps = std::max(facts.top_speed_limit_mps, edge.speed_limit_mps());
-  }
-  for (const SumoLane& lane : first.lanes) facts.first_lane_speed_limits_mps.push_back(lane.speed_limit_mps);
-  return facts;
-}
-
-Platoon ReadPlatoon(MapReader reader, double desired_gap_m, std::set<std::string>& seen_ids, const RouteFacts& route) {
+Platoon ReadPlatoon(MapReader reader, double desired_gap_m, std::set<std::string>& seen_ids, const SumoSetup& sumo,
+                    const RouteFactsOf& facts_of) {
   Platoon platoon;
   platoon.id = reader.Name("id");
+  if (reader.Has("route")) {
+    platoon.route_edges = reader.TextList("route");
+    reader.Check(!sumo.loop, "route", "no route of its own in a scenario with sumo.loop (every platoon drives the loop)");
+  }
+  const RouteFacts route = facts_of(reader, platoon.route_edges.empty() ? sumo.route_edges : platoon.route_edges);
   platoon.lane = reader.Integer("lane", 0);
   reader.Check(platoon.lane >= 0 && platoon.lane < route.lanes, "lane",
                "a lane index from 0 to " + std::to_string(route.lanes - 1) + " (every edge of the route has " +
@@ -108,6 +54,7 @@ Platoon ReadPlatoon(MapReader reader, double desired_gap_m, std::set<std::string
     vehicle_reader.Check(seen_ids.insert(vehicle.id).second, "id", "a vehicle id not used before");
     vehicle.length_m = vehicle_reader.Number("length_m", 5.0);
     vehicle_reader.Check(vehicle.length_m > 0.0, "length_m", "a length > 0");
+    vehicle.vtype = vehicle_reader.Text("vtype", "");
     double default_position_m = leader_position_m;
     if (!platoon.vehicles.empty()) {
       const VehicleSpec& ahead = platoon.vehicles.back();
@@ -383,12 +330,14 @@ NetworkConfig ReadNetwork(std::optional<MapReader> maybe_reader, const Scenario&
 
 // Platoons that share a lane must not overlap, and the route must be long
 // enough for the run at the route's top speed limit (a loop always is).
-void CheckPlatoonsFit(MapReader& root, const Scenario& scenario, const RouteFacts& route) {
+// Platoons on the same lane of the same first edge must not overlap, and
+// each one's run must fit on its route.
+void CheckPlatoonsFit(MapReader& root, const Scenario& scenario, const std::vector<RouteFacts>& routes) {
   for (std::size_t a = 0; a < scenario.platoons.size(); ++a) {
     for (std::size_t b = a + 1; b < scenario.platoons.size(); ++b) {
       const Platoon& p = scenario.platoons[a];
       const Platoon& q = scenario.platoons[b];
-      if (p.lane != q.lane) continue;
+      if (p.lane != q.lane || scenario.RouteOf(p).front() != scenario.RouteOf(q).front()) continue;
       for (const VehicleSpec& u : p.vehicles) {
         for (const VehicleSpec& v : q.vehicles) {
           const bool apart = u.initial_position_m < v.initial_position_m - v.length_m ||
@@ -400,14 +349,18 @@ void CheckPlatoonsFit(MapReader& root, const Scenario& scenario, const RouteFact
       }
     }
   }
-  if (scenario.sumo.loop || !std::isfinite(route.length_m)) return;
-  double front_m = 0.0;
-  for (const Platoon& p : scenario.platoons) front_m = std::max(front_m, p.vehicles.front().initial_position_m);
-  const double needed_m = front_m + route.top_speed_limit_mps * scenario.steps * scenario.step_length_s;
-  root.Check(needed_m <= route.length_m, "steps",
-             "a run that fits on the route: at its top speed limit (" + FormatDouble(route.top_speed_limit_mps) +
-                 " m/s) the leader would need " + FormatDouble(needed_m) + " m, and the route is " +
-                 FormatDouble(route.length_m) + " m long (fewer steps, a longer route, or sumo.loop on a ring)");
+  if (scenario.sumo.loop) return;
+  for (std::size_t i = 0; i < scenario.platoons.size() && i < routes.size(); ++i) {
+    const RouteFacts& route = routes[i];
+    if (!std::isfinite(route.length_m)) continue;
+    const Platoon& p = scenario.platoons[i];
+    const double needed_m =
+        p.vehicles.front().initial_position_m + route.top_speed_limit_mps * scenario.steps * scenario.step_length_s;
+    root.Check(needed_m <= route.length_m, "steps",
+               "a run that fits on the route: at its top speed limit (" + FormatDouble(route.top_speed_limit_mps) +
+                   " m/s) the leader of '" + p.id + "' would need " + FormatDouble(needed_m) + " m, and its route is " +
+                   FormatDouble(route.length_m) + " m long (fewer steps, a longer route, or sumo.loop on a ring)");
+  }
 }
 
 // Every follower hears its predecessor through a flow, and a scheduled flow
@@ -458,21 +411,31 @@ Scenario LoadScenario(const std::filesystem::path& file, const ScenarioLoadOptio
   const std::filesystem::path scenario_dir = std::filesystem::absolute(file).parent_path();
   auto sumo = root.Child("sumo");
   if (!sumo) root.Fail("sumo", "a mapping with 'network' and 'route'");
-  scenario.sumo = ReadSumo(*sumo, scenario_dir);
-  RouteFacts route;
+  scenario.sumo = scenario_detail::ReadSumo(*sumo, scenario_dir);
+  std::optional<SumoNet> net;
   if (options.check_sumo_network) {
-    const SumoNet net = ReadSumoNet(scenario.sumo.network_file);
-    CheckRoute(*sumo, scenario.sumo, net);
-    route = FactsOf(scenario.sumo, net);
+    net = ReadSumoNet(scenario.sumo.network_file);
+    scenario_detail::CheckRoute(*sumo, "route", scenario.sumo.route_edges, *net, scenario.sumo.network_file);
+    const auto& route = scenario.sumo.route_edges;
+    sumo->Check(!scenario.sumo.loop || net->Connects(route.back(), route.front()), "loop",
+                "false, or a route whose last edge '" + route.back() + "' leads back to its first '" + route.front() +
+                    "'");
   }
+  std::vector<RouteFacts> routes;
+  auto facts_of = [&](MapReader& reader, const std::vector<std::string>& edges) {
+    if (!net) return routes.emplace_back();
+    scenario_detail::CheckRoute(reader, "route", edges, *net, scenario.sumo.network_file);
+    return routes.emplace_back(scenario_detail::FactsOf(edges, *net));
+  };
 
   // Control first: platoon defaults use its desired gap.
   scenario.control = ReadControl(root.Child("control"));
   std::set<std::string> vehicle_ids;
   for (MapReader platoon_reader : root.ChildList("platoons", true)) {
-    scenario.platoons.push_back(ReadPlatoon(platoon_reader, scenario.control.desired_gap_m, vehicle_ids, route));
+    scenario.platoons.push_back(
+        ReadPlatoon(platoon_reader, scenario.control.desired_gap_m, vehicle_ids, scenario.sumo, facts_of));
   }
-  CheckPlatoonsFit(root, scenario, route);
+  CheckPlatoonsFit(root, scenario, routes);
   std::set<std::string> leaders;
   for (MapReader reference_reader : root.ChildList("references", false)) {
     scenario.references.push_back(ReadReference(reference_reader, scenario, vehicle_ids));

@@ -22,6 +22,7 @@ add_library(tandem_sim
   run_folder.cpp
   run_summary.cpp
   step_files.cpp
+  sumo_config.cpp
   sumo_plant.cpp
   sumo_session.cpp)
 tandem_expose_headers(tandem_sim)

@@ -1,22 +1,23 @@
 #include "sim/sumo_plant.h"
 
+#include <set>
+
 #include "core/errors.h"
 #include "core/number_format.h"
+#include "sim/sumo_config.h"
 
 namespace tandem::sim {
 namespace {
 
-constexpr const char* kRouteId = "tandem_route";
-
 void InsertVehicles(SumoSession& session, const Scenario& scenario, const std::vector<Member>& members) {
-  // A loop starts two laps long; ExtendLoopRoute keeps it so.
-  std::vector<std::string> route = scenario.sumo.route_edges;
-  if (scenario.sumo.loop) route.insert(route.end(), scenario.sumo.route_edges.begin(), scenario.sumo.route_edges.end());
-  session.AddRoute(kRouteId, route);
+  std::set<std::string> added;
   for (const Member& m : members) {
-    const std::string type_id = "tandem_" + m.spec->id;
-    session.AddVehicleType({type_id, m.spec->length_m});
-    session.AddVehicle({m.spec->id, kRouteId, type_id, m.platoon->lane, m.spec->initial_position_m,
+    const std::string route_id = SumoRouteId(*m.platoon);
+    if (added.insert(route_id).second) session.AddRoute(route_id, SumoRouteEdges(scenario, *m.platoon));
+    const std::string type_id = SumoTypeId(*m.spec);
+    session.AddVehicleType(
+        {type_id, m.spec->length_m, m.spec->vtype.empty() ? std::string("DEFAULT_VEHTYPE") : m.spec->vtype});
+    session.AddVehicle({m.spec->id, route_id, type_id, m.platoon->lane, m.spec->initial_position_m,
                         m.spec->initial_speed_mps});
   }
   session.Step();  // SUMO inserts the vehicles during this step
@@ -24,13 +25,26 @@ void InsertVehicles(SumoSession& session, const Scenario& scenario, const std::v
     if (!session.HasVehicle(m.spec->id)) {
       throw InputError("SUMO did not insert vehicle '" + m.spec->id + "' at " +
                        FormatDouble(m.spec->initial_position_m) + " m on lane " +
-                       std::to_string(m.platoon->lane) + " of edge '" + scenario.sumo.route_edges.front() +
+                       std::to_string(m.platoon->lane) + " of edge '" + scenario.RouteOf(*m.platoon).front() +
                        "'; check that the position fits on the first edge and the lane exists (see sumo.log)");
     }
   }
 }
 
 }  // namespace
+
+std::string SumoRouteId(const Platoon& platoon) {
+  return platoon.route_edges.empty() ? "tandem_route" : "tandem_route_" + platoon.id;
+}
+
+std::string SumoTypeId(const VehicleSpec& vehicle) { return "tandem_" + vehicle.id; }
+
+std::vector<std::string> SumoRouteEdges(const Scenario& scenario, const Platoon& platoon) {
+  // A loop starts two laps long; ExtendLoopRoute keeps it so.
+  std::vector<std::string> route = scenario.RouteOf(platoon);
+  if (scenario.sumo.loop) route.insert(route.end(), scenario.sumo.route_edges.begin(), scenario.sumo.route_edges.end());
+  return route;
+}
 
 SumoOptions SumoOptionsFor(const Scenario& scenario, const SumoPlantOptions& options) {
   SumoOptions sumo;
@@ -42,6 +56,11 @@ SumoOptions SumoOptionsFor(const Scenario& scenario, const SumoPlantOptions& opt
   sumo.traci_host = options.traci_host;
   sumo.quiet = options.quiet || options.relay_warnings;
   sumo.seed = scenario.seed;
+  sumo.additional_files = scenario.sumo.additional_files;
+  sumo.route_files = scenario.sumo.route_files;
+  if (scenario.sumo.outputs.tripinfo) sumo.tripinfo_output = options.out_dir / "tripinfo.xml";
+  if (scenario.sumo.outputs.emission) sumo.emission_output = options.out_dir / "emission.xml";
+  sumo.extra_args = scenario.sumo.extra_args;
   return sumo;
 }
 
@@ -51,6 +70,7 @@ SumoPlant::SumoPlant(const Scenario& scenario, const std::vector<Member>& member
       session_(SumoOptionsFor(scenario, options)),
       lags_(members.size(), ActuatorLag(scenario.vehicle.actuator_lag_s, scenario.step_length_s)) {
   if (options.relay_warnings) log_tail_.emplace(options.out_dir / "sumo.log");
+  WriteSumoConfig(options.out_dir, scenario, members, SumoOptionsFor(scenario, options));
   InsertVehicles(session_, scenario, members);
 }
 

@@ -53,4 +53,9 @@ class SumoPlant : public Plant {
 
 SumoOptions SumoOptionsFor(const Scenario& scenario, const SumoPlantOptions& options);
 
+// The names and routes the plant gives SUMO, shared with the run's .sumocfg.
+std::string SumoRouteId(const Platoon& platoon);
+std::string SumoTypeId(const VehicleSpec& vehicle);
+std::vector<std::string> SumoRouteEdges(const Scenario& scenario, const Platoon& platoon);
+
 }  // namespace tandem::sim

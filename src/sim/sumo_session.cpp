@@ -47,13 +47,21 @@ std::vector<std::string> SumoArguments(const SumoOptions& options) {
       "--xml-validation", "never",
       "--xml-validation.net", "never",
   };
-  if (!options.additional_files.empty()) {
+  auto add_files = [&](const char* option, const std::vector<std::filesystem::path>& list) {
+    if (list.empty()) return;
     std::string files;
-    for (const auto& file : options.additional_files) {
+    for (const auto& file : list) {
       if (!files.empty()) files.push_back(',');
       files.append(file.string());
     }
-    args.insert(args.end(), {"--additional-files", files});
+    args.insert(args.end(), {option, files});
+  };
+  add_files("--additional-files", options.additional_files);
+  add_files("--route-files", options.route_files);
+  if (options.tripinfo_output) args.insert(args.end(), {"--tripinfo-output", options.tripinfo_output->string()});
+  if (options.emission_output) {
+    args.insert(args.end(), {"--emission-output", options.emission_output->string(),
+                             "--device.emissions.probability", "1"});
   }
   if (options.fcd_output) {
     args.insert(args.end(), {"--fcd-output", options.fcd_output->string(), "--fcd-output.acceleration", "true",
@@ -66,6 +74,7 @@ std::vector<std::string> SumoArguments(const SumoOptions& options) {
   // SUMO prints warnings (collisions among them) on the console as well as
   // in its log; a quiet run counts them in summary.json instead.
   args.insert(args.end(), {"--no-warnings", options.quiet ? "true" : "false"});
+  args.insert(args.end(), options.extra_args.begin(), options.extra_args.end());
   return args;
 }
 

@@ -19,6 +19,10 @@ struct SumoOptions {
   bool quiet{false};                                // no SUMO warnings on the console (collisions are counted anyway)
   std::string traci_host{"localhost"};
   std::vector<std::filesystem::path> additional_files;  // SUMO's --additional-files (vehicle types, ...)
+  std::vector<std::filesystem::path> route_files;       // SUMO's --route-files (background traffic)
+  std::optional<std::filesystem::path> tripinfo_output;
+  std::optional<std::filesystem::path> emission_output;  // also equips every vehicle with an emissions device
+  std::vector<std::string> extra_args;                   // passed as they are, last
   std::uint64_t seed{0};  // SUMO's own RNG (Tandem's runs draw nothing from it: no driver imperfection)
 };
 

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "scenario/scenario.h"
+#include "scenario/sumo_net.h"
+#include "scenario/yaml_fields.h"
+
+// The scenario's `sumo` section and the checks of routes against the
+// network. Internal to the scenario loader.
+namespace tandem::scenario_detail {
+
+SumoSetup ReadSumo(MapReader reader, const std::filesystem::path& scenario_dir);
+
+// The SUMO options that Tandem sets itself (sumo.extra_args may not), with the reason.
+struct ControlledOption {
+  const char* name;
+  const char* reason;
+};
+const std::vector<ControlledOption>& ControlledSumoOptions();
+
+// A route against the network: every edge exists and each leads to the
+// next (SUMO would repair a gap silently); `field` names it in errors.
+void CheckRoute(MapReader& reader, const std::string& field, const std::vector<std::string>& route,
+                const SumoNet& net, const std::filesystem::path& network_file);
+
+// What a platoon's vehicles must fit: its route as the network has it.
+// Without the network check every limit is open.
+struct RouteFacts {
+  std::string first_edge;
+  double first_edge_length_m{std::numeric_limits<double>::infinity()};
+  double length_m{std::numeric_limits<double>::infinity()};  // the whole route, one pass
+  double top_speed_limit_mps{0.0};                            // the highest limit along the route
+  int lanes{std::numeric_limits<int>::max()};                 // lanes that every edge of the route has
+  std::vector<double> first_lane_speed_limits_mps;            // by lane index, on the first edge
+  double SpeedLimit(int lane) const {
+    return lane < static_cast<int>(first_lane_speed_limits_mps.size())
+               ? first_lane_speed_limits_mps[static_cast<std::size_t>(lane)]
+               : std::numeric_limits<double>::infinity();
+  }
+};
+
+RouteFacts FactsOf(const std::vector<std::string>& route, const SumoNet& net);
+
+}  // namespace tandem::scenario_detail
