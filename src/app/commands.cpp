@@ -77,6 +77,9 @@ sim::RunOptions RunOptionsOf(const RunFlags& flags, const Scenario& scenario) {
   options.traci_host = flags.traci_host;
   options.show_progress = !flags.quiet;
   options.force = flags.force;
+  options.gui = flags.gui;
+  if (!flags.gui_screenshot.empty()) options.gui_screenshot = std::filesystem::absolute(flags.gui_screenshot);
+  options.command_line = flags.command_line;
   return options;
 }
 
@@ -97,6 +100,7 @@ int Isolated(const std::function<int()>& body, const std::function<void(int)>& a
 }  // namespace
 
 int RunCommand(const RunFlags& flags) {
+  if (flags.gui && flags.plant == "model") throw InputError("--gui shows SUMO, and --plant model has no SUMO");
   const Scenario scenario = LoadWithOverrides(flags);
   const sim::RunOptions options = RunOptionsOf(flags, scenario);
   return Isolated(
@@ -151,6 +155,7 @@ int CompareCommand(const CompareFlags& flags) {
   options.show_progress = !flags.run.quiet;
   options.traci_port = flags.run.traci_port;
   options.force = flags.run.force;
+  options.command_line = flags.run.command_line;
   if (!flags.methods.empty()) {
     options.methods.clear();
     for (const std::string& name : flags.methods) options.methods.push_back(*control::ParseMethod(name));

@@ -31,6 +31,9 @@ struct RunFlags {
   std::string plant{"sumo"};
   std::string qp_backend{"clp"};
   std::vector<std::string> set;  // --set PATH=VALUE, in order
+  bool gui{false};               // run: sumo-gui over TraCI
+  std::string gui_screenshot;    // run --gui: a PNG of the view half-way
+  std::vector<std::string> command_line;  // argv, for provenance.json
 };
 
 struct CompareFlags {

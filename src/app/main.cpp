@@ -10,6 +10,7 @@
 #include "control/method.h"
 #include "control/qp/qp_solver.h"
 #include "core/errors.h"
+#include "core/version.h"
 
 namespace {
 
@@ -95,6 +96,9 @@ void AddRunCommand(CLI::App& app, Commands& c) {
                   "(its options: tandem sumo-args)")
       ->check(CLI::Range(1, 65535));
   run->add_option("--traci-host", c.run.traci_host, "Host of the TraCI server")->capture_default_str();
+  run->add_flag("--gui", c.run.gui, "Start sumo-gui (with --start) and run in it over TraCI")->excludes("--traci");
+  run->add_option("--screenshot", c.run.gui_screenshot, "With --gui: save sumo-gui's view half-way through, as a PNG")
+      ->needs("--gui");
   run->add_flag("--no-render", c.run.no_render, "Do not draw plots and video at the end");
   AddOutputFlags(*run, c.run);
 }
@@ -161,12 +165,14 @@ int Dispatch(const Commands& c) {
 int main(int argc, char** argv) {
   CLI::App app{"Tandem: co-simulation of distributed MPC platoons over a scheduled cellular network"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "tandem 0.1.0");
+  app.set_version_flag("--version", std::string("tandem ") + tandem::TandemVersion());
   Commands commands;
   AddRunCommand(app, commands);
   AddOtherCommands(app, commands);
   AddCompareCommand(app, commands);
   AddCampaignCommand(app, commands);
+  const std::vector<std::string> command_line(argv, argv + argc);
+  commands.run.command_line = commands.compare.run.command_line = command_line;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -8,6 +8,7 @@ add_library(tandem_sim
   log_tail.cpp
   libsumo_backend.cpp
   libtraci_backend.cpp
+  local_port.cpp
   metrics.cpp
   model_plant.cpp
   network_outputs.cpp
@@ -16,6 +17,7 @@ add_library(tandem_sim
   platoon_mail.cpp
   platoon_members.cpp
   progress.cpp
+  provenance.cpp
   recorder.cpp
   reference_signal.cpp
   run.cpp
@@ -23,6 +25,7 @@ add_library(tandem_sim
   run_summary.cpp
   step_files.cpp
   sumo_config.cpp
+  sumo_gui.cpp
   sumo_plant.cpp
   sumo_session.cpp)
 tandem_expose_headers(tandem_sim)

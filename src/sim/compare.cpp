@@ -21,6 +21,7 @@ std::vector<RunSummary> RunComparison(const Scenario& scenario, const CompareOpt
     run.qp_backend = options.qp_backend;
     run.show_progress = options.show_progress;
     run.traci_port = options.traci_port;
+    run.command_line = options.command_line;
     RunSummary r = RunScenario(scenario, run);
     methods[r.method] = ComparisonEntryJson(r);
     results.push_back(std::move(r));

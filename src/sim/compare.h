@@ -21,6 +21,7 @@ struct CompareOptions {
   std::vector<control::Method> methods = control::AllMethods();
   std::optional<int> traci_port;
   bool force{false};
+  std::vector<std::string> command_line;  // for each run's provenance.json
 };
 
 // The paper's table (its Table 1), for the paper's scenario.

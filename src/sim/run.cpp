@@ -14,6 +14,7 @@
 #include "sim/model_plant.h"
 #include "sim/network_setup.h"
 #include "sim/platoon_members.h"
+#include "sim/provenance.h"
 #include "sim/recorder.h"
 #include "sim/run_folder.h"
 #include "sim/sumo_plant.h"
@@ -37,7 +38,9 @@ std::unique_ptr<Plant> MakePlant(const Scenario& scenario, const std::vector<Mem
   sumo.traci_port = options.traci_port;
   sumo.traci_host = options.traci_host;
   sumo.quiet = !options.show_progress;
-  sumo.relay_warnings = options.show_progress && !options.traci_port;
+  sumo.relay_warnings = options.show_progress && !options.traci_port && !options.gui;
+  sumo.gui = options.gui;
+  sumo.screenshot = options.gui_screenshot;
   return std::make_unique<SumoPlant>(scenario, members, sumo);
 }
 
@@ -72,6 +75,10 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
     // The plant closes, and SUMO flushes fcd.xml, before the summary is written.
     const std::unique_ptr<Plant> plant = MakePlant(scenario, members, options);
     recorder.SetPlantInfo(plant->backend(), plant->version());
+    WriteProvenance(options.out_dir, scenario,
+                    {control::MethodName(options.method), PlantKindName(options.plant),
+                     control::QpBackendName(options.qp_backend), plant->backend(), plant->version(),
+                     options.command_line});
     RunLoop({*plant, *controllers, network ? &*network : nullptr, recorder,
              setup ? setup->base_station_positions : std::vector<network::NodePosition>{}},
             scenario.steps, scenario.name + " " + control::MethodName(options.method), options.show_progress);

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "control/method.h"
 #include "control/qp/qp_solver.h"
@@ -24,6 +25,11 @@ struct RunOptions {
   bool show_progress{true};  // false (--quiet) also keeps SUMO's warnings off the console
   control::QpBackend qp_backend{control::QpBackend::kClp};
   bool force{false};  // replace whatever out_dir holds (docs/reliability.md)
+  // Start sumo-gui (with --start) and connect to it over TraCI, instead of
+  // embedding libsumo; traci_port picks its port (default: a free one).
+  bool gui{false};
+  std::optional<std::filesystem::path> gui_screenshot;  // with gui: sumo-gui's view half-way, as a PNG
+  std::vector<std::string> command_line;  // for provenance.json
 };
 
 // The gap a method's followers track (Ploeg's: time headway).

@@ -30,6 +30,10 @@ class SumoBackend {
   virtual std::string Option(const std::string& name) = 0;
   virtual double DeltaT() = 0;
   virtual std::string Version() = 0;
+  // sumo-gui only, over TraCI (libsumo has no GUI): follow a vehicle; save
+  // the view after the next step.
+  virtual void GuiTrack(const std::string& vehicle_id);
+  virtual void GuiScreenshot(const std::string& file);
   virtual void Close() = 0;
 };
 

@@ -7,7 +7,7 @@ namespace {
 
 namespace api = LIBSUMO_NAMESPACE;
 
-class ApiBackend final : public SumoBackend {
+class ApiBackend : public SumoBackend {
  public:
   ~ApiBackend() override { Close(); }
 
@@ -77,6 +77,7 @@ class ApiBackend final : public SumoBackend {
   std::string Option(const std::string& name) override { return api::Simulation::getOption(name); }
   double DeltaT() override { return api::Simulation::getDeltaT(); }
   std::string Version() override { return api::Simulation::getVersion().second; }
+
 
   void Close() override {
     if (!open_) return;

@@ -1,5 +1,6 @@
 #include "sim/sumo_plant.h"
 
+#include <algorithm>
 #include <set>
 
 #include "core/errors.h"
@@ -29,6 +30,12 @@ void InsertVehicles(SumoSession& session, const Scenario& scenario, const std::v
                        "'; check that the position fits on the first edge and the lane exists (see sumo.log)");
     }
   }
+}
+
+SumoPlantOptions WithPort(SumoPlantOptions options, int port) {
+  options.traci_port = port;
+  options.traci_host = "localhost";
+  return options;
 }
 
 }  // namespace
@@ -67,11 +74,17 @@ SumoOptions SumoOptionsFor(const Scenario& scenario, const SumoPlantOptions& opt
 SumoPlant::SumoPlant(const Scenario& scenario, const std::vector<Member>& members, const SumoPlantOptions& options)
     : scenario_(scenario),
       members_(members),
-      session_(SumoOptionsFor(scenario, options)),
+      gui_(options.gui ? std::make_unique<SumoGuiProcess>(SumoArguments(SumoOptionsFor(scenario, options)))
+                       : nullptr),
+      session_(SumoOptionsFor(scenario, gui_ ? WithPort(options, gui_->port()) : options)),
       lags_(members.size(), ActuatorLag(scenario.vehicle.actuator_lag_s, scenario.step_length_s)) {
   if (options.relay_warnings) log_tail_.emplace(options.out_dir / "sumo.log");
   WriteSumoConfig(options.out_dir, scenario, members, SumoOptionsFor(scenario, options));
   InsertVehicles(session_, scenario, members);
+  if (gui_ && !members.empty()) {
+    session_.GuiTrack(members.front().spec->id);
+    screenshot_ = options.screenshot;
+  }
 }
 
 std::vector<std::string> SumoPlant::TakeWarnings() {
@@ -104,6 +117,10 @@ double SumoPlant::Command(std::size_t vehicle, double speed_mps, double accel_mp
 }
 
 void SumoPlant::Advance() {
+  if (screenshot_ && ++steps_advanced_ == std::max(1, scenario_.steps / 2)) {
+    session_.GuiTrack(members_.front().spec->id);  // again: SUMO's view settles on the network at first
+    session_.GuiScreenshot(*screenshot_);
+  }
   session_.Step();
   if (!scenario_.sumo.loop) return;
   for (const Member& m : members_) session_.ExtendLoopRoute(m.spec->id, scenario_.sumo.route_edges);

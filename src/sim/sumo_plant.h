@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -12,6 +13,7 @@
 #include "sim/log_tail.h"
 #include "sim/plant.h"
 #include "sim/platoon_members.h"
+#include "sim/sumo_gui.h"
 #include "sim/sumo_session.h"
 
 namespace tandem::sim {
@@ -24,6 +26,10 @@ struct SumoPlantOptions {
   // SUMO keeps its warnings off the console, and the plant hands them out
   // from sumo.log (TakeWarnings) so that the loop prints them above its bar.
   bool relay_warnings{false};
+  // Start a sumo-gui and connect to it over TraCI (tandem run --gui); its
+  // view follows the first leader, and is saved to `screenshot` half-way.
+  bool gui{false};
+  std::optional<std::filesystem::path> screenshot;
 };
 
 // SUMO as the plant (docs/method.md 3): it owns the SumoSession, inserts the
@@ -46,9 +52,12 @@ class SumoPlant : public Plant {
  private:
   const Scenario& scenario_;
   const std::vector<Member>& members_;
+  std::unique_ptr<SumoGuiProcess> gui_;  // before session_: it outlives the connection to it
   SumoSession session_;
   std::vector<ActuatorLag> lags_;
   std::optional<LogTail> log_tail_;
+  std::optional<std::filesystem::path> screenshot_;
+  int steps_advanced_{0};
 };
 
 SumoOptions SumoOptionsFor(const Scenario& scenario, const SumoPlantOptions& options);

@@ -25,6 +25,9 @@ auto Guarded(const std::string& what, Call&& call) -> decltype(call()) {
 
 }  // namespace
 
+void SumoBackend::GuiTrack(const std::string&) { throw RuntimeFailure("only sumo-gui over TraCI has a view"); }
+void SumoBackend::GuiScreenshot(const std::string&) { throw RuntimeFailure("only sumo-gui over TraCI has a view"); }
+
 std::vector<std::string> SumoArguments(const SumoOptions& options) {
   std::vector<std::string> args = {
       "--net-file", options.network_file.string(),
@@ -173,6 +176,14 @@ void SumoSession::ExtendLoopRoute(const std::string& vehicle_id, const std::vect
 
 std::vector<SumoCollision> SumoSession::Collisions() const {
   return Guarded("reading collisions", [&] { return backend_->Collisions(); });
+}
+
+void SumoSession::GuiTrack(const std::string& vehicle_id) {
+  Guarded("tracking vehicle '" + vehicle_id + "' in sumo-gui", [&] { backend_->GuiTrack(vehicle_id); });
+}
+
+void SumoSession::GuiScreenshot(const std::filesystem::path& file) {
+  Guarded("taking a screenshot of sumo-gui", [&] { backend_->GuiScreenshot(file.string()); });
 }
 
 std::string SumoSession::backend_name() const { return options_.traci_port ? "traci" : "libsumo"; }

@@ -107,6 +107,11 @@ class SumoSession {
   // route's length is cached, and only the route index is read.
   void ExtendLoopRoute(const std::string& vehicle_id, const std::vector<std::string>& lap);
 
+  // sumo-gui only: the view follows the vehicle; the view is saved as a
+  // PNG after the next step.
+  void GuiTrack(const std::string& vehicle_id);
+  void GuiScreenshot(const std::filesystem::path& file);
+
   std::string backend_name() const;  // "libsumo" or "traci"
   std::string sumo_version() const;
   double step_length_s() const { return options_.step_length_s; }
