@@ -1,6 +1,7 @@
 #include "app/commands.h"
 
 #include <algorithm>
+#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -8,6 +9,7 @@
 #include "core/errors.h"
 #include "render/render.h"
 #include "scenario/scenario_loader.h"
+#include "scenario/starter_scenario.h"
 #include "sim/child_process.h"
 #include "sim/compare.h"
 #include "sim/interrupt.h"
@@ -218,6 +220,32 @@ int SumoArgsCommand(const RunFlags& flags, int port) {
   std::cout << "sumo";
   for (const std::string& arg : sim::SumoArguments(options)) std::cout << ' ' << ShellWord(arg);
   std::cout << " --remote-port " << port << '\n';
+  return kExitOk;
+}
+
+int InitCommand(const InitFlags& flags) {
+  const std::filesystem::path net = flags.network_file;
+  std::string stem = net.filename().string();
+  if (const auto dot = stem.find('.'); dot != std::string::npos) stem.resize(dot);
+  const std::filesystem::path out = flags.out_file.empty() ? std::filesystem::path(stem + ".yaml") : std::filesystem::path(flags.out_file);
+  if (std::filesystem::exists(out) && !flags.force) {
+    throw InputError(out.string() + " exists; choose another --out or add --force");
+  }
+  StarterOptions options{net, out, flags.vehicles, flags.name.empty() ? stem : flags.name};
+  const std::string yaml = StarterScenarioYaml(options);
+  {
+    std::ofstream file(out, std::ios::binary | std::ios::trunc);
+    if (!file || !(file << yaml)) throw InputError(out.string() + ": cannot write the scenario");
+  }
+  // What init writes must load: a failure here is Tandem's bug, said as such.
+  try {
+    const Scenario scenario = LoadScenario(out);
+    std::cout << "wrote " << out.string() << ": " << scenario.name << ", " << VehicleIds(scenario).size()
+              << " vehicles on " << scenario.sumo.route_edges.size() << " edges, " << scenario.steps << " steps\n"
+              << "next: tandem run " << out.string() << "\n";
+  } catch (const InputError& error) {
+    throw RuntimeFailure(std::string("tandem init wrote a scenario that does not load (please report): ") + error.what());
+  }
   return kExitOk;
 }
 

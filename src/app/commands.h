@@ -36,6 +36,17 @@ struct RunFlags {
   std::vector<std::string> command_line;  // argv, for provenance.json
 };
 
+struct InitFlags {
+  std::string network_file;
+  int vehicles{3};
+  std::string out_file;
+  std::string name;
+  bool force{false};
+};
+
+// tandem init: writes a starter scenario for a SUMO network and validates it.
+int InitCommand(const InitFlags& flags);
+
 struct CompareFlags {
   RunFlags run;
   bool sweep{false};

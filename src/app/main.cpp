@@ -57,6 +57,8 @@ struct Commands {
   CLI::App* render_command{};
   CLI::App* validate_command{};
   CLI::App* sumo_command{};
+  tandem::app::InitFlags init;
+  CLI::App* init_command{};
   tandem::app::CampaignFlags campaign;
   std::string campaign_report_dir;
   CLI::App* campaign_command{};
@@ -144,8 +146,19 @@ void AddOtherCommands(CLI::App& app, Commands& c) {
   c.sumo_command->add_option("--port", c.sumo_port, "Remote port")->capture_default_str()->check(CLI::Range(1, 65535));
 }
 
+void AddInitCommand(CLI::App& app, Commands& c) {
+  CLI::App* init = c.init_command =
+      app.add_subcommand("init", "Write a starter scenario for your own SUMO network (see docs/tutorial.md)");
+  init->add_option("--net", c.init.network_file, "A SUMO network (.net.xml)")->required();
+  init->add_option("--vehicles", c.init.vehicles, "Vehicles in the platoon")->capture_default_str()->check(CLI::Range(2, 200));
+  init->add_option("--out", c.init.out_file, "Scenario file to write (default: <network name>.yaml)");
+  init->add_option("--name", c.init.name, "Scenario name (default: the network's)");
+  init->add_flag("--force", c.init.force, "Overwrite the scenario file if it exists");
+}
+
 int Dispatch(const Commands& c) {
   using namespace tandem::app;
+  if (*c.init_command) return InitCommand(c.init);
   if (*c.run_command) return RunCommand(c.run);
   if (*c.validate_command) return ValidateCommand(c.validate_file, c.validate_no_network_check, c.validate_sets);
   if (*c.render_command) return RenderCommand(c.render_dir);
@@ -171,6 +184,7 @@ int main(int argc, char** argv) {
   AddOtherCommands(app, commands);
   AddCompareCommand(app, commands);
   AddCampaignCommand(app, commands);
+  AddInitCommand(app, commands);
   const std::vector<std::string> command_line(argv, argv + argc);
   commands.run.command_line = commands.compare.run.command_line = command_line;
   try {

@@ -2,6 +2,7 @@ add_library(tandem_scenario
   scenario_loader.cpp
   sumo_net.cpp
   scenario_writer.cpp
+  starter_scenario.cpp
   sumo_section.cpp
   yaml_fields.cpp)
 tandem_expose_headers(tandem_scenario)

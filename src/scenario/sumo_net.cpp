@@ -106,6 +106,32 @@ double PositiveNumber(const XmlTags& xml, const Tag& tag, const std::string& att
   return value;
 }
 
+// SUMO's vehicle classes as a lane lists them: "all" or names.
+bool Lists(const std::string& classes, const std::string& wanted) {
+  std::istringstream words(classes);
+  for (std::string word; words >> word;) {
+    if (word == wanted || word == "all") return true;
+  }
+  return false;
+}
+
+// "x1,y1 x2,y2 ...": a malformed shape leaves the lane without one (the
+// shape is only drawn and used by tandem init, never checked).
+std::vector<std::pair<double, double>> Shape(const std::string& text) {
+  std::vector<std::pair<double, double>> points;
+  std::istringstream words(text);
+  for (std::string word; words >> word;) {
+    const std::size_t comma = word.find(',');
+    if (comma == std::string::npos) return {};
+    double x = 0.0, y = 0.0;
+    const auto rx = std::from_chars(word.data(), word.data() + comma, x);
+    const auto ry = std::from_chars(word.data() + comma + 1, word.data() + word.size(), y);
+    if (rx.ec != std::errc() || ry.ec != std::errc()) return {};
+    points.emplace_back(x, y);
+  }
+  return points;
+}
+
 }  // namespace
 
 double SumoEdge::speed_limit_mps() const {
@@ -147,6 +173,9 @@ SumoNet ReadSumoNet(const std::filesystem::path& file) {
       lane.index = a.count("index") ? std::atoi(a.at("index").c_str()) : static_cast<int>(edge->lanes.size());
       lane.length_m = PositiveNumber(xml, *tag, "length");
       lane.speed_limit_mps = PositiveNumber(xml, *tag, "speed");
+      if (a.count("allow")) lane.allows_passenger = Lists(a.at("allow"), "passenger");
+      if (a.count("disallow")) lane.allows_passenger = !Lists(a.at("disallow"), "passenger");
+      if (a.count("shape")) lane.shape = Shape(a.at("shape"));
       edge->lanes.push_back(lane);
     } else if (tag->name == "connection" && a.count("from") && a.count("to")) {
       if (a.at("from").rfind(':', 0) != 0) net.connections.insert({a.at("from"), a.at("to")});

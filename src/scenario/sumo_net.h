@@ -17,6 +17,8 @@ struct SumoLane {
   int index{};
   double length_m{};
   double speed_limit_mps{};
+  bool allows_passenger{true};  // from the lane's allow / disallow lists
+  std::vector<std::pair<double, double>> shape;  // (x, y) in network coordinates, in driving direction
 };
 
 struct SumoEdge {
