@@ -9,6 +9,7 @@ add_executable(tandem_unit_tests
   scenario/scenario_loader_test.cpp
   scenario/scenario_network_check_test.cpp
   scenario/scenario_override_test.cpp
+  scenario/scenario_writer_test.cpp
   control/path_cacc_test.cpp
   control/qp_solver_test.cpp
   control/dmpc_test.cpp
@@ -24,6 +25,7 @@ add_executable(tandem_unit_tests
 target_link_libraries(tandem_unit_tests PRIVATE
   tandem_core tandem_scenario tandem_control tandem_network tandem_sim tandem_campaign tandem_warnings GTest::gtest_main)
 target_compile_definitions(tandem_unit_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(tandem_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(tandem_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Integration tests: they start SUMO (libsumo in process, or a sumo server
@@ -37,6 +39,7 @@ add_executable(tandem_integration_tests
   app/cli_test.cpp
   app/reliability_test.cpp
   app/fuzz_test.cpp
+  app/user_world_test.cpp
   campaign/campaign_test.cpp)
 target_link_libraries(tandem_integration_tests PRIVATE
   tandem_core tandem_scenario tandem_sim tandem_campaign tandem_warnings GTest::gtest_main nlohmann_json::nlohmann_json Threads::Threads)

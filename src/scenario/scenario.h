@@ -35,9 +35,9 @@ struct SumoSetup {
 struct VehicleSpec {
   std::string id;
   double length_m{5.0};
-  std::string vtype;  // a SUMO vehicle type (from an additional file) it is a copy of; empty: SUMO's default
   double initial_position_m{0.0};  // front bumper, along the route from its start
   double initial_speed_mps{0.0};
+  std::string vtype{};  // a SUMO vehicle type (from an additional file) it is a copy of; empty: SUMO's default
 };
 
 struct Platoon {

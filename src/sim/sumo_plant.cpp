@@ -104,8 +104,14 @@ std::vector<VehicleObservation> SumoPlant::Observe() {
 }
 
 std::vector<Contact> SumoPlant::Contacts() const {
+  // Only the platoons' contacts count: background traffic is the user's.
   std::vector<Contact> contacts;
-  for (const SumoCollision& c : session_.Collisions()) contacts.push_back({c.collider, c.victim, c.lane_id});
+  for (const SumoCollision& c : session_.Collisions()) {
+    const bool ours = std::any_of(members_.begin(), members_.end(), [&](const Member& m) {
+      return m.spec->id == c.collider || m.spec->id == c.victim;
+    });
+    if (ours) contacts.push_back({c.collider, c.victim, c.lane_id});
+  }
   return contacts;
 }
 

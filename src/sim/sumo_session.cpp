@@ -61,7 +61,11 @@ std::vector<std::string> SumoArguments(const SumoOptions& options) {
   };
   add_files("--additional-files", options.additional_files);
   add_files("--route-files", options.route_files);
-  if (options.tripinfo_output) args.insert(args.end(), {"--tripinfo-output", options.tripinfo_output->string()});
+  // A run ends with its platoons still driving: their trips are written unfinished.
+  if (options.tripinfo_output) {
+    args.insert(args.end(), {"--tripinfo-output", options.tripinfo_output->string(),
+                             "--tripinfo-output.write-unfinished", "true"});
+  }
   if (options.emission_output) {
     args.insert(args.end(), {"--emission-output", options.emission_output->string(),
                              "--device.emissions.probability", "1"});

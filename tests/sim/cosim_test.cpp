@@ -65,7 +65,9 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, EveryScenario, ::testing::ValuesIn(testing::
 // Every output of the run, less what measures wall-clock time.
 std::map<std::string, std::string> DeterministicOutputs(const std::filesystem::path& dir) {
   std::map<std::string, std::string> files;
-  for (const char* name : {"steps.csv", "packets.csv", "hops.csv"}) files[name] = testing::ReadFile(dir / name);
+  for (const char* name : {"steps.csv", "packets.csv", "hops.csv", "scenario.resolved.yaml", "run.sumocfg", "vehicles.rou.xml"}) {
+    files[name] = testing::ReadFile(dir / name);
+  }
   auto summary = nlohmann::json::parse(testing::ReadFile(dir / "summary.json"));
   summary.erase("timing");
   summary.erase("wall_s");
