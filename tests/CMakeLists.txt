@@ -59,3 +59,9 @@ target_include_directories(tandem_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 target_compile_definitions(tandem_render_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(tandem_render_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 add_subdirectory(layering)
+
+# docs/tutorial.md, block by block, as a user would type it.
+add_test(NAME Tutorial.RunsAsWritten
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tutorial/run_tutorial.sh ${PROJECT_SOURCE_DIR}/docs/tutorial.md
+          $<TARGET_FILE_DIR:tandem>)
+set_tests_properties(Tutorial.RunsAsWritten PROPERTIES LABELS integration TIMEOUT 600)

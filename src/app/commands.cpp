@@ -150,9 +150,9 @@ int CompareCommand(const CompareFlags& flags) {
   const Scenario scenario = LoadWithOverrides(flags.run);
   sim::CompareOptions options;
   options.plant = PlantOf(flags.run.plant);
-  options.out_dir = flags.run.out_dir.empty()
-                        ? std::filesystem::path("out") / scenario.name / (flags.run.plant == "model" ? "compare-model" : "")
-                        : std::filesystem::path(flags.run.out_dir);
+  options.out_dir = std::filesystem::path("out") / scenario.name;
+  if (flags.run.plant == "model") options.out_dir /= "compare-model";
+  if (!flags.run.out_dir.empty()) options.out_dir = flags.run.out_dir;
   options.qp_backend = *control::ParseQpBackend(flags.run.qp_backend);  // CLI11 checked the name
   options.show_progress = !flags.run.quiet;
   options.traci_port = flags.run.traci_port;
