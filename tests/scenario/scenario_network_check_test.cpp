@@ -97,7 +97,7 @@ TEST_F(NetworkCheck, ALeaderBeyondTheNetwork) {
 }
 
 TEST_F(NetworkCheck, ARoadTooShortForTheRun) {
-  ExpectError(Replace(Valid(), "steps: 50", "steps: 5000"), ":3: field 'steps'", "the route is 20000 m long");
+  ExpectError(Replace(Valid(), "steps: 50", "steps: 5000"), ":3: field 'steps'", "its route is 20000 m long");
 }
 
 TEST_F(NetworkCheck, ALoopRouteOnAnOpenRoad) {
