@@ -32,8 +32,8 @@ void PrintRunReport(std::ostream& out, const sim::RunSummary& summary, const std
   out << std::left << std::setw(12) << "total" << std::right << std::setw(12) << total << '\n';
   out << "collisions: " << summary.collisions.size() << ", speed clamps: " << summary.speed_clamps
       << ", real-time factor: " << std::setprecision(1) << summary.real_time_factor << "x\n";
-  out << "outputs: " << out_dir.string() << "/{steps.csv, timing.csv, summary.json"
-      << (summary.plant == "model" ? "" : ", fcd.xml, sumo.log")
+  out << "outputs: " << out_dir.string() << "/{steps.csv, timing.csv, summary.json, provenance.json, scenario.resolved.yaml"
+      << (summary.plant == "model" ? "" : ", fcd.xml, sumo.log, run.sumocfg")
       << (summary.network ? ", packets.csv, hops.csv" : "") << "}\n";
   out.unsetf(std::ios::floatfield);
 }

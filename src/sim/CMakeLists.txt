@@ -5,7 +5,6 @@ add_library(tandem_sim
   cosim_loop.cpp
   dmpc_platoon.cpp
   interrupt.cpp
-  log_tail.cpp
   libsumo_backend.cpp
   libtraci_backend.cpp
   local_port.cpp
@@ -24,6 +23,7 @@ add_library(tandem_sim
   run_folder.cpp
   run_summary.cpp
   step_files.cpp
+  stream_lines.cpp
   sumo_config.cpp
   sumo_gui.cpp
   sumo_plant.cpp

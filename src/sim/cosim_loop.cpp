@@ -1,9 +1,12 @@
 #include "sim/cosim_loop.h"
 
+#include <iostream>
 #include <limits>
+#include <optional>
 
 #include "sim/interrupt.h"
 #include "sim/progress.h"
+#include "sim/stream_lines.h"
 
 namespace tandem::sim {
 namespace {
@@ -21,6 +24,10 @@ std::vector<network::NodePosition> NodePositions(const std::vector<VehicleObserv
 
 void RunLoop(LoopParts parts, int steps, const std::string& progress_label, bool show_progress) {
   ProgressBar progress(progress_label, steps, show_progress);
+  // SUMO (libsumo, in this process) prints its warnings to std::cerr: they
+  // go above the bar, never into it.
+  std::optional<StreamLines> above_bar;
+  if (show_progress) above_bar.emplace(std::cerr, [&](const std::string& line) { progress.PrintAbove(line); });
   for (int k = 0; k < steps; ++k) {
     const double state_time_s = parts.plant.state_time_s();
     const std::vector<VehicleObservation> observed = parts.plant.Observe();
@@ -44,7 +51,6 @@ void RunLoop(LoopParts parts, int steps, const std::string& progress_label, bool
     parts.recorder.Record(k, state_time_s, observed, commands, applied, rpnc_ms);
     parts.plant.Advance();
     progress.Update(k + 1);
-    for (const std::string& warning : parts.plant.TakeWarnings()) progress.PrintAbove(warning);
     if (const auto signal = PendingInterrupt()) {
       throw Interrupted(*signal, "interrupted by " + SignalName(*signal) + " after step " + std::to_string(k));
     }

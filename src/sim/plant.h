@@ -48,9 +48,6 @@ class Plant {
   virtual double Command(std::size_t vehicle, double speed_mps, double accel_mps2) = 0;
   // Moves every vehicle one step on.
   virtual void Advance() = 0;
-  // Warnings the plant produced since the last call, to show the user (SUMO's,
-  // which it writes to its log and not over the progress bar).
-  virtual std::vector<std::string> TakeWarnings() { return {}; }
 };
 
 }  // namespace tandem::sim

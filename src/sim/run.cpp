@@ -38,7 +38,6 @@ std::unique_ptr<Plant> MakePlant(const Scenario& scenario, const std::vector<Mem
   sumo.traci_port = options.traci_port;
   sumo.traci_host = options.traci_host;
   sumo.quiet = !options.show_progress;
-  sumo.relay_warnings = options.show_progress && !options.traci_port && !options.gui;
   sumo.gui = options.gui;
   sumo.screenshot = options.gui_screenshot;
   return std::make_unique<SumoPlant>(scenario, members, sumo);

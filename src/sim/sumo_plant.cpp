@@ -61,7 +61,7 @@ SumoOptions SumoOptionsFor(const Scenario& scenario, const SumoPlantOptions& opt
   sumo.log_file = options.out_dir / "sumo.log";
   sumo.traci_port = options.traci_port;
   sumo.traci_host = options.traci_host;
-  sumo.quiet = options.quiet || options.relay_warnings;
+  sumo.quiet = options.quiet;
   sumo.seed = scenario.seed;
   sumo.additional_files = scenario.sumo.additional_files;
   sumo.route_files = scenario.sumo.route_files;
@@ -78,7 +78,6 @@ SumoPlant::SumoPlant(const Scenario& scenario, const std::vector<Member>& member
                        : nullptr),
       session_(SumoOptionsFor(scenario, gui_ ? WithPort(options, gui_->port()) : options)),
       lags_(members.size(), ActuatorLag(scenario.vehicle.actuator_lag_s, scenario.step_length_s)) {
-  if (options.relay_warnings) log_tail_.emplace(options.out_dir / "sumo.log");
   WriteSumoConfig(options.out_dir, scenario, members, SumoOptionsFor(scenario, options));
   InsertVehicles(session_, scenario, members);
   if (gui_ && !members.empty()) {
@@ -87,9 +86,6 @@ SumoPlant::SumoPlant(const Scenario& scenario, const std::vector<Member>& member
   }
 }
 
-std::vector<std::string> SumoPlant::TakeWarnings() {
-  return log_tail_ ? log_tail_->NewLines("Warning:") : std::vector<std::string>{};
-}
 
 std::vector<VehicleObservation> SumoPlant::Observe() {
   std::vector<VehicleObservation> observed;

@@ -10,7 +10,6 @@
 
 #include "core/vehicle_model.h"
 #include "scenario/scenario.h"
-#include "sim/log_tail.h"
 #include "sim/plant.h"
 #include "sim/platoon_members.h"
 #include "sim/sumo_gui.h"
@@ -23,9 +22,6 @@ struct SumoPlantOptions {
   std::optional<int> traci_port;
   std::string traci_host{"localhost"};
   bool quiet{false};
-  // SUMO keeps its warnings off the console, and the plant hands them out
-  // from sumo.log (TakeWarnings) so that the loop prints them above its bar.
-  bool relay_warnings{false};
   // Start a sumo-gui and connect to it over TraCI (tandem run --gui); its
   // view follows the first leader, and is saved to `screenshot` half-way.
   bool gui{false};
@@ -47,7 +43,6 @@ class SumoPlant : public Plant {
   std::vector<Contact> Contacts() const override;
   double Command(std::size_t vehicle, double speed_mps, double accel_mps2) override;
   void Advance() override;
-  std::vector<std::string> TakeWarnings() override;
 
  private:
   const Scenario& scenario_;
@@ -55,7 +50,6 @@ class SumoPlant : public Plant {
   std::unique_ptr<SumoGuiProcess> gui_;  // before session_: it outlives the connection to it
   SumoSession session_;
   std::vector<ActuatorLag> lags_;
-  std::optional<LogTail> log_tail_;
   std::optional<std::filesystem::path> screenshot_;
   int steps_advanced_{0};
 };
