@@ -141,12 +141,14 @@ void PlotTable(const std::vector<RunData>& runs, const std::map<std::string, std
   if (!runs.empty()) {
     for (const auto& c : runs.front().costs) header.push_back(c.id);
   }
-  header.push_back("total");
+  header.insert(header.end(), {"total", "state only", "collisions"});
   std::vector<std::vector<std::string>> rows;
   for (const RunData& run : runs) {
     std::vector<std::string> row = {"Tandem " + run.method};
     for (const auto& c : run.costs) row.push_back(Format(c.cost, 2));
     row.push_back(Format(run.total_cost, 2));
+    row.push_back(run.total_state_cost ? Format(*run.total_state_cost, 2) : "-");
+    row.push_back(std::to_string(run.collisions.size()));
     rows.push_back(row);
   }
   for (const auto& [method, values] : paper) {
@@ -154,16 +156,19 @@ void PlotTable(const std::vector<RunData>& runs, const std::map<std::string, std
     for (double v : values) row.push_back(Format(v, 2));
     rows.push_back(row);
   }
+  // Columns share the canvas; the text shrinks when there are many vehicles.
   const int columns = static_cast<int>(header.size());
-  const int width = std::min(1500, 300 + 180 * (columns - 1));
+  const int first_width = 300;
+  const int column_width = std::min(180, (kCanvasWidth - 100 - first_width) / std::max(1, columns - 1));
+  const double scale = std::min(0.8, 0.8 * column_width / 150.0);
+  const int width = first_width + column_width * (columns - 1);
   const int left = (canvas.cols - width) / 2;
   const int row_height = 56;
   const int top = 130;
-  auto cell_x = [&](int c) { return c == 0 ? left + 20 : left + 300 + 180 * (c - 1) + 150; };
+  auto cell_x = [&](int c) { return c == 0 ? left + 20 : left + first_width + column_width * c - 10; };
   for (int c = 0; c < columns; ++c) {
-    int baseline = 0;
-    const cv::Size size = cv::getTextSize(header[static_cast<std::size_t>(c)], cv::FONT_HERSHEY_SIMPLEX, 0.8, 2, &baseline);
-    PutText(canvas, header[static_cast<std::size_t>(c)], {c == 0 ? cell_x(0) : cell_x(c) - size.width, top}, 0.8, {0, 0, 0}, 2);
+    const std::string& text = header[static_cast<std::size_t>(c)];
+    PutText(canvas, text, {c == 0 ? cell_x(0) : cell_x(c) - TextSize(text, scale, 2).width, top}, scale, {0, 0, 0}, 2);
   }
   cv::line(canvas, {left, top + 18}, {left + width, top + 18}, {0, 0, 0}, 2, cv::LINE_AA);
   for (std::size_t r = 0; r < rows.size(); ++r) {
@@ -173,14 +178,15 @@ void PlotTable(const std::vector<RunData>& runs, const std::map<std::string, std
     const cv::Scalar color = is_paper ? cv::Scalar(110, 110, 110) : cv::Scalar(0, 0, 0);
     for (int c = 0; c < columns && c < static_cast<int>(rows[r].size()); ++c) {
       const std::string& text = rows[r][static_cast<std::size_t>(c)];
-      int baseline = 0;
-      const cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, 0.8, 1, &baseline);
-      PutText(canvas, text, {c == 0 ? cell_x(0) : cell_x(c) - size.width, y}, 0.8, color, is_paper ? 1 : 2);
+      const int thickness = is_paper ? 1 : 2;
+      PutText(canvas, text, {c == 0 ? cell_x(0) : cell_x(c) - TextSize(text, scale, thickness).width, y}, scale, color,
+              thickness);
     }
   }
   const int bottom = top + 18 + row_height * static_cast<int>(rows.size()) + 10;
   cv::line(canvas, {left, bottom}, {left + width, bottom}, {0, 0, 0}, 2, cv::LINE_AA);
-  const std::string caption = "Sum over the run of the weighted quadratic deviations of J1 (docs/method.md 2.7)";
+  const std::string caption =
+      "Sum over the run of the weighted quadratic deviations of J1 (docs/method.md 2.7); state only: without the input term";
   PutText(canvas, caption + (paper.empty() ? "." : "; grey: the paper's Table 1."), {left, bottom + 40}, 0.6,
           {60, 60, 60});
   Save(canvas, file);

@@ -56,6 +56,9 @@ void ReadSummary(const std::filesystem::path& dir, RunData& run) {
     run.costs.push_back({v.value("id", std::string()), cost});
     run.total_cost += cost;
   }
+  if (summary.contains("total_state_cost") && summary.at("total_state_cost").is_number()) {
+    run.total_state_cost = summary.at("total_state_cost").get<double>();
+  }
   if (summary.contains("collision_events") && summary.at("collision_events").is_array()) {
     for (const auto& c : summary.at("collision_events")) {
       run.collisions.push_back({c.value("step", 0), c.value("collider", std::string()), c.value("victim", std::string())});

@@ -58,6 +58,7 @@ struct RunData {
   };
   std::vector<Cost> costs;
   double total_cost{};
+  std::optional<double> total_state_cost;  // the state-only measure, where summary.json has it
   struct Collision {
     int step{};
     std::string collider;
