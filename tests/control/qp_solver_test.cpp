@@ -141,7 +141,7 @@ TEST_P(QpBackend, RejectsMisuseBeforeSolving) {
   EXPECT_THROW(MakeQpSolver(*ParseQpBackend(GetParam()))->Solve(p), std::invalid_argument);
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, QpBackend, ::testing::Values("clp", "ipopt"),
+INSTANTIATE_TEST_SUITE_P(Backends, QpBackend, ::testing::Values("clp", "ipopt", "dense"),
                          [](const ::testing::TestParamInfo<std::string>& param_info) { return param_info.param; });
 
 }  // namespace

@@ -41,23 +41,25 @@ std::string QpBackendName(QpBackend backend) {
   switch (backend) {
     case QpBackend::kClp: return "clp";
     case QpBackend::kIpopt: return "ipopt";
+    case QpBackend::kDense: return "dense";
   }
   return "clp";
 }
 
 std::optional<QpBackend> ParseQpBackend(const std::string& name) {
-  for (QpBackend backend : {QpBackend::kClp, QpBackend::kIpopt}) {
+  for (QpBackend backend : {QpBackend::kClp, QpBackend::kIpopt, QpBackend::kDense}) {
     if (QpBackendName(backend) == name) return backend;
   }
   return std::nullopt;
 }
 
-std::vector<std::string> QpBackendNames() { return {"clp", "ipopt"}; }
+std::vector<std::string> QpBackendNames() { return {"clp", "ipopt", "dense"}; }
 
 std::unique_ptr<QpSolver> MakeQpSolver(QpBackend backend) {
   switch (backend) {
     case QpBackend::kClp: return MakeClpSolver();
     case QpBackend::kIpopt: return MakeIpoptSolver();
+    case QpBackend::kDense: return MakeDenseSolver();
   }
   return MakeClpSolver();
 }

@@ -28,14 +28,22 @@ class QpSolver {
   virtual QpResult DoSolve(const QpProblem& problem) const = 0;
 };
 
-// The backends a run can choose (--qp).
-enum class QpBackend { kClp, kIpopt };
+// Caps on one solve; a capped solve returns kIterationLimit and the DMPC
+// takes its fallback (docs/method.md 2.5a).
+struct QpLimits {
+  int max_iterations{2000};
+};
+
+// The backends a run can choose (--qp): Tandem's dense active-set solver,
+// Clp's quadratic primal simplex, Ipopt's interior point.
+enum class QpBackend { kClp, kIpopt, kDense };
 std::string QpBackendName(QpBackend backend);
 std::optional<QpBackend> ParseQpBackend(const std::string& name);
 std::vector<std::string> QpBackendNames();
 
 std::unique_ptr<QpSolver> MakeClpSolver();
 std::unique_ptr<QpSolver> MakeIpoptSolver(const IpoptOptions& options = {});
+std::unique_ptr<QpSolver> MakeDenseSolver(const QpLimits& limits = {});
 std::unique_ptr<QpSolver> MakeQpSolver(QpBackend backend);
 
 }  // namespace tandem::control

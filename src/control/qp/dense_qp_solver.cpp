@@ -1,0 +1,98 @@
+// The dense backend of QpSolver: the QP as Eigen matrices, solved by
+// Goldfarb and Idnani's dual active-set method (goldfarb_idnani.h).
+// Tandem's own solver; Clp and Ipopt check it (tests/control/qp_catalogue_test.cpp).
+#include <chrono>
+
+#include "control/qp/goldfarb_idnani.h"
+#include "control/qp/qp_solver.h"
+
+namespace tandem::control {
+namespace {
+
+using qp_detail::DenseQp;
+using qp_detail::DenseStatus;
+
+constexpr double kFeasibilityTolerance = 1e-10;
+// Variables the objective does not curve (the DMPC's |K|, w and box
+// auxiliaries) get this much curvature, relative to the largest, so that
+// the method's strict convexity holds; it moves the objective by
+// kRegularisation * max|G_ii| / 2 * x_i^2 for each such x_i.
+constexpr double kRegularisation = 1e-9;
+
+DenseQp ToDense(const QpProblem& p) {
+  const int n = p.variables();
+  DenseQp qp;
+  qp.G = Eigen::MatrixXd::Zero(n, n);
+  for (const QpEntry& e : p.hessian) {
+    qp.G(e.row, e.column) += e.value;
+    if (e.row != e.column) qp.G(e.column, e.row) += e.value;
+  }
+  double largest = 1.0;
+  for (int i = 0; i < n; ++i) largest = std::max(largest, std::abs(qp.G(i, i)));
+  for (int i = 0; i < n; ++i) {
+    if (qp.G.row(i).cwiseAbs().maxCoeff() == 0.0) qp.G(i, i) = kRegularisation * largest;
+  }
+  qp.a = Eigen::Map<const Eigen::VectorXd>(p.q.data(), n);
+
+  // Rows as dense columns; a two-sided row is two inequalities, an equal one an equality.
+  Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(n, p.rows());
+  for (const QpEntry& e : p.constraints) rows(e.column, e.row) += e.value;
+  std::vector<std::pair<Eigen::VectorXd, double>> equal, at_least;
+  auto add = [&](const Eigen::VectorXd& normal, double low, double high) {
+    if (low > -kQpInfinity && high < kQpInfinity && low == high) {
+      equal.push_back({normal, low});
+      return;
+    }
+    if (low > -kQpInfinity) at_least.push_back({normal, low});
+    if (high < kQpInfinity) at_least.push_back({-normal, -high});
+  };
+  for (int r = 0; r < p.rows(); ++r) add(rows.col(r), p.row_lower[static_cast<std::size_t>(r)], p.row_upper[static_cast<std::size_t>(r)]);
+  for (int i = 0; i < n; ++i) {
+    add(Eigen::VectorXd::Unit(n, i), p.lower[static_cast<std::size_t>(i)], p.upper[static_cast<std::size_t>(i)]);
+  }
+  auto fill = [n](const auto& list, Eigen::MatrixXd& c, Eigen::VectorXd& b) {
+    c.resize(n, static_cast<Eigen::Index>(list.size()));
+    b.resize(static_cast<Eigen::Index>(list.size()));
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      c.col(static_cast<Eigen::Index>(k)) = list[k].first;
+      b(static_cast<Eigen::Index>(k)) = list[k].second;
+    }
+  };
+  fill(equal, qp.CE, qp.bE);
+  fill(at_least, qp.CI, qp.bI);
+  return qp;
+}
+
+class DenseQpSolver final : public QpSolver {
+ public:
+  explicit DenseQpSolver(const QpLimits& limits) : limits_(limits) {}
+  std::string name() const override { return "dense"; }
+
+ private:
+  QpResult DoSolve(const QpProblem& problem) const override {
+    const auto start = std::chrono::steady_clock::now();
+    const DenseQp qp = ToDense(problem);
+    const auto solution = qp_detail::SolveGoldfarbIdnani(qp, kFeasibilityTolerance, limits_.max_iterations);
+    QpResult result;
+    switch (solution.status) {
+      case DenseStatus::kOptimal: result.status = QpStatus::kOptimal; break;
+      case DenseStatus::kInfeasible: result.status = QpStatus::kInfeasible; break;
+      case DenseStatus::kIterationLimit: result.status = QpStatus::kIterationLimit; break;
+      case DenseStatus::kNotPositiveDefinite: result.status = QpStatus::kNumericalError; break;
+    }
+    result.x.assign(solution.x.data(), solution.x.data() + solution.x.size());
+    if (result.x.size() != static_cast<std::size_t>(problem.variables())) result.x.assign(static_cast<std::size_t>(problem.variables()), 0.0);
+    result.objective = problem.Objective(result.x);
+    result.iterations = solution.iterations;
+    result.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+  }
+
+  QpLimits limits_;
+};
+
+}  // namespace
+
+std::unique_ptr<QpSolver> MakeDenseSolver(const QpLimits& limits) { return std::make_unique<DenseQpSolver>(limits); }
+
+}  // namespace tandem::control

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <Eigen/Dense>
+
+#include <vector>
+
+// The dual active-set method of Goldfarb and Idnani (1983) for strictly
+// convex QPs, dense, on Eigen:
+//   minimise 1/2 x' G x + a' x  s.t.  CE' x = bE,  CI' x >= bI,
+// G positive definite; the constraints are the columns of CE and CI. It
+// starts from the unconstrained minimum and adds the most violated
+// constraint at a time, keeping every iterate dual feasible, so it ends in a
+// finite number of steps at the optimum, or proves the problem infeasible.
+// Internal to control/qp: DenseQpSolver builds these from a QpProblem.
+namespace tandem::control::qp_detail {
+
+struct DenseQp {
+  Eigen::MatrixXd G;
+  Eigen::VectorXd a;
+  Eigen::MatrixXd CE;  // n x equalities
+  Eigen::VectorXd bE;
+  Eigen::MatrixXd CI;  // n x inequalities
+  Eigen::VectorXd bI;
+};
+
+enum class DenseStatus { kOptimal, kInfeasible, kIterationLimit, kNotPositiveDefinite };
+
+struct DenseSolution {
+  DenseStatus status{DenseStatus::kNotPositiveDefinite};
+  Eigen::VectorXd x;
+  int iterations{0};
+  std::vector<int> active;  // active inequalities (indices into CI's columns)
+};
+
+// `feasibility_tolerance`: how far below bI an inequality may end
+// (absolute). `max_iterations` bounds the constraints added and dropped.
+DenseSolution SolveGoldfarbIdnani(const DenseQp& qp, double feasibility_tolerance, int max_iterations);
+
+}  // namespace tandem::control::qp_detail
