@@ -9,3 +9,9 @@ target_link_libraries(tandem_bench_rpnc PRIVATE tandem_network tandem_warnings b
 
 add_executable(tandem_bench_dmpc dmpc_bench.cpp)
 target_link_libraries(tandem_bench_dmpc PRIVATE tandem_control tandem_warnings benchmark::benchmark)
+
+# Not a benchmark: the tool that records tests/data/qp_catalogue/ from runs.
+add_executable(tandem_record_qp_catalogue record_qp_catalogue.cpp)
+target_link_libraries(tandem_record_qp_catalogue PRIVATE
+  tandem_scenario tandem_sim tandem_control tandem_warnings nlohmann_json::nlohmann_json)
+target_compile_definitions(tandem_record_qp_catalogue PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -63,6 +63,11 @@ BENCHMARK_CAPTURE(BM_FollowerStep, clp, QpBackend::kClp)
     ->ArgsProduct({{5, 10, 20}, {0, 1, 2, 3, 4}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(100);
+BENCHMARK_CAPTURE(BM_FollowerStep, dense, QpBackend::kDense)
+    ->ArgNames({"H", "d"})
+    ->ArgsProduct({{5, 10, 20}, {0, 1, 2, 3, 4}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(100);
 BENCHMARK_CAPTURE(BM_FollowerStep, ipopt, QpBackend::kIpopt)
     ->ArgNames({"H", "d"})
     ->ArgsProduct({{5, 10, 20}, {0, 2, 4}})

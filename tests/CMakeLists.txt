@@ -12,6 +12,7 @@ add_executable(tandem_unit_tests
   scenario/scenario_writer_test.cpp
   control/path_cacc_test.cpp
   control/qp_solver_test.cpp
+  control/qp_catalogue_test.cpp
   control/dmpc_test.cpp
   control/delay_policy_test.cpp
   network/reliability_test.cpp
@@ -23,7 +24,8 @@ add_executable(tandem_unit_tests
   sim/dmpc_platoon_test.cpp
   campaign/campaign_file_test.cpp)
 target_link_libraries(tandem_unit_tests PRIVATE
-  tandem_core tandem_scenario tandem_control tandem_network tandem_sim tandem_campaign tandem_warnings GTest::gtest_main)
+  tandem_core tandem_scenario tandem_control tandem_network tandem_sim tandem_campaign tandem_warnings GTest::gtest_main
+  nlohmann_json::nlohmann_json)
 target_compile_definitions(tandem_unit_tests PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(tandem_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(tandem_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

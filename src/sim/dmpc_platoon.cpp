@@ -39,11 +39,15 @@ std::vector<Message> InitialKnowledge(const std::vector<Member>& members, int ho
 
 DmpcPlatoon::DmpcPlatoon(const Scenario& scenario, const std::vector<Member>& members, control::Method method,
                          control::QpBackend backend)
+    : DmpcPlatoon(scenario, members, method, control::MakeQpSolver(backend)) {}
+
+DmpcPlatoon::DmpcPlatoon(const Scenario& scenario, const std::vector<Member>& members, control::Method method,
+                         std::unique_ptr<control::QpSolver> solver)
     : scenario_(scenario),
       members_(members),
       method_(method),
       params_(DmpcParamsOf(scenario)),
-      solver_(control::MakeQpSolver(backend)),
+      solver_(std::move(solver)),
       mail_(scenario, members, InitialKnowledge(members, params_.horizon_steps, scenario.step_length_s)) {
   for (const Member& m : members) {
     if (m.is_leader()) {

@@ -24,6 +24,9 @@ control::DmpcParams DmpcParamsOf(const Scenario& scenario);
 class DmpcPlatoon : public Controllers {
  public:
   // Throws InputError when a follower has no flow from its predecessor.
+  // `solver` replaces the backend's (a recording or counting solver, for tools and tests).
+  DmpcPlatoon(const Scenario& scenario, const std::vector<Member>& members, control::Method method,
+              std::unique_ptr<control::QpSolver> solver);
   DmpcPlatoon(const Scenario& scenario, const std::vector<Member>& members, control::Method method,
               control::QpBackend backend);
 

@@ -25,6 +25,9 @@ namespace {
 std::unique_ptr<Controllers> MakeControllers(const Scenario& scenario, const std::vector<Member>& members,
                                              const RunOptions& options) {
   if (control::IsDmpc(options.method)) {
+    if (options.qp_solver_factory) {
+      return std::make_unique<DmpcPlatoon>(scenario, members, options.method, options.qp_solver_factory());
+    }
     return std::make_unique<DmpcPlatoon>(scenario, members, options.method, options.qp_backend);
   }
   return std::make_unique<CaccPlatoon>(scenario, members, options.method);

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,6 +32,8 @@ struct RunOptions {
   bool gui{false};
   std::optional<std::filesystem::path> gui_screenshot;  // with gui: sumo-gui's view half-way, as a PNG
   std::vector<std::string> command_line;  // for provenance.json
+  // Replaces qp_backend's solver for the DMPC methods (tools: the QP catalogue recorder).
+  std::function<std::unique_ptr<control::QpSolver>()> qp_solver_factory;
 };
 
 // The gap a method's followers track (Ploeg's: time headway).

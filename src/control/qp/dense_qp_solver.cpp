@@ -2,6 +2,7 @@
 // Goldfarb and Idnani's dual active-set method (goldfarb_idnani.h).
 // Tandem's own solver; Clp and Ipopt check it (tests/control/qp_catalogue_test.cpp).
 #include <chrono>
+#include <cmath>
 
 #include "control/qp/goldfarb_idnani.h"
 #include "control/qp/qp_solver.h"
@@ -13,13 +14,20 @@ using qp_detail::DenseQp;
 using qp_detail::DenseStatus;
 
 constexpr double kFeasibilityTolerance = 1e-10;
-// Variables the objective does not curve (the DMPC's |K|, w and box
-// auxiliaries) get this much curvature, relative to the largest, so that
-// the method's strict convexity holds; it moves the objective by
-// kRegularisation * max|G_ii| / 2 * x_i^2 for each such x_i.
-constexpr double kRegularisation = 1e-9;
+constexpr double kAcceptedViolation = 1e-7;
+// Variables the objective does not curve (the DMPC's K, |K|, w and box
+// auxiliaries) get this much curvature, so that the method's strict
+// convexity holds; it moves the objective by 1e-8 / 2 * x_i^2 for each such
+// x_i, below the 1e-6 cost on |K| that decides among equal plans. (1e-9
+// broke down on 1 of 95 catalogue entries; 1e-8 and 1e-7 on none.)
+// Absolute, not relative to the largest curvature: the soft fallback's
+// slack penalty (2e4) would make a relative one outweigh the |K| cost.
+constexpr double kRegularisation = 1e-8;
 
-DenseQp ToDense(const QpProblem& p) {
+// The QP in scaled variables y = x / scale: each curved variable gets unit
+// curvature, so that the soft fallback's slack penalty (curvature 2e4) and
+// the inputs' (about 0.2) do not strain the factorisation side by side.
+DenseQp ToDense(const QpProblem& p, Eigen::VectorXd& scale) {
   const int n = p.variables();
   DenseQp qp;
   qp.G = Eigen::MatrixXd::Zero(n, n);
@@ -27,16 +35,19 @@ DenseQp ToDense(const QpProblem& p) {
     qp.G(e.row, e.column) += e.value;
     if (e.row != e.column) qp.G(e.column, e.row) += e.value;
   }
-  double largest = 1.0;
-  for (int i = 0; i < n; ++i) largest = std::max(largest, std::abs(qp.G(i, i)));
+  scale = Eigen::VectorXd::Ones(n);
   for (int i = 0; i < n; ++i) {
-    if (qp.G.row(i).cwiseAbs().maxCoeff() == 0.0) qp.G(i, i) = kRegularisation * largest;
+    if (qp.G(i, i) > 0.0) scale(i) = 1.0 / std::sqrt(qp.G(i, i));
   }
-  qp.a = Eigen::Map<const Eigen::VectorXd>(p.q.data(), n);
+  qp.G = scale.asDiagonal() * qp.G * scale.asDiagonal();
+  for (int i = 0; i < n; ++i) {
+    if (qp.G.row(i).cwiseAbs().maxCoeff() == 0.0) qp.G(i, i) = kRegularisation;
+  }
+  qp.a = scale.cwiseProduct(Eigen::Map<const Eigen::VectorXd>(p.q.data(), n));
 
   // Rows as dense columns; a two-sided row is two inequalities, an equal one an equality.
   Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(n, p.rows());
-  for (const QpEntry& e : p.constraints) rows(e.column, e.row) += e.value;
+  for (const QpEntry& e : p.constraints) rows(e.column, e.row) += e.value * scale(e.column);
   std::vector<std::pair<Eigen::VectorXd, double>> equal, at_least;
   auto add = [&](const Eigen::VectorXd& normal, double low, double high) {
     if (low > -kQpInfinity && high < kQpInfinity && low == high) {
@@ -48,7 +59,9 @@ DenseQp ToDense(const QpProblem& p) {
   };
   for (int r = 0; r < p.rows(); ++r) add(rows.col(r), p.row_lower[static_cast<std::size_t>(r)], p.row_upper[static_cast<std::size_t>(r)]);
   for (int i = 0; i < n; ++i) {
-    add(Eigen::VectorXd::Unit(n, i), p.lower[static_cast<std::size_t>(i)], p.upper[static_cast<std::size_t>(i)]);
+    const double low = p.lower[static_cast<std::size_t>(i)];
+    const double high = p.upper[static_cast<std::size_t>(i)];
+    add(Eigen::VectorXd::Unit(n, i), low > -kQpInfinity ? low / scale(i) : low, high < kQpInfinity ? high / scale(i) : high);
   }
   auto fill = [n](const auto& list, Eigen::MatrixXd& c, Eigen::VectorXd& b) {
     c.resize(n, static_cast<Eigen::Index>(list.size()));
@@ -71,8 +84,10 @@ class DenseQpSolver final : public QpSolver {
  private:
   QpResult DoSolve(const QpProblem& problem) const override {
     const auto start = std::chrono::steady_clock::now();
-    const DenseQp qp = ToDense(problem);
-    const auto solution = qp_detail::SolveGoldfarbIdnani(qp, kFeasibilityTolerance, limits_.max_iterations);
+    Eigen::VectorXd scale;
+    const DenseQp qp = ToDense(problem, scale);
+    auto solution = qp_detail::SolveGoldfarbIdnani(qp, kFeasibilityTolerance, limits_.max_iterations);
+    if (solution.x.size() == scale.size()) solution.x = solution.x.cwiseProduct(scale);
     QpResult result;
     switch (solution.status) {
       case DenseStatus::kOptimal: result.status = QpStatus::kOptimal; break;
@@ -82,6 +97,9 @@ class DenseQpSolver final : public QpSolver {
     }
     result.x.assign(solution.x.data(), solution.x.data() + solution.x.size());
     if (result.x.size() != static_cast<std::size_t>(problem.variables())) result.x.assign(static_cast<std::size_t>(problem.variables()), 0.0);
+    // A breakdown of the factorisation shows as a point off the constraints:
+    // it is a numerical error then, never a solution (the DMPC falls back).
+    if (result.ok() && problem.MaxViolation(result.x) > kAcceptedViolation) result.status = QpStatus::kNumericalError;
     result.objective = problem.Objective(result.x);
     result.iterations = solution.iterations;
     result.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

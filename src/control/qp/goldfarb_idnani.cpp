@@ -10,6 +10,8 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kDependent = 1e-16;
+constexpr double kRoundingViolation = 1e-7;
 
 // The factors of the method: J with J J' = G^-1, whose first q columns span
 // the active normals N, and R upper triangular with J' N = [R; 0].
@@ -96,7 +98,7 @@ DenseSolution SolveGoldfarbIdnani(const DenseQp& qp, double feasibility_toleranc
     const VectorXd z = f.PrimalStep(d);
     const VectorXd r = f.DualStep(d);
     const double zn = z.dot(normal);
-    if (std::abs(zn) <= 1e-14 * (1.0 + normal.squaredNorm())) {
+    if (std::abs(zn) <= kDependent * d.squaredNorm()) {
       // Dependent on those before: consistent, or the problem is infeasible.
       if (std::abs(normal.dot(x) - qp.bE(e)) > feasibility_tolerance) out.status = DenseStatus::kInfeasible;
       if (out.status == DenseStatus::kInfeasible) return out;
@@ -111,6 +113,7 @@ DenseSolution SolveGoldfarbIdnani(const DenseQp& qp, double feasibility_toleranc
   }
 
   std::vector<bool> is_active(static_cast<std::size_t>(qp.CI.cols()), false);
+  std::vector<bool> set_aside(static_cast<std::size_t>(qp.CI.cols()), false);
   for (out.iterations = 0;; ++out.iterations) {
     if (out.iterations >= max_iterations) {
       out.status = DenseStatus::kIterationLimit;
@@ -122,7 +125,7 @@ DenseSolution SolveGoldfarbIdnani(const DenseQp& qp, double feasibility_toleranc
     int p = -1;
     double worst = -feasibility_tolerance;
     for (int i = 0; i < slack.size(); ++i) {
-      if (!is_active[static_cast<std::size_t>(i)] && slack(i) < worst) {
+      if (!is_active[static_cast<std::size_t>(i)] && !set_aside[static_cast<std::size_t>(i)] && slack(i) < worst) {
         worst = slack(i);
         p = i;
       }
@@ -147,9 +150,19 @@ DenseSolution SolveGoldfarbIdnani(const DenseQp& qp, double feasibility_toleranc
         }
       }
       // Full step: what makes constraint p hold with equality.
+      // z' np = |d2|^2: p lies in the span of the active normals when d2
+      // vanishes against d (then only the dual step is taken). A looser test
+      // (1e-14) took 23 of 503 recorded DMPC problems off the optimum.
       const double zn = z.dot(normal);
-      const double t2 = zn > 1e-14 * (1.0 + normal.squaredNorm()) ? -s_p / zn : kInf;
+      const double t2 = zn > kDependent * d.squaredNorm() ? -s_p / zn : kInf;
       if (t1 == kInf && t2 == kInf) {
+        // p depends on the active constraints and no multiplier can give
+        // way. A violation at rounding level (the DMPC's duplicate rows, at
+        // 1e-8) is accepted and p set aside; a real one proves infeasibility.
+        if (-s_p <= kRoundingViolation * (1.0 + std::abs(qp.bI(p)))) {
+          set_aside[static_cast<std::size_t>(p)] = true;
+          break;
+        }
         out.status = DenseStatus::kInfeasible;
         out.x = x;
         return out;

@@ -129,6 +129,10 @@ class IpoptQpSolver final : public QpSolver {
     app->Options()->SetIntegerValue("print_level", 0);
     app->Options()->SetStringValue("sb", "yes");  // no banner
     app->Options()->SetNumericValue("tol", options_.tolerance);
+    // Ipopt relaxes bounds by 1e-8 by default: the catalogue holds every
+    // backend to violations of at most 1e-8.
+    app->Options()->SetNumericValue("bound_relax_factor", 0.0);
+    app->Options()->SetNumericValue("constr_viol_tol", 1e-10);
     app->Options()->SetIntegerValue("max_iter", options_.max_iterations);
     app->Options()->SetStringValue("hessian_constant", "yes");
     app->Options()->SetStringValue("jac_c_constant", "yes");
