@@ -63,16 +63,23 @@ DenseQp ToDense(const QpProblem& p, Eigen::VectorXd& scale) {
     const double high = p.upper[static_cast<std::size_t>(i)];
     add(Eigen::VectorXd::Unit(n, i), low > -kQpInfinity ? low / scale(i) : low, high < kQpInfinity ? high / scale(i) : high);
   }
-  auto fill = [n](const auto& list, Eigen::MatrixXd& c, Eigen::VectorXd& b) {
-    c.resize(n, static_cast<Eigen::Index>(list.size()));
-    b.resize(static_cast<Eigen::Index>(list.size()));
-    for (std::size_t k = 0; k < list.size(); ++k) {
-      c.col(static_cast<Eigen::Index>(k)) = list[k].first;
-      b(static_cast<Eigen::Index>(k)) = list[k].second;
+  qp.CE.resize(n, static_cast<Eigen::Index>(equal.size()));
+  qp.bE.resize(static_cast<Eigen::Index>(equal.size()));
+  for (std::size_t k = 0; k < equal.size(); ++k) {
+    qp.CE.col(static_cast<Eigen::Index>(k)) = equal[k].first;
+    qp.bE(static_cast<Eigen::Index>(k)) = equal[k].second;
+  }
+  std::vector<Eigen::Triplet<double>> entries;
+  qp.bI.resize(static_cast<Eigen::Index>(at_least.size()));
+  for (std::size_t k = 0; k < at_least.size(); ++k) {
+    const Eigen::VectorXd& normal = at_least[k].first;
+    for (Eigen::Index i = 0; i < normal.size(); ++i) {
+      if (normal(i) != 0.0) entries.emplace_back(i, static_cast<Eigen::Index>(k), normal(i));
     }
-  };
-  fill(equal, qp.CE, qp.bE);
-  fill(at_least, qp.CI, qp.bI);
+    qp.bI(static_cast<Eigen::Index>(k)) = at_least[k].second;
+  }
+  qp.CI.resize(n, static_cast<Eigen::Index>(at_least.size()));
+  qp.CI.setFromTriplets(entries.begin(), entries.end());
   return qp;
 }
 

@@ -9,6 +9,8 @@ namespace {
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
+using SparseColumn = Eigen::SparseVector<double>;
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kDependent = 1e-16;
 constexpr double kRoundingViolation = 1e-7;
@@ -21,6 +23,11 @@ class Factors {
 
   // d = J' np for a constraint normal np.
   VectorXd Project(const VectorXd& normal) const { return J.transpose() * normal; }
+  VectorXd Project(const SparseColumn& normal) const {
+    VectorXd d = VectorXd::Zero(n_);
+    for (SparseColumn::InnerIterator it(normal); it; ++it) d += it.value() * J.row(it.index()).transpose();
+    return d;
+  }
   // The primal step direction z = J2 d2 (the null space of the active normals).
   VectorXd PrimalStep(const VectorXd& d) const { return J.rightCols(n_ - q) * d.tail(n_ - q); }
   // The dual step direction r = R^-1 d1.
@@ -131,7 +138,7 @@ DenseSolution SolveGoldfarbIdnani(const DenseQp& qp, double feasibility_toleranc
       }
     }
     if (p < 0) break;
-    const VectorXd normal = qp.CI.col(p);
+    const SparseColumn normal = qp.CI.col(p);
     double u_new = 0.0;
     double s_p = worst;
     while (true) {
@@ -153,7 +160,7 @@ DenseSolution SolveGoldfarbIdnani(const DenseQp& qp, double feasibility_toleranc
       // z' np = |d2|^2: p lies in the span of the active normals when d2
       // vanishes against d (then only the dual step is taken). A looser test
       // (1e-14) took 23 of 503 recorded DMPC problems off the optimum.
-      const double zn = z.dot(normal);
+      const double zn = normal.dot(z);
       const double t2 = zn > kDependent * d.squaredNorm() ? -s_p / zn : kInf;
       if (t1 == kInf && t2 == kInf) {
         // p depends on the active constraints and no multiplier can give

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <Eigen/SparseCore>
 
 #include <vector>
 
@@ -19,7 +20,9 @@ struct DenseQp {
   Eigen::VectorXd a;
   Eigen::MatrixXd CE;  // n x equalities
   Eigen::VectorXd bE;
-  Eigen::MatrixXd CI;  // n x inequalities
+  // n x inequalities, sparse: a DMPC row touches a few variables, and the
+  // slacks of every inequality are computed at every step.
+  Eigen::SparseMatrix<double> CI;
   Eigen::VectorXd bI;
 };
 
