@@ -45,14 +45,15 @@ void PrintComparison(std::ostream& out, const Scenario& scenario, const std::vec
   const std::size_t vehicles = results.empty() ? 0 : results.front().vehicles.size();
   out << std::left << std::setw(22) << "method";
   for (std::size_t v = 0; v < vehicles; ++v) out << std::right << std::setw(11) << results.front().vehicles[v].id;
-  out << std::setw(11) << "total" << std::setw(7) << "coll." << std::setw(7) << "fallb." << std::setw(7) << "viol."
-      << "  information\n";
+  out << std::setw(11) << "total" << std::setw(11) << "state" << std::setw(7) << "coll." << std::setw(7) << "fallb."
+      << std::setw(7) << "viol." << "  information\n";
   out << std::fixed << std::setprecision(2);
   for (const sim::RunSummary& r : results) {
     out << std::left << std::setw(22) << ("tandem " + r.method) << std::right;
     for (const sim::VehicleMetrics& v : r.vehicles) out << std::setw(11) << v.cost;
     const auto method = control::ParseMethod(r.method);
-    out << std::setw(11) << r.total_cost() << std::setw(7) << r.collisions.size() << std::setw(7) << r.fallbacks
+    out << std::setw(11) << r.total_cost() << std::setw(11) << r.total_state_cost() << std::setw(7)
+        << r.collisions.size() << std::setw(7) << r.fallbacks
         << std::setw(7) << r.bound_violations << "  " << (method ? control::MethodInformation(*method) : "") << '\n';
   }
   if (scenario.name == "paper") {
@@ -76,6 +77,7 @@ void PrintComparison(std::ostream& out, const Scenario& scenario, const std::vec
         << FormatDouble(scenario.ploeg.headway_s) << " s x speed); at the scenario's "
         << FormatDouble(scenario.control.desired_gap_m) << " m gap its total is " << r.total_cost_scenario_gap() << "\n";
   }
+  out << "state: the same measure without its input term (docs/method.md 2.7)\n";
   out << "leader (" << (results.empty() ? "" : results.front().vehicles.front().id)
       << "): state and input deviation from its reference; input-only:";
   for (const sim::RunSummary& r : results) out << " " << r.method << " " << std::setprecision(2) << r.vehicles.front().input_cost;
