@@ -60,12 +60,16 @@ void Recorder::NoteContacts(int k, const std::vector<Contact>& contacts) {
 
 void Recorder::Record(int k, double state_time_s, const std::vector<VehicleObservation>& observed,
                       const std::vector<VehicleCommand>& commands, const std::vector<double>& applied, double rpnc_ms) {
-  if (!std::isnan(rpnc_ms)) summary_.rpnc_ms.push_back(rpnc_ms);
+  if (!std::isnan(rpnc_ms)) {
+    summary_.rpnc_ms.push_back(rpnc_ms);
+    if (!rpnc_timing_csv_) rpnc_timing_csv_.emplace(out_dir_ / "rpnc_timing.csv");
+    rpnc_timing_csv_->Write(k, rpnc_ms);
+  }
   for (std::size_t i = 0; i < members_.size(); ++i) {
     StepRecord row = RowOf(k, state_time_s, i, observed, applied[i]);
     row.info_age_used = commands[i].info_age_used;
     NoteTauBar(i, commands[i].newest_age);
-    if (commands[i].dmpc) NoteDmpc(k, i, *commands[i].dmpc, rpnc_ms, row);
+    if (commands[i].dmpc) NoteDmpc(k, i, *commands[i].dmpc, row);
     steps_csv_.Write(row);
   }
   summary_.steps_done = k + 1;
@@ -131,7 +135,7 @@ StepRecord Recorder::RowOf(int k, double state_time_s, std::size_t i, const std:
   return row;
 }
 
-void Recorder::NoteDmpc(int k, std::size_t i, const DmpcTrace& trace, double rpnc_ms, StepRecord& row) {
+void Recorder::NoteDmpc(int k, std::size_t i, const DmpcTrace& trace, StepRecord& row) {
   const control::DmpcDecision& d = trace.decision;
   row.stage1_status = control::StageStatusName(d.stage1);
   row.stage2_status = control::StageStatusName(d.stage2);
@@ -142,8 +146,8 @@ void Recorder::NoteDmpc(int k, std::size_t i, const DmpcTrace& trace, double rpn
     row.predicted_age_head = trace.predicted_age_head;
     row.prediction_failed = trace.prediction_failed ? 1 : 0;
   }
-  timing_csv_.Write(k, row.vehicle, d.stage1_ms, d.stage2_ms, rpnc_ms);
-  summary_.dmpc_ms.push_back(d.stage1_ms + d.stage2_ms);
+  timing_csv_.Write(k, row.vehicle, d.stage1_ms, d.stage2_ms);
+  (members_[i].is_leader() ? summary_.leader_dmpc_ms : summary_.dmpc_ms).push_back(d.stage1_ms + d.stage2_ms);
   if (d.stage1 != control::StageStatus::kSolved) ++summary_.fallbacks;
   if (trace.prediction_failed) ++summary_.prediction_failures;
 }

@@ -55,7 +55,7 @@ class Recorder {
  private:
   StepRecord RowOf(int k, double state_time_s, std::size_t i, const std::vector<VehicleObservation>& observed,
                    double applied);
-  void NoteDmpc(int k, std::size_t i, const DmpcTrace& trace, double rpnc_ms, StepRecord& row);
+  void NoteDmpc(int k, std::size_t i, const DmpcTrace& trace, StepRecord& row);
   void NoteTauBar(std::size_t i, const std::optional<int>& age);
 
   const Scenario& scenario_;
@@ -68,6 +68,7 @@ class Recorder {
   MetricsAccumulator scenario_gap_metrics_;  // followers against the scenario's desired gap
   StepsCsv steps_csv_;
   TimingCsv timing_csv_;
+  std::optional<RpncTimingCsv> rpnc_timing_csv_;  // opened at the first step with a network
   std::set<std::pair<std::string, std::string>> touching_;
   std::vector<int*> breach_counters_;  // per member: its flow's tau_bar_exceeded entry (std::map keeps it in place)
   std::vector<int> breach_guarantees_;

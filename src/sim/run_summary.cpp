@@ -1,5 +1,6 @@
 #include "sim/run_summary.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -50,7 +51,9 @@ Json CostsJson(const std::vector<VehicleMetrics>& vehicles) {
 }
 
 Json Stats(const std::vector<double>& samples) {
-  return samples.empty() ? Json() : Json{{"median", Median(samples)}, {"p95", Quantile(samples, 0.95)}};
+  if (samples.empty()) return Json();
+  return Json{{"median", Median(samples)}, {"p95", Quantile(samples, 0.95)},
+              {"max", *std::max_element(samples.begin(), samples.end())}};
 }
 
 Json CollisionsJson(const std::vector<CollisionEvent>& collisions) {
@@ -120,6 +123,7 @@ void WriteSummaryJson(const std::filesystem::path& path, const RunSummary& s) {
     summary[std::string("network_") + part] = s.network ? s.network->at(part) : Json();
   }
   summary["timing"] = {{"dmpc_ms", Stats(s.dmpc_ms)},
+                       {"leader_dmpc_ms", Stats(s.leader_dmpc_ms)},
                        {"rpnc_ms", Stats(s.rpnc_ms)},
                        {"wall_s", s.wall_s},
                        {"real_time_factor", Number(s.real_time_factor)}};
@@ -139,7 +143,7 @@ Json ComparisonEntryJson(const RunSummary& r) {
           {"prediction_failures", r.prediction_failures},
           {"tau_bar_exceeded", r.tau_bar_exceeded},
           {"total_state_cost", r.total_state_cost()},
-          {"timing", {{"dmpc_ms", {{"median", Median(r.dmpc_ms)}, {"p95", Quantile(r.dmpc_ms, 0.95)}}}}}};
+          {"timing", {{"dmpc_ms", Stats(r.dmpc_ms)}, {"leader_dmpc_ms", Stats(r.leader_dmpc_ms)}}}};
 }
 
 }  // namespace tandem::sim

@@ -46,7 +46,8 @@ struct RunSummary {
   // predecessor was older than the flow's guarantee (tau_bar, or the pinned
   // delay): the paper's assumption d <= tau_bar broken (docs/method.md 1.6).
   std::map<std::string, int> tau_bar_exceeded;
-  std::vector<double> dmpc_ms;  // per vehicle per step, both stages
+  std::vector<double> dmpc_ms;         // per follower per step, both stages
+  std::vector<double> leader_dmpc_ms;  // per leader per step (its QP and the closed-form stage 2)
   std::vector<double> rpnc_ms;  // per step
   std::optional<nlohmann::ordered_json> network;  // NetworkSummary, where a network ran
   bool completed{false};

@@ -39,12 +39,19 @@ void StepsCsv::Write(const StepRecord& r) {
   writer_.Write(row);
 }
 
-TimingCsv::TimingCsv(const std::filesystem::path& path)
-    : writer_(path, {"k", "vehicle", "stage1_ms", "stage2_ms", "rpnc_ms"}) {}
+TimingCsv::TimingCsv(const std::filesystem::path& path) : writer_(path, {"k", "vehicle", "stage1_ms", "stage2_ms"}) {}
 
-void TimingCsv::Write(int k, const std::string& vehicle, double stage1_ms, double stage2_ms, double rpnc_ms) {
+void TimingCsv::Write(int k, const std::string& vehicle, double stage1_ms, double stage2_ms) {
   CsvWriter::Row row;
-  row.Add(k).Add(vehicle).Add(stage1_ms).Add(stage2_ms).Add(rpnc_ms);
+  row.Add(k).Add(vehicle).Add(stage1_ms).Add(stage2_ms);
+  writer_.Write(row);
+}
+
+RpncTimingCsv::RpncTimingCsv(const std::filesystem::path& path) : writer_(path, {"k", "rpnc_ms"}) {}
+
+void RpncTimingCsv::Write(int k, double rpnc_ms) {
+  CsvWriter::Row row;
+  row.Add(k).Add(rpnc_ms);
   writer_.Write(row);
 }
 

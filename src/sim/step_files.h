@@ -54,12 +54,23 @@ class StepsCsv {
   CsvWriter writer_;
 };
 
-// timing.csv: the wall-clock solve times, kept out of steps.csv so that
-// steps.csv is byte-identical for the same seed.
+// timing.csv: the wall-clock solve times of each vehicle's DMPC, kept out of
+// steps.csv so that steps.csv is byte-identical for the same seed. The
+// network's time per step is in rpnc_timing.csv (RpncTimingCsv), once.
 class TimingCsv {
  public:
   explicit TimingCsv(const std::filesystem::path& path);
-  void Write(int k, const std::string& vehicle, double stage1_ms, double stage2_ms, double rpnc_ms);
+  void Write(int k, const std::string& vehicle, double stage1_ms, double stage2_ms);
+
+ private:
+  CsvWriter writer_;
+};
+
+// rpnc_timing.csv: R-PNC's wall-clock time per step (plan and schedule).
+class RpncTimingCsv {
+ public:
+  explicit RpncTimingCsv(const std::filesystem::path& path);
+  void Write(int k, double rpnc_ms);
 
  private:
   CsvWriter writer_;

@@ -127,7 +127,7 @@ TEST(Cosim, EveryMethodOnBothPlantsWritesTheSameSummaryKeys) {
       KeyPaths(summary, "", paths);
       // A null block has no inner keys: compare what every run fills.
       const std::vector<std::string> nullable = {"network_packets.", "network_schedule.", "network_solve_ms.",
-                                                 "timing.dmpc_ms.", "timing.rpnc_ms."};
+                                                 "timing.dmpc_ms.", "timing.leader_dmpc_ms.", "timing.rpnc_ms."};
       std::erase_if(paths, [&](const std::string& p) {
         return std::any_of(nullable.begin(), nullable.end(), [&](const std::string& n) { return p.rfind(n, 0) == 0; });
       });
