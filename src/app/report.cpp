@@ -34,7 +34,7 @@ void PrintRunReport(std::ostream& out, const sim::RunSummary& summary, const std
       << ", real-time factor: " << std::setprecision(1) << summary.real_time_factor << "x\n";
   out << "outputs: " << out_dir.string() << "/{steps.csv, timing.csv, summary.json, provenance.json, scenario.resolved.yaml"
       << (summary.plant == "model" ? "" : ", fcd.xml, sumo.log, run.sumocfg")
-      << (summary.network ? ", packets.csv, hops.csv" : "") << "}\n";
+      << (summary.network ? ", packets.csv, hops.csv, rpnc_timing.csv" : "") << "}\n";
   out.unsetf(std::ios::floatfield);
 }
 
