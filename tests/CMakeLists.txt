@@ -22,6 +22,7 @@ add_executable(tandem_unit_tests
   sim/metrics_test.cpp
   sim/reference_signal_test.cpp
   sim/dmpc_platoon_test.cpp
+  sim/threads_test.cpp
   campaign/campaign_file_test.cpp)
 target_link_libraries(tandem_unit_tests PRIVATE
   tandem_core tandem_scenario tandem_control tandem_network tandem_sim tandem_campaign tandem_warnings GTest::gtest_main

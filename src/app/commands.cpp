@@ -80,6 +80,7 @@ sim::RunOptions RunOptionsOf(const RunFlags& flags, const Scenario& scenario) {
   options.show_progress = !flags.quiet;
   options.force = flags.force;
   options.gui = flags.gui;
+  options.threads = flags.threads;
   if (!flags.gui_screenshot.empty()) options.gui_screenshot = std::filesystem::absolute(flags.gui_screenshot);
   options.command_line = flags.command_line;
   return options;
@@ -158,6 +159,7 @@ int CompareCommand(const CompareFlags& flags) {
   options.traci_port = flags.run.traci_port;
   options.force = flags.run.force;
   options.command_line = flags.run.command_line;
+  options.threads = flags.run.threads;
   if (!flags.methods.empty()) {
     options.methods.clear();
     for (const std::string& name : flags.methods) options.methods.push_back(*control::ParseMethod(name));

@@ -32,6 +32,7 @@ struct RunFlags {
   std::string qp_backend{"clp"};
   std::vector<std::string> set;  // --set PATH=VALUE, in order
   bool gui{false};               // run: sumo-gui over TraCI
+  int threads{0};                // vehicles deciding at once; 0: the machine's cores
   std::string gui_screenshot;    // run --gui: a PNG of the view half-way
   std::vector<std::string> command_line;  // argv, for provenance.json
 };

@@ -34,6 +34,10 @@ void AddRunFlags(CLI::App& command, RunFlags& flags) {
   command.add_flag("--no-network-check", flags.no_network_check,
                    "Skip checking the scenario against its SUMO network (for a network the check misreads)");
   AddSetOption(command, flags.set);
+  command.add_option("--threads", flags.threads,
+                     "Vehicles that decide at once (default 0: the machine's cores; used by --qp dense, outputs "
+                     "unchanged)")
+      ->check(CLI::Range(0, 256));
 }
 
 void AddOutputFlags(CLI::App& command, RunFlags& flags) {

@@ -54,7 +54,9 @@ std::vector<std::string> RunArguments(const Campaign& campaign, const Variant& v
                                    "--seed",   std::to_string(run.seed),
                                    "--plant",  campaign.plant,
                                    "--out",    run_dir.string(),
-                                   "--force",  "--quiet"};
+                                   "--force",  "--quiet",
+                                   // The campaign's workers share the cores already.
+                                   "--threads", "1"};
   if (!campaign.render) args.push_back("--no-render");
   if (!campaign.check_sumo_network) args.push_back("--no-network-check");
   if (campaign.max_steps) {

@@ -27,8 +27,9 @@ add_library(tandem_sim
   sumo_config.cpp
   sumo_gui.cpp
   sumo_plant.cpp
-  sumo_session.cpp)
+  sumo_session.cpp
+  thread_pool.cpp)
 tandem_expose_headers(tandem_sim)
 target_link_libraries(tandem_sim
   PUBLIC tandem_core tandem_scenario tandem_network tandem_control nlohmann_json::nlohmann_json
-  PRIVATE tandem_warnings Sumo::libsumo Sumo::libtraci)
+  PRIVATE tandem_warnings Sumo::libsumo Sumo::libtraci Threads::Threads)

@@ -22,6 +22,7 @@ std::vector<RunSummary> RunComparison(const Scenario& scenario, const CompareOpt
     run.show_progress = options.show_progress;
     run.traci_port = options.traci_port;
     run.command_line = options.command_line;
+    run.threads = options.threads;
     RunSummary r = RunScenario(scenario, run);
     methods[r.method] = ComparisonEntryJson(r);
     results.push_back(std::move(r));

@@ -22,6 +22,7 @@ struct CompareOptions {
   std::optional<int> traci_port;
   bool force{false};
   std::vector<std::string> command_line;  // for each run's provenance.json
+  int threads{1};                         // as RunOptions::threads
 };
 
 // The paper's table (its Table 1), for the paper's scenario.

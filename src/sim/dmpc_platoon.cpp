@@ -64,17 +64,38 @@ DmpcPlatoon::DmpcPlatoon(const Scenario& scenario, const std::vector<Member>& me
   }
 }
 
+int DmpcPlatoon::SetThreads(int threads) {
+  pool_.reset();
+  if (threads > 1 && solver_->thread_safe() && method_ != control::Method::kZeroDelay && members_.size() > 1) {
+    pool_ = std::make_unique<ThreadPool>(threads);
+  }
+  return pool_ ? pool_->threads() : 1;
+}
+
+DmpcTrace DmpcPlatoon::DecideOne(int k, std::size_t i, const VehicleObservation& observed,
+                                 const std::vector<DelayPrediction>* predictions) {
+  const Member& m = members_[i];
+  const DelayPrediction* outgoing =
+      predictions && m.flow_out >= 0 ? &(*predictions)[static_cast<std::size_t>(m.flow_out)] : nullptr;
+  const int tau_out =
+      m.flow_out >= 0 ? control::DelayPolicy::OutgoingDelay(method_, outgoing, scenario_.network.tau_bar_steps) : 0;
+  return m.is_leader() ? DecideLeader(k, i, observed, tau_out) : DecideFollower(k, i, observed, tau_out, predictions);
+}
+
 std::vector<VehicleCommand> DmpcPlatoon::Decide(int k, const std::vector<VehicleObservation>& observed,
                                                 const std::vector<DelayPrediction>* predictions) {
   std::vector<VehicleCommand> commands(members_.size());
+  // In parallel, each vehicle reads only its own mailbox and last message
+  // and writes only its own slot; they are published after all decided,
+  // in platoon order, as in turn.
+  std::vector<DmpcTrace> traces(members_.size());
+  if (pool_) {
+    pool_->ParallelFor(members_.size(), [&](std::size_t i) { traces[i] = DecideOne(k, i, observed[i], predictions); });
+  }
   for (std::size_t i = 0; i < members_.size(); ++i) {
     const Member& m = members_[i];
-    const DelayPrediction* outgoing =
-        predictions && m.flow_out >= 0 ? &(*predictions)[static_cast<std::size_t>(m.flow_out)] : nullptr;
-    const int tau_out =
-        m.flow_out >= 0 ? control::DelayPolicy::OutgoingDelay(method_, outgoing, scenario_.network.tau_bar_steps) : 0;
-    DmpcTrace trace = m.is_leader() ? DecideLeader(k, i, observed[i], tau_out)
-                                    : DecideFollower(k, i, observed[i], tau_out, predictions);
+    if (!pool_) traces[i] = DecideOne(k, i, observed[i], predictions);
+    DmpcTrace& trace = traces[i];
     mail_.Sent(i, {k, observed[i].position_m, observed[i].speed_mps, trace.decision.plan, trace.decision.box,
                    std::nullopt});
     std::optional<int> age, newest;

@@ -11,6 +11,7 @@
 #include "sim/controllers.h"
 #include "sim/platoon_mail.h"
 #include "sim/platoon_members.h"
+#include "sim/thread_pool.h"
 
 namespace tandem::sim {
 
@@ -36,8 +37,15 @@ class DmpcPlatoon : public Controllers {
   void Receive(const std::vector<network::Delivery>& deliveries) override;
 
   const control::DmpcParams& params() const { return params_; }
+  // The vehicles of a step decide on `threads` threads (1: in turn). Only
+  // where that cannot change a result: the solver is thread-safe, and the
+  // method is not zero-delay (whose follower waits for its predecessor's
+  // decision of the same step). Returns the threads it will use.
+  int SetThreads(int threads);
 
  private:
+  DmpcTrace DecideOne(int k, std::size_t i, const VehicleObservation& observed,
+                      const std::vector<DelayPrediction>* predictions);
   control::OwnInputs OwnOf(int k, std::size_t i, const VehicleObservation& observed, int tau_out) const;
   DmpcTrace DecideLeader(int k, std::size_t i, const VehicleObservation& observed, int tau_out);
   DmpcTrace DecideFollower(int k, std::size_t i, const VehicleObservation& observed, int tau_out,
@@ -48,6 +56,7 @@ class DmpcPlatoon : public Controllers {
   control::Method method_;
   control::DmpcParams params_;
   std::unique_ptr<control::QpSolver> solver_;
+  std::unique_ptr<ThreadPool> pool_;  // the vehicles of a step decide at once (see Decide)
   PlatoonMail mail_;  // a member's last message is its promise to nest the next one in
   std::vector<std::optional<control::DelayPolicy>> policies_;  // followers only
 };

@@ -18,6 +18,7 @@
 #include "sim/recorder.h"
 #include "sim/run_folder.h"
 #include "sim/sumo_plant.h"
+#include "sim/thread_pool.h"
 
 namespace tandem::sim {
 namespace {
@@ -25,10 +26,11 @@ namespace {
 std::unique_ptr<Controllers> MakeControllers(const Scenario& scenario, const std::vector<Member>& members,
                                              const RunOptions& options) {
   if (control::IsDmpc(options.method)) {
-    if (options.qp_solver_factory) {
-      return std::make_unique<DmpcPlatoon>(scenario, members, options.method, options.qp_solver_factory());
-    }
-    return std::make_unique<DmpcPlatoon>(scenario, members, options.method, options.qp_backend);
+    auto platoon = options.qp_solver_factory
+                       ? std::make_unique<DmpcPlatoon>(scenario, members, options.method, options.qp_solver_factory())
+                       : std::make_unique<DmpcPlatoon>(scenario, members, options.method, options.qp_backend);
+    platoon->SetThreads(options.threads == 0 ? DefaultThreads() : options.threads);
+    return platoon;
   }
   return std::make_unique<CaccPlatoon>(scenario, members, options.method);
 }

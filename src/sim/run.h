@@ -32,6 +32,9 @@ struct RunOptions {
   bool gui{false};
   std::optional<std::filesystem::path> gui_screenshot;  // with gui: sumo-gui's view half-way, as a PNG
   std::vector<std::string> command_line;  // for provenance.json
+  // Threads the vehicles of a step decide on (DmpcPlatoon::SetThreads): 0
+  // means the machine's cores. The outputs are the same for any number.
+  int threads{1};
   // Replaces qp_backend's solver for the DMPC methods (tools: the QP catalogue recorder).
   std::function<std::unique_ptr<control::QpSolver>()> qp_solver_factory;
 };

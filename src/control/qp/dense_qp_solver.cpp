@@ -87,6 +87,7 @@ class DenseQpSolver final : public QpSolver {
  public:
   explicit DenseQpSolver(const QpLimits& limits) : limits_(limits) {}
   std::string name() const override { return "dense"; }
+  bool thread_safe() const override { return true; }  // no state: everything lives in DoSolve
 
  private:
   QpResult DoSolve(const QpProblem& problem) const override {

@@ -23,6 +23,10 @@ class QpSolver {
   // "expected N, got M"), then solves. Numerical outcomes are statuses.
   QpResult Solve(const QpProblem& problem) const;
   virtual std::string name() const = 0;
+  // Whether two threads may call Solve on this one solver at once. The
+  // dense solver may; Clp and Ipopt are not relied on (Ipopt's sequential
+  // MUMPS keeps global state), so their runs solve one QP at a time.
+  virtual bool thread_safe() const { return false; }
 
  private:
   virtual QpResult DoSolve(const QpProblem& problem) const = 0;
