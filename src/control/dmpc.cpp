@@ -110,6 +110,7 @@ DmpcDecision SolveFollower(const DmpcParams& params, const FollowerInputs& in, c
   FollowerQp stage1 = BuildFollowerQp(params, in, model, spec);
   QpResult result = solver.Solve(stage1.problem);
   if (!result.ok()) {
+    decision.fallback_cause = QpStatusName(result.status);
     spec.state_box = StateBox::kSoft;
     stage1 = BuildFollowerQp(params, in, model, spec);
     result = solver.Solve(stage1.problem);
@@ -118,6 +119,7 @@ DmpcDecision SolveFollower(const DmpcParams& params, const FollowerInputs& in, c
   if (!result.ok()) {
     DmpcDecision fallback = PreviousPlan(params, in.k, in.own_previous);
     fallback.stage1_ms = decision.stage1_ms;
+    fallback.fallback_cause = QpStatusName(result.status);
     return fallback;
   }
   decision.stage1 = spec.state_box == StateBox::kSoft ? StageStatus::kFallbackSoft : StageStatus::kSolved;
@@ -202,6 +204,7 @@ DmpcDecision SolveLeader(const DmpcParams& params, const LeaderInputs& in, const
   if (!result.ok()) {
     DmpcDecision fallback = PreviousPlan(params, in.k, in.own_previous);
     fallback.stage1_ms = decision.stage1_ms;
+    fallback.fallback_cause = QpStatusName(result.status);
     return fallback;
   }
   for (int m = 0; m < h; ++m) {

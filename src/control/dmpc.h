@@ -49,6 +49,10 @@ struct DmpcDecision {
   double stage1_ms{};
   double stage2_ms{};
   double max_box_slack{};  // size of the fallback's relative-state violation, 0 when none
+  // Why stage 1 fell back (QpStatusName of the solve that failed: the hard
+  // problem's before the soft re-solve, the soft one's before the previous
+  // plan); empty when it did not.
+  std::string fallback_cause;
   // The disturbance feedback u_{k+m} = v_m + sum K_{m,t} du_t of the final
   // stage, as (m, t, K_{m,t}); empty for a leader.
   struct Gain {

@@ -148,7 +148,10 @@ void Recorder::NoteDmpc(int k, std::size_t i, const DmpcTrace& trace, StepRecord
   }
   timing_csv_.Write(k, row.vehicle, d.stage1_ms, d.stage2_ms);
   (members_[i].is_leader() ? summary_.leader_dmpc_ms : summary_.dmpc_ms).push_back(d.stage1_ms + d.stage2_ms);
-  if (d.stage1 != control::StageStatus::kSolved) ++summary_.fallbacks;
+  if (d.stage1 != control::StageStatus::kSolved) {
+    ++summary_.fallbacks;
+    ++summary_.fallbacks_by_reason[d.fallback_cause];
+  }
   if (trace.prediction_failed) ++summary_.prediction_failures;
 }
 

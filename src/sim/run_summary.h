@@ -46,6 +46,9 @@ struct RunSummary {
   // predecessor was older than the flow's guarantee (tau_bar, or the pinned
   // delay): the paper's assumption d <= tau_bar broken (docs/method.md 1.6).
   std::map<std::string, int> tau_bar_exceeded;
+  // Stage-1 fallbacks by the QP status that caused them: "infeasible"
+  // (the hard box), "iteration_limit" (a capped solve), "numerical_error".
+  std::map<std::string, int> fallbacks_by_reason{{"infeasible", 0}, {"iteration_limit", 0}, {"numerical_error", 0}};
   std::vector<double> dmpc_ms;         // per follower per step, both stages
   std::vector<double> leader_dmpc_ms;  // per leader per step (its QP and the closed-form stage 2)
   std::vector<double> rpnc_ms;  // per step

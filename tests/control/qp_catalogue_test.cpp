@@ -86,9 +86,13 @@ TEST(QpCatalogue, IsThere) {
 }
 
 TEST(QpCatalogue, EveryBackendSolvesEveryEntryToTheSameObjective) {
-  const auto dense = MakeQpSolver(QpBackend::kDense);
-  const auto clp = MakeQpSolver(QpBackend::kClp);
-  const auto ipopt = MakeQpSolver(QpBackend::kIpopt);
+  // Correctness, not speed: the runs' 1 s caps would cut Clp's H = 20
+  // solves short on a loaded machine (docs/benchmarks.md has the times).
+  const auto dense = MakeDenseSolver({20000, 60.0});
+  const auto clp = MakeClpSolver({2000000, 60.0});
+  IpoptOptions ipopt_options;
+  ipopt_options.max_seconds = 60.0;
+  const auto ipopt = MakeIpoptSolver(ipopt_options);
   for (const auto& file : Entries()) {
     const Entry entry = Load(file);
     const std::string where = file.filename().string() + " (" + entry.source + ")";

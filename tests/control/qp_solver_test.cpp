@@ -141,6 +141,22 @@ TEST_P(QpBackend, RejectsMisuseBeforeSolving) {
   EXPECT_THROW(MakeQpSolver(*ParseQpBackend(GetParam()))->Solve(p), std::invalid_argument);
 }
 
+TEST(QpLimits, ACappedSolveIsAnIterationLimit) {
+  // The tracking problem needs more than one step from every backend.
+  QpProblem p;
+  for (int i = 0; i < 3; ++i) {
+    p.AddVariable(-4.0, -1.0, 1.2);
+    p.AddHessian(i, i, 2.0);
+  }
+  const int r = p.AddRow(-kQpInfinity, 3.0);
+  for (int i = 0; i < 3; ++i) p.AddConstraint(r, i, 1.0);
+  EXPECT_EQ(MakeDenseSolver({1, 1.0})->Solve(p).status, QpStatus::kIterationLimit);
+  EXPECT_EQ(MakeClpSolver({1, 1.0})->Solve(p).status, QpStatus::kIterationLimit);
+  IpoptOptions ipopt;
+  ipopt.max_iterations = 1;
+  EXPECT_EQ(MakeIpoptSolver(ipopt)->Solve(p).status, QpStatus::kIterationLimit);
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, QpBackend, ::testing::Values("clp", "ipopt", "dense"),
                          [](const ::testing::TestParamInfo<std::string>& param_info) { return param_info.param; });
 

@@ -58,6 +58,7 @@ std::vector<double> WithClpInfinity(const std::vector<double>& values) {
 
 class ClpQpSolver final : public QpSolver {
  public:
+  explicit ClpQpSolver(const QpLimits& limits) : limits_(limits) {}
   std::string name() const override { return "clp"; }
 
  private:
@@ -80,6 +81,9 @@ class ClpQpSolver final : public QpSolver {
     // the DMPC's stage-1 problems (objective -15.09 where Ipopt finds
     // -19.69, both feasible); unscaled it agrees with Ipopt to 1e-6.
     model.scaling(0);
+    // Every solve is bounded: a capped solve is an iteration limit, and the DMPC falls back.
+    model.setMaximumIterations(limits_.max_iterations);
+    model.setMaximumSeconds(limits_.max_seconds);
     model.primal();
 
     QpResult result;
@@ -96,10 +100,12 @@ class ClpQpSolver final : public QpSolver {
     result.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
   }
+
+  QpLimits limits_;
 };
 
 }  // namespace
 
-std::unique_ptr<QpSolver> MakeClpSolver() { return std::make_unique<ClpQpSolver>(); }
+std::unique_ptr<QpSolver> MakeClpSolver(const QpLimits& limits) { return std::make_unique<ClpQpSolver>(limits); }
 
 }  // namespace tandem::control

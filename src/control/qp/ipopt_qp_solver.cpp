@@ -134,6 +134,7 @@ class IpoptQpSolver final : public QpSolver {
     app->Options()->SetNumericValue("bound_relax_factor", 0.0);
     app->Options()->SetNumericValue("constr_viol_tol", 1e-10);
     app->Options()->SetIntegerValue("max_iter", options_.max_iterations);
+    app->Options()->SetNumericValue("max_cpu_time", options_.max_seconds);
     app->Options()->SetStringValue("hessian_constant", "yes");
     app->Options()->SetStringValue("jac_c_constant", "yes");
     app->Options()->SetStringValue("jac_d_constant", "yes");
@@ -146,7 +147,8 @@ class IpoptQpSolver final : public QpSolver {
       case Ipopt::Solve_Succeeded:
       case Ipopt::Solved_To_Acceptable_Level: result.status = QpStatus::kOptimal; break;
       case Ipopt::Infeasible_Problem_Detected: result.status = QpStatus::kInfeasible; break;
-      case Ipopt::Maximum_Iterations_Exceeded: result.status = QpStatus::kIterationLimit; break;
+      case Ipopt::Maximum_Iterations_Exceeded:
+      case Ipopt::Maximum_CpuTime_Exceeded: result.status = QpStatus::kIterationLimit; break;
       default: result.status = QpStatus::kNumericalError; break;
     }
     result.x = nlp->x();

@@ -14,6 +14,7 @@ namespace tandem::control {
 struct IpoptOptions {
   double tolerance{1e-9};
   int max_iterations{200};
+  double max_seconds{1.0};  // Ipopt's max_cpu_time: a capped solve is an iteration limit
 };
 
 class QpSolver {
@@ -35,7 +36,8 @@ class QpSolver {
 // Caps on one solve; a capped solve returns kIterationLimit and the DMPC
 // takes its fallback (docs/method.md 2.5a).
 struct QpLimits {
-  int max_iterations{2000};
+  int max_iterations{2000};  // dense: constraints added and dropped; Clp: simplex iterations
+  double max_seconds{1.0};   // Clp (its leader QP stalled for 80 s at H = 10); the dense solver counts iterations only
 };
 
 // The backends a run can choose (--qp): Tandem's dense active-set solver,
@@ -45,7 +47,7 @@ std::string QpBackendName(QpBackend backend);
 std::optional<QpBackend> ParseQpBackend(const std::string& name);
 std::vector<std::string> QpBackendNames();
 
-std::unique_ptr<QpSolver> MakeClpSolver();
+std::unique_ptr<QpSolver> MakeClpSolver(const QpLimits& limits = {200000, 1.0});
 std::unique_ptr<QpSolver> MakeIpoptSolver(const IpoptOptions& options = {});
 std::unique_ptr<QpSolver> MakeDenseSolver(const QpLimits& limits = {});
 std::unique_ptr<QpSolver> MakeQpSolver(QpBackend backend);
