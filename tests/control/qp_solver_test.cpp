@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 
 namespace tandem::control {
@@ -142,14 +143,12 @@ TEST_P(QpBackend, RejectsMisuseBeforeSolving) {
 }
 
 TEST(QpLimits, ACappedSolveIsAnIterationLimit) {
-  // The tracking problem needs more than one step from every backend.
-  QpProblem p;
-  for (int i = 0; i < 3; ++i) {
-    p.AddVariable(-4.0, -1.0, 1.2);
-    p.AddHessian(i, i, 2.0);
-  }
-  const int r = p.AddRow(-kQpInfinity, 3.0);
-  for (int i = 0; i < 3; ++i) p.AddConstraint(r, i, 1.0);
+  // The catalogue's tracking problem needs more than one step from every backend.
+  const auto catalogue = Catalogue();
+  const auto tracking = std::find_if(catalogue.begin(), catalogue.end(),
+                                     [](const CatalogueEntry& e) { return e.name == "tracking_three_steps"; });
+  ASSERT_NE(tracking, catalogue.end());
+  const QpProblem p = tracking->build();
   EXPECT_EQ(MakeDenseSolver({1, 1.0})->Solve(p).status, QpStatus::kIterationLimit);
   EXPECT_EQ(MakeClpSolver({1, 1.0})->Solve(p).status, QpStatus::kIterationLimit);
   IpoptOptions ipopt;

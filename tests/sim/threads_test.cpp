@@ -5,22 +5,13 @@
 
 #include <unistd.h>
 
-#include <fstream>
-#include <sstream>
-
 #include "scenario/scenario_loader.h"
 #include "sim/dmpc_platoon.h"
 #include "sim/run.h"
+#include "test_support.h"
 
 namespace tandem::sim {
 namespace {
-
-std::string Read(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 std::filesystem::path RunWith(const Scenario& scenario, int threads, const std::string& name) {
   RunOptions options;
@@ -41,9 +32,9 @@ TEST(Threads, ManyThreadsGiveTheSameOutputsAsOne) {
   const auto one = RunWith(scenario, 1, "one");
   const auto three = RunWith(scenario, 3, "three");
   for (const char* file : {"steps.csv", "packets.csv", "hops.csv", "scenario.resolved.yaml"}) {
-    const std::string a = Read(one / file);
+    const std::string a = testing::ReadFile(one / file);
     EXPECT_FALSE(a.empty()) << file;
-    EXPECT_EQ(a, Read(three / file)) << file;
+    EXPECT_EQ(a, testing::ReadFile(three / file)) << file;
   }
   std::filesystem::remove_all(one);
   std::filesystem::remove_all(three);

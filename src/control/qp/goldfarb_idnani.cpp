@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace tandem::control::qp_detail {
 namespace {
@@ -213,9 +214,6 @@ DenseSolution SolveGoldfarbIdnani(const DenseQp& qp, double feasibility_toleranc
   }
   out.status = DenseStatus::kOptimal;
   out.x = x;
-  for (int index : active) {
-    if (index >= 0) out.active.push_back(index);
-  }
   return out;
 }
 

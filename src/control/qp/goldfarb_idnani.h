@@ -3,7 +3,6 @@
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
 
-#include <vector>
 
 // The dual active-set method of Goldfarb and Idnani (1983) for strictly
 // convex QPs, dense, on Eigen:
@@ -32,7 +31,6 @@ struct DenseSolution {
   DenseStatus status{DenseStatus::kNotPositiveDefinite};
   Eigen::VectorXd x;
   int iterations{0};
-  std::vector<int> active;  // active inequalities (indices into CI's columns)
 };
 
 // `feasibility_tolerance`: how far below bI an inequality may end
