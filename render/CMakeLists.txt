@@ -6,6 +6,7 @@ add_library(tandem_render
   plots.cpp
   render.cpp
   run_data.cpp
+  string_plot.cpp
   plot_window.cpp
   table_file.cpp
   trace_plots.cpp

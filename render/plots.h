@@ -19,6 +19,10 @@ bool PlotDelays(const RunData& run, const std::filesystem::path& file);
 // The schedule as a Gantt chart: a row per conflict group, hops coloured by
 // packet, failed attempts marked. Nothing for a run without hops.
 bool PlotSchedule(const RunData& run, const std::filesystem::path& file);
+// String behaviour: each follower's peak |spacing error| by its position in
+// the platoon, and that peak over the one ahead, one line per run (and per
+// platoon). Nothing when no platoon has three followers.
+bool PlotString(const std::vector<RunData>& runs, const std::filesystem::path& file);
 // The results table, with the paper's rows where the comparison has them.
 void PlotTable(const std::vector<RunData>& runs, const std::map<std::string, std::vector<double>>& paper,
                const std::string& scenario, const std::filesystem::path& file);

@@ -65,6 +65,7 @@ RenderResult RenderFolder(const std::filesystem::path& dir, const RenderProgress
     result.plots.push_back(plots / "fig3.png");
     PlotTable(comparison.runs, comparison.paper, comparison.scenario, plots / "results_table.png");
     result.plots.push_back(plots / "results_table.png");
+    if (PlotString(comparison.runs, plots / "string.png")) result.plots.push_back(plots / "string.png");
     // Speed and gap of every method, so that each one's collisions show.
     for (const RunData& run : comparison.runs) SpeedAndGap(run, plots, run.method + "_", steps, result);
     // The paper's method in detail: the first run with packets, else the first.
@@ -89,6 +90,7 @@ RenderResult RenderFolder(const std::filesystem::path& dir, const RenderProgress
   PlotTable({run}, {}, run.scenario, plots / "results_table.png");
   result.plots.push_back(plots / "results_table.png");
   SpeedAndGap(run, plots, "", steps, result);
+  if (PlotString({run}, plots / "string.png")) result.plots.push_back(plots / "string.png");
   NetworkPlots(run, plots, "", steps, result);
   Video(run, videos, steps, result);
   return result;

@@ -53,7 +53,9 @@ void ReadSummary(const std::filesystem::path& dir, RunData& run) {
   for (auto it = vehicles.begin(); it != vehicles.end(); ++it) {
     const nlohmann::ordered_json& v = *it;
     const double cost = v.contains("cost") && v.at("cost").is_number() ? v.at("cost").get<double>() : 0.0;
-    run.costs.push_back({v.value("id", std::string()), cost});
+    auto number = [&v](const char* key) { return v.contains(key) && v.at(key).is_number() ? v.at(key).get<double>() : Nan(); };
+    run.costs.push_back({v.value("id", std::string()), cost, number("max_abs_spacing_error_m"),
+                         number("spacing_error_amplification")});
     run.total_cost += cost;
   }
   if (summary.contains("total_state_cost") && summary.at("total_state_cost").is_number()) {

@@ -55,6 +55,11 @@ struct RunData {
   struct Cost {
     std::string id;
     double cost{};
+    // summary.json's string measures of a follower (NaN for a leader or
+    // where the file has none): its peak |spacing error| and that peak over
+    // the one of the follower ahead.
+    double peak_spacing_error_m{};
+    double amplification{};
   };
   std::vector<Cost> costs;
   double total_cost{};

@@ -39,6 +39,7 @@ add_executable(tandem_integration_tests
   sim/cosim_test.cpp
   sim/cc_peer_test.cpp
   sim/baselines_test.cpp
+  sim/string_test.cpp
   app/cli_test.cpp
   app/reliability_test.cpp
   app/fuzz_test.cpp

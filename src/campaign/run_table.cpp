@@ -48,7 +48,8 @@ const std::vector<Column> kResult = {
     {"state_cost_total", "REAL"}};
 const std::vector<Column> kTail = {
     {"collisions", "INTEGER"}, {"fallbacks", "INTEGER"},        {"bound_violations", "INTEGER"},
-    {"prediction_failures", "INTEGER"}, {"tau_bar_exceeded", "INTEGER"}, {"on_time_fraction", "REAL"},
+    {"prediction_failures", "INTEGER"}, {"tau_bar_exceeded", "INTEGER"}, {"peak_spacing_error_m", "REAL"},
+    {"on_time_fraction", "REAL"},
     {"wall_s", "REAL"},        {"host", "TEXT"},                {"run_dir", "TEXT"}};
 
 std::vector<Column> RunColumns(const Campaign& campaign, const std::vector<std::string>& vehicle_ids) {
@@ -141,7 +142,13 @@ Row RunRow(const CampaignTables& tables, const Variant& variant, const RunSpec& 
   cells["total_cost"] = NumberOf(summary, "total_cost");
   cells["state_cost_total"] = NumberOf(summary, "total_state_cost");
   if (summary.contains("vehicles")) {
-    for (const auto& vehicle : summary.at("vehicles")) cells["cost_" + vehicle.at("id").get<std::string>()] = NumberOf(vehicle, "cost");
+    double peak = -1.0;  // the largest follower's max_abs_spacing_error_m: string behaviour in one number
+    for (const auto& vehicle : summary.at("vehicles")) {
+      cells["cost_" + vehicle.at("id").get<std::string>()] = NumberOf(vehicle, "cost");
+      const auto error = vehicle.find("max_abs_spacing_error_m");
+      if (error != vehicle.end() && error->is_number()) peak = std::max(peak, error->get<double>());
+    }
+    if (peak >= 0.0) cells["peak_spacing_error_m"] = peak;
   }
   for (const char* key : {"collisions", "fallbacks", "bound_violations", "prediction_failures"}) cells[key] = NumberOf(summary, key);
   if (summary.contains("tau_bar_exceeded")) {

@@ -85,6 +85,24 @@ std::vector<Uncertainty> PredecessorUncertainty(const DmpcParams& params, const 
   return list;
 }
 
+Message RebasedOnMeasurement(const DmpcParams& params, const Message& used, int k, const MeasuredPredecessor& measured,
+                             std::vector<int>& ages) {
+  if (used.sent_step >= k) return used;
+  const double t = params.step_length_s;
+  Message rebased;
+  rebased.sent_step = k - 1;
+  rebased.speed_mps = measured.speed_mps - measured.accel_mps2 * t;
+  rebased.position_m = measured.position_m - rebased.speed_mps * t - 0.5 * measured.accel_mps2 * t * t;
+  rebased.plan.push_back(measured.accel_mps2);
+  rebased.box.push_back(0.0);
+  for (std::size_t index = static_cast<std::size_t>(k - used.sent_step); index < used.plan.size(); ++index) {
+    rebased.plan.push_back(used.plan[index]);
+    rebased.box.push_back(used.box[index]);
+  }
+  if (!ages.empty()) ages.front() = 1;
+  return rebased;
+}
+
 std::vector<std::pair<int, int>> FeedbackPattern(const DmpcParams& params, int k, int sent_step,
                                                  const std::vector<int>& ages) {
   std::vector<std::pair<int, int>> pattern;

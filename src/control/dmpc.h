@@ -24,6 +24,9 @@ struct DmpcParams {
   double weight_input{0.1};
   double terminal_scale{1.0};
   double desired_gap_m{10.0};
+  // The follower's gap grows with its own speed, desired_gap_m + h v (an
+  // extension, docs/method.md 2.4a); 0 is the paper's constant gap.
+  double time_headway_s{0.0};
   double leader_box_mps2{1.5};     // b_lead
   double slack_penalty{1e4};       // fallback's quadratic penalty on box slack (docs/method.md 2.5a)
   bool disturbance_feedback{true};  // false: K = 0, an ablation
@@ -87,6 +90,23 @@ struct FollowerInputs : OwnInputs {
 };
 
 DmpcDecision SolveFollower(const DmpcParams& params, const FollowerInputs& inputs, const QpSolver& solver);
+
+// The extension of docs/method.md 2.3a: a follower that measures its
+// predecessor's position and speed at k, and the acceleration it applied
+// over the last step, plans with the message `used` rebased on that
+// measurement. The result is sent at k - 1, from the state the measurement
+// implies, with the input of k - 1 known exactly and `used`'s nominal
+// inputs and boxes from k on. The estimate (10) from the older state, and
+// the uncertainty of the inputs before k, drop out. A message of k itself
+// is returned as it is. `ages` (FollowerInputs::ages) gets the rebased
+// message's age, 1, at its head.
+struct MeasuredPredecessor {
+  double position_m{};
+  double speed_mps{};
+  double accel_mps2{};
+};
+Message RebasedOnMeasurement(const DmpcParams& params, const Message& used, int k, const MeasuredPredecessor& measured,
+                             std::vector<int>& ages);
 
 struct LeaderInputs : OwnInputs {
   // The reference state at k and the reference inputs the leader knows at

@@ -11,6 +11,13 @@ constexpr double kFeedbackRegularisation = 1e-6;
 
 std::size_t At(int i) { return static_cast<std::size_t>(i); }
 
+// How the follower's own input, applied `steps_after` steps before k + l,
+// moves its position error there: its position, and with a time headway h
+// its desired gap h v (docs/method.md 2.4a).
+double OwnPositionGain(const DmpcParams& p, int steps_after) {
+  return PositionGain(p.step_length_s, steps_after) + p.time_headway_s * p.step_length_s;
+}
+
 NominalError Nominal(const DmpcParams& p, const FollowerInputs& in) {
   const int h = p.horizon_steps;
   const double t = p.step_length_s;
@@ -28,11 +35,12 @@ NominalError Nominal(const DmpcParams& p, const FollowerInputs& in) {
       pj += nominal_input(step) * PositionGain(t, until - step);
       vj += nominal_input(step) * t;
     }
-    e.c_position.push_back(pj - in.predecessor_length_m - p.desired_gap_m - (in.position_m + in.speed_mps * l * t));
+    e.c_position.push_back(pj - in.predecessor_length_m - p.desired_gap_m - p.time_headway_s * in.speed_mps -
+                           (in.position_m + in.speed_mps * l * t));
     e.c_speed.push_back(vj - in.speed_mps);
     std::vector<double> gp(At(h), 0.0), gv(At(h), 0.0);
     for (int m = 0; m < l && m < h; ++m) {
-      gp[At(m)] = PositionGain(t, l - m);
+      gp[At(m)] = OwnPositionGain(p, l - m);
       gv[At(m)] = t;
     }
     e.g_position.push_back(gp);
@@ -138,7 +146,7 @@ void AddRobustRows(const DmpcParams& p, const FollowerInputs& in, const Follower
     std::vector<std::pair<int, double>> k_terms;
     for (int m = 0; m < l && m < h; ++m) {
       const auto found = qp.k.find({m, u.step});
-      if (found != qp.k.end()) k_terms.push_back({found->second, position ? PositionGain(t, l - m) : t});
+      if (found != qp.k.end()) k_terms.push_back({found->second, position ? OwnPositionGain(p, l - m) : t});
     }
     if (k_terms.empty()) {
       constant_spread += std::abs(own_pred) * u.half_width_mps2;

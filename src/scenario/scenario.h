@@ -67,9 +67,14 @@ struct CostWeights {
   double terminal_scale{1.0};
 };
 
+enum class PredecessorState { kMessage, kMeasured };
+
 struct ControlConfig {
   int horizon_steps{5};
   double desired_gap_m{10.0};  // bumper-to-bumper gap that followers track
+  // An extension (docs/method.md 2.4a): the DMPC followers track
+  // desired_gap_m + time_headway_s * own speed; 0 is the paper's constant gap.
+  double time_headway_s{0.0};
   InputBounds input_bounds;
   RelativeStateBounds relative_state_bounds;
   CostWeights weights;
@@ -77,6 +82,11 @@ struct ControlConfig {
   // The disturbance feedback K of docs/method.md 2.4; false plans with K = 0
   // (an ablation: what the feedback, and so the predicted ages, are worth).
   bool disturbance_feedback{true};
+  // How a follower knows its predecessor's current state: kMessage is the
+  // paper's estimate (10), propagated from the message it plans with;
+  // kMeasured (an extension, docs/method.md 2.3a) measures it on board, as
+  // an ACC radar does, and keeps only the message's plan and boxes.
+  PredecessorState predecessor_state{PredecessorState::kMessage};
 };
 
 // One step of a piecewise-constant input reference: from `step` on, the

@@ -30,7 +30,9 @@ constexpr double kMinInsertionGapM = 0.5;
 // The facts of the route a platoon drives, once its route is known.
 using RouteFactsOf = std::function<RouteFacts(MapReader&, const std::vector<std::string>&)>;
 
-Platoon ReadPlatoon(MapReader reader, double desired_gap_m, std::set<std::string>& seen_ids, const SumoSetup& sumo,
+// The default gap between initial bumpers is the one the followers track:
+// control.desired_gap_m plus control.time_headway_s times the vehicle's speed.
+Platoon ReadPlatoon(MapReader reader, const ControlConfig& control, std::set<std::string>& seen_ids, const SumoSetup& sumo,
                     const RouteFactsOf& facts_of) {
   Platoon platoon;
   platoon.id = reader.Name("id");
@@ -55,13 +57,14 @@ Platoon ReadPlatoon(MapReader reader, double desired_gap_m, std::set<std::string
     vehicle.length_m = vehicle_reader.Number("length_m", 5.0);
     vehicle_reader.Check(vehicle.length_m > 0.0, "length_m", "a length > 0");
     vehicle.vtype = vehicle_reader.Text("vtype", "");
+    vehicle.initial_speed_mps = vehicle_reader.Number("speed_mps", cruise_speed_mps);
     double default_position_m = leader_position_m;
     if (!platoon.vehicles.empty()) {
       const VehicleSpec& ahead = platoon.vehicles.back();
-      default_position_m = ahead.initial_position_m - ahead.length_m - desired_gap_m;
+      default_position_m = ahead.initial_position_m - ahead.length_m - control.desired_gap_m -
+                           control.time_headway_s * vehicle.initial_speed_mps;
     }
     vehicle.initial_position_m = vehicle_reader.Number("position_m", default_position_m);
-    vehicle.initial_speed_mps = vehicle_reader.Number("speed_mps", cruise_speed_mps);
     vehicle_reader.Check(vehicle.initial_speed_mps >= 0.0 && vehicle.initial_speed_mps <= speed_limit_mps, "speed_mps",
                          "a speed from 0 to the speed limit of lane " + std::to_string(platoon.lane) + " of '" +
                              route.first_edge + "' (" + FormatDouble(speed_limit_mps) +
@@ -141,7 +144,12 @@ ControlConfig ReadControl(std::optional<MapReader> maybe_reader) {
   reader.Check(control.horizon_steps >= 1, "horizon_steps", "a horizon >= 1 step");
   control.desired_gap_m = reader.Number("desired_gap_m", control.desired_gap_m);
   reader.Check(control.desired_gap_m >= 0.0, "desired_gap_m", "a gap >= 0");
+  control.time_headway_s = reader.Number("time_headway_s", control.time_headway_s);
+  reader.Check(control.time_headway_s >= 0.0, "time_headway_s", "a time headway >= 0 s");
   control.disturbance_feedback = reader.Boolean("disturbance_feedback", control.disturbance_feedback);
+  control.predecessor_state = reader.Choice("predecessor_state", {"message", "measured"}, "message") == "measured"
+                                  ? PredecessorState::kMeasured
+                                  : PredecessorState::kMessage;
   control.leader_box_mps2 = reader.Number("leader_box_mps2", control.leader_box_mps2);
   reader.Check(control.leader_box_mps2 >= 0.0, "leader_box_mps2", "a half-width >= 0");
   if (auto bounds = reader.Child("input_bounds")) {
@@ -433,7 +441,7 @@ Scenario LoadScenario(const std::filesystem::path& file, const ScenarioLoadOptio
   std::set<std::string> vehicle_ids;
   for (MapReader platoon_reader : root.ChildList("platoons", true)) {
     scenario.platoons.push_back(
-        ReadPlatoon(platoon_reader, scenario.control.desired_gap_m, vehicle_ids, scenario.sumo, facts_of));
+        ReadPlatoon(platoon_reader, scenario.control, vehicle_ids, scenario.sumo, facts_of));
   }
   CheckPlatoonsFit(root, scenario, routes);
   std::set<std::string> leaders;

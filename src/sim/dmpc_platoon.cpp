@@ -19,6 +19,7 @@ control::DmpcParams DmpcParamsOf(const Scenario& scenario) {
   params.weight_input = c.weights.input;
   params.terminal_scale = c.weights.terminal_scale;
   params.desired_gap_m = c.desired_gap_m;
+  params.time_headway_s = c.time_headway_s;
   params.leader_box_mps2 = c.leader_box_mps2;
   params.disturbance_feedback = c.disturbance_feedback;
   return params;
@@ -72,14 +73,14 @@ int DmpcPlatoon::SetThreads(int threads) {
   return pool_ ? pool_->threads() : 1;
 }
 
-DmpcTrace DmpcPlatoon::DecideOne(int k, std::size_t i, const VehicleObservation& observed,
+DmpcTrace DmpcPlatoon::DecideOne(int k, std::size_t i, const std::vector<VehicleObservation>& observed,
                                  const std::vector<DelayPrediction>* predictions) {
   const Member& m = members_[i];
   const DelayPrediction* outgoing =
       predictions && m.flow_out >= 0 ? &(*predictions)[static_cast<std::size_t>(m.flow_out)] : nullptr;
   const int tau_out =
       m.flow_out >= 0 ? control::DelayPolicy::OutgoingDelay(method_, outgoing, scenario_.network.tau_bar_steps) : 0;
-  return m.is_leader() ? DecideLeader(k, i, observed, tau_out) : DecideFollower(k, i, observed, tau_out, predictions);
+  return m.is_leader() ? DecideLeader(k, i, observed[i], tau_out) : DecideFollower(k, i, observed, tau_out, predictions);
 }
 
 std::vector<VehicleCommand> DmpcPlatoon::Decide(int k, const std::vector<VehicleObservation>& observed,
@@ -90,11 +91,11 @@ std::vector<VehicleCommand> DmpcPlatoon::Decide(int k, const std::vector<Vehicle
   // in platoon order, as in turn.
   std::vector<DmpcTrace> traces(members_.size());
   if (pool_) {
-    pool_->ParallelFor(members_.size(), [&](std::size_t i) { traces[i] = DecideOne(k, i, observed[i], predictions); });
+    pool_->ParallelFor(members_.size(), [&](std::size_t i) { traces[i] = DecideOne(k, i, observed, predictions); });
   }
   for (std::size_t i = 0; i < members_.size(); ++i) {
     const Member& m = members_[i];
-    if (!pool_) traces[i] = DecideOne(k, i, observed[i], predictions);
+    if (!pool_) traces[i] = DecideOne(k, i, observed, predictions);
     DmpcTrace& trace = traces[i];
     mail_.Sent(i, {k, observed[i].position_m, observed[i].speed_mps, trace.decision.plan, trace.decision.box,
                    std::nullopt});
@@ -137,7 +138,7 @@ DmpcTrace DmpcPlatoon::DecideLeader(int k, std::size_t i, const VehicleObservati
   return trace;
 }
 
-DmpcTrace DmpcPlatoon::DecideFollower(int k, std::size_t i, const VehicleObservation& observed, int tau_out,
+DmpcTrace DmpcPlatoon::DecideFollower(int k, std::size_t i, const std::vector<VehicleObservation>& observed, int tau_out,
                                       const std::vector<DelayPrediction>* predictions) {
   const Member& m = members_[i];
   const auto pred = static_cast<std::size_t>(m.predecessor);
@@ -146,10 +147,15 @@ DmpcTrace DmpcPlatoon::DecideFollower(int k, std::size_t i, const VehicleObserva
   const DelayPrediction* incoming = predictions ? &(*predictions)[static_cast<std::size_t>(m.flow_in)] : nullptr;
   const control::InformationUsed used = policies_[i]->Choose(k, mail_.mailbox(i), incoming);
   control::FollowerInputs in;
-  static_cast<control::OwnInputs&>(in) = OwnOf(k, i, observed, tau_out);
+  static_cast<control::OwnInputs&>(in) = OwnOf(k, i, observed[i], tau_out);
   in.predecessor = *used.message;
   in.predecessor_length_m = members_[pred].spec->length_m;
   in.ages = used.ages;
+  if (scenario_.control.predecessor_state == PredecessorState::kMeasured) {
+    const VehicleObservation& seen = observed[pred];
+    in.predecessor = control::RebasedOnMeasurement(params_, in.predecessor, k,
+                                                   {seen.position_m, seen.speed_mps, seen.accel_mps2}, in.ages);
+  }
   DmpcTrace trace;
   trace.tau_out_steps = tau_out;
   trace.prediction_failed = used.prediction_failed;

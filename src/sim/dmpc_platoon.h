@@ -44,11 +44,11 @@ class DmpcPlatoon : public Controllers {
   int SetThreads(int threads);
 
  private:
-  DmpcTrace DecideOne(int k, std::size_t i, const VehicleObservation& observed,
+  DmpcTrace DecideOne(int k, std::size_t i, const std::vector<VehicleObservation>& observed,
                       const std::vector<DelayPrediction>* predictions);
   control::OwnInputs OwnOf(int k, std::size_t i, const VehicleObservation& observed, int tau_out) const;
   DmpcTrace DecideLeader(int k, std::size_t i, const VehicleObservation& observed, int tau_out);
-  DmpcTrace DecideFollower(int k, std::size_t i, const VehicleObservation& observed, int tau_out,
+  DmpcTrace DecideFollower(int k, std::size_t i, const std::vector<VehicleObservation>& observed, int tau_out,
                            const std::vector<DelayPrediction>* predictions);
 
   const Scenario& scenario_;

@@ -54,6 +54,7 @@ SpacingPolicy SpacingOf(const Scenario& scenario, control::Method method) {
   if (method == control::Method::kPloeg || method == control::Method::kPloegIdeal) {
     return {scenario.ploeg.standstill_m, scenario.ploeg.headway_s};
   }
+  if (control::IsDmpc(method)) return {scenario.control.desired_gap_m, scenario.control.time_headway_s};
   return {scenario.control.desired_gap_m, 0.0};
 }
 

@@ -1,4 +1,5 @@
 #include "control/dmpc.h"
+#include "control/follower_qp.h"
 
 #include <gtest/gtest.h>
 
@@ -48,7 +49,7 @@ double WorstExcess(const DmpcParams& p, const FollowerInputs& in, const DmpcDeci
     vj += t * aj;
     pi += vi * t + 0.5 * t * t * ui;
     vi += t * ui;
-    const double ep = pj - in.predecessor_length_m - p.desired_gap_m - pi;
+    const double ep = pj - in.predecessor_length_m - p.desired_gap_m - p.time_headway_s * vi - pi;
     excess = std::max({excess, std::abs(ep) - p.box_position_m, std::abs(vj - vi) - p.box_speed_mps});
   }
   return excess;
@@ -64,7 +65,8 @@ FollowerInputs RandomFollower(Rng& rng, const DmpcParams& p) {
   in.position_m = 500.0;
   in.speed_mps = in.predecessor.speed_mps + rng.Uniform(-1.0, 1.0);
   // Place the predecessor's message so that the gap error now is about gap_error.
-  in.predecessor.position_m = in.position_m + 5.0 + p.desired_gap_m + gap_error - in.predecessor.speed_mps * age * p.step_length_s;
+  in.predecessor.position_m = in.position_m + 5.0 + p.desired_gap_m + p.time_headway_s * in.speed_mps + gap_error -
+                              in.predecessor.speed_mps * age * p.step_length_s;
   for (int m = 0; m < p.horizon_steps; ++m) {
     const double nominal = m == 0 ? rng.Uniform(-1.0, 1.0) : rng.Uniform(-2.0, 2.0);
     in.predecessor.plan.push_back(nominal);
@@ -79,8 +81,7 @@ FollowerInputs RandomFollower(Rng& rng, const DmpcParams& p) {
 
 // Robust constraints hold for every vertex of the uncertainty box and for
 // random samples inside it, on randomised follower problems.
-TEST(Dmpc, RobustConstraintsHoldAtEveryVertexAndInside) {
-  const DmpcParams p;
+void ExpectRobustAtEveryVertexAndInside(const DmpcParams& p) {
   const auto solver = MakeQpSolver(QpBackend::kClp);
   Rng rng = MakeRng(31, RngStream::kTest);
   int solved = 0;
@@ -103,6 +104,53 @@ TEST(Dmpc, RobustConstraintsHoldAtEveryVertexAndInside) {
     }
   }
   EXPECT_GE(solved, 30) << "most random problems are feasible";
+}
+
+TEST(Dmpc, RobustConstraintsHoldAtEveryVertexAndInside) { ExpectRobustAtEveryVertexAndInside(DmpcParams{}); }
+
+// The same with the time-headway extension (docs/method.md 2.4a): the
+// follower's own speed now moves its position error.
+TEST(Dmpc, RobustConstraintsHoldWithATimeHeadway) {
+  DmpcParams p;
+  p.time_headway_s = 1.0;
+  ExpectRobustAtEveryVertexAndInside(p);
+}
+
+// A predecessor that applied its plan exactly: rebased on the measurement
+// of its state (docs/method.md 2.3a), the message predicts the same
+// relative errors, and only the inputs from k on stay uncertain.
+TEST(Dmpc, AMeasuredPredecessorPredictsWhatItsMessageDid) {
+  const DmpcParams p;
+  FollowerInputs in;
+  in.k = 13;
+  in.position_m = 100.0;
+  in.speed_mps = 24.0;
+  in.predecessor = Message{10, 118.0, 25.0, {0.5, -1.0, 1.5, 0.25, -0.5}, {0, 1, 1, 1, 1}, std::nullopt};
+  in.ages = {3, 3, 3, 3, 3};
+  const double t = p.step_length_s;
+  MeasuredPredecessor measured{in.predecessor.position_m, in.predecessor.speed_mps, 0.0};
+  for (int step = 10; step < in.k; ++step) {
+    measured.accel_mps2 = in.predecessor.plan[static_cast<std::size_t>(step - 10)];
+    measured.position_m += measured.speed_mps * t + 0.5 * measured.accel_mps2 * t * t;
+    measured.speed_mps += measured.accel_mps2 * t;
+  }
+  FollowerInputs rebased = in;
+  rebased.predecessor = RebasedOnMeasurement(p, in.predecessor, in.k, measured, rebased.ages);
+  EXPECT_EQ(rebased.predecessor.sent_step, in.k - 1);
+  EXPECT_EQ(rebased.ages.front(), 1);
+  const FollowerModel original_model = BuildFollowerModel(p, in);
+  const FollowerModel rebased_model = BuildFollowerModel(p, rebased);
+  for (int l = 0; l <= p.horizon_steps; ++l) {
+    const auto i = static_cast<std::size_t>(l);
+    EXPECT_NEAR(rebased_model.nominal.c_position[i], original_model.nominal.c_position[i], 1e-9) << "l " << l;
+    EXPECT_NEAR(rebased_model.nominal.c_speed[i], original_model.nominal.c_speed[i], 1e-9) << "l " << l;
+  }
+  ASSERT_FALSE(rebased_model.uncertainty.empty());
+  EXPECT_EQ(rebased_model.uncertainty.front().step, in.k);
+  EXPECT_EQ(original_model.uncertainty.front().step, 11);
+  for (std::size_t l = 0; l < original_model.incoming_width.size(); ++l) {
+    EXPECT_EQ(rebased_model.incoming_width[l], original_model.incoming_width[l]) << "l " << l;
+  }
 }
 
 // The check above can fail: a plan that ignores the predecessor's deviation

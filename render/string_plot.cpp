@@ -1,0 +1,74 @@
+// String behaviour of long platoons (docs/outputs.md "string.png"): whether
+// a spacing error grows or shrinks from vehicle to vehicle.
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+
+#include "core/errors.h"
+#include "render/chart.h"
+#include "render/plots.h"
+
+namespace tandem::render {
+namespace {
+
+constexpr std::size_t kFewestFollowers = 3;
+
+struct StringSeries {
+  std::string label;
+  std::vector<double> position, peak, amplification;
+};
+
+// One series per platoon of each run; a follower's position counts from
+// its platoon's leader (1).
+std::vector<StringSeries> SeriesOf(const std::vector<RunData>& runs) {
+  std::vector<StringSeries> all;
+  for (const RunData& run : runs) {
+    std::vector<std::string> platoons;
+    for (const VehicleTrace& t : run.vehicles) {
+      if (std::find(platoons.begin(), platoons.end(), t.platoon) == platoons.end()) platoons.push_back(t.platoon);
+    }
+    for (const std::string& platoon : platoons) {
+      StringSeries s{platoons.size() > 1 ? run.method + ", " + platoon : run.method, {}, {}, {}};
+      int position = 0;
+      for (std::size_t v = 0; v < run.vehicles.size() && v < run.costs.size(); ++v) {
+        if (run.vehicles[v].platoon != platoon) continue;
+        ++position;
+        if (run.vehicles[v].leader) continue;
+        s.position.push_back(position);
+        s.peak.push_back(run.costs[v].peak_spacing_error_m);
+        s.amplification.push_back(run.costs[v].amplification);
+      }
+      if (s.position.size() >= kFewestFollowers) all.push_back(std::move(s));
+    }
+  }
+  return all;
+}
+
+}  // namespace
+
+bool PlotString(const std::vector<RunData>& runs, const std::filesystem::path& file) {
+  const std::vector<StringSeries> all = SeriesOf(runs);
+  if (all.empty()) return false;
+  cv::Mat canvas = NewCanvas();
+  DrawHeading(canvas, "String behaviour: spacing errors down the platoon (" + runs.front().scenario + ")");
+  const auto areas = Grid(canvas, 1, 2);
+  Panel peak{areas[0], "peak |spacing error| of each follower", "position in the platoon (leader 1)", "error [m]", {},
+             std::nullopt};
+  Panel ratio{areas[1], "peak over the peak of the follower ahead (< 1: shrinking)", "position in the platoon",
+              "amplification", {}, std::nullopt};
+  double last_position = 2.0;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const StringSeries& s = all[i];
+    peak.series.push_back({s.label, PaletteColor(i), s.position, s.peak});
+    ratio.series.push_back({s.label, PaletteColor(i), s.position, s.amplification});
+    last_position = std::max(last_position, s.position.back());
+  }
+  ratio.series.push_back({"1: neither", cv::Scalar(150, 150, 150), {2.0, last_position}, {1.0, 1.0}, false, false, 1});
+  DrawPanel(canvas, peak);
+  DrawPanel(canvas, ratio);
+  std::filesystem::create_directories(file.parent_path());
+  if (!cv::imwrite(file.string(), canvas)) throw RuntimeFailure("cannot write " + file.string());
+  return true;
+}
+
+}  // namespace tandem::render
