@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -106,13 +107,48 @@ std::string OtherValues(const TableFile& report, std::size_t row, const std::vec
   return key;
 }
 
+// What a figure's panels show: the ratio to worst-case where the campaign
+// ran worst-case, else the totals themselves (log10 where they span two
+// decades: a string-unstable run costs a million times a stable one).
+struct Measure {
+  std::string column;  // report.csv's prefix of _median, _ci_low, _ci_high
+  std::string label;
+  bool ratio{true};
+  bool log{false};
+};
+
+std::vector<Measure> MeasuresOf(const TableFile& report, const std::vector<std::string>& methods) {
+  if (std::find(methods.begin(), methods.end(), "worst-case") != methods.end()) {
+    return {{"ratio_to_worst_case", "total / worst-case", true, false},
+            {"state_ratio_to_worst_case", "state-only total / worst-case", true, false}};
+  }
+  std::vector<Measure> measures = {{"total", "total", false, false}, {"state_total", "state-only total", false, false}};
+  for (Measure& measure : measures) {
+    double low = std::numeric_limits<double>::infinity();
+    double high = 0.0;
+    for (std::size_t r = 0; r < report.rows(); ++r) {
+      const auto value = report.OptionalNumber(r, report.Column(measure.column + "_median"));
+      if (!value) continue;
+      low = std::min(low, *value);
+      high = std::max(high, *value);
+    }
+    measure.log = low > 0.0 && high / low >= 100.0;
+    if (measure.log) measure.label = "log10 " + measure.label;
+  }
+  return measures;
+}
+
 Panel RatioPanel(const TableFile& report, const std::vector<std::size_t>& rows, const std::vector<std::string>& methods,
-                 const XAxis& axis, const std::string& swept, const std::string& measure) {
+                 const XAxis& axis, const std::string& swept, const Measure& measure) {
   Panel panel;
   panel.x_label = axis.log ? "log10 " + swept : (axis.numeric ? swept : swept + " (value number)");
-  panel.y_label = measure == "ratio_to_worst_case" ? "total / worst-case" : "state-only total / worst-case";
+  panel.y_label = measure.label;
+  auto shown = [&measure](std::optional<double> value) {
+    if (!value) return kNan;
+    return measure.log ? std::log10(*value) : *value;
+  };
   for (std::size_t m = 0; m < methods.size(); ++m) {
-    if (methods[m] == "worst-case") continue;
+    if (measure.ratio && methods[m] == "worst-case") continue;
     Series median{methods[m], PaletteColor(m), {}, {}, false, false, 2};
     Series low{"", PaletteColor(m), {}, {}, false, false, 1};
     Series high{"", PaletteColor(m), {}, {}, false, false, 1};
@@ -121,25 +157,25 @@ Panel RatioPanel(const TableFile& report, const std::vector<std::size_t>& rows, 
     for (std::size_t r : rows) {
       if (report.Text(r, report.Column("method")) != methods[m]) continue;
       const double x = axis.At(report.Text(r, report.Column(swept)));
-      const auto mid = report.OptionalNumber(r, report.Column(measure + "_median"));
-      const auto lo = report.OptionalNumber(r, report.Column(measure + "_ci_low"));
-      const auto hi = report.OptionalNumber(r, report.Column(measure + "_ci_high"));
+      const double mid = shown(report.OptionalNumber(r, report.Column(measure.column + "_median")));
+      const double lo = shown(report.OptionalNumber(r, report.Column(measure.column + "_ci_low")));
+      const double hi = shown(report.OptionalNumber(r, report.Column(measure.column + "_ci_high")));
       median.x.push_back(x);
-      median.y.push_back(mid.value_or(kNan));
+      median.y.push_back(mid);
       low.x.push_back(x);
-      low.y.push_back(lo.value_or(kNan));
+      low.y.push_back(lo);
       high.x.push_back(x);
-      high.y.push_back(hi.value_or(kNan));
+      high.y.push_back(hi);
       dots.x.push_back(x);
-      dots.y.push_back(mid.value_or(kNan));
+      dots.y.push_back(mid);
       bars.x.insert(bars.x.end(), {x, x, kNan});
-      bars.y.insert(bars.y.end(), {lo.value_or(kNan), hi.value_or(kNan), kNan});
+      bars.y.insert(bars.y.end(), {lo, hi, kNan});
     }
     if (median.x.empty()) continue;
     for (Series* s : {&median, &low, &high, &dots, &bars}) panel.series.push_back(*s);
   }
   // The line where a method does as well as worst-case.
-  if (!axis.values.empty()) {
+  if (measure.ratio && !axis.values.empty()) {
     double x_low = std::numeric_limits<double>::infinity();
     double x_high = -x_low;
     for (const std::string& value : axis.values) {
@@ -163,13 +199,14 @@ std::filesystem::path DrawRatioFigure(const TableFile& report, const std::filesy
     rows_of[key].push_back(r);
   }
   if (groups.size() > kMaxPanels) groups.resize(kMaxPanels);
+  const std::vector<Measure> measures = MeasuresOf(report, methods);
   cv::Mat canvas = NewCanvas();
-  DrawHeading(canvas, Shortened("Cost / worst-case against " + swept, 70) + " (median, 95 % interval)");
+  DrawHeading(canvas, Shortened((measures.front().ratio ? "Cost / worst-case against " : "Cost against ") + swept, 70) +
+                          " (median, 95 % interval)");
   const auto areas = Grid(canvas, 2, static_cast<int>(groups.size()));
   for (std::size_t g = 0; g < groups.size(); ++g) {
     for (int measure = 0; measure < 2; ++measure) {
-      Panel panel = RatioPanel(report, rows_of[groups[g]], methods, axis, swept,
-                               measure == 0 ? "ratio_to_worst_case" : "state_ratio_to_worst_case");
+      Panel panel = RatioPanel(report, rows_of[groups[g]], methods, axis, swept, measures[static_cast<std::size_t>(measure)]);
       panel.area = areas[static_cast<std::size_t>(measure) * groups.size() + g];
       const std::size_t room = 150 / groups.size();
       panel.title = Shortened((measure == 0 ? "full measure" : "state-only measure") +

@@ -13,6 +13,8 @@
 
 #include "core/errors.h"
 #include "render/chart.h"
+#include "render/campaign_plots.h"
+#include "render/plots.h"
 #include "test_support.h"
 
 namespace tandem::render {
@@ -126,6 +128,91 @@ TEST(Render, ARunWithoutPacketsStillRendersWhatApplies) {
   EXPECT_TRUE(std::filesystem::exists(dir / "plots" / "speed_gap.png"));
   EXPECT_FALSE(std::filesystem::exists(dir / "plots" / "schedule.png"));
   EXPECT_EQ(result.videos.size(), 1u);
+}
+
+// A platoon of `vehicles` whose followers' peak spacing errors are given.
+RunData StringRun(const std::vector<double>& peaks) {
+  RunData run;
+  run.scenario = "string";
+  run.method = "predicted";
+  for (std::size_t v = 0; v <= peaks.size(); ++v) {
+    VehicleTrace trace;
+    trace.id = "v" + std::to_string(v);
+    trace.platoon = "p";
+    trace.leader = v == 0;
+    run.vehicles.push_back(trace);
+    const double peak = v == 0 ? std::nan("") : peaks[v - 1];
+    const double ahead = v <= 1 ? std::nan("") : peaks[v - 2];
+    run.costs.push_back({trace.id, 0.0, peak, peak / ahead});
+  }
+  return run;
+}
+
+// string.png: drawn for a platoon with three followers or more, with each
+// run's colour inside the plot areas; nothing for a shorter platoon.
+TEST(Render, TheStringPlotShowsEachRunsPeaksByPosition) {
+  const auto dir = testing::FreshDir("render_string");
+  EXPECT_FALSE(PlotString({StringRun({1.0, 2.0})}, dir / "short.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "short.png"));
+  RunData headway = StringRun({1.0, 0.8, 0.5, 0.3});
+  headway.method = "headway";
+  ASSERT_TRUE(PlotString({StringRun({1.0, 2.0, 4.0, 8.0}), headway}, dir / "string.png"));
+  const cv::Mat image = cv::imread((dir / "string.png").string());
+  ASSERT_FALSE(image.empty());
+  EXPECT_EQ(image.cols, 1600);
+  const auto areas = Grid(NewCanvas(), 1, 2);
+  for (std::size_t run = 0; run < 2; ++run) {
+    const cv::Scalar c = PaletteColor(run);
+    const cv::Vec3b colour(static_cast<uchar>(c[0]), static_cast<uchar>(c[1]), static_cast<uchar>(c[2]));
+    for (const cv::Rect& area : areas) {
+      const cv::Mat panel = image(PlotArea(area));
+      int pixels = 0;
+      for (int y = 0; y < panel.rows; ++y) {
+        for (int x = 0; x < panel.cols; ++x) pixels += panel.at<cv::Vec3b>(y, x) == colour ? 1 : 0;
+      }
+      EXPECT_GT(pixels, 50) << "run " << run;
+    }
+  }
+}
+
+// Colour pixels of palette entry `index` inside a panel area's plot area.
+int PixelsOf(const cv::Mat& image, const cv::Rect& area, std::size_t index) {
+  const cv::Scalar c = PaletteColor(index);
+  const cv::Vec3b colour(static_cast<uchar>(c[0]), static_cast<uchar>(c[1]), static_cast<uchar>(c[2]));
+  const cv::Mat plot = image(PlotArea(area));
+  int pixels = 0;
+  for (int y = 0; y < plot.rows; ++y) {
+    for (int x = 0; x < plot.cols; ++x) pixels += plot.at<cv::Vec3b>(y, x) == colour ? 1 : 0;
+  }
+  return pixels;
+}
+
+// A campaign without worst-case has no ratios: its figure shows the totals
+// (log10 when they span decades) instead of empty panels.
+TEST(Render, ACampaignWithoutWorstCaseDrawsItsTotals) {
+  const auto dir = testing::FreshDir("render_campaign_totals");
+  std::ofstream report(dir / "report.csv");
+  report << "variant,h,method,runs,ok,total_median,total_ci_low,total_ci_high,state_total_median,state_total_ci_low,"
+            "state_total_ci_high,ratio_to_worst_case_median,ratio_to_worst_case_ci_low,ratio_to_worst_case_ci_high,"
+            "state_ratio_to_worst_case_median,state_ratio_to_worst_case_ci_low,state_ratio_to_worst_case_ci_high,"
+            "gap_closed_median,gap_closed_ci_low,gap_closed_ci_high,collisions,fallbacks\n";
+  const char* rows[] = {"v00,0,predicted,1,1,1.5e7,1.5e7,1.5e7,1.4e7,1.4e7,1.4e7,,,,,,,,,,30,4881",
+                        "v01,0.5,predicted,1,1,1.7e5,1.7e5,1.7e5,1.6e5,1.6e5,1.6e5,,,,,,,,,,0,389",
+                        "v02,1,predicted,1,1,658,658,658,577,577,577,,,,,,,,,,0,0"};
+  for (const char* row : rows) report << row << "\n";
+  report.close();
+  std::ofstream runs(dir / "runs.csv");
+  runs << "run_id,variant,seed,method,h,status,total_cost\n"
+       << "v00-s0001-predicted,v00,1,predicted,0,ok,1.5e7\nv01-s0001-predicted,v01,1,predicted,0.5,ok,1.7e5\n"
+       << "v02-s0001-predicted,v02,1,predicted,1,ok,658\n";
+  runs.close();
+  const auto files = DrawCampaignPlots(dir);
+  ASSERT_EQ(files.size(), 2u);
+  const cv::Mat image = cv::imread((dir / "plots" / "ratio_vs_h.png").string());
+  ASSERT_FALSE(image.empty());
+  const auto areas = Grid(NewCanvas(), 2, 1);
+  EXPECT_GT(PixelsOf(image, areas[0], 0), 50) << "the full measure's totals";
+  EXPECT_GT(PixelsOf(image, areas[1], 0), 50) << "the state-only totals";
 }
 
 }  // namespace
