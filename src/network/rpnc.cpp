@@ -1,5 +1,6 @@
 #include "network/rpnc.h"
 
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -36,12 +37,15 @@ void RpncNetwork::Plan(int k, const std::vector<NodePosition>& positions) {
   if (k != planned_step_ + 1) {
     throw std::logic_error("R-PNC Plan: expected step " + std::to_string(planned_step_ + 1) + ", got " + std::to_string(k));
   }
+  const auto start = std::chrono::steady_clock::now();
   positions_ = positions;
   planned_step_ = k;
   CreatePackets(state_, config_, k);
   Schedule(k, ComputeRepetitions());
   StartBestEffortHops(state_, topology_, k);
   CheckCapacity(state_, topology_, k);
+  state_.step_stats.back().plan_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
 std::vector<Delivery> RpncNetwork::Send(int k, const std::vector<Message>& outbox) {

@@ -74,7 +74,8 @@ struct PlannedHop {
 };
 
 struct RpncStepStats {
-  double solve_ms{};
+  double solve_ms{};  // the MILP solver alone
+  double plan_ms{};   // the whole planning step: packets, repetitions, MILP build and solve, promises, publishing
   MilpStatus status{MilpStatus::kOptimal};
   bool branch_and_bound{false};  // CBC searched; otherwise the LP relaxation was integral
   int binaries{};

@@ -104,24 +104,28 @@ void AddProcessability(const MilpContext& c, ScheduleMilp& milp) {
 }
 
 // Constituency and reliability: a hop occupies its groups for all its
-// repetitions (docs/method.md 1.5, constraint 1).
+// repetitions (docs/method.md 1.5, constraint 1). The hops are bucketed by
+// (group, step) in one pass, so building costs the hops' reservations, not
+// groups x steps x hops.
 void AddConstituency(const MilpContext& c, const std::vector<std::vector<int>>& occupied, ScheduleMilp& milp) {
   const auto& links = c.topology.links();
   const auto& groups = c.topology.groups();
-  for (std::size_t g = 0; g < groups.size(); ++g) {
-    for (int t = 0; t < c.config.horizon_steps; ++t) {
-      std::vector<int> columns;
-      for (const HopVariable& h : milp.hops) {
-        const auto& link_groups = links[static_cast<std::size_t>(h.link)].groups;
-        if (h.start <= t && t < h.end() &&
-            std::find(link_groups.begin(), link_groups.end(), static_cast<int>(g)) != link_groups.end()) {
-          columns.push_back(h.column);
-        }
+  const auto horizon = static_cast<std::size_t>(c.config.horizon_steps);
+  std::vector<std::vector<int>> columns(groups.size() * horizon);  // [g * H + t], in hop order
+  for (const HopVariable& h : milp.hops) {
+    for (int g : links[static_cast<std::size_t>(h.link)].groups) {
+      for (int t = std::max(h.start, 0); t < h.end() && t < c.config.horizon_steps; ++t) {
+        columns[static_cast<std::size_t>(g) * horizon + static_cast<std::size_t>(t)].push_back(h.column);
       }
-      if (columns.empty()) continue;
-      const double free = groups[g].capacity - occupied[g][static_cast<std::size_t>(t)];
+    }
+  }
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    for (std::size_t t = 0; t < horizon; ++t) {
+      const std::vector<int>& here = columns[g * horizon + t];
+      if (here.empty()) continue;
+      const double free = groups[g].capacity - occupied[g][t];
       const int row = milp.problem.AddRow(-kMilpInfinity, std::max(0.0, free));
-      for (int column : columns) milp.problem.Add(row, column, 1.0);
+      for (int column : here) milp.problem.Add(row, column, 1.0);
     }
   }
 }
@@ -148,15 +152,17 @@ bool PromiseAlreadyMet(const MilpContext& c, const PlanPacket& p) {
 // reach its destination by the promised step; a penalised slack keeps the
 // problem solvable when a worsened channel makes that impossible.
 void AddConsistency(const MilpContext& c, ScheduleMilp& milp) {
+  std::map<int, std::vector<const HopVariable*>> deliveries;  // flow -> its hops into the destination, in hop order
+  for (const HopVariable& h : milp.hops) {
+    if (h.into_destination) deliveries[c.plan[static_cast<std::size_t>(h.plan_packet)].flow].push_back(&h);
+  }
   for (std::size_t i = 0; i < c.plan.size(); ++i) {
     const PlanPacket& p = c.plan[i];
     if (!p.promise || *p.promise < 1 || PromiseAlreadyMet(c, p)) continue;
     std::vector<int> columns;
-    for (const HopVariable& h : milp.hops) {
-      const PlanPacket& newer = c.plan[static_cast<std::size_t>(h.plan_packet)];
-      if (h.into_destination && newer.flow == p.flow && newer.sent_step >= p.sent_step && h.end() <= *p.promise) {
-        columns.push_back(h.column);
-      }
+    for (const HopVariable* h : deliveries[p.flow]) {
+      const PlanPacket& newer = c.plan[static_cast<std::size_t>(h->plan_packet)];
+      if (newer.sent_step >= p.sent_step && h->end() <= *p.promise) columns.push_back(h->column);
     }
     const int slack = milp.problem.AddColumn(c.config.consistency_penalty, 0.0, 1.0, false);
     const int row = milp.problem.AddRow(1.0, kMilpInfinity);

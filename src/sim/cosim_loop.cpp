@@ -37,7 +37,7 @@ void RunLoop(LoopParts parts, int steps, const std::string& progress_label, bool
     const std::vector<DelayPrediction>* predictions = nullptr;
     if (parts.network) {
       parts.network->Plan(k, NodePositions(observed, parts.base_station_positions));
-      rpnc_ms = parts.network->step_stats().back().solve_ms;
+      rpnc_ms = parts.network->step_stats().back().plan_ms;
       predictions = &parts.network->predictions();
     }
     const std::vector<VehicleCommand> commands = parts.controllers.Decide(k, observed, predictions);
