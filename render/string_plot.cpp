@@ -2,6 +2,7 @@
 // a spacing error grows or shrinks from vehicle to vehicle.
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/errors.h"
@@ -12,6 +13,7 @@ namespace tandem::render {
 namespace {
 
 constexpr std::size_t kFewestFollowers = 3;
+constexpr double kShownShare = 0.01;
 
 struct StringSeries {
   std::string label;
@@ -38,6 +40,13 @@ std::vector<StringSeries> SeriesOf(const std::vector<RunData>& runs) {
         s.peak.push_back(run.costs[v].peak_spacing_error_m);
         s.amplification.push_back(run.costs[v].amplification);
       }
+      // A ratio of errors that have all but died out is noise: shown only
+      // where the peak ahead is at least kShownShare of the largest.
+      double largest = 0.0;
+      for (double peak : s.peak) largest = std::isfinite(peak) ? std::max(largest, peak) : largest;
+      for (std::size_t f = 1; f < s.peak.size(); ++f) {
+        if (!(s.peak[f - 1] >= kShownShare * largest)) s.amplification[f] = std::nan("");
+      }
       if (s.position.size() >= kFewestFollowers) all.push_back(std::move(s));
     }
   }
@@ -54,7 +63,8 @@ bool PlotString(const std::vector<RunData>& runs, const std::filesystem::path& f
   const auto areas = Grid(canvas, 1, 2);
   Panel peak{areas[0], "peak |spacing error| of each follower", "position in the platoon (leader 1)", "error [m]", {},
              std::nullopt};
-  Panel ratio{areas[1], "peak over the peak of the follower ahead (< 1: shrinking)", "position in the platoon",
+  Panel ratio{areas[1], "peak / peak ahead (< 1: shrinking), where ahead >= 1 % of max",
+              "position in the platoon",
               "amplification", {}, std::nullopt};
   double last_position = 2.0;
   for (std::size_t i = 0; i < all.size(); ++i) {

@@ -49,8 +49,13 @@ TEST(Cosim, PaperScenarioOnSumoHasThePapersShape) {
 
 class EveryScenario : public ::testing::TestWithParam<std::string> {};
 
+// long_platoon.yaml collides under the paper's constant gap by design
+// (docs/results.md "Long platoons"; String.* test the growth): it runs here
+// with its documented extension, the 1 s time headway.
 TEST_P(EveryScenario, HasNoCollisionUnderPredicted) {
-  const Scenario scenario = Load(GetParam());
+  ScenarioLoadOptions load;
+  if (GetParam() == "long_platoon.yaml") load.overrides.push_back({"control.time_headway_s", "1", "the test"});
+  const Scenario scenario = LoadScenario(testing::SourceDir() / "scenarios" / GetParam(), load);
   const RunSummary summary = RunScenario(scenario, Options(testing::FreshDir("cosim_every_" + scenario.name), control::Method::kPredicted));
   EXPECT_TRUE(summary.completed);
   EXPECT_TRUE(summary.collisions.empty()) << summary.collisions.size() << " collisions";
