@@ -4,6 +4,7 @@ add_library(tandem_network
   channel.cpp
   dtmc.cpp
   milp.cpp
+  milp_blocks.cpp
   publish.cpp
   reliability.cpp
   rpnc.cpp

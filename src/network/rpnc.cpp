@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "network/milp_blocks.h"
 #include "network/publish.h"
 #include "network/reliability.h"
 #include "network/traffic.h"
@@ -99,8 +100,22 @@ void RpncNetwork::Schedule(int k, const RepetitionTable& reps) {
   const std::vector<PlanPacket> plan = CollectPlan(topology_, config_, state_, k);
   const ScheduleMilp milp =
       BuildScheduleMilp(topology_, config_, state_, k, reps, plan, Occupancy(topology_, config_, state_, k));
-  const MilpResult result = solver_->Solve(milp.problem);
+  std::vector<int> flow_of_column(static_cast<std::size_t>(milp.problem.columns()), 0);
+  for (const HopVariable& h : milp.hops) {
+    flow_of_column[static_cast<std::size_t>(h.column)] = plan[static_cast<std::size_t>(h.plan_packet)].flow;
+  }
+  for (const auto& [plan_packet, column] : milp.slacks) {
+    flow_of_column[static_cast<std::size_t>(column)] = plan[static_cast<std::size_t>(plan_packet)].flow;
+  }
+  BlockSolve solve;
+  if (config_.solve_by_flow) {
+    solve = SolveByBlocks(milp.problem, flow_of_column, *solver_);
+  } else {
+    solve.result = solver_->Solve(milp.problem);
+  }
+  const MilpResult& result = solve.result;
   RpncStepStats stats;
+  stats.by_flow = solve.by_blocks;
   stats.binaries = static_cast<int>(milp.hops.size());
   stats.rows = milp.problem.rows();
   stats.status = result.status;

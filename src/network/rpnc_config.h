@@ -54,6 +54,9 @@ struct RpncConfig {
   double consistency_penalty{1000.0};
   // Unpromised packets kept per flow, newest first; older ones are skipped.
   int max_unpromised_per_flow{2};
+  // Solve the MILP flow by flow first, and whole only where the flows
+  // contend (network/milp_blocks.h); false always solves it whole.
+  bool solve_by_flow{true};
 
   // Whether the packet that `flow` sends at `sent_step` has a forced delay.
   const ForcedDelayConfig* ForcedDelayOf(int flow, int sent_step) const;

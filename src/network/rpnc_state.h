@@ -78,6 +78,7 @@ struct RpncStepStats {
   double plan_ms{};   // the whole planning step: packets, repetitions, MILP build and solve, promises, publishing
   MilpStatus status{MilpStatus::kOptimal};
   bool branch_and_bound{false};  // CBC searched; otherwise the LP relaxation was integral
+  bool by_flow{false};           // solved flow by flow: no shared capacity bound (network/milp_blocks.h)
   int binaries{};
   int rows{};
 };

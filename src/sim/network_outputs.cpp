@@ -119,9 +119,11 @@ nlohmann::ordered_json NetworkSummary(const network::RpncNetwork& network) {
   }
   std::vector<double> solve_ms;
   int searched = 0;
+  int by_flow = 0;
   for (const auto& s : network.step_stats()) {
     solve_ms.push_back(s.solve_ms);
     searched += s.branch_and_bound ? 1 : 0;
+    by_flow += s.by_flow ? 1 : 0;
   }
   const auto& c = network.counters();
   return {
@@ -142,6 +144,7 @@ nlohmann::ordered_json NetworkSummary(const network::RpncNetwork& network) {
        {{"solver_fallbacks", c.solver_fallbacks},
         {"capacity_violations", c.capacity_violations},
         {"branch_and_bound_steps", searched},
+        {"flow_by_flow_steps", by_flow},
         {"steps", network.step_stats().size()}}},
       {"solve_ms", {{"median", Median(solve_ms)}, {"p95", Quantile(solve_ms, 0.95)}, {"max", Quantile(solve_ms, 1.0)}}},
   };

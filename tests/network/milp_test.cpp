@@ -1,6 +1,10 @@
 #include "network/milp.h"
+#include "network/milp_blocks.h"
 
 #include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <utility>
 
 namespace tandem::network {
 namespace {
@@ -59,6 +63,54 @@ TEST(CbcSolver, RejectsAMalformedProblem) {
   p.AddColumn(1.0, 0.0, 1.0, true);
   p.Add(3, 0, 1.0);  // no row 3
   EXPECT_THROW(MakeCbcSolver()->Solve(p), std::invalid_argument);
+}
+
+
+// Two blocks, {a, b} and {c, d}, each choosing one of its columns (a, c
+// cheaper), and a shared row a + c <= capacity. Room for both: the blocks'
+// optimum stands. Room for one: it breaks the shared row, and the whole
+// problem decides (b instead of a: the cheaper switch).
+MilpProblem TwoBlocks(double capacity) {
+  MilpProblem p;
+  const int a = p.AddColumn(-3.0, 0.0, 1.0, true);
+  const int b = p.AddColumn(-1.0, 0.0, 1.0, true);
+  const int c = p.AddColumn(-5.0, 0.0, 1.0, true);
+  const int d = p.AddColumn(-2.0, 0.0, 1.0, true);
+  for (const auto& [x, y] : {std::pair{a, b}, std::pair{c, d}}) {
+    const int one = p.AddRow(-kMilpInfinity, 1.0);
+    p.Add(one, x, 1.0);
+    p.Add(one, y, 1.0);
+  }
+  const int shared = p.AddRow(-kMilpInfinity, capacity);
+  p.Add(shared, a, 1.0);
+  p.Add(shared, c, 1.0);
+  return p;
+}
+
+TEST(MilpBlocks, TheBlocksOptimumStandsWhereTheSharedRowsHold) {
+  const auto solver = MakeCbcSolver();
+  const BlockSolve roomy = SolveByBlocks(TwoBlocks(2.0), {0, 0, 1, 1}, *solver);
+  EXPECT_TRUE(roomy.by_blocks);
+  EXPECT_EQ(roomy.blocks, 2);
+  ASSERT_EQ(roomy.result.status, MilpStatus::kOptimal);
+  EXPECT_NEAR(roomy.result.objective, -8.0, 1e-9);
+  EXPECT_EQ(roomy.result.x, (std::vector<double>{1, 0, 1, 0}));
+  EXPECT_NEAR(roomy.result.objective, solver->Solve(TwoBlocks(2.0)).objective, 1e-9);
+}
+
+TEST(MilpBlocks, ASharedRowTheBlocksBreakSendsTheWholeProblemToTheSolver) {
+  const auto solver = MakeCbcSolver();
+  const BlockSolve tight = SolveByBlocks(TwoBlocks(1.0), {0, 0, 1, 1}, *solver);
+  EXPECT_FALSE(tight.by_blocks);
+  ASSERT_EQ(tight.result.status, MilpStatus::kOptimal);
+  EXPECT_NEAR(tight.result.objective, -6.0, 1e-9);
+  EXPECT_EQ(tight.result.x, (std::vector<double>{0, 1, 1, 0}));
+}
+
+TEST(MilpBlocks, RejectsAColumnWithoutABlock) {
+  const auto solver = MakeCbcSolver();
+  EXPECT_THROW(SolveByBlocks(TwoBlocks(1.0), {0, 0, 1}, *solver), std::invalid_argument);
+  EXPECT_THROW(SolveByBlocks(TwoBlocks(1.0), {0, 0, 1, -1}, *solver), std::invalid_argument);
 }
 
 }  // namespace

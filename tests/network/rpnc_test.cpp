@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <tuple>
 
 #include "core/rng.h"
 #include "network/time_graph.h"
@@ -297,6 +298,56 @@ TEST(Rpnc, BestEffortDeliversWhenNothingCanBePromised) {
   }
   EXPECT_GT(delivered, 30);
   EXPECT_GT(network.counters().best_effort_hops, 100);
+}
+
+// Solving flow by flow (network/milp_blocks.h) gives the whole problem's
+// schedule: on random cells, from a roomy one where every step goes flow by
+// flow to a contended one where most steps fall back to the whole problem,
+// the same hops, arrivals and published ages, step for step.
+TEST(Rpnc, FlowByFlowGivesTheWholeProblemsSchedule) {
+  Rng rng = MakeRng(7, RngStream::kTest);
+  int by_flow_steps = 0;
+  int whole_steps = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    const int vehicles = 3 + static_cast<int>(rng.Uniform() * 6);
+    std::vector<std::string> ids;
+    for (int v = 0; v < vehicles; ++v) ids.push_back(std::string("v").append(std::to_string(v)));
+    const int capacity = trial % 2 == 0 ? 2 * vehicles : 1 + static_cast<int>(rng.Uniform() * 2);
+    const Topology topology = BuildCellular(ids, {{"bs", capacity, capacity}}, false);
+    RpncConfig config;
+    config.chain = GilbertElliott(0.9 + 0.1 * rng.Uniform(), 0.3 + 0.4 * rng.Uniform(), 0.05, 0.3);
+    config.horizon_steps = 5 + static_cast<int>(rng.Uniform() * 8);
+    for (int v = 1; v < vehicles; ++v) config.flows.push_back({"f", v - 1, v, 1, std::nullopt});
+    std::vector<NodePosition> positions;
+    for (std::size_t n = 0; n < topology.nodes().size(); ++n) positions.push_back({-15.0 * static_cast<double>(n), 0.0});
+    RpncConfig whole_config = config;
+    whole_config.solve_by_flow = false;
+    RpncNetwork by_flow(topology, config, static_cast<std::uint64_t>(trial));
+    RpncNetwork whole(topology, whole_config, static_cast<std::uint64_t>(trial));
+    for (int k = 0; k < 80; ++k) {
+      by_flow.Step(k, positions);
+      whole.Step(k, positions);
+      ASSERT_EQ(by_flow.predictions().size(), whole.predictions().size());
+      for (std::size_t f = 0; f < whole.predictions().size(); ++f) {
+        ASSERT_EQ(by_flow.predictions()[f].tau_steps, whole.predictions()[f].tau_steps) << "trial " << trial << ", k " << k;
+        ASSERT_EQ(by_flow.predictions()[f].age_steps, whole.predictions()[f].age_steps) << "trial " << trial << ", k " << k;
+      }
+      (by_flow.step_stats().back().by_flow ? by_flow_steps : whole_steps) += 1;
+    }
+    ASSERT_EQ(by_flow.hops().size(), whole.hops().size()) << "trial " << trial;
+    for (std::size_t h = 0; h < whole.hops().size(); ++h) {
+      const HopRecord& a = by_flow.hops()[h];
+      const HopRecord& b = whole.hops()[h];
+      EXPECT_EQ(std::tie(a.packet_id, a.link, a.start_step, a.reserved_steps, a.attempts),
+                std::tie(b.packet_id, b.link, b.start_step, b.reserved_steps, b.attempts))
+          << "trial " << trial << ", hop " << h;
+    }
+    for (std::size_t p = 0; p < whole.packets().size(); ++p) {
+      EXPECT_EQ(by_flow.packets()[p].arrival_step, whole.packets()[p].arrival_step) << "trial " << trial << ", packet " << p;
+    }
+  }
+  EXPECT_GT(by_flow_steps, 200) << "the roomy cells go flow by flow";
+  EXPECT_GT(whole_steps, 50) << "the contended cells fall back to the whole problem";
 }
 
 TEST(Rpnc, SameSeedSameRecordsAndOtherSeedOtherLuck) {

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <vector>
+
+#include "network/milp.h"
+
+// The R-PNC schedule without contention (docs/method.md 1.5, "Flow by
+// flow"): the MILP falls apart into one small problem per flow, tied
+// together only by the capacity rows of the groups the flows share. Each
+// block is solved alone; where the blocks' solutions together keep every
+// shared row, they are an optimum of the whole problem (dropping rows only
+// lowers the optimum, and this point reaches it). Otherwise the whole
+// problem is solved as before.
+namespace tandem::network {
+
+struct BlockSolve {
+  MilpResult result;
+  bool by_blocks{false};  // the blocks' solutions kept every shared row
+  int blocks{};
+};
+
+// `block_of_column[c]` names the block of column c (0..n-1). A row belongs to
+// the block of its columns, or is shared when they span several. A problem
+// of one block is solved whole.
+BlockSolve SolveByBlocks(const MilpProblem& problem, const std::vector<int>& block_of_column, const MilpSolver& solver);
+
+}  // namespace tandem::network
