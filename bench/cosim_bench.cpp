@@ -1,39 +1,75 @@
 // Whole co-simulation runs on SUMO (libsumo, in process): the time per
-// simulated step, and the real-time factor, per scenario and method.
+// simulated step and the real-time factor, by platoon size and QP backend,
+// under the paper's method (issue "Speed": 3, 20 and 100 vehicles, and ten
+// platoons of five sharing one cell).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 
+#include "core/stats.h"
 #include "scenario/scenario_loader.h"
 #include "sim/run.h"
 
 namespace {
 
-void BM_CosimRun(benchmark::State& state, const char* scenario_name, tandem::control::Method method) {
-  const tandem::Scenario scenario =
-      tandem::LoadScenario(std::filesystem::path(TANDEM_SOURCE_DIR) / "scenarios" / scenario_name);
+using tandem::control::Method;
+using tandem::control::QpBackend;
+
+tandem::Scenario Load(const char* name) {
+  return tandem::LoadScenario(std::filesystem::path(TANDEM_SOURCE_DIR) / "scenarios" / name);
+}
+
+// long_platoon.yaml's first `vehicles` vehicles (its flows are the default
+// chain), as the String tests cut it.
+tandem::Scenario LongPlatoon(std::size_t vehicles) {
+  tandem::Scenario scenario = Load("long_platoon.yaml");
+  scenario.platoons.front().vehicles.resize(vehicles);
+  scenario.network.flows.resize(vehicles - 1);
+  return scenario;
+}
+
+void Run(benchmark::State& state, const tandem::Scenario& scenario, Method method, QpBackend backend) {
   tandem::sim::RunOptions options;
   options.method = method;
+  options.qp_backend = backend;
   options.show_progress = false;
   options.out_dir = std::filesystem::temp_directory_path() / "tandem_bench_cosim";
   double simulated_s = 0.0;
   double wall_s = 0.0;
   long steps = 0;
+  double rpnc_ms = 0.0;
+  double dmpc_ms = 0.0;
   for (auto _ : state) {
     const auto summary = tandem::sim::RunScenario(scenario, options);
     simulated_s += summary.steps_done * summary.step_length_s;
     wall_s += summary.wall_s;
     steps += summary.steps_done;
+    rpnc_ms = summary.rpnc_ms.empty() ? 0.0 : tandem::Median(summary.rpnc_ms);
+    dmpc_ms = summary.dmpc_ms.empty() ? 0.0 : tandem::Median(summary.dmpc_ms);
   }
   // Includes SUMO's start-up and the output files, as a user's run does.
-  state.counters["steps"] = static_cast<double>(scenario.steps);
+  state.counters["vehicles"] = static_cast<double>(tandem::VehicleIds(scenario).size());
   state.counters["ms_per_step"] = 1e3 * wall_s / static_cast<double>(steps);
   state.counters["real_time_factor"] = simulated_s / wall_s;
+  state.counters["rpnc_median_ms"] = rpnc_ms;
+  state.counters["follower_dmpc_median_ms"] = dmpc_ms;
 }
 
-BENCHMARK_CAPTURE(BM_CosimRun, paper_cacc, "paper.yaml", tandem::control::Method::kCacc)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_CosimRun, quickstart_cacc, "quickstart.yaml", tandem::control::Method::kCacc)
-    ->Unit(benchmark::kMillisecond);
+void BM_Paper(benchmark::State& state, QpBackend backend) { Run(state, Load("paper.yaml"), Method::kPredicted, backend); }
+void BM_Twenty(benchmark::State& state, QpBackend backend) { Run(state, LongPlatoon(20), Method::kPredicted, backend); }
+void BM_Hundred(benchmark::State& state, QpBackend backend) { Run(state, LongPlatoon(100), Method::kPredicted, backend); }
+void BM_TenPlatoons(benchmark::State& state, QpBackend backend) {
+  Run(state, Load("ten_platoons.yaml"), Method::kPredicted, backend);
+}
+
+BENCHMARK_CAPTURE(BM_Paper, clp, QpBackend::kClp)->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK_CAPTURE(BM_Paper, dense, QpBackend::kDense)->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK_CAPTURE(BM_Twenty, clp, QpBackend::kClp)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK_CAPTURE(BM_Twenty, dense, QpBackend::kDense)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK_CAPTURE(BM_Hundred, clp, QpBackend::kClp)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_Hundred, dense, QpBackend::kDense)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(BM_TenPlatoons, clp, QpBackend::kClp)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK_CAPTURE(BM_TenPlatoons, dense, QpBackend::kDense)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 // The R-PNC step (docs/method.md 1.5): build and solve the MILP, publish, transmit.
 // One platoon of N vehicles with a flow per predecessor-follower pair through
-// one base station, for N = 3, 5, 10, 20 and H_net = 5, 10, 20.
+// one base station, for N = 3 to 100 and H_net = 5, 10, 20; the base station
+// serves one hop each way per step (contended), or 2N (roomy: flow by flow).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -17,9 +18,10 @@ void BM_RpncStep(benchmark::State& state) {
   const int vehicles = static_cast<int>(state.range(0));
   const int horizon = static_cast<int>(state.range(1));
   const bool bad_channel = state.range(2) != 0;
+  const int capacity = state.range(3) != 0 ? 2 * vehicles : 1;
   std::vector<std::string> ids;
   for (int v = 0; v < vehicles; ++v) ids.push_back(std::string("v").append(std::to_string(v)));
-  const Topology topology = BuildCellular(ids, {{"bs", 1, 1}}, false);
+  const Topology topology = BuildCellular(ids, {{"bs", capacity, capacity}}, false);
   RpncConfig config;
   config.chain = bad_channel ? GilbertElliott(0.9, 0.5, 0.1, 0.2) : GilbertElliott(0.998, 0.9, 0.02, 0.5);
   config.horizon_steps = horizon;
@@ -40,17 +42,30 @@ void BM_RpncStep(benchmark::State& state) {
   state.counters["p95_ms"] = tandem::Quantile(step_ms, 0.95);
   state.counters["binaries"] = network.step_stats().back().binaries;
   int searched = 0;
-  for (const auto& s : network.step_stats()) searched += s.branch_and_bound ? 1 : 0;
-  state.counters["bnb_share"] = static_cast<double>(searched) / static_cast<double>(network.step_stats().size());
+  int by_flow = 0;
+  for (const auto& s : network.step_stats()) {
+    searched += s.branch_and_bound ? 1 : 0;
+    by_flow += s.by_flow ? 1 : 0;
+  }
+  const auto steps = static_cast<double>(network.step_stats().size());
+  state.counters["bnb_share"] = static_cast<double>(searched) / steps;
+  state.counters["by_flow_share"] = static_cast<double>(by_flow) / steps;
 }
 
 BENCHMARK(BM_RpncStep)
-    ->ArgNames({"vehicles", "H_net", "bad"})
-    ->ArgsProduct({{3, 5, 10, 20}, {5, 10, 20}, {0}})
-    ->Args({3, 10, 1})
-    ->Args({5, 10, 1})
+    ->ArgNames({"vehicles", "H_net", "bad", "roomy"})
+    ->ArgsProduct({{3, 5, 10, 20}, {5, 10, 20}, {0}, {0}})
+    ->Args({3, 10, 1, 0})
+    ->Args({5, 10, 1, 0})
+    ->ArgsProduct({{3, 20}, {10}, {0}, {1}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(200);
+// 100 vehicles, 99 flows: fewer steps, each up to a tenth of a second.
+BENCHMARK(BM_RpncStep)
+    ->ArgNames({"vehicles", "H_net", "bad", "roomy"})
+    ->ArgsProduct({{100}, {10}, {0}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(40);
 
 }  // namespace
 
