@@ -57,7 +57,7 @@ BENCHMARK(BM_RpncStep)
     ->ArgsProduct({{3, 5, 10, 20}, {5, 10, 20}, {0}, {0}})
     ->Args({3, 10, 1, 0})
     ->Args({5, 10, 1, 0})
-    ->ArgsProduct({{3, 20}, {10}, {0}, {1}})
+    ->ArgsProduct({{3, 20, 50}, {10}, {0}, {1}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(200);
 // 100 vehicles, 99 flows: fewer steps, each up to a tenth of a second.

@@ -29,7 +29,7 @@ struct RunFlags {
   bool no_network_check{false};
   std::optional<int> max_steps;  // run only the first N steps of the scenario
   std::string plant{"sumo"};
-  std::string qp_backend{"clp"};
+  std::string qp_backend{"dense"};
   std::vector<std::string> set;  // --set PATH=VALUE, in order
   bool gui{false};               // run: sumo-gui over TraCI
   int threads{0};                // vehicles deciding at once; 0: the machine's cores

@@ -1,5 +1,6 @@
 #include "network/rpnc.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -107,9 +108,14 @@ void RpncNetwork::Schedule(int k, const RepetitionTable& reps) {
   for (const auto& [plan_packet, column] : milp.slacks) {
     flow_of_column[static_cast<std::size_t>(column)] = plan[static_cast<std::size_t>(plan_packet)].flow;
   }
+  // A contended cell makes the flows' solutions break a shared row, and the
+  // blocks' time is lost: after a failure, wait 1, 2, 4 ... up to 32 steps
+  // before trying again. Either way the schedule is the whole problem's.
   BlockSolve solve;
-  if (config_.solve_by_flow) {
+  if (config_.solve_by_flow && k >= by_flow_retry_step_) {
     solve = SolveByBlocks(milp.problem, flow_of_column, *solver_);
+    by_flow_backoff_ = solve.by_blocks || solve.blocks <= 1 ? 1 : std::min(2 * by_flow_backoff_, kMaxByFlowBackoff);
+    if (!solve.by_blocks && solve.blocks > 1) by_flow_retry_step_ = k + by_flow_backoff_;
   } else {
     solve.result = solver_->Solve(milp.problem);
   }

@@ -63,6 +63,10 @@ class RpncNetwork {
   RpncConfig config_;
   ChannelRealisation channel_;
   std::unique_ptr<MilpSolver> solver_;
+  // Flow by flow after a contended step: the next step to try, and the wait.
+  static constexpr int kMaxByFlowBackoff = 32;
+  int by_flow_retry_step_{0};
+  int by_flow_backoff_{1};
   RpncState state_;
   std::vector<NodePosition> positions_;  // the nodes' positions at the step under way
   int planned_step_{-1};                 // the step whose Plan ran last; Send must follow it

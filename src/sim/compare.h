@@ -16,7 +16,7 @@ namespace tandem::sim {
 struct CompareOptions {
   std::filesystem::path out_dir;
   PlantKind plant{PlantKind::kSumo};
-  control::QpBackend qp_backend{control::QpBackend::kClp};
+  control::QpBackend qp_backend{control::QpBackend::kDense};
   bool show_progress{true};
   std::vector<control::Method> methods = control::AllMethods();
   std::optional<int> traci_port;

@@ -25,7 +25,7 @@ struct RunOptions {
   std::optional<int> traci_port;  // SUMO only
   std::string traci_host{"localhost"};
   bool show_progress{true};  // false (--quiet) also keeps SUMO's warnings off the console
-  control::QpBackend qp_backend{control::QpBackend::kClp};
+  control::QpBackend qp_backend{control::QpBackend::kDense};
   bool force{false};  // replace whatever out_dir holds (docs/reliability.md)
   // Start sumo-gui (with --start) and connect to it over TraCI, instead of
   // embedding libsumo; traci_port picks its port (default: a free one).
