@@ -150,6 +150,8 @@ TEST(QpLimits, ACappedSolveIsAnIterationLimit) {
   ASSERT_NE(tracking, catalogue.end());
   const QpProblem p = tracking->build();
   EXPECT_EQ(MakeDenseSolver({1, 1.0})->Solve(p).status, QpStatus::kIterationLimit);
+  EXPECT_EQ(MakeDenseSolver({2000, 0.0})->Solve(p).status, QpStatus::kIterationLimit) << "the time cap";
+  EXPECT_EQ(MakeDenseSolver({2000, 1.0})->Solve(p).status, QpStatus::kOptimal) << "within both caps";
   EXPECT_EQ(MakeClpSolver({1, 1.0})->Solve(p).status, QpStatus::kIterationLimit);
   IpoptOptions ipopt;
   ipopt.max_iterations = 1;

@@ -94,7 +94,7 @@ class DenseQpSolver final : public QpSolver {
     const auto start = std::chrono::steady_clock::now();
     Eigen::VectorXd scale;
     const DenseQp qp = ToDense(problem, scale);
-    auto solution = qp_detail::SolveGoldfarbIdnani(qp, kFeasibilityTolerance, limits_.max_iterations);
+    auto solution = qp_detail::SolveGoldfarbIdnani(qp, kFeasibilityTolerance, limits_.max_iterations, limits_.max_seconds);
     if (solution.x.size() == scale.size()) solution.x = solution.x.cwiseProduct(scale);
     QpResult result;
     switch (solution.status) {

@@ -1,5 +1,6 @@
 #include "control/qp/goldfarb_idnani.h"
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -88,7 +89,12 @@ class Factors {
 
 }  // namespace
 
-DenseSolution SolveGoldfarbIdnani(const DenseQp& qp, double feasibility_tolerance, int max_iterations) {
+DenseSolution SolveGoldfarbIdnani(const DenseQp& qp, double feasibility_tolerance, int max_iterations,
+                                  double max_seconds) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(max_seconds);
+  auto capped = [&](int iterations) {
+    return iterations >= max_iterations || std::chrono::steady_clock::now() > deadline;
+  };
   DenseSolution out;
   const int n = static_cast<int>(qp.G.rows());
   const Eigen::LLT<MatrixXd> cholesky(qp.G);
@@ -123,7 +129,7 @@ DenseSolution SolveGoldfarbIdnani(const DenseQp& qp, double feasibility_toleranc
   std::vector<bool> is_active(static_cast<std::size_t>(qp.CI.cols()), false);
   std::vector<bool> set_aside(static_cast<std::size_t>(qp.CI.cols()), false);
   for (out.iterations = 0;; ++out.iterations) {
-    if (out.iterations >= max_iterations) {
+    if (capped(out.iterations)) {
       out.status = DenseStatus::kIterationLimit;
       out.x = x;
       return out;
@@ -193,7 +199,7 @@ DenseSolution SolveGoldfarbIdnani(const DenseQp& qp, double feasibility_toleranc
       u(f.q - 1) = 0.0;
       f.Drop(k);
       s_p = normal.dot(x) - qp.bI(p);
-      if (++out.iterations >= max_iterations) {
+      if (capped(++out.iterations)) {
         out.status = DenseStatus::kIterationLimit;
         out.x = x;
         return out;

@@ -34,7 +34,10 @@ struct DenseSolution {
 };
 
 // `feasibility_tolerance`: how far below bI an inequality may end
-// (absolute). `max_iterations` bounds the constraints added and dropped.
-DenseSolution SolveGoldfarbIdnani(const DenseQp& qp, double feasibility_tolerance, int max_iterations);
+// (absolute). `max_iterations` bounds the constraints added and dropped,
+// `max_seconds` the wall time (checked at every iteration); either ends the
+// solve with kIterationLimit.
+DenseSolution SolveGoldfarbIdnani(const DenseQp& qp, double feasibility_tolerance, int max_iterations,
+                                  double max_seconds);
 
 }  // namespace tandem::control::qp_detail
