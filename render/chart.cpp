@@ -189,9 +189,9 @@ Axes AxesOf(const Panel& panel) {
   return axes;
 }
 
-void DrawGrid(cv::Mat& canvas, const Axes& a) {
+void DrawGrid(cv::Mat& canvas, const Axes& a, bool integer_x) {
   const cv::Rect& plot = a.plot;
-  const double x_step = NiceStep(a.x_hi - a.x_lo, 8);
+  const double x_step = integer_x ? std::max(1.0, NiceStep(a.x_hi - a.x_lo, 8)) : NiceStep(a.x_hi - a.x_lo, 8);
   const double y_step = NiceStep(a.y_hi - a.y_lo, 6);
   int baseline = 0;
   for (double x = std::ceil(a.x_lo / x_step) * x_step; x <= a.x_hi + 1e-9; x += x_step) {
@@ -312,7 +312,7 @@ void DrawLegend(cv::Mat& canvas, const std::vector<Series>& series, const cv::Re
 
 cv::Rect DrawPanel(cv::Mat& canvas, const Panel& panel) {
   const Axes axes = AxesOf(panel);
-  DrawGrid(canvas, axes);
+  DrawGrid(canvas, axes, panel.integer_x);
   DrawSeries(canvas, axes, panel.series);
   DrawLabels(canvas, panel, axes.plot);
   DrawLegend(canvas, panel.series, axes.plot);

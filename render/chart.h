@@ -38,6 +38,7 @@ struct Panel {
   std::string y_label;
   std::vector<Series> series;
   std::optional<std::pair<double, double>> y_range;
+  bool integer_x{false};  // x ticks on whole numbers only (positions in a platoon)
 };
 
 constexpr int kCanvasWidth = 1600;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "core/errors.h"
 #include "render/chart.h"
@@ -14,6 +15,18 @@ namespace {
 
 constexpr std::size_t kFewestFollowers = 3;
 constexpr double kShownShare = 0.01;
+// As many lines as the palette has colours; a platoon whose errors never
+// reach kShownShare of the largest (one that only cruised) is left out.
+constexpr std::size_t kMostSeries = 8;
+// Short platoons get a dot at each follower as well.
+constexpr std::size_t kDotsUpTo = 30;
+
+
+double Largest(const std::vector<double>& values) {
+  double largest = 0.0;
+  for (double v : values) largest = std::isfinite(v) ? std::max(largest, v) : largest;
+  return largest;
+}
 
 struct StringSeries {
   std::string label;
@@ -42,8 +55,7 @@ std::vector<StringSeries> SeriesOf(const std::vector<RunData>& runs) {
       }
       // A ratio of errors that have all but died out is noise: shown only
       // where the peak ahead is at least kShownShare of the largest.
-      double largest = 0.0;
-      for (double peak : s.peak) largest = std::isfinite(peak) ? std::max(largest, peak) : largest;
+      const double largest = Largest(s.peak);
       for (std::size_t f = 1; f < s.peak.size(); ++f) {
         if (!(s.peak[f - 1] >= kShownShare * largest)) s.amplification[f] = std::nan("");
       }
@@ -53,13 +65,34 @@ std::vector<StringSeries> SeriesOf(const std::vector<RunData>& runs) {
   return all;
 }
 
+// The series worth drawing, in their order: those that moved, and of them
+// the kMostSeries with the largest peaks. Returns how many were left out.
+std::size_t KeepTheLargest(std::vector<StringSeries>& all) {
+  double overall = 0.0;
+  for (const StringSeries& s : all) overall = std::max(overall, Largest(s.peak));
+  std::vector<double> peaks;
+  for (const StringSeries& s : all) peaks.push_back(Largest(s.peak));
+  std::vector<double> sorted = peaks;
+  std::sort(sorted.begin(), sorted.end(), std::greater<>());
+  const double cut = std::max(kShownShare * overall, sorted.size() > kMostSeries ? sorted[kMostSeries - 1] : 0.0);
+  std::vector<StringSeries> kept;
+  for (std::size_t i = 0; i < all.size() && kept.size() < kMostSeries; ++i) {
+    if (peaks[i] >= cut && peaks[i] > 0.0) kept.push_back(std::move(all[i]));
+  }
+  const std::size_t left_out = all.size() - kept.size();
+  all = std::move(kept);
+  return left_out;
+}
+
 }  // namespace
 
 bool PlotString(const std::vector<RunData>& runs, const std::filesystem::path& file) {
-  const std::vector<StringSeries> all = SeriesOf(runs);
+  std::vector<StringSeries> all = SeriesOf(runs);
   if (all.empty()) return false;
+  const std::size_t left_out = KeepTheLargest(all);
   cv::Mat canvas = NewCanvas();
-  DrawHeading(canvas, "String behaviour: spacing errors down the platoon (" + runs.front().scenario + ")");
+  const std::string omitted = left_out == 0 ? "" : "; " + std::to_string(left_out) + " smaller lines left out";
+  DrawHeading(canvas, "String behaviour: spacing errors down the platoon (" + runs.front().scenario + omitted + ")");
   const auto areas = Grid(canvas, 1, 2);
   Panel peak{areas[0], "peak |spacing error| of each follower", "position in the platoon (leader 1)", "error [m]", {},
              std::nullopt};
@@ -67,10 +100,16 @@ bool PlotString(const std::vector<RunData>& runs, const std::filesystem::path& f
               "position in the platoon",
               "amplification", {}, std::nullopt};
   double last_position = 2.0;
+  peak.integer_x = true;
+  ratio.integer_x = true;
   for (std::size_t i = 0; i < all.size(); ++i) {
     const StringSeries& s = all[i];
     peak.series.push_back({s.label, PaletteColor(i), s.position, s.peak});
     ratio.series.push_back({s.label, PaletteColor(i), s.position, s.amplification});
+    if (s.position.size() <= kDotsUpTo) {
+      peak.series.push_back({"", PaletteColor(i), s.position, s.peak, true});
+      ratio.series.push_back({"", PaletteColor(i), s.position, s.amplification, true});
+    }
     last_position = std::max(last_position, s.position.back());
   }
   ratio.series.push_back({"1: neither", cv::Scalar(150, 150, 150), {2.0, last_position}, {1.0, 1.0}, false, false, 1});
