@@ -69,12 +69,20 @@ Platoon ReadPlatoon(MapReader reader, const ControlConfig& control, std::set<std
                          "a speed from 0 to the speed limit of lane " + std::to_string(platoon.lane) + " of '" +
                              route.first_edge + "' (" + FormatDouble(speed_limit_mps) +
                              " m/s; SUMO inserts no vehicle faster), set here or by the platoon's cruise_speed_mps");
+    // Unset, the position is the default behind the vehicle ahead: say so,
+    // since the file shows no value to blame.
+    const std::string defaulted =
+        vehicle_reader.Has("position_m")
+            ? ""
+            : "; unset, it defaults to " + FormatDouble(default_position_m) +
+                  " m (the rear of the vehicle ahead less the desired gap): move the platoon's leader_position_m "
+                  "forward";
     vehicle_reader.Check(vehicle.initial_position_m - vehicle.length_m >= 0.0 &&
                              vehicle.initial_position_m <= route.first_edge_length_m,
                          "position_m",
                          "a position from the vehicle's length to the length of the route's first edge '" +
                              route.first_edge + "' (" + FormatDouble(route.first_edge_length_m) +
-                             " m), so that it starts on the route");
+                             " m), so that it starts on the route" + defaulted);
     if (!platoon.vehicles.empty()) {
       const VehicleSpec& ahead = platoon.vehicles.back();
       vehicle_reader.Check(

@@ -47,6 +47,20 @@ TEST(ScenarioOverride, AddsAKeyTheFileLeftToItsDefault) {
   EXPECT_FALSE(LoadWith({"control.disturbance_feedback=false"}).control.disturbance_feedback);
 }
 
+// The time-headway extension spaces the default initial positions by its
+// gap; where that puts a vehicle off the route's start, the error says the
+// position was a default, and which.
+TEST(ScenarioOverride, ATimeHeadwaySpacesTheDefaultPositionsAndSaysSoWhenTheyDoNotFit) {
+  const Scenario spaced = LoadWith({"control.time_headway_s=0.5"});
+  const auto& v = spaced.platoons[0].vehicles;
+  EXPECT_NEAR(v[0].initial_position_m - v[0].length_m - v[1].initial_position_m,
+              spaced.control.desired_gap_m + 0.5 * v[1].initial_speed_mps, 1e-9);
+  const std::string error = ErrorWith({"control.time_headway_s=20"});
+  EXPECT_NE(error.find("position_m"), std::string::npos) << error;
+  EXPECT_NE(error.find("unset, it defaults to"), std::string::npos) << error;
+  EXPECT_NE(error.find("leader_position_m"), std::string::npos) << error;
+}
+
 TEST(ScenarioOverride, LaterOverridesWin) {
   EXPECT_DOUBLE_EQ(LoadWith({"control.weights.input=1", "control.weights.input=0.5"}).control.weights.input, 0.5);
 }
