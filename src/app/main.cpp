@@ -34,9 +34,13 @@ void AddRunFlags(CLI::App& command, RunFlags& flags) {
   command.add_flag("--no-network-check", flags.no_network_check,
                    "Skip checking the scenario against its SUMO network (for a network the check misreads)");
   AddSetOption(command, flags.set);
+}
+
+// Only where vehicles decide: run and compare (not network or sumo-args).
+void AddThreadsOption(CLI::App& command, RunFlags& flags) {
   command.add_option("--threads", flags.threads,
-                     "Vehicles that decide at once (default 0: the machine's cores; used by --qp dense, outputs "
-                     "unchanged)")
+                     "Vehicles that decide at once (default 0: the machine's cores; with the dense QP solver, the "
+                     "default; outputs byte-identical to one thread's)")
       ->check(CLI::Range(0, 256));
 }
 
@@ -106,6 +110,7 @@ void AddRunCommand(CLI::App& app, Commands& c) {
   run->add_option("--screenshot", c.run.gui_screenshot, "With --gui: save sumo-gui's view half-way through, as a PNG")
       ->needs("--gui");
   run->add_flag("--no-render", c.run.no_render, "Do not draw plots and video at the end");
+  AddThreadsOption(*run, c.run);
   AddOutputFlags(*run, c.run);
 }
 
@@ -126,6 +131,7 @@ void AddCompareCommand(CLI::App& app, Commands& c) {
   compare->add_flag("--sweep-weights", c.compare.sweep,
                     "Repeat for input weight 0.01, 0.1, 1 and speed weight 0.1, 1 (docs/method.md 2.7)");
   compare->add_flag("--no-render", c.compare.run.no_render, "Do not draw plots and video at the end");
+  AddThreadsOption(*compare, c.compare.run);
   AddOutputFlags(*compare, c.compare.run);
 }
 
