@@ -50,14 +50,21 @@ int CommittedRepetitions(const MilpContext& c, const PlanPacket& p, int link, in
 void AddHopVariables(const MilpContext& c, const RepetitionTable& reps, ScheduleMilp& milp) {
   const int horizon = c.config.horizon_steps;
   const auto& links = c.topology.links();
+  // The links each flow may use, in link order: asked once per flow, not
+  // once per packet and link.
+  std::vector<std::vector<std::size_t>> carriers(c.config.flows.size());
+  for (std::size_t f = 0; f < c.config.flows.size(); ++f) {
+    for (std::size_t j = 0; j < links.size(); ++j) {
+      if (MayCarry(c.topology, c.config.flows[f], links[j])) carriers[f].push_back(j);
+    }
+  }
   for (std::size_t i = 0; i < c.plan.size(); ++i) {
     const PlanPacket& p = c.plan[i];
     if (p.fixed_arrival) continue;
     const FlowConfig& flow = c.config.flows[static_cast<std::size_t>(p.flow)];
     const double weight = PacketWeight(c, p);
-    for (std::size_t j = 0; j < links.size(); ++j) {
+    for (const std::size_t j : carriers[static_cast<std::size_t>(p.flow)]) {
       const Link& link = links[j];
-      if (!MayCarry(c.topology, flow, link)) continue;
       const int earliest = p.available + (link.from == p.node ? 0 : 1);
       for (int t = earliest; t < horizon; ++t) {
         const int r = CommittedRepetitions(c, p, static_cast<int>(j), t, reps[j][static_cast<std::size_t>(t)]);
