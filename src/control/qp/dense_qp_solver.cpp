@@ -1,8 +1,12 @@
 // The dense backend of QpSolver: the QP as Eigen matrices, solved by
 // Goldfarb and Idnani's dual active-set method (goldfarb_idnani.h).
 // Tandem's own solver; Clp and Ipopt check it (tests/control/qp_catalogue_test.cpp).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include "control/qp/goldfarb_idnani.h"
 #include "control/qp/qp_solver.h"
@@ -45,38 +49,58 @@ DenseQp ToDense(const QpProblem& p, Eigen::VectorXd& scale) {
   }
   qp.a = scale.cwiseProduct(Eigen::Map<const Eigen::VectorXd>(p.q.data(), n));
 
-  // Rows as dense columns; a two-sided row is two inequalities, an equal one an equality.
-  Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(n, p.rows());
-  for (const QpEntry& e : p.constraints) rows(e.column, e.row) += e.value * scale(e.column);
-  std::vector<std::pair<Eigen::VectorXd, double>> equal, at_least;
-  auto add = [&](const Eigen::VectorXd& normal, double low, double high) {
+  // Each row as its sparse normal (column, value), duplicates summed in the
+  // order given and sorted by column: the same numbers, in the same order,
+  // as a dense column would hold, without one. A two-sided row is two
+  // inequalities, an equal one an equality.
+  using SparseNormal = std::vector<std::pair<int, double>>;
+  std::vector<SparseNormal> rows(static_cast<std::size_t>(p.rows()));
+  for (const QpEntry& e : p.constraints) {
+    SparseNormal& row = rows[static_cast<std::size_t>(e.row)];
+    const double value = e.value * scale(e.column);
+    const auto same = std::find_if(row.begin(), row.end(), [&](const auto& entry) { return entry.first == e.column; });
+    if (same == row.end()) {
+      row.push_back({e.column, 0.0 + value});
+    } else {
+      same->second += value;
+    }
+  }
+  for (SparseNormal& row : rows) std::sort(row.begin(), row.end());
+  std::vector<std::pair<const SparseNormal*, double>> equal;
+  std::vector<std::tuple<const SparseNormal*, double, double>> at_least;  // normal, sign, bound
+  auto add = [&](const SparseNormal& normal, double low, double high) {
     if (low > -kQpInfinity && high < kQpInfinity && low == high) {
-      equal.push_back({normal, low});
+      equal.push_back({&normal, low});
       return;
     }
-    if (low > -kQpInfinity) at_least.push_back({normal, low});
-    if (high < kQpInfinity) at_least.push_back({-normal, -high});
+    if (low > -kQpInfinity) at_least.push_back({&normal, 1.0, low});
+    if (high < kQpInfinity) at_least.push_back({&normal, -1.0, -high});
   };
-  for (int r = 0; r < p.rows(); ++r) add(rows.col(r), p.row_lower[static_cast<std::size_t>(r)], p.row_upper[static_cast<std::size_t>(r)]);
+  for (int r = 0; r < p.rows(); ++r) {
+    add(rows[static_cast<std::size_t>(r)], p.row_lower[static_cast<std::size_t>(r)], p.row_upper[static_cast<std::size_t>(r)]);
+  }
+  std::vector<SparseNormal> units(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
+    units[static_cast<std::size_t>(i)] = {{i, 1.0}};
     const double low = p.lower[static_cast<std::size_t>(i)];
     const double high = p.upper[static_cast<std::size_t>(i)];
-    add(Eigen::VectorXd::Unit(n, i), low > -kQpInfinity ? low / scale(i) : low, high < kQpInfinity ? high / scale(i) : high);
+    add(units[static_cast<std::size_t>(i)], low > -kQpInfinity ? low / scale(i) : low,
+        high < kQpInfinity ? high / scale(i) : high);
   }
-  qp.CE.resize(n, static_cast<Eigen::Index>(equal.size()));
+  qp.CE = Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(equal.size()));
   qp.bE.resize(static_cast<Eigen::Index>(equal.size()));
   for (std::size_t k = 0; k < equal.size(); ++k) {
-    qp.CE.col(static_cast<Eigen::Index>(k)) = equal[k].first;
+    for (const auto& [column, value] : *equal[k].first) qp.CE(column, static_cast<Eigen::Index>(k)) = value;
     qp.bE(static_cast<Eigen::Index>(k)) = equal[k].second;
   }
   std::vector<Eigen::Triplet<double>> entries;
   qp.bI.resize(static_cast<Eigen::Index>(at_least.size()));
   for (std::size_t k = 0; k < at_least.size(); ++k) {
-    const Eigen::VectorXd& normal = at_least[k].first;
-    for (Eigen::Index i = 0; i < normal.size(); ++i) {
-      if (normal(i) != 0.0) entries.emplace_back(i, static_cast<Eigen::Index>(k), normal(i));
+    const auto& [normal, sign, bound] = at_least[k];
+    for (const auto& [column, value] : *normal) {
+      if (value != 0.0) entries.emplace_back(column, static_cast<Eigen::Index>(k), sign * value);
     }
-    qp.bI(static_cast<Eigen::Index>(k)) = at_least[k].second;
+    qp.bI(static_cast<Eigen::Index>(k)) = bound;
   }
   qp.CI.resize(n, static_cast<Eigen::Index>(at_least.size()));
   qp.CI.setFromTriplets(entries.begin(), entries.end());
