@@ -14,13 +14,13 @@ namespace tandem::render {
 namespace {
 
 constexpr std::size_t kFewestFollowers = 3;
+// A share of the largest peak below which errors count as died out.
 constexpr double kShownShare = 0.01;
 // As many lines as the palette has colours; a platoon whose errors never
 // reach kShownShare of the largest (one that only cruised) is left out.
 constexpr std::size_t kMostSeries = 8;
 // Short platoons get a dot at each follower as well.
 constexpr std::size_t kDotsUpTo = 30;
-
 
 double Largest(const std::vector<double>& values) {
   double largest = 0.0;
