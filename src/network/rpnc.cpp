@@ -97,10 +97,10 @@ RepetitionTable RpncNetwork::ComputeRepetitions() const {
   return table;
 }
 
-void RpncNetwork::Schedule(int k, const RepetitionTable& reps) {
-  const std::vector<PlanPacket> plan = CollectPlan(topology_, config_, state_, k);
-  const ScheduleMilp milp =
-      BuildScheduleMilp(topology_, config_, state_, k, reps, plan, Occupancy(topology_, config_, state_, k));
+namespace {
+
+// The flow each MILP column plans for: the blocks of the flow-by-flow solve.
+std::vector<int> FlowOfColumns(const ScheduleMilp& milp, const std::vector<PlanPacket>& plan) {
   std::vector<int> flow_of_column(static_cast<std::size_t>(milp.problem.columns()), 0);
   for (const HopVariable& h : milp.hops) {
     flow_of_column[static_cast<std::size_t>(h.column)] = plan[static_cast<std::size_t>(h.plan_packet)].flow;
@@ -108,12 +108,21 @@ void RpncNetwork::Schedule(int k, const RepetitionTable& reps) {
   for (const auto& [plan_packet, column] : milp.slacks) {
     flow_of_column[static_cast<std::size_t>(column)] = plan[static_cast<std::size_t>(plan_packet)].flow;
   }
+  return flow_of_column;
+}
+
+}  // namespace
+
+void RpncNetwork::Schedule(int k, const RepetitionTable& reps) {
+  const std::vector<PlanPacket> plan = CollectPlan(topology_, config_, state_, k);
+  const ScheduleMilp milp =
+      BuildScheduleMilp(topology_, config_, state_, k, reps, plan, Occupancy(topology_, config_, state_, k));
   // A contended cell makes the flows' solutions break a shared row, and the
   // blocks' time is lost: after a failure, wait 1, 2, 4 ... up to 32 steps
   // before trying again. Either way the schedule is the whole problem's.
   BlockSolve solve;
   if (config_.solve_by_flow && k >= by_flow_retry_step_) {
-    solve = SolveByBlocks(milp.problem, flow_of_column, *solver_);
+    solve = SolveByBlocks(milp.problem, FlowOfColumns(milp, plan), *solver_);
     by_flow_backoff_ = solve.by_blocks || solve.blocks <= 1 ? 1 : std::min(2 * by_flow_backoff_, kMaxByFlowBackoff);
     if (!solve.by_blocks && solve.blocks > 1) by_flow_retry_step_ = k + by_flow_backoff_;
   } else {

@@ -108,7 +108,30 @@ void ExpectRobustAtEveryVertexAndInside(const DmpcParams& p) {
 
 TEST(Dmpc, RobustConstraintsHoldAtEveryVertexAndInside) { ExpectRobustAtEveryVertexAndInside(DmpcParams{}); }
 
-// The same with the time-headway extension (docs/method.md 2.4a): the
+// The check above can fail: a plan that ignores the predecessor's deviation
+// (no feedback) breaks the box at some vertex of a wide uncertainty.
+TEST(Dmpc, TheVertexCheckCatchesAPlanWithoutFeedback) {
+  const DmpcParams p;
+  FollowerInputs in;
+  in.k = 10;
+  in.position_m = 100.0;
+  in.speed_mps = 25.0;
+  in.predecessor = Message{9, 115.0 - 0.3 * 25.0, 25.0, {0, 0, 0, 0, 0}, {0, 1.5, 1.5, 1.5, 1.5}, std::nullopt};
+  in.ages = {1, 1, 1, 1, 1};
+  DmpcParams tight = p;
+  tight.box_position_m = 2.0;
+  tight.box_speed_mps = 2.0;
+  DmpcDecision d = SolveFollower(tight, in, *MakeQpSolver(QpBackend::kClp));
+  ASSERT_EQ(d.stage1, StageStatus::kSolved);
+  const auto u = PredecessorUncertainty(tight, in.predecessor, in.k);
+  std::vector<double> worst;
+  for (const auto& x : u) worst.push_back(x.half_width_mps2);
+  EXPECT_LE(WorstExcess(tight, in, d, u, worst), 1e-6);
+  d.feedback.clear();
+  EXPECT_GT(WorstExcess(tight, in, d, u, worst), 0.1);
+}
+
+// The robust check at every vertex, with the time-headway extension (docs/method.md 2.4a): the
 // follower's own speed now moves its position error.
 TEST(Dmpc, RobustConstraintsHoldWithATimeHeadway) {
   DmpcParams p;
@@ -151,29 +174,6 @@ TEST(Dmpc, AMeasuredPredecessorPredictsWhatItsMessageDid) {
   for (std::size_t l = 0; l < original_model.incoming_width.size(); ++l) {
     EXPECT_EQ(rebased_model.incoming_width[l], original_model.incoming_width[l]) << "l " << l;
   }
-}
-
-// The check above can fail: a plan that ignores the predecessor's deviation
-// (no feedback) breaks the box at some vertex of a wide uncertainty.
-TEST(Dmpc, TheVertexCheckCatchesAPlanWithoutFeedback) {
-  const DmpcParams p;
-  FollowerInputs in;
-  in.k = 10;
-  in.position_m = 100.0;
-  in.speed_mps = 25.0;
-  in.predecessor = Message{9, 115.0 - 0.3 * 25.0, 25.0, {0, 0, 0, 0, 0}, {0, 1.5, 1.5, 1.5, 1.5}, std::nullopt};
-  in.ages = {1, 1, 1, 1, 1};
-  DmpcParams tight = p;
-  tight.box_position_m = 2.0;
-  tight.box_speed_mps = 2.0;
-  DmpcDecision d = SolveFollower(tight, in, *MakeQpSolver(QpBackend::kClp));
-  ASSERT_EQ(d.stage1, StageStatus::kSolved);
-  const auto u = PredecessorUncertainty(tight, in.predecessor, in.k);
-  std::vector<double> worst;
-  for (const auto& x : u) worst.push_back(x.half_width_mps2);
-  EXPECT_LE(WorstExcess(tight, in, d, u, worst), 1e-6);
-  d.feedback.clear();
-  EXPECT_GT(WorstExcess(tight, in, d, u, worst), 0.1);
 }
 
 // K has exactly the pattern that the delay trajectory allows (docs/method.md 2.4):
