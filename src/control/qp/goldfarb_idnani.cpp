@@ -1,8 +1,12 @@
 #include "control/qp/goldfarb_idnani.h"
 
+#include <Eigen/Householder>
+#include <Eigen/Jacobi>
+
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace tandem::control::qp_detail {
@@ -10,70 +14,99 @@ namespace {
 
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
-
 using SparseColumn = Eigen::SparseVector<double>;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kDependent = 1e-16;
 constexpr double kRoundingViolation = 1e-7;
 
+// J = L^-T for G = L L', so that J J' = G^-1. A variable whose row of G
+// holds only its diagonal (the DMPC's K, |K|, w and box auxiliaries) gets
+// 1 / sqrt(G_ii) directly; the coupled rest (the plan v, a dense block) is
+// factorised alone, not the whole n x n matrix. Empty when G is not
+// positive definite.
+MatrixXd InverseCholeskyFactor(const MatrixXd& g) {
+  const Eigen::Index n = g.rows();
+  std::vector<Eigen::Index> coupled;
+  MatrixXd j = MatrixXd::Zero(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    bool alone = true;
+    for (Eigen::Index c = 0; c < n && alone; ++c) alone = c == i || g(i, c) == 0.0;
+    if (!alone) {
+      coupled.push_back(i);
+    } else if (g(i, i) > 0.0) {
+      j(i, i) = 1.0 / std::sqrt(g(i, i));
+    } else {
+      return {};
+    }
+  }
+  if (coupled.empty()) return j;
+  const auto c = static_cast<Eigen::Index>(coupled.size());
+  MatrixXd block(c, c);
+  for (Eigen::Index a = 0; a < c; ++a) {
+    for (Eigen::Index b = 0; b < c; ++b) block(a, b) = g(coupled[static_cast<std::size_t>(a)], coupled[static_cast<std::size_t>(b)]);
+  }
+  const Eigen::LLT<MatrixXd> cholesky(block);
+  if (cholesky.info() != Eigen::Success) return {};
+  const MatrixXd inverse = cholesky.matrixU().solve(MatrixXd::Identity(c, c));
+  for (Eigen::Index a = 0; a < c; ++a) {
+    for (Eigen::Index b = 0; b < c; ++b) j(coupled[static_cast<std::size_t>(a)], coupled[static_cast<std::size_t>(b)]) = inverse(a, b);
+  }
+  return j;
+}
+
 // The factors of the method: J with J J' = G^-1, whose first q columns span
 // the active normals N, and R upper triangular with J' N = [R; 0].
 class Factors {
  public:
-  Factors(const MatrixXd& j, int n) : J(j), R(MatrixXd::Zero(n, n)), n_(n) {}
+  explicit Factors(MatrixXd j) : J(std::move(j)), R(MatrixXd::Zero(J.cols(), J.cols())), n_(static_cast<int>(J.cols())) {}
+
+  int n() const { return n_; }
 
   // d = J' np for a constraint normal np.
-  VectorXd Project(const VectorXd& normal) const { return J.transpose() * normal; }
-  VectorXd Project(const SparseColumn& normal) const {
-    VectorXd d = VectorXd::Zero(n_);
+  void Project(const VectorXd& normal, VectorXd& d) const { d.noalias() = J.transpose() * normal; }
+  void Project(const SparseColumn& normal, VectorXd& d) const {
+    d.setZero();
     for (SparseColumn::InnerIterator it(normal); it; ++it) d += it.value() * J.row(it.index()).transpose();
-    return d;
   }
   // The primal step direction z = J2 d2 (the null space of the active normals).
-  VectorXd PrimalStep(const VectorXd& d) const { return J.rightCols(n_ - q) * d.tail(n_ - q); }
-  // The dual step direction r = R^-1 d1.
-  VectorXd DualStep(const VectorXd& d) const {
-    return R.topLeftCorner(q, q).triangularView<Eigen::Upper>().solve(d.head(q));
+  void PrimalStep(const VectorXd& d, VectorXd& z) const { z.noalias() = J.rightCols(n_ - q) * d.tail(n_ - q); }
+  // The dual step direction r = R^-1 d1 (its first q entries).
+  void DualStep(const VectorXd& d, VectorXd& r) const {
+    r.head(q) = R.topLeftCorner(q, q).triangularView<Eigen::Upper>().solve(d.head(q));
   }
 
-  // Adds the constraint whose d = J' np is given: rotations make d zero
-  // below position q; the rest of d is R's new column.
-  void Add(VectorXd d) {
-    for (int j = n_ - 1; j > q; --j) {
-      const double h = std::hypot(d(j - 1), d(j));
-      if (h == 0.0) continue;
-      const double c = d(j - 1) / h;
-      const double s = d(j) / h;
-      d(j - 1) = h;
-      d(j) = 0.0;
-      const VectorXd left = J.col(j - 1);
-      J.col(j - 1) = c * left + s * J.col(j);
-      J.col(j) = -s * left + c * J.col(j);
+  // Adds the constraint whose d = J' np is given: one Householder
+  // reflection of J's last n - q columns makes d zero below position q; the
+  // rest of d is R's new column.
+  void Add(VectorXd& d) {
+    const int m = n_ - q;
+    if (m > 1) {
+      double tau = 0.0;
+      double beta = 0.0;
+      auto tail = d.tail(m);
+      tail.makeHouseholderInPlace(tau, beta);
+      J.rightCols(m).applyHouseholderOnTheRight(tail.tail(m - 1), tau, workspace_.data());
+      tail(0) = beta;
+      tail.tail(m - 1).setZero();
     }
     R.col(q).head(q + 1) = d.head(q + 1);
     ++q;
   }
 
-  // Drops active constraint k: R loses column k, and rotations of its rows
-  // (and of J's columns) make it triangular again.
+  // Drops active constraint k: R loses column k, and Givens rotations of its
+  // rows (and of J's columns) make it triangular again.
   void Drop(int k) {
-    for (int col = k; col < q - 1; ++col) R.col(col) = R.col(col + 1);
+    for (int col = k; col < q - 1; ++col) R.col(col).head(col + 2) = R.col(col + 1).head(col + 2);
     R.col(q - 1).setZero();
     for (int j = k; j < q - 1; ++j) {
-      const double h = std::hypot(R(j, j), R(j + 1, j));
-      if (h == 0.0) continue;
-      const double c = R(j, j) / h;
-      const double s = R(j + 1, j) / h;
-      for (int l = j; l < q - 1; ++l) {
-        const double top = R(j, l);
-        R(j, l) = c * top + s * R(j + 1, l);
-        R(j + 1, l) = -s * top + c * R(j + 1, l);
-      }
+      Eigen::JacobiRotation<double> rotation;
+      double diagonal = 0.0;
+      rotation.makeGivens(R(j, j), R(j + 1, j), &diagonal);
+      R.middleCols(j, q - 1 - j).applyOnTheLeft(j, j + 1, rotation.adjoint());
+      R(j, j) = diagonal;
       R(j + 1, j) = 0.0;
-      const VectorXd left = J.col(j);
-      J.col(j) = c * left + s * J.col(j + 1);
-      J.col(j + 1) = -s * left + c * J.col(j + 1);
+      J.applyOnTheRight(j, j + 1, rotation);
     }
     R.row(q - 1).setZero();
     --q;
@@ -85,79 +118,86 @@ class Factors {
 
  private:
   int n_;
+  std::vector<double> workspace_ = std::vector<double>(static_cast<std::size_t>(n_));
 };
 
-}  // namespace
-
-DenseSolution SolveGoldfarbIdnani(const DenseQp& qp, double feasibility_tolerance, int max_iterations,
-                                  double max_seconds) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(max_seconds);
-  auto capped = [&](int iterations) {
-    return iterations >= max_iterations || std::chrono::steady_clock::now() > deadline;
-  };
-  DenseSolution out;
-  const int n = static_cast<int>(qp.G.rows());
-  const Eigen::LLT<MatrixXd> cholesky(qp.G);
-  if (cholesky.info() != Eigen::Success) return out;
-  // J = L^-T, so J J' = G^-1; the unconstrained minimum x = -G^-1 a.
-  Factors f(cholesky.matrixU().solve(MatrixXd::Identity(n, n)), n);
-  VectorXd x = -(f.J * (f.J.transpose() * qp.a));
-  VectorXd u = VectorXd::Zero(n);  // multipliers of the active constraints, in order
-  std::vector<int> active;         // -1 - e for equality e, else the inequality's index
-
-  // Equalities first: each is added with a full step, and never dropped.
-  for (int e = 0; e < qp.CE.cols(); ++e) {
-    const VectorXd normal = qp.CE.col(e);
-    const VectorXd d = f.Project(normal);
-    const VectorXd z = f.PrimalStep(d);
-    const VectorXd r = f.DualStep(d);
-    const double zn = z.dot(normal);
-    if (std::abs(zn) <= kDependent * d.squaredNorm()) {
-      // Dependent on those before: consistent, or the problem is infeasible.
-      if (std::abs(normal.dot(x) - qp.bE(e)) > feasibility_tolerance) out.status = DenseStatus::kInfeasible;
-      if (out.status == DenseStatus::kInfeasible) return out;
-      continue;
-    }
-    const double t = (qp.bE(e) - normal.dot(x)) / zn;
-    x += t * z;
-    u.head(f.q) -= t * r;
-    f.Add(d);
-    u(f.q - 1) = t;
-    active.push_back(-1 - e);
+// The state of one solve: the iterate, the active set with its
+// multipliers, the factors, and work vectors that are reused.
+class DualActiveSet {
+ public:
+  DualActiveSet(const DenseQp& qp, MatrixXd j, double feasibility_tolerance)
+      : qp_(qp), tolerance_(feasibility_tolerance), f_(std::move(j)) {
+    const int n = f_.n();
+    // The unconstrained minimum x = -G^-1 a.
+    x_ = -(f_.J * (f_.J.transpose() * qp.a));
+    u_ = VectorXd::Zero(n);
+    d_.resize(n);
+    z_.resize(n);
+    r_ = VectorXd::Zero(n);
+    slack_.resize(qp.CI.cols());
+    is_active_.assign(static_cast<std::size_t>(qp.CI.cols()), false);
+    set_aside_.assign(static_cast<std::size_t>(qp.CI.cols()), false);
   }
 
-  std::vector<bool> is_active(static_cast<std::size_t>(qp.CI.cols()), false);
-  std::vector<bool> set_aside(static_cast<std::size_t>(qp.CI.cols()), false);
-  for (out.iterations = 0;; ++out.iterations) {
-    if (capped(out.iterations)) {
-      out.status = DenseStatus::kIterationLimit;
-      out.x = x;
-      return out;
+  // Equalities first: each is added with a full step, and never dropped.
+  // False when they contradict one another.
+  bool AddEqualities() {
+    for (int e = 0; e < qp_.CE.cols(); ++e) {
+      const VectorXd normal = qp_.CE.col(e);
+      f_.Project(normal, d_);
+      f_.PrimalStep(d_, z_);
+      f_.DualStep(d_, r_);
+      const double zn = z_.dot(normal);
+      if (std::abs(zn) <= kDependent * d_.squaredNorm()) {
+        // Dependent on those before: consistent, or the problem is infeasible.
+        if (std::abs(normal.dot(x_) - qp_.bE(e)) > tolerance_) return false;
+        continue;
+      }
+      const double t = (qp_.bE(e) - normal.dot(x_)) / zn;
+      x_ += t * z_;
+      u_.head(f_.q) -= t * r_.head(f_.q);
+      f_.Add(d_);
+      u_(f_.q - 1) = t;
+      active_.push_back(-1 - e);
     }
-    // The most violated inactive inequality.
-    const VectorXd slack = qp.CI.transpose() * x - qp.bI;
+    return true;
+  }
+
+  // The most violated inactive inequality, with its slack; -1 when none is.
+  int MostViolated(double& worst) {
+    slack_.noalias() = qp_.CI.transpose() * x_;
+    slack_ -= qp_.bI;
     int p = -1;
-    double worst = -feasibility_tolerance;
-    for (int i = 0; i < slack.size(); ++i) {
-      if (!is_active[static_cast<std::size_t>(i)] && !set_aside[static_cast<std::size_t>(i)] && slack(i) < worst) {
-        worst = slack(i);
+    worst = -tolerance_;
+    for (int i = 0; i < slack_.size(); ++i) {
+      const auto at = static_cast<std::size_t>(i);
+      if (!is_active_[at] && !set_aside_[at] && slack_(i) < worst) {
+        worst = slack_(i);
         p = i;
       }
     }
-    if (p < 0) break;
-    const SparseColumn normal = qp.CI.col(p);
+    return p;
+  }
+
+  enum class Outcome { kAdded, kSetAside, kInfeasible, kCapped };
+
+  // Makes inequality p (violated by s_p) active, dropping the active
+  // inequalities whose multipliers would turn negative on the way.
+  // `drop_allowed` is asked before each drop (the caps).
+  template <typename DropAllowed>
+  Outcome Enforce(int p, double s_p, DropAllowed drop_allowed) {
+    const SparseColumn normal = qp_.CI.col(p);
     double u_new = 0.0;
-    double s_p = worst;
     while (true) {
-      const VectorXd d = f.Project(normal);
-      const VectorXd z = f.PrimalStep(d);
-      const VectorXd r = f.DualStep(d);
+      f_.Project(normal, d_);
+      f_.PrimalStep(d_, z_);
+      f_.DualStep(d_, r_);
       // Partial step: the largest the active inequalities' multipliers allow.
       double t1 = kInf;
       int k = -1;
-      for (int j = 0; j < f.q; ++j) {
-        if (active[static_cast<std::size_t>(j)] < 0 || r(j) <= 0.0) continue;
-        const double ratio = u(j) / r(j);
+      for (int j = 0; j < f_.q; ++j) {
+        if (active_[static_cast<std::size_t>(j)] < 0 || r_(j) <= 0.0) continue;
+        const double ratio = u_(j) / r_(j);
         if (ratio < t1) {
           t1 = ratio;
           k = j;
@@ -167,59 +207,101 @@ DenseSolution SolveGoldfarbIdnani(const DenseQp& qp, double feasibility_toleranc
       // z' np = |d2|^2: p lies in the span of the active normals when d2
       // vanishes against d (then only the dual step is taken). A looser test
       // (1e-14) took 23 of 503 recorded DMPC problems off the optimum.
-      const double zn = normal.dot(z);
-      const double t2 = zn > kDependent * d.squaredNorm() ? -s_p / zn : kInf;
+      const double zn = normal.dot(z_);
+      const double t2 = zn > kDependent * d_.squaredNorm() ? -s_p / zn : kInf;
       if (t1 == kInf && t2 == kInf) {
         // p depends on the active constraints and no multiplier can give
         // way. A violation at rounding level (the DMPC's duplicate rows, at
         // 1e-8) is accepted and p set aside; a real one proves infeasibility.
-        if (-s_p <= kRoundingViolation * (1.0 + std::abs(qp.bI(p)))) {
-          set_aside[static_cast<std::size_t>(p)] = true;
-          break;
+        if (-s_p <= kRoundingViolation * (1.0 + std::abs(qp_.bI(p)))) {
+          set_aside_[static_cast<std::size_t>(p)] = true;
+          return Outcome::kSetAside;
         }
-        out.status = DenseStatus::kInfeasible;
-        out.x = x;
-        return out;
+        return Outcome::kInfeasible;
       }
       const double t = std::min(t1, t2);
-      if (t2 < kInf) x += t * z;
-      u.head(f.q) -= t * r;
+      if (t2 < kInf) x_ += t * z_;
+      u_.head(f_.q) -= t * r_.head(f_.q);
       u_new += t;
       if (t == t2) {
-        f.Add(d);
-        u(f.q - 1) = u_new;
-        active.push_back(p);
-        is_active[static_cast<std::size_t>(p)] = true;
-        break;
+        f_.Add(d_);
+        u_(f_.q - 1) = u_new;
+        active_.push_back(p);
+        is_active_[static_cast<std::size_t>(p)] = true;
+        return Outcome::kAdded;
       }
       // Constraint k leaves the active set; p is tried again from there.
-      is_active[static_cast<std::size_t>(active[static_cast<std::size_t>(k)])] = false;
-      active.erase(active.begin() + k);
-      for (int j = k; j < f.q - 1; ++j) u(j) = u(j + 1);
-      u(f.q - 1) = 0.0;
-      f.Drop(k);
-      s_p = normal.dot(x) - qp.bI(p);
-      if (capped(++out.iterations)) {
-        out.status = DenseStatus::kIterationLimit;
-        out.x = x;
-        return out;
-      }
+      is_active_[static_cast<std::size_t>(active_[static_cast<std::size_t>(k)])] = false;
+      active_.erase(active_.begin() + k);
+      for (int j = k; j < f_.q - 1; ++j) u_(j) = u_(j + 1);
+      u_(f_.q - 1) = 0.0;
+      f_.Drop(k);
+      s_p = normal.dot(x_) - qp_.bI(p);
+      if (!drop_allowed()) return Outcome::kCapped;
     }
   }
+
   // The iterates gather rounding error along the active constraints (on
   // badly scaled problems, a part per 10^7): one correction in G's metric,
   // dx = J1 R^-T (b - N' x), puts x back on them.
-  VectorXd residual(f.q);
-  for (int j = 0; j < f.q; ++j) {
-    const int index = active[static_cast<std::size_t>(j)];
-    residual(j) = index < 0 ? qp.bE(-1 - index) - qp.CE.col(-1 - index).dot(x) : qp.bI(index) - qp.CI.col(index).dot(x);
+  void Polish() {
+    if (f_.q == 0) return;
+    VectorXd residual(f_.q);
+    for (int j = 0; j < f_.q; ++j) {
+      const int index = active_[static_cast<std::size_t>(j)];
+      residual(j) = index < 0 ? qp_.bE(-1 - index) - qp_.CE.col(-1 - index).dot(x_)
+                              : qp_.bI(index) - qp_.CI.col(index).dot(x_);
+    }
+    const VectorXd y = f_.R.topLeftCorner(f_.q, f_.q).transpose().triangularView<Eigen::Lower>().solve(residual);
+    x_ += f_.J.leftCols(f_.q) * y;
   }
-  if (f.q > 0) {
-    const VectorXd y = f.R.topLeftCorner(f.q, f.q).transpose().triangularView<Eigen::Lower>().solve(residual);
-    x += f.J.leftCols(f.q) * y;
+
+  const VectorXd& x() const { return x_; }
+
+ private:
+  const DenseQp& qp_;
+  double tolerance_;
+  Factors f_;
+  VectorXd x_, u_;        // the iterate; the active constraints' multipliers, in order
+  VectorXd d_, z_, r_;    // J' np, the primal and the dual step directions
+  VectorXd slack_;
+  std::vector<int> active_;  // -1 - e for equality e, else the inequality's index
+  std::vector<bool> is_active_, set_aside_;
+};
+
+}  // namespace
+
+DenseSolution SolveGoldfarbIdnani(const DenseQp& qp, double feasibility_tolerance, int max_iterations,
+                                  double max_seconds) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(max_seconds);
+  DenseSolution out;
+  auto capped = [&] { return out.iterations >= max_iterations || std::chrono::steady_clock::now() > deadline; };
+  MatrixXd j = InverseCholeskyFactor(qp.G);
+  if (j.size() == 0 && qp.G.size() > 0) return out;
+  DualActiveSet solve(qp, std::move(j), feasibility_tolerance);
+  if (!solve.AddEqualities()) {
+    out.status = DenseStatus::kInfeasible;
+    return out;
   }
+  for (;; ++out.iterations) {
+    if (capped()) {
+      out.status = DenseStatus::kIterationLimit;
+      out.x = solve.x();
+      return out;
+    }
+    double worst = 0.0;
+    const int p = solve.MostViolated(worst);
+    if (p < 0) break;
+    const auto outcome = solve.Enforce(p, worst, [&] { return !(++out.iterations, capped()); });
+    if (outcome == DualActiveSet::Outcome::kInfeasible || outcome == DualActiveSet::Outcome::kCapped) {
+      out.status = outcome == DualActiveSet::Outcome::kInfeasible ? DenseStatus::kInfeasible : DenseStatus::kIterationLimit;
+      out.x = solve.x();
+      return out;
+    }
+  }
+  solve.Polish();
   out.status = DenseStatus::kOptimal;
-  out.x = x;
+  out.x = solve.x();
   return out;
 }
 
