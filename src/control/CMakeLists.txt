@@ -9,6 +9,7 @@ add_library(tandem_control
   path_cacc.cpp
   ploeg_cacc.cpp
   qp/clp_qp_solver.cpp
+  qp/abs_presolve.cpp
   qp/dense_qp_solver.cpp
   qp/goldfarb_idnani.cpp
   qp/ipopt_qp_solver.cpp

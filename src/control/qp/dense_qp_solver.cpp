@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "control/qp/abs_presolve.h"
 #include "control/qp/goldfarb_idnani.h"
 #include "control/qp/qp_solver.h"
 
@@ -31,7 +32,14 @@ constexpr double kRegularisation = 1e-8;
 // The QP in scaled variables y = x / scale: each curved variable gets unit
 // curvature, so that the soft fallback's slack penalty (curvature 2e4) and
 // the inputs' (about 0.2) do not strain the factorisation side by side.
-DenseQp ToDense(const QpProblem& p, Eigen::VectorXd& scale) {
+// A sparse row over scaled variables.
+Eigen::SparseVector<double> Scaled(const qp_detail::SparseRow& row, const Eigen::VectorXd& scale) {
+  Eigen::SparseVector<double> out(scale.size());
+  for (const auto& [column, value] : row) out.coeffRef(column) += value * scale(column);
+  return out;
+}
+
+DenseQp ToDense(const QpProblem& p, const std::vector<qp_detail::NormRow>& norm_rows, Eigen::VectorXd& scale) {
   const int n = p.variables();
   DenseQp qp;
   qp.G = Eigen::MatrixXd::Zero(n, n);
@@ -104,6 +112,11 @@ DenseQp ToDense(const QpProblem& p, Eigen::VectorXd& scale) {
   }
   qp.CI.resize(n, static_cast<Eigen::Index>(at_least.size()));
   qp.CI.setFromTriplets(entries.begin(), entries.end());
+  for (const qp_detail::NormRow& row : norm_rows) {
+    DenseQp::NormRow scaled{Scaled(row.linear, scale), row.upper, {}};
+    for (const qp_detail::AbsTerm& term : row.terms) scaled.terms.push_back({Scaled(term.s, scale), term.c, term.weight});
+    qp.norm_rows.push_back(std::move(scaled));
+  }
   return qp;
 }
 
@@ -116,10 +129,10 @@ class DenseQpSolver final : public QpSolver {
  private:
   QpResult DoSolve(const QpProblem& problem) const override {
     const auto start = std::chrono::steady_clock::now();
+    const qp_detail::Presolved presolved = qp_detail::EliminateAbsoluteValues(problem);
     Eigen::VectorXd scale;
-    const DenseQp qp = ToDense(problem, scale);
+    const DenseQp qp = ToDense(presolved.reduced, presolved.norm_rows, scale);
     auto solution = qp_detail::SolveGoldfarbIdnani(qp, kFeasibilityTolerance, limits_.max_iterations, limits_.max_seconds);
-    if (solution.x.size() == scale.size()) solution.x = solution.x.cwiseProduct(scale);
     QpResult result;
     switch (solution.status) {
       case DenseStatus::kOptimal: result.status = QpStatus::kOptimal; break;
@@ -127,8 +140,12 @@ class DenseQpSolver final : public QpSolver {
       case DenseStatus::kIterationLimit: result.status = QpStatus::kIterationLimit; break;
       case DenseStatus::kNotPositiveDefinite: result.status = QpStatus::kNumericalError; break;
     }
-    result.x.assign(solution.x.data(), solution.x.data() + solution.x.size());
-    if (result.x.size() != static_cast<std::size_t>(problem.variables())) result.x.assign(static_cast<std::size_t>(problem.variables()), 0.0);
+    if (solution.x.size() == scale.size()) {
+      solution.x = solution.x.cwiseProduct(scale);
+      result.x = qp_detail::Recover(presolved, {solution.x.data(), solution.x.data() + solution.x.size()}, problem.variables());
+    } else {
+      result.x.assign(static_cast<std::size_t>(problem.variables()), 0.0);
+    }
     // A breakdown of the factorisation shows as a point off the constraints:
     // it is a numerical error then, never a solution (the DMPC falls back).
     if (result.ok() && problem.MaxViolation(result.x) > kAcceptedViolation) result.status = QpStatus::kNumericalError;

@@ -137,6 +137,7 @@ class DualActiveSet {
     slack_.resize(qp.CI.cols());
     is_active_.assign(static_cast<std::size_t>(qp.CI.cols()), false);
     set_aside_.assign(static_cast<std::size_t>(qp.CI.cols()), false);
+    norm_row_aside_.assign(qp.norm_rows.size(), false);
   }
 
   // Equalities first: each is added with a full step, and never dropped.
@@ -176,7 +177,19 @@ class DualActiveSet {
         p = i;
       }
     }
-    return p;
+    // A norm row's most violated facet holds at the iterate exactly when
+    // the row does; an active facet holds with equality, so a violated
+    // row's worst facet is never one of them.
+    int row = -1;
+    for (std::size_t i = 0; i < qp_.norm_rows.size(); ++i) {
+      if (norm_row_aside_[i]) continue;
+      const double row_slack = NormRowSlack(qp_.norm_rows[i]);
+      if (row_slack < worst) {
+        worst = row_slack;
+        row = static_cast<int>(i);
+      }
+    }
+    return row < 0 ? p : AddFacet(row);
   }
 
   enum class Outcome { kAdded, kSetAside, kInfeasible, kCapped };
@@ -186,7 +199,8 @@ class DualActiveSet {
   // `drop_allowed` is asked before each drop (the caps).
   template <typename DropAllowed>
   Outcome Enforce(int p, double s_p, DropAllowed drop_allowed) {
-    const SparseColumn normal = qp_.CI.col(p);
+    const SparseColumn normal = Normal(p);
+    const double bound = Bound(p);
     double u_new = 0.0;
     while (true) {
       f_.Project(normal, d_);
@@ -213,8 +227,9 @@ class DualActiveSet {
         // p depends on the active constraints and no multiplier can give
         // way. A violation at rounding level (the DMPC's duplicate rows, at
         // 1e-8) is accepted and p set aside; a real one proves infeasibility.
-        if (-s_p <= kRoundingViolation * (1.0 + std::abs(qp_.bI(p)))) {
+        if (-s_p <= kRoundingViolation * (1.0 + std::abs(bound))) {
           set_aside_[static_cast<std::size_t>(p)] = true;
+          if (p >= qp_.CI.cols()) norm_row_aside_[static_cast<std::size_t>(facet_row_[FacetIndex(p)])] = true;
           return Outcome::kSetAside;
         }
         return Outcome::kInfeasible;
@@ -236,7 +251,7 @@ class DualActiveSet {
       for (int j = k; j < f_.q - 1; ++j) u_(j) = u_(j + 1);
       u_(f_.q - 1) = 0.0;
       f_.Drop(k);
-      s_p = normal.dot(x_) - qp_.bI(p);
+      s_p = normal.dot(x_) - bound;
       if (!drop_allowed()) return Outcome::kCapped;
     }
   }
@@ -249,8 +264,7 @@ class DualActiveSet {
     VectorXd residual(f_.q);
     for (int j = 0; j < f_.q; ++j) {
       const int index = active_[static_cast<std::size_t>(j)];
-      residual(j) = index < 0 ? qp_.bE(-1 - index) - qp_.CE.col(-1 - index).dot(x_)
-                              : qp_.bI(index) - qp_.CI.col(index).dot(x_);
+      residual(j) = index < 0 ? qp_.bE(-1 - index) - qp_.CE.col(-1 - index).dot(x_) : Bound(index) - Normal(index).dot(x_);
     }
     const VectorXd y = f_.R.topLeftCorner(f_.q, f_.q).transpose().triangularView<Eigen::Lower>().solve(residual);
     x_ += f_.J.leftCols(f_.q) * y;
@@ -259,6 +273,37 @@ class DualActiveSet {
   const VectorXd& x() const { return x_; }
 
  private:
+  // Inequalities are CI's columns, then the facets made so far.
+  std::size_t FacetIndex(int p) const { return static_cast<std::size_t>(p - qp_.CI.cols()); }
+  SparseColumn Normal(int p) const { return p < qp_.CI.cols() ? SparseColumn(qp_.CI.col(p)) : facet_normal_[FacetIndex(p)]; }
+  double Bound(int p) const { return p < qp_.CI.cols() ? qp_.bI(p) : facet_bound_[FacetIndex(p)]; }
+
+  // upper - linear'x - sum weight |s'x - c|: negative when violated.
+  double NormRowSlack(const DenseQp::NormRow& row) const {
+    double value = row.linear.dot(x_);
+    for (const DenseQp::AbsTerm& term : row.terms) value += term.weight * std::abs(term.s.dot(x_) - term.c);
+    return row.upper - value;
+  }
+
+  // The facet of norm row `row` that the signs at x pick, as an inequality
+  // -(linear + sum weight sign s)'x >= -(upper + sum weight sign c).
+  int AddFacet(int row) {
+    const DenseQp::NormRow& norm = qp_.norm_rows[static_cast<std::size_t>(row)];
+    SparseColumn normal = -norm.linear;
+    double bound = -norm.upper;
+    for (const DenseQp::AbsTerm& term : norm.terms) {
+      const double sign = term.s.dot(x_) - term.c < 0.0 ? -1.0 : 1.0;
+      normal -= (sign * term.weight) * term.s;
+      bound -= sign * term.weight * term.c;
+    }
+    facet_normal_.push_back(normal);
+    facet_bound_.push_back(bound);
+    facet_row_.push_back(row);
+    is_active_.push_back(false);
+    set_aside_.push_back(false);
+    return static_cast<int>(qp_.CI.cols()) + static_cast<int>(facet_normal_.size()) - 1;
+  }
+
   const DenseQp& qp_;
   double tolerance_;
   Factors f_;
@@ -266,7 +311,11 @@ class DualActiveSet {
   VectorXd d_, z_, r_;    // J' np, the primal and the dual step directions
   VectorXd slack_;
   std::vector<int> active_;  // -1 - e for equality e, else the inequality's index
-  std::vector<bool> is_active_, set_aside_;
+  std::vector<bool> is_active_, set_aside_;  // per inequality, facets included
+  std::vector<bool> norm_row_aside_;
+  std::vector<SparseColumn> facet_normal_;
+  std::vector<double> facet_bound_;
+  std::vector<int> facet_row_;
 };
 
 }  // namespace

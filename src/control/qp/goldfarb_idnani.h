@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
 
+#include <vector>
 
 // The dual active-set method of Goldfarb and Idnani (1983) for strictly
 // convex QPs, dense, on Eigen:
@@ -11,6 +12,7 @@
 // starts from the unconstrained minimum and adds the most violated
 // constraint at a time, keeping every iterate dual feasible, so it ends in a
 // finite number of steps at the optimum, or proves the problem infeasible.
+// Norm rows stand for their (finitely many) facets, so the same holds.
 // Internal to control/qp: DenseQpSolver builds these from a QpProblem.
 namespace tandem::control::qp_detail {
 
@@ -23,6 +25,20 @@ struct DenseQp {
   // slacks of every inequality are computed at every step.
   Eigen::SparseMatrix<double> CI;
   Eigen::VectorXd bI;
+  // Norm rows, linear'x + sum_t weight_t |s_t'x - c_t| <= upper: each is
+  // enforced through its most violated facet (the signs of s_t'x - c_t at
+  // the iterate), one facet at a time, as an inequality of its own.
+  struct AbsTerm {
+    Eigen::SparseVector<double> s;
+    double c{};
+    double weight{};
+  };
+  struct NormRow {
+    Eigen::SparseVector<double> linear;
+    double upper{};
+    std::vector<AbsTerm> terms;
+  };
+  std::vector<NormRow> norm_rows;
 };
 
 enum class DenseStatus { kOptimal, kInfeasible, kIterationLimit, kNotPositiveDefinite };

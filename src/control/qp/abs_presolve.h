@@ -1,0 +1,54 @@
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "control/qp/qp_problem.h"
+
+// A presolve of the dense backend: auxiliaries that only stand for an
+// absolute value are taken out of the problem. A variable y >= 0 with no
+// cost, no curvature and exactly two rows y >= s'x - c and y >= c - s'x,
+// whose every other row it only tightens (it enters with a positive weight
+// on the small side of a one-sided row), equals |s'x - c| at some optimum:
+// lowering it to that keeps every row and the objective. Substituted, each
+// row it tightens becomes a norm row,
+//   linear'x + sum_y weight_y |s_y'x - c_y| <= upper,
+// which the dense solver enforces through the facet that is most violated
+// (docs/control.md, "The dense QP solver"). In the DMPC these are the w of
+// the robust rows and, in stage 2, the |K| of the promise (docs/method.md
+// 2.4), where they carry no cost. (Stage 1's |K| carry the 1e-6 that keeps
+// K small; one epigraph for that sum took thousands of facets where many K
+// are 0, so they stay variables.) Internal to control/qp.
+namespace tandem::control::qp_detail {
+
+using SparseRow = std::vector<std::pair<int, double>>;  // (column, value), by column
+
+struct AbsTerm {
+  SparseRow s;
+  double c{};
+  double weight{};
+};
+
+struct NormRow {
+  SparseRow linear;
+  double upper{};
+  std::vector<AbsTerm> terms;
+};
+
+struct Presolved {
+  QpProblem reduced;              // the kept variables, in their order and the plain rows
+  std::vector<NormRow> norm_rows;  // over the reduced variables
+  std::vector<int> kept;          // reduced column -> original column
+  struct Eliminated {
+    int column{};  // original
+    AbsTerm value;  // |s'x - c| over the reduced variables (weight unused)
+  };
+  std::vector<Eliminated> eliminated;
+};
+
+Presolved EliminateAbsoluteValues(const QpProblem& problem);
+
+// The original problem's point from the reduced one's.
+std::vector<double> Recover(const Presolved& presolved, const std::vector<double>& reduced_x, int variables);
+
+}  // namespace tandem::control::qp_detail
