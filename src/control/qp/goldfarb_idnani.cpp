@@ -4,6 +4,7 @@
 #include <Eigen/Jacobi>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -15,6 +16,8 @@ namespace {
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 using SparseColumn = Eigen::SparseVector<double>;
+// J by rows: projecting a sparse normal reads one row of J per nonzero.
+using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kDependent = 1e-16;
@@ -25,7 +28,7 @@ constexpr double kRoundingViolation = 1e-7;
 // 1 / sqrt(G_ii) directly; the coupled rest (the plan v, a dense block) is
 // factorised alone, not the whole n x n matrix. Empty when G is not
 // positive definite.
-MatrixXd InverseCholeskyFactor(const MatrixXd& g) {
+RowMajorMatrix InverseCholeskyFactor(const MatrixXd& g) {
   const Eigen::Index n = g.rows();
   std::vector<Eigen::Index> coupled;
   MatrixXd j = MatrixXd::Zero(n, n);
@@ -59,7 +62,7 @@ MatrixXd InverseCholeskyFactor(const MatrixXd& g) {
 // the active normals N, and R upper triangular with J' N = [R; 0].
 class Factors {
  public:
-  explicit Factors(MatrixXd j) : J(std::move(j)), R(MatrixXd::Zero(J.cols(), J.cols())), n_(static_cast<int>(J.cols())) {}
+  explicit Factors(RowMajorMatrix j) : J(std::move(j)), R(MatrixXd::Zero(J.cols(), J.cols())), n_(static_cast<int>(J.cols())) {}
 
   int n() const { return n_; }
 
@@ -112,7 +115,7 @@ class Factors {
     --q;
   }
 
-  MatrixXd J;
+  RowMajorMatrix J;
   MatrixXd R;
   int q{0};
 
@@ -125,7 +128,7 @@ class Factors {
 // multipliers, the factors, and work vectors that are reused.
 class DualActiveSet {
  public:
-  DualActiveSet(const DenseQp& qp, MatrixXd j, double feasibility_tolerance)
+  DualActiveSet(const DenseQp& qp, RowMajorMatrix j, double feasibility_tolerance)
       : qp_(qp), tolerance_(feasibility_tolerance), f_(std::move(j)) {
     const int n = f_.n();
     // The unconstrained minimum x = -G^-1 a.
@@ -138,6 +141,12 @@ class DualActiveSet {
     is_active_.assign(static_cast<std::size_t>(qp.CI.cols()), false);
     set_aside_.assign(static_cast<std::size_t>(qp.CI.cols()), false);
     norm_row_aside_.assign(qp.norm_rows.size(), false);
+    for (int i = 0; i < qp.CI.cols(); ++i) row_norm_.push_back(std::max(1e-300, qp.CI.col(i).norm()));
+    for (const auto& row : qp.norm_rows) {
+      double norm = row.linear.norm();
+      for (const auto& term : row.terms) norm += term.weight * term.s.norm();
+      norm_row_norm_.push_back(std::max(1e-300, norm));
+    }
   }
 
   // Equalities first: each is added with a full step, and never dropped.
@@ -169,22 +178,26 @@ class DualActiveSet {
     slack_.noalias() = qp_.CI.transpose() * x_;
     slack_ -= qp_.bI;
     int p = -1;
-    worst = -tolerance_;
+    double best = 0.0;
+    worst = 0.0;
     for (int i = 0; i < slack_.size(); ++i) {
       const auto at = static_cast<std::size_t>(i);
-      if (!is_active_[at] && !set_aside_[at] && slack_(i) < worst) {
+      if (is_active_[at] || set_aside_[at] || slack_(i) >= -tolerance_) continue;
+      const double score = slack_(i) / row_norm_[at];
+      if (score < best) {
+        best = score;
         worst = slack_(i);
         p = i;
       }
     }
-    // A norm row's most violated facet holds at the iterate exactly when
-    // the row does; an active facet holds with equality, so a violated
-    // row's worst facet is never one of them.
     int row = -1;
     for (std::size_t i = 0; i < qp_.norm_rows.size(); ++i) {
       if (norm_row_aside_[i]) continue;
       const double row_slack = NormRowSlack(qp_.norm_rows[i]);
-      if (row_slack < worst) {
+      if (row_slack >= -tolerance_) continue;
+      const double score = row_slack / norm_row_norm_[i];
+      if (score < best) {
+        best = score;
         worst = row_slack;
         row = static_cast<int>(i);
       }
@@ -313,6 +326,7 @@ class DualActiveSet {
   std::vector<int> active_;  // -1 - e for equality e, else the inequality's index
   std::vector<bool> is_active_, set_aside_;  // per inequality, facets included
   std::vector<bool> norm_row_aside_;
+  std::vector<double> row_norm_, norm_row_norm_;
   std::vector<SparseColumn> facet_normal_;
   std::vector<double> facet_bound_;
   std::vector<int> facet_row_;
@@ -325,7 +339,7 @@ DenseSolution SolveGoldfarbIdnani(const DenseQp& qp, double feasibility_toleranc
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(max_seconds);
   DenseSolution out;
   auto capped = [&] { return out.iterations >= max_iterations || std::chrono::steady_clock::now() > deadline; };
-  MatrixXd j = InverseCholeskyFactor(qp.G);
+  RowMajorMatrix j = InverseCholeskyFactor(qp.G);
   if (j.size() == 0 && qp.G.size() > 0) return out;
   DualActiveSet solve(qp, std::move(j), feasibility_tolerance);
   if (!solve.AddEqualities()) {
