@@ -1,59 +1,84 @@
 #include "control/qp/abs_presolve.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
-#include <map>
 
 namespace tandem::control::qp_detail {
 namespace {
 
 std::size_t At(int i) { return static_cast<std::size_t>(i); }
 
-// A one-sided row as `normal'x >= bound` (a <= row negated); none for a
-// two-sided or an equal row.
-struct AtLeast {
-  std::map<int, double> normal;
-  double bound{};
-  bool one_sided{false};
+// The rows by row, flat (one allocation, not one per row): row r's entries,
+// duplicates summed in the order given and sorted by column, are
+// entries[start[r] .. start[r + 1]]. A one-sided row reads as
+// sign * normal'x >= bound (sign -1 for a <= row).
+struct Rows {
+  std::vector<int> start;
+  SparseRow entries;
+  std::vector<double> sign, bound;  // sign 0: two-sided or equal
+
+  int size(int r) const { return start[At(r) + 1] - start[At(r)]; }
+  const std::pair<int, double>* begin(int r) const { return entries.data() + start[At(r)]; }
+  const std::pair<int, double>* end(int r) const { return entries.data() + start[At(r) + 1]; }
+  // The entry of `column` in row r as the >= form has it.
+  double AtLeast(int r, int column) const {
+    const auto* found = std::lower_bound(begin(r), end(r), column, [](const auto& e, int c) { return e.first < c; });
+    return found != end(r) && found->first == column ? sign[At(r)] * found->second : 0.0;
+  }
 };
 
-std::vector<AtLeast> RowsAsAtLeast(const QpProblem& p) {
-  std::vector<AtLeast> rows(At(p.rows()));
-  for (const QpEntry& e : p.constraints) rows[At(e.row)].normal[e.column] += e.value;
+Rows ByRow(const QpProblem& p) {
+  Rows rows;
+  rows.start.assign(At(p.rows()) + 1, 0);
+  for (const QpEntry& e : p.constraints) ++rows.start[At(e.row) + 1];
+  for (int r = 0; r < p.rows(); ++r) rows.start[At(r) + 1] += rows.start[At(r)];
+  rows.entries.resize(p.constraints.size());
+  std::vector<int> next(rows.start.begin(), rows.start.end() - 1);
+  for (const QpEntry& e : p.constraints) rows.entries[At(next[At(e.row)]++)] = {e.column, e.value};
+  int kept = 0;
   for (int r = 0; r < p.rows(); ++r) {
-    AtLeast& row = rows[At(r)];
+    auto* first = rows.entries.data() + rows.start[At(r)];
+    auto* last = rows.entries.data() + rows.start[At(r) + 1];
+    std::stable_sort(first, last, [](const auto& a, const auto& b) { return a.first < b.first; });
+    rows.start[At(r)] = kept;
+    for (auto* e = first; e != last; ++e) {
+      if (e != first && rows.entries[At(kept - 1)].first == e->first) {
+        rows.entries[At(kept - 1)].second += e->second;
+      } else {
+        rows.entries[At(kept++)] = {e->first, 0.0 + e->second};
+      }
+    }
+  }
+  rows.start[At(p.rows())] = kept;
+  rows.entries.resize(At(kept));
+  rows.sign.assign(At(p.rows()), 0.0);
+  rows.bound.assign(At(p.rows()), 0.0);
+  for (int r = 0; r < p.rows(); ++r) {
     const bool low = p.row_lower[At(r)] > -kQpInfinity;
     const bool high = p.row_upper[At(r)] < kQpInfinity;
-    row.one_sided = low != high;
-    if (!row.one_sided) continue;
-    row.bound = low ? p.row_lower[At(r)] : -p.row_upper[At(r)];
-    if (!low) {
-      for (auto& [column, value] : row.normal) value = -value;
-    }
+    if (low == high) continue;
+    rows.sign[At(r)] = low ? 1.0 : -1.0;
+    rows.bound[At(r)] = low ? p.row_lower[At(r)] : -p.row_upper[At(r)];
   }
   return rows;
 }
 
-// y >= beta + s'x, from the >= row kappa y + alpha'x >= bound.
-struct Lower {
-  std::map<int, double> s;
-  double beta{};
-};
-
-Lower LowerBoundOn(const AtLeast& row, int y) {
-  const double kappa = row.normal.at(y);
-  Lower out;
-  out.beta = row.bound / kappa;
-  for (const auto& [column, value] : row.normal) {
-    if (column != y) out.s[column] = -value / kappa;
-  }
-  return out;
-}
-
-bool Mirrored(const Lower& a, const Lower& b) {
-  if (a.beta != -b.beta || a.s.size() != b.s.size()) return false;
-  for (const auto& [column, value] : a.s) {
-    const auto other = b.s.find(column);
-    if (other == b.s.end() || other->second != -value) return false;
+// y >= |s'x - c| from its two defining rows, or nothing: each defining row
+// reads kappa y + alpha'x >= bound, that is y >= bound / kappa - alpha'x / kappa,
+// and the two must mirror each other.
+bool AbsoluteValueOf(const Rows& rows, int y, const int (&defining)[2], AbsTerm& out) {
+  const int a = defining[0], b = defining[1];
+  const double ka = rows.AtLeast(a, y), kb = rows.AtLeast(b, y);
+  const double beta = rows.bound[At(a)] / ka;
+  if (beta != -rows.bound[At(b)] / kb || rows.size(a) != rows.size(b)) return false;
+  out = AbsTerm{{}, -beta, 1.0};
+  for (const auto *ea = rows.begin(a), *eb = rows.begin(b); ea != rows.end(a); ++ea, ++eb) {
+    if (ea->first != eb->first) return false;
+    if (ea->first == y) continue;
+    const double sa = -rows.sign[At(a)] * ea->second / ka;
+    if (sa != rows.sign[At(b)] * eb->second / kb) return false;
+    out.s.push_back({ea->first, sa});
   }
   return true;
 }
@@ -61,51 +86,51 @@ bool Mirrored(const Lower& a, const Lower& b) {
 struct Candidate {
   int column{};
   int defining[2]{};
-  Lower lower;  // y >= |s'x + beta|
+  AbsTerm value;  // over the original columns until chosen
 };
 
-// The candidates: no cost, no curvature, [0, inf), two mirrored defining
-// rows, and every other row tightened by y.
-std::vector<Candidate> FindCandidates(const QpProblem& p, const std::vector<AtLeast>& rows) {
-  std::vector<std::vector<int>> rows_of(At(p.variables()));
+// The candidates: no cost, no curvature, [0, inf), in one-sided rows only,
+// two mirrored defining rows, and every other row tightened by y.
+std::vector<Candidate> FindCandidates(const QpProblem& p, const Rows& rows) {
+  std::vector<int> count(At(p.variables()), 0);
+  std::vector<std::array<int, 2>> defining(At(p.variables()), {-1, -1});
+  std::vector<bool> fits(At(p.variables()), true);
+  for (const QpEntry& e : p.hessian) fits[At(e.row)] = fits[At(e.column)] = false;
   for (int r = 0; r < p.rows(); ++r) {
-    for (const auto& [column, value] : rows[At(r)].normal) {
-      if (value != 0.0) rows_of[At(column)].push_back(r);
+    for (const auto* e = rows.begin(r); e != rows.end(r); ++e) {
+      const auto y = At(e->first);
+      if (e->second == 0.0 || !fits[y]) continue;
+      if (rows.sign[At(r)] == 0.0) {
+        fits[y] = false;
+      } else if (rows.sign[At(r)] * e->second > 0.0) {
+        if (count[y] < 2) defining[y][At(count[y])] = r;
+        ++count[y];
+      }
     }
   }
-  std::vector<bool> curved(At(p.variables()), false);
-  for (const QpEntry& e : p.hessian) curved[At(e.row)] = curved[At(e.column)] = true;
   std::vector<Candidate> out;
   for (int y = 0; y < p.variables(); ++y) {
-    if (p.q[At(y)] != 0.0 || curved[At(y)] || p.lower[At(y)] != 0.0 || p.upper[At(y)] < kQpInfinity) continue;
-    std::vector<int> defining;
-    bool fits = true;
-    for (const int r : rows_of[At(y)]) {
-      const AtLeast& row = rows[At(r)];
-      if (!row.one_sided) fits = false;
-      if (fits && row.normal.at(y) > 0.0) defining.push_back(r);
-    }
-    if (!fits || defining.size() != 2) continue;
-    const Lower first = LowerBoundOn(rows[At(defining[0])], y);
-    if (!Mirrored(first, LowerBoundOn(rows[At(defining[1])], y))) continue;
-    out.push_back({y, {defining[0], defining[1]}, first});
+    const auto i = At(y);
+    if (!fits[i] || count[i] != 2 || p.q[i] != 0.0 || p.lower[i] != 0.0 || p.upper[i] < kQpInfinity) continue;
+    Candidate c{y, {defining[i][0], defining[i][1]}, {}};
+    if (AbsoluteValueOf(rows, y, c.defining, c.value)) out.push_back(std::move(c));
   }
   return out;
 }
 
 // A candidate stays only if its defining rows hold no other candidate (so
-// that |s'x + beta| is over kept variables) and are not another one's
-// tightened rows.
-std::vector<Candidate> Independent(std::vector<Candidate> candidates, const std::vector<AtLeast>& rows, int variables) {
+// that |s'x - c| is over kept variables, and no defining row is another
+// one's tightened row).
+std::vector<Candidate> Independent(std::vector<Candidate> candidates, const Rows& rows, int variables) {
   std::vector<bool> is_candidate(At(variables), false);
   for (const Candidate& c : candidates) is_candidate[At(c.column)] = true;
   std::vector<Candidate> out;
-  for (const Candidate& c : candidates) {
+  for (Candidate& c : candidates) {
     bool clean = true;
     for (const int r : c.defining) {
-      for (const auto& [column, value] : rows[At(r)].normal) clean = clean && (column == c.column || !is_candidate[At(column)]);
+      for (const auto* e = rows.begin(r); e != rows.end(r); ++e) clean = clean && (e->first == c.column || !is_candidate[At(e->first)]);
     }
-    if (clean) out.push_back(c);
+    if (clean) out.push_back(std::move(c));
   }
   return out;
 }
@@ -113,7 +138,7 @@ std::vector<Candidate> Independent(std::vector<Candidate> candidates, const std:
 }  // namespace
 
 Presolved EliminateAbsoluteValues(const QpProblem& p) {
-  const std::vector<AtLeast> rows = RowsAsAtLeast(p);
+  const Rows rows = ByRow(p);
   const std::vector<Candidate> chosen = Independent(FindCandidates(p, rows), rows, p.variables());
   Presolved out;
   std::vector<int> reduced_of(At(p.variables()), -1);
@@ -130,8 +155,8 @@ Presolved EliminateAbsoluteValues(const QpProblem& p) {
   }
   for (const QpEntry& e : p.hessian) out.reduced.hessian.push_back({reduced_of[At(e.row)], reduced_of[At(e.column)], e.value});
   auto term_of = [&](const Candidate& c, double weight) {
-    AbsTerm term{{}, -c.lower.beta, weight};
-    for (const auto& [column, value] : c.lower.s) term.s.push_back({reduced_of[At(column)], value});
+    AbsTerm term{c.value.s, c.value.c, weight};
+    for (auto& entry : term.s) entry.first = reduced_of[At(entry.first)];
     return term;
   };
   for (const Candidate& c : chosen) out.eliminated.push_back({c.column, term_of(c, 1.0)});
@@ -149,12 +174,13 @@ Presolved EliminateAbsoluteValues(const QpProblem& p) {
   // -normal_kept'x + sum weight |...| <= -bound.
   for (int r = 0; r < p.rows(); ++r) {
     if (!has_candidate[At(r)] || defining[At(r)]) continue;
-    NormRow norm{{}, -rows[At(r)].bound, {}};
-    for (const auto& [column, value] : rows[At(r)].normal) {
-      if (const Candidate* c = candidate_of[At(column)]) {
+    NormRow norm{{}, -rows.bound[At(r)], {}};
+    for (const auto* e = rows.begin(r); e != rows.end(r); ++e) {
+      const double value = rows.sign[At(r)] * e->second;
+      if (const Candidate* c = candidate_of[At(e->first)]) {
         norm.terms.push_back(term_of(*c, -value));
       } else if (value != 0.0) {
-        norm.linear.push_back({reduced_of[At(column)], -value});
+        norm.linear.push_back({reduced_of[At(e->first)], -value});
       }
     }
     out.norm_rows.push_back(std::move(norm));

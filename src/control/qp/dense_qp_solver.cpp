@@ -29,16 +29,15 @@ constexpr double kAcceptedViolation = 1e-7;
 // slack penalty (2e4) would make a relative one outweigh the |K| cost.
 constexpr double kRegularisation = 1e-8;
 
+// A sparse row over the scaled variables.
+qp_detail::SparseRow Scaled(qp_detail::SparseRow row, const Eigen::VectorXd& scale) {
+  for (auto& [column, value] : row) value *= scale(column);
+  return row;
+}
+
 // The QP in scaled variables y = x / scale: each curved variable gets unit
 // curvature, so that the soft fallback's slack penalty (curvature 2e4) and
 // the inputs' (about 0.2) do not strain the factorisation side by side.
-// A sparse row over scaled variables.
-Eigen::SparseVector<double> Scaled(const qp_detail::SparseRow& row, const Eigen::VectorXd& scale) {
-  Eigen::SparseVector<double> out(scale.size());
-  for (const auto& [column, value] : row) out.coeffRef(column) += value * scale(column);
-  return out;
-}
-
 DenseQp ToDense(const QpProblem& p, const std::vector<qp_detail::NormRow>& norm_rows, Eigen::VectorXd& scale) {
   const int n = p.variables();
   DenseQp qp;
@@ -112,10 +111,10 @@ DenseQp ToDense(const QpProblem& p, const std::vector<qp_detail::NormRow>& norm_
   }
   qp.CI.resize(n, static_cast<Eigen::Index>(at_least.size()));
   qp.CI.setFromTriplets(entries.begin(), entries.end());
-  for (const qp_detail::NormRow& row : norm_rows) {
-    DenseQp::NormRow scaled{Scaled(row.linear, scale), row.upper, {}};
-    for (const qp_detail::AbsTerm& term : row.terms) scaled.terms.push_back({Scaled(term.s, scale), term.c, term.weight});
-    qp.norm_rows.push_back(std::move(scaled));
+  qp.norm_rows = norm_rows;
+  for (qp_detail::NormRow& row : qp.norm_rows) {
+    row.linear = Scaled(std::move(row.linear), scale);
+    for (qp_detail::AbsTerm& term : row.terms) term.s = Scaled(std::move(term.s), scale);
   }
   return qp;
 }

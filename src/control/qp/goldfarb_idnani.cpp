@@ -15,7 +15,6 @@ namespace {
 
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
-using SparseColumn = Eigen::SparseVector<double>;
 // J by rows: projecting a sparse normal reads one row of J per nonzero.
 using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
@@ -58,6 +57,25 @@ RowMajorMatrix InverseCholeskyFactor(const MatrixXd& g) {
   return j;
 }
 
+// A constraint normal, sparse, without a copy: a column of CI or a facet.
+struct NormalView {
+  const int* index;
+  const double* value;
+  int size;
+
+  double Dot(const VectorXd& x) const {
+    double sum = 0.0;
+    for (int i = 0; i < size; ++i) sum += value[i] * x(index[i]);
+    return sum;
+  }
+};
+
+double Dot(const SparseRow& row, const VectorXd& x) {
+  double sum = 0.0;
+  for (const auto& [column, value] : row) sum += value * x(column);
+  return sum;
+}
+
 // The factors of the method: J with J J' = G^-1, whose first q columns span
 // the active normals N, and R upper triangular with J' N = [R; 0].
 class Factors {
@@ -68,9 +86,9 @@ class Factors {
 
   // d = J' np for a constraint normal np.
   void Project(const VectorXd& normal, VectorXd& d) const { d.noalias() = J.transpose() * normal; }
-  void Project(const SparseColumn& normal, VectorXd& d) const {
+  void Project(const NormalView& normal, VectorXd& d) const {
     d.setZero();
-    for (SparseColumn::InnerIterator it(normal); it; ++it) d += it.value() * J.row(it.index()).transpose();
+    for (int i = 0; i < normal.size; ++i) d += normal.value[i] * J.row(normal.index[i]).transpose();
   }
   // The primal step direction z = J2 d2 (the null space of the active normals).
   void PrimalStep(const VectorXd& d, VectorXd& z) const { z.noalias() = J.rightCols(n_ - q) * d.tail(n_ - q); }
@@ -141,10 +159,17 @@ class DualActiveSet {
     is_active_.assign(static_cast<std::size_t>(qp.CI.cols()), false);
     set_aside_.assign(static_cast<std::size_t>(qp.CI.cols()), false);
     norm_row_aside_.assign(qp.norm_rows.size(), false);
+    facet_work_.resize(n);
+    auto length = [](const SparseRow& row) {
+      double sum = 0.0;
+      for (const auto& entry : row) sum += entry.second * entry.second;
+      return std::sqrt(sum);
+    };
     for (int i = 0; i < qp.CI.cols(); ++i) row_norm_.push_back(std::max(1e-300, qp.CI.col(i).norm()));
-    for (const auto& row : qp.norm_rows) {
-      double norm = row.linear.norm();
-      for (const auto& term : row.terms) norm += term.weight * term.s.norm();
+    // An upper bound on the length of the row's facets.
+    for (const NormRow& row : qp.norm_rows) {
+      double norm = length(row.linear);
+      for (const AbsTerm& term : row.terms) norm += term.weight * length(term.s);
       norm_row_norm_.push_back(std::max(1e-300, norm));
     }
   }
@@ -212,7 +237,7 @@ class DualActiveSet {
   // `drop_allowed` is asked before each drop (the caps).
   template <typename DropAllowed>
   Outcome Enforce(int p, double s_p, DropAllowed drop_allowed) {
-    const SparseColumn normal = Normal(p);
+    const NormalView normal = Normal(p);
     const double bound = Bound(p);
     double u_new = 0.0;
     while (true) {
@@ -234,7 +259,7 @@ class DualActiveSet {
       // z' np = |d2|^2: p lies in the span of the active normals when d2
       // vanishes against d (then only the dual step is taken). A looser test
       // (1e-14) took 23 of 503 recorded DMPC problems off the optimum.
-      const double zn = normal.dot(z_);
+      const double zn = normal.Dot(z_);
       const double t2 = zn > kDependent * d_.squaredNorm() ? -s_p / zn : kInf;
       if (t1 == kInf && t2 == kInf) {
         // p depends on the active constraints and no multiplier can give
@@ -264,7 +289,7 @@ class DualActiveSet {
       for (int j = k; j < f_.q - 1; ++j) u_(j) = u_(j + 1);
       u_(f_.q - 1) = 0.0;
       f_.Drop(k);
-      s_p = normal.dot(x_) - bound;
+      s_p = normal.Dot(x_) - bound;
       if (!drop_allowed()) return Outcome::kCapped;
     }
   }
@@ -277,7 +302,7 @@ class DualActiveSet {
     VectorXd residual(f_.q);
     for (int j = 0; j < f_.q; ++j) {
       const int index = active_[static_cast<std::size_t>(j)];
-      residual(j) = index < 0 ? qp_.bE(-1 - index) - qp_.CE.col(-1 - index).dot(x_) : Bound(index) - Normal(index).dot(x_);
+      residual(j) = index < 0 ? qp_.bE(-1 - index) - qp_.CE.col(-1 - index).dot(x_) : Bound(index) - Normal(index).Dot(x_);
     }
     const VectorXd y = f_.R.topLeftCorner(f_.q, f_.q).transpose().triangularView<Eigen::Lower>().solve(residual);
     x_ += f_.J.leftCols(f_.q) * y;
@@ -288,33 +313,47 @@ class DualActiveSet {
  private:
   // Inequalities are CI's columns, then the facets made so far.
   std::size_t FacetIndex(int p) const { return static_cast<std::size_t>(p - qp_.CI.cols()); }
-  SparseColumn Normal(int p) const { return p < qp_.CI.cols() ? SparseColumn(qp_.CI.col(p)) : facet_normal_[FacetIndex(p)]; }
+  NormalView Normal(int p) const {
+    if (p < qp_.CI.cols()) {
+      const int begin = qp_.CI.outerIndexPtr()[p];
+      return {qp_.CI.innerIndexPtr() + begin, qp_.CI.valuePtr() + begin, qp_.CI.outerIndexPtr()[p + 1] - begin};
+    }
+    const std::size_t f = FacetIndex(p);
+    const auto begin = static_cast<std::size_t>(facet_start_[f]);
+    return {facet_index_.data() + begin, facet_value_.data() + begin, facet_start_[f + 1] - facet_start_[f]};
+  }
   double Bound(int p) const { return p < qp_.CI.cols() ? qp_.bI(p) : facet_bound_[FacetIndex(p)]; }
 
   // upper - linear'x - sum weight |s'x - c|: negative when violated.
-  double NormRowSlack(const DenseQp::NormRow& row) const {
-    double value = row.linear.dot(x_);
-    for (const DenseQp::AbsTerm& term : row.terms) value += term.weight * std::abs(term.s.dot(x_) - term.c);
+  double NormRowSlack(const NormRow& row) const {
+    double value = Dot(row.linear, x_);
+    for (const AbsTerm& term : row.terms) value += term.weight * std::abs(Dot(term.s, x_) - term.c);
     return row.upper - value;
   }
 
   // The facet of norm row `row` that the signs at x pick, as an inequality
   // -(linear + sum weight sign s)'x >= -(upper + sum weight sign c).
   int AddFacet(int row) {
-    const DenseQp::NormRow& norm = qp_.norm_rows[static_cast<std::size_t>(row)];
-    SparseColumn normal = -norm.linear;
+    const NormRow& norm = qp_.norm_rows[static_cast<std::size_t>(row)];
+    facet_work_.setZero();
+    for (const auto& [column, value] : norm.linear) facet_work_(column) -= value;
     double bound = -norm.upper;
-    for (const DenseQp::AbsTerm& term : norm.terms) {
-      const double sign = term.s.dot(x_) - term.c < 0.0 ? -1.0 : 1.0;
-      normal -= (sign * term.weight) * term.s;
+    for (const AbsTerm& term : norm.terms) {
+      const double sign = Dot(term.s, x_) - term.c < 0.0 ? -1.0 : 1.0;
+      for (const auto& [column, value] : term.s) facet_work_(column) -= sign * term.weight * value;
       bound -= sign * term.weight * term.c;
     }
-    facet_normal_.push_back(normal);
+    for (int i = 0; i < facet_work_.size(); ++i) {
+      if (facet_work_(i) == 0.0) continue;
+      facet_index_.push_back(i);
+      facet_value_.push_back(facet_work_(i));
+    }
+    facet_start_.push_back(static_cast<int>(facet_index_.size()));
     facet_bound_.push_back(bound);
     facet_row_.push_back(row);
     is_active_.push_back(false);
     set_aside_.push_back(false);
-    return static_cast<int>(qp_.CI.cols()) + static_cast<int>(facet_normal_.size()) - 1;
+    return static_cast<int>(qp_.CI.cols()) + static_cast<int>(facet_bound_.size()) - 1;
   }
 
   const DenseQp& qp_;
@@ -327,7 +366,11 @@ class DualActiveSet {
   std::vector<bool> is_active_, set_aside_;  // per inequality, facets included
   std::vector<bool> norm_row_aside_;
   std::vector<double> row_norm_, norm_row_norm_;
-  std::vector<SparseColumn> facet_normal_;
+  // The facets, flat: facet f's normal is entries facet_start_[f] .. [f + 1].
+  VectorXd facet_work_;
+  std::vector<int> facet_start_{0};
+  std::vector<int> facet_index_;
+  std::vector<double> facet_value_;
   std::vector<double> facet_bound_;
   std::vector<int> facet_row_;
 };

@@ -5,6 +5,8 @@
 
 #include <vector>
 
+#include "control/qp/abs_presolve.h"
+
 // The dual active-set method of Goldfarb and Idnani (1983) for strictly
 // convex QPs, dense, on Eigen:
 //   minimise 1/2 x' G x + a' x  s.t.  CE' x = bE,  CI' x >= bI,
@@ -25,19 +27,10 @@ struct DenseQp {
   // slacks of every inequality are computed at every step.
   Eigen::SparseMatrix<double> CI;
   Eigen::VectorXd bI;
-  // Norm rows, linear'x + sum_t weight_t |s_t'x - c_t| <= upper: each is
-  // enforced through its most violated facet (the signs of s_t'x - c_t at
-  // the iterate), one facet at a time, as an inequality of its own.
-  struct AbsTerm {
-    Eigen::SparseVector<double> s;
-    double c{};
-    double weight{};
-  };
-  struct NormRow {
-    Eigen::SparseVector<double> linear;
-    double upper{};
-    std::vector<AbsTerm> terms;
-  };
+  // Norm rows (abs_presolve.h), linear'x + sum_t weight_t |s_t'x - c_t| <=
+  // upper: each is enforced through its most violated facet (the signs of
+  // s_t'x - c_t at the iterate), one facet at a time, as an inequality of
+  // its own.
   std::vector<NormRow> norm_rows;
 };
 
