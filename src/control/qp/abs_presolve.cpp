@@ -9,18 +9,11 @@ namespace {
 
 std::size_t At(int i) { return static_cast<std::size_t>(i); }
 
-// The rows by row, flat (one allocation, not one per row): row r's entries,
-// duplicates summed in the order given and sorted by column, are
-// entries[start[r] .. start[r + 1]]. A one-sided row reads as
-// sign * normal'x >= bound (sign -1 for a <= row).
-struct Rows {
-  std::vector<int> start;
-  SparseRow entries;
-  std::vector<double> sign, bound;  // sign 0: two-sided or equal
+// The rows with their one-sided reading: sign * normal'x >= bound (sign
+// -1 for a <= row, 0 for a two-sided or an equal one).
+struct Rows : RowEntries {
+  std::vector<double> sign, bound;
 
-  int size(int r) const { return start[At(r) + 1] - start[At(r)]; }
-  const std::pair<int, double>* begin(int r) const { return entries.data() + start[At(r)]; }
-  const std::pair<int, double>* end(int r) const { return entries.data() + start[At(r) + 1]; }
   // The entry of `column` in row r as the >= form has it.
   double AtLeast(int r, int column) const {
     const auto* found = std::lower_bound(begin(r), end(r), column, [](const auto& e, int c) { return e.first < c; });
@@ -30,28 +23,7 @@ struct Rows {
 
 Rows ByRow(const QpProblem& p) {
   Rows rows;
-  rows.start.assign(At(p.rows()) + 1, 0);
-  for (const QpEntry& e : p.constraints) ++rows.start[At(e.row) + 1];
-  for (int r = 0; r < p.rows(); ++r) rows.start[At(r) + 1] += rows.start[At(r)];
-  rows.entries.resize(p.constraints.size());
-  std::vector<int> next(rows.start.begin(), rows.start.end() - 1);
-  for (const QpEntry& e : p.constraints) rows.entries[At(next[At(e.row)]++)] = {e.column, e.value};
-  int kept = 0;
-  for (int r = 0; r < p.rows(); ++r) {
-    auto* first = rows.entries.data() + rows.start[At(r)];
-    auto* last = rows.entries.data() + rows.start[At(r) + 1];
-    std::stable_sort(first, last, [](const auto& a, const auto& b) { return a.first < b.first; });
-    rows.start[At(r)] = kept;
-    for (auto* e = first; e != last; ++e) {
-      if (e != first && rows.entries[At(kept - 1)].first == e->first) {
-        rows.entries[At(kept - 1)].second += e->second;
-      } else {
-        rows.entries[At(kept++)] = {e->first, 0.0 + e->second};
-      }
-    }
-  }
-  rows.start[At(p.rows())] = kept;
-  rows.entries.resize(At(kept));
+  static_cast<RowEntries&>(rows) = RowsOf(p);
   rows.sign.assign(At(p.rows()), 0.0);
   rows.bound.assign(At(p.rows()), 0.0);
   for (int r = 0; r < p.rows(); ++r) {
@@ -137,10 +109,45 @@ std::vector<Candidate> Independent(std::vector<Candidate> candidates, const Rows
 
 }  // namespace
 
+RowEntries RowsOf(const QpProblem& p) {
+  RowEntries rows;
+  rows.start.assign(At(p.rows()) + 1, 0);
+  for (const QpEntry& e : p.constraints) ++rows.start[At(e.row) + 1];
+  for (int r = 0; r < p.rows(); ++r) rows.start[At(r) + 1] += rows.start[At(r)];
+  rows.entries.resize(p.constraints.size());
+  std::vector<int> next(rows.start.begin(), rows.start.end() - 1);
+  for (const QpEntry& e : p.constraints) rows.entries[At(next[At(e.row)]++)] = {e.column, e.value};
+  int kept = 0;
+  for (int r = 0; r < p.rows(); ++r) {
+    auto* first = rows.entries.data() + rows.start[At(r)];
+    auto* last = rows.entries.data() + rows.start[At(r) + 1];
+    std::stable_sort(first, last, [](const auto& a, const auto& b) { return a.first < b.first; });
+    rows.start[At(r)] = kept;
+    for (auto* e = first; e != last; ++e) {
+      if (e != first && rows.entries[At(kept - 1)].first == e->first) {
+        rows.entries[At(kept - 1)].second += e->second;
+      } else {
+        rows.entries[At(kept++)] = {e->first, 0.0 + e->second};
+      }
+    }
+  }
+  rows.start[At(p.rows())] = kept;
+  rows.entries.resize(At(kept));
+  return rows;
+}
+
 Presolved EliminateAbsoluteValues(const QpProblem& p) {
   const Rows rows = ByRow(p);
   const std::vector<Candidate> chosen = Independent(FindCandidates(p, rows), rows, p.variables());
   Presolved out;
+  QpProblem& reduced = out.reduced;
+  reduced.q.reserve(p.q.size());
+  reduced.lower.reserve(p.q.size());
+  reduced.upper.reserve(p.q.size());
+  reduced.hessian.reserve(p.hessian.size());
+  reduced.constraints.reserve(p.constraints.size());
+  reduced.row_lower.reserve(p.row_lower.size());
+  reduced.row_upper.reserve(p.row_upper.size());
   std::vector<int> reduced_of(At(p.variables()), -1);
   std::vector<const Candidate*> candidate_of(At(p.variables()), nullptr);
   std::vector<bool> defining(At(p.rows()), false);
@@ -150,10 +157,10 @@ Presolved EliminateAbsoluteValues(const QpProblem& p) {
   }
   for (int i = 0; i < p.variables(); ++i) {
     if (candidate_of[At(i)]) continue;
-    reduced_of[At(i)] = out.reduced.AddVariable(p.q[At(i)], p.lower[At(i)], p.upper[At(i)]);
+    reduced_of[At(i)] = reduced.AddVariable(p.q[At(i)], p.lower[At(i)], p.upper[At(i)]);
     out.kept.push_back(i);
   }
-  for (const QpEntry& e : p.hessian) out.reduced.hessian.push_back({reduced_of[At(e.row)], reduced_of[At(e.column)], e.value});
+  for (const QpEntry& e : p.hessian) reduced.hessian.push_back({reduced_of[At(e.row)], reduced_of[At(e.column)], e.value});
   auto term_of = [&](const Candidate& c, double weight) {
     AbsTerm term{c.value.s, c.value.c, weight};
     for (auto& entry : term.s) entry.first = reduced_of[At(entry.first)];
@@ -165,10 +172,10 @@ Presolved EliminateAbsoluteValues(const QpProblem& p) {
   for (const QpEntry& e : p.constraints) has_candidate[At(e.row)] = has_candidate[At(e.row)] || candidate_of[At(e.column)];
   std::vector<int> plain_row(At(p.rows()), -1);
   for (int r = 0; r < p.rows(); ++r) {
-    if (!has_candidate[At(r)]) plain_row[At(r)] = out.reduced.AddRow(p.row_lower[At(r)], p.row_upper[At(r)]);
+    if (!has_candidate[At(r)]) plain_row[At(r)] = reduced.AddRow(p.row_lower[At(r)], p.row_upper[At(r)]);
   }
   for (const QpEntry& e : p.constraints) {
-    if (plain_row[At(e.row)] >= 0) out.reduced.AddConstraint(plain_row[At(e.row)], reduced_of[At(e.column)], e.value);
+    if (plain_row[At(e.row)] >= 0) reduced.AddConstraint(plain_row[At(e.row)], reduced_of[At(e.column)], e.value);
   }
   // A tightened row, normal'x >= bound with y at -weight: as
   // -normal_kept'x + sum weight |...| <= -bound.

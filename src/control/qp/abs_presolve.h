@@ -23,6 +23,19 @@ namespace tandem::control::qp_detail {
 
 using SparseRow = std::vector<std::pair<int, double>>;  // (column, value), by column
 
+// A problem's rows by row, flat (one allocation, not one per row): row r's
+// entries, duplicates summed in the order given and sorted by column, are
+// entries[start[r] .. start[r + 1]].
+struct RowEntries {
+  std::vector<int> start;
+  SparseRow entries;
+
+  int size(int r) const { return start[static_cast<std::size_t>(r) + 1] - start[static_cast<std::size_t>(r)]; }
+  const std::pair<int, double>* begin(int r) const { return entries.data() + start[static_cast<std::size_t>(r)]; }
+  const std::pair<int, double>* end(int r) const { return entries.data() + start[static_cast<std::size_t>(r) + 1]; }
+};
+RowEntries RowsOf(const QpProblem& problem);
+
 struct AbsTerm {
   SparseRow s;
   double c{};

@@ -57,55 +57,54 @@ DenseQp ToDense(const QpProblem& p, const std::vector<qp_detail::NormRow>& norm_
   qp.a = scale.cwiseProduct(Eigen::Map<const Eigen::VectorXd>(p.q.data(), n));
 
   // Each row as its sparse normal (column, value), duplicates summed in the
-  // order given and sorted by column: the same numbers, in the same order,
-  // as a dense column would hold, without one. A two-sided row is two
-  // inequalities, an equal one an equality.
-  using SparseNormal = std::vector<std::pair<int, double>>;
-  std::vector<SparseNormal> rows(static_cast<std::size_t>(p.rows()));
-  for (const QpEntry& e : p.constraints) {
-    SparseNormal& row = rows[static_cast<std::size_t>(e.row)];
-    const double value = e.value * scale(e.column);
-    const auto same = std::find_if(row.begin(), row.end(), [&](const auto& entry) { return entry.first == e.column; });
-    if (same == row.end()) {
-      row.push_back({e.column, 0.0 + value});
-    } else {
-      same->second += value;
-    }
-  }
-  for (SparseNormal& row : rows) std::sort(row.begin(), row.end());
-  std::vector<std::pair<const SparseNormal*, double>> equal;
-  std::vector<std::tuple<const SparseNormal*, double, double>> at_least;  // normal, sign, bound
-  auto add = [&](const SparseNormal& normal, double low, double high) {
+  // order given and sorted by column (qp_detail::RowsOf), and each bound as
+  // a unit normal. A two-sided row is two inequalities, an equal one an
+  // equality.
+  const qp_detail::RowEntries rows = qp_detail::RowsOf(p);
+  qp_detail::SparseRow units(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) units[static_cast<std::size_t>(i)] = {i, 1.0};
+  struct Normal {
+    const std::pair<int, double>* begin;
+    const std::pair<int, double>* end;
+    bool in_scaled_variables;  // a bound's unit normal is; a row's entries get the scale
+  };
+  std::vector<std::pair<Normal, double>> equal;
+  std::vector<std::tuple<Normal, double, double>> at_least;  // normal, sign, bound
+  at_least.reserve(static_cast<std::size_t>(2 * (p.rows() + n)));
+  auto add = [&](Normal normal, double low, double high) {
     if (low > -kQpInfinity && high < kQpInfinity && low == high) {
-      equal.push_back({&normal, low});
+      equal.push_back({normal, low});
       return;
     }
-    if (low > -kQpInfinity) at_least.push_back({&normal, 1.0, low});
-    if (high < kQpInfinity) at_least.push_back({&normal, -1.0, -high});
+    if (low > -kQpInfinity) at_least.push_back({normal, 1.0, low});
+    if (high < kQpInfinity) at_least.push_back({normal, -1.0, -high});
   };
   for (int r = 0; r < p.rows(); ++r) {
-    add(rows[static_cast<std::size_t>(r)], p.row_lower[static_cast<std::size_t>(r)], p.row_upper[static_cast<std::size_t>(r)]);
+    add({rows.begin(r), rows.end(r), false}, p.row_lower[static_cast<std::size_t>(r)], p.row_upper[static_cast<std::size_t>(r)]);
   }
-  std::vector<SparseNormal> units(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
-    units[static_cast<std::size_t>(i)] = {{i, 1.0}};
     const double low = p.lower[static_cast<std::size_t>(i)];
     const double high = p.upper[static_cast<std::size_t>(i)];
-    add(units[static_cast<std::size_t>(i)], low > -kQpInfinity ? low / scale(i) : low,
+    add({&units[static_cast<std::size_t>(i)], &units[static_cast<std::size_t>(i)] + 1, true}, low > -kQpInfinity ? low / scale(i) : low,
         high < kQpInfinity ? high / scale(i) : high);
   }
   qp.CE = Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(equal.size()));
   qp.bE.resize(static_cast<Eigen::Index>(equal.size()));
   for (std::size_t k = 0; k < equal.size(); ++k) {
-    for (const auto& [column, value] : *equal[k].first) qp.CE(column, static_cast<Eigen::Index>(k)) = value;
+    for (const auto* e = equal[k].first.begin; e != equal[k].first.end; ++e) {
+      const double value = equal[k].first.in_scaled_variables ? e->second : e->second * scale(e->first);
+      qp.CE(e->first, static_cast<Eigen::Index>(k)) = value;
+    }
     qp.bE(static_cast<Eigen::Index>(k)) = equal[k].second;
   }
   std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(rows.entries.size() * 2 + static_cast<std::size_t>(2 * n));
   qp.bI.resize(static_cast<Eigen::Index>(at_least.size()));
   for (std::size_t k = 0; k < at_least.size(); ++k) {
     const auto& [normal, sign, bound] = at_least[k];
-    for (const auto& [column, value] : *normal) {
-      if (value != 0.0) entries.emplace_back(column, static_cast<Eigen::Index>(k), sign * value);
+    for (const auto* e = normal.begin; e != normal.end; ++e) {
+      const double value = normal.in_scaled_variables ? e->second : e->second * scale(e->first);
+      if (value != 0.0) entries.emplace_back(e->first, static_cast<Eigen::Index>(k), sign * value);
     }
     qp.bI(static_cast<Eigen::Index>(k)) = bound;
   }
