@@ -91,25 +91,52 @@ class Factors {
     for (int i = 0; i < normal.size; ++i) d += normal.value[i] * J.row(normal.index[i]).transpose();
   }
   // The primal step direction z = J2 d2 (the null space of the active normals).
-  void PrimalStep(const VectorXd& d, VectorXd& z) const { z.noalias() = J.rightCols(n_ - q) * d.tail(n_ - q); }
+  // Where J starts out (mostly diagonal: the DMPC's auxiliaries) and long
+  // after, J' np is sparse, so both the step and the update below visit
+  // only the columns of J where d2 is nonzero: row by row, as J is stored.
+  void PrimalStep(const VectorXd& d, VectorXd& z) {
+    Support(d);
+    for (int r = 0; r < n_; ++r) {
+      const double* row = J.row(r).data();
+      double sum = 0.0;
+      for (const int j : support_) sum += row[j] * d(j);
+      z(r) = sum;
+    }
+  }
   // The dual step direction r = R^-1 d1 (its first q entries).
   void DualStep(const VectorXd& d, VectorXd& r) const {
     r.head(q) = R.topLeftCorner(q, q).triangularView<Eigen::Upper>().solve(d.head(q));
   }
 
   // Adds the constraint whose d = J' np is given: one Householder
-  // reflection of J's last n - q columns makes d zero below position q; the
-  // rest of d is R's new column.
+  // reflection of the columns of J where d2 is nonzero, the first of them
+  // moved to position q, makes d zero below q; the rest of d is R's new
+  // column. (Any orthonormal basis of J2's span serves the method.)
   void Add(VectorXd& d) {
-    const int m = n_ - q;
+    Support(d);
+    if (!support_.empty() && support_.front() != q) {
+      J.col(q).swap(J.col(support_.front()));
+      std::swap(d(q), d(support_.front()));
+      support_.front() = q;
+    }
+    const auto m = static_cast<Eigen::Index>(support_.size());
     if (m > 1) {
+      VectorXd& h = householder_;
+      h.resize(m);
+      for (Eigen::Index i = 0; i < m; ++i) h(i) = d(support_[static_cast<std::size_t>(i)]);
       double tau = 0.0;
       double beta = 0.0;
-      auto tail = d.tail(m);
-      tail.makeHouseholderInPlace(tau, beta);
-      J.rightCols(m).applyHouseholderOnTheRight(tail.tail(m - 1), tau, workspace_.data());
-      tail(0) = beta;
-      tail.tail(m - 1).setZero();
+      h.makeHouseholderInPlace(tau, beta);
+      h(0) = 1.0;  // v = [1; essential]
+      for (int r = 0; r < n_; ++r) {
+        double* row = J.row(r).data();
+        double w = 0.0;
+        for (Eigen::Index i = 0; i < m; ++i) w += row[support_[static_cast<std::size_t>(i)]] * h(i);
+        w *= tau;
+        for (Eigen::Index i = 0; i < m; ++i) row[support_[static_cast<std::size_t>(i)]] -= w * h(i);
+      }
+      for (const int j : support_) d(j) = 0.0;
+      d(q) = beta;
     }
     R.col(q).head(q + 1) = d.head(q + 1);
     ++q;
@@ -138,8 +165,17 @@ class Factors {
   int q{0};
 
  private:
+  // The positions j >= q where d is nonzero.
+  void Support(const VectorXd& d) {
+    support_.clear();
+    for (int j = q; j < n_; ++j) {
+      if (d(j) != 0.0) support_.push_back(j);
+    }
+  }
+
   int n_;
-  std::vector<double> workspace_ = std::vector<double>(static_cast<std::size_t>(n_));
+  std::vector<int> support_;
+  VectorXd householder_;
 };
 
 // The state of one solve: the iterate, the active set with its
