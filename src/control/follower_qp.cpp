@@ -5,8 +5,10 @@
 namespace tandem::control {
 namespace {
 
-// A tiny cost on |K| keeps stage 1's feedback, which its objective does not
-// decide, small and the solution unique.
+// A tiny cost K^2 keeps stage 1's feedback, which its objective does not
+// decide, small and the solution unique. Quadratic, not on |K|, so that the
+// |K| auxiliaries carry no cost and the dense solver's presolve takes them
+// out (docs/method.md 2.5).
 constexpr double kFeedbackRegularisation = 1e-6;
 
 std::size_t At(int i) { return static_cast<std::size_t>(i); }
@@ -49,7 +51,8 @@ NominalError Nominal(const DmpcParams& p, const FollowerInputs& in) {
   return e;
 }
 
-// v, and K with |K| (column a) through the rows a >= K, a >= -K.
+// v, and K with |K| (column a) through the rows a >= K, a >= -K; stage 1
+// adds the cost 1e-6 K^2.
 std::map<std::pair<int, int>, int> AddVariables(const DmpcParams& p, const FollowerModel& model,
                                                 const FollowerQpSpec& spec, FollowerQp& qp) {
   QpProblem& prob = qp.problem;
@@ -62,7 +65,8 @@ std::map<std::pair<int, int>, int> AddVariables(const DmpcParams& p, const Follo
   std::map<std::pair<int, int>, int> abs_k;
   for (const auto& [m, step] : model.pattern) {
     const int kc = prob.AddVariable(0.0, -kQpInfinity, kQpInfinity);
-    const int ac = prob.AddVariable(fixed ? 0.0 : kFeedbackRegularisation, 0.0, kQpInfinity);
+    if (!fixed) prob.AddHessian(kc, kc, 2.0 * kFeedbackRegularisation);
+    const int ac = prob.AddVariable(0.0, 0.0, kQpInfinity);
     qp.k[{m, step}] = kc;
     abs_k[{m, step}] = ac;
     const int r1 = prob.AddRow(0.0, kQpInfinity);

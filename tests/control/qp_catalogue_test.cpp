@@ -21,11 +21,10 @@ namespace {
 
 constexpr double kObjectiveTolerance = 1e-6;  // relative, with a floor of 1e-6 absolute
 constexpr double kViolationTolerance = 1e-8;
-// Clp and Ipopt end inside their own tolerances. Clp's primal tolerance is
-// 1e-7 (7.7e-8 off on one entry; at 1e-9 it meets 1e-8, but that moves the
-// default backend's fallback count on hard_braking, so it waits for the
-// switch of default). Ipopt is 3e-8 off on one entry even with
-// bound_relax_factor 0 and constr_viol_tol 1e-10. Both are held to 1e-7.
+// Clp and Ipopt end inside their own tolerances. Clp runs with a primal
+// tolerance of 1e-9 (at its default 1e-7 it ended 2.6e-6 off on one entry
+// at H = 20). Ipopt is 3e-8 off on one entry even with bound_relax_factor 0
+// and constr_viol_tol 1e-10. Both are held to 1e-7.
 constexpr double kBackendToleranceViolation = 1e-7;
 
 // TANDEM_QP_CATALOGUE points the test at another folder of entries (for
@@ -35,10 +34,16 @@ std::filesystem::path CatalogueDir() {
   return other ? std::filesystem::path(other) : std::filesystem::path(TANDEM_SOURCE_DIR) / "tests" / "data" / "qp_catalogue";
 }
 
-std::vector<std::filesystem::path> Entries() {
+// The entries of the catalogue (or of one of its folders): the top level
+// holds the QPs of today's formulation; l1_tiebreak/ those recorded while
+// stage 1's tie-break was 1e-6 |K| (docs/method.md 2.5), kept because
+// their |K| auxiliaries carry a cost and stay in the dense solver's problem.
+std::vector<std::filesystem::path> Entries(const std::string& folder = "", bool nested = true) {
   std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(CatalogueDir())) {
-    if (entry.path().extension() == ".json") files.push_back(entry.path());
+  const std::filesystem::path dir = folder.empty() ? CatalogueDir() : CatalogueDir() / folder;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+    const bool top = entry.path().parent_path() == dir;
+    if (entry.path().extension() == ".json" && (nested || top)) files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
   return files;
@@ -85,17 +90,18 @@ TEST(QpCatalogue, IsThere) {
   EXPECT_TRUE(infeasible) << "entries whose hard box is infeasible";
 }
 
-TEST(QpCatalogue, EveryBackendSolvesEveryEntryToTheSameObjective) {
-  // Correctness, not speed: the runs' 1 s caps would cut Clp's H = 20
-  // solves short on a loaded machine (docs/benchmarks.md has the times).
+// Correctness, not speed: the runs' 1 s caps would cut Clp's H = 20
+// solves short on a loaded machine (docs/benchmarks.md has the times).
+void ExpectEveryBackendSolves(const std::vector<std::filesystem::path>& files) {
+  ASSERT_FALSE(files.empty());
   const auto dense = MakeDenseSolver({20000, 60.0});
   const auto clp = MakeClpSolver({2000000, 60.0});
   IpoptOptions ipopt_options;
   ipopt_options.max_seconds = 60.0;
   const auto ipopt = MakeIpoptSolver(ipopt_options);
-  for (const auto& file : Entries()) {
+  for (const auto& file : files) {
     const Entry entry = Load(file);
-    const std::string where = file.filename().string() + " (" + entry.source + ")";
+    const std::string where = std::filesystem::relative(file, CatalogueDir()).string() + " (" + entry.source + ")";
     const QpResult d = dense->Solve(entry.problem);
     const QpResult c = clp->Solve(entry.problem);
     const QpResult i = ipopt->Solve(entry.problem);
@@ -119,6 +125,13 @@ TEST(QpCatalogue, EveryBackendSolvesEveryEntryToTheSameObjective) {
     EXPECT_LE(entry.problem.MaxViolation(c.x), kBackendToleranceViolation) << where << ": Clp";
     EXPECT_LE(entry.problem.MaxViolation(i.x), kBackendToleranceViolation) << where << ": Ipopt";
   }
+}
+
+// Two tests, so that ctest runs them side by side.
+TEST(QpCatalogue, EveryBackendSolvesEveryEntryToTheSameObjective) { ExpectEveryBackendSolves(Entries("", false)); }
+TEST(QpCatalogue, EveryBackendSolvesEveryEarlierEntryToo) {
+  if (std::getenv("TANDEM_QP_CATALOGUE")) GTEST_SKIP() << "a folder of one's own: the first test has it";
+  ExpectEveryBackendSolves(Entries("l1_tiebreak"));
 }
 
 }  // namespace

@@ -72,15 +72,24 @@ class ClpQpSolver final : public QpSolver {
     const auto row_lower = WithClpInfinity(problem.row_lower);
     const auto row_upper = WithClpInfinity(problem.row_upper);
 
+    // Clp's quadratic primal calls a problem without any linear cost
+    // infeasible (status 1 on feasible stage-1 problems of a follower that
+    // sits on its reference, paper.yaml): a cost of 1e-12 on the first
+    // variable, which moves the objective by less than 1e-11, gets it solved.
+    std::vector<double> linear = problem.q;
+    if (n > 0 && std::all_of(linear.begin(), linear.end(), [](double c) { return c == 0.0; })) linear[0] = 1e-12;
+
     ClpSimplex model;
     model.setLogLevel(0);
     model.loadProblem(n, problem.rows(), a.start.data(), a.index.data(), a.value.data(), lower.data(), upper.data(),
-                      problem.q.data(), row_lower.data(), row_upper.data());
+                      linear.data(), row_lower.data(), row_upper.data());
     if (!problem.hessian.empty()) model.loadQuadraticObjective(n, p.start.data(), p.index.data(), p.value.data());
     // Clp's scaling made its quadratic primal stop at a suboptimal vertex on
     // the DMPC's stage-1 problems (objective -15.09 where Ipopt finds
     // -19.69, both feasible); unscaled it agrees with Ipopt to 1e-6.
     model.scaling(0);
+    // At Clp's default 1e-7 it ended 2.6e-6 off a row on one catalogue entry (H = 20).
+    model.setPrimalTolerance(1e-9);
     // Every solve is bounded: a capped solve is an iteration limit, and the DMPC falls back.
     model.setMaximumIterations(limits_.max_iterations);
     model.setMaximumSeconds(limits_.max_seconds);
