@@ -63,7 +63,7 @@ struct Candidate {
 
 // The candidates: no cost, no curvature, [0, inf), in one-sided rows only,
 // two mirrored defining rows, and every other row tightened by y.
-std::vector<Candidate> FindCandidates(const QpProblem& p, const Rows& rows) {
+std::vector<Candidate> FindCandidates(const QpProblem& p, const Rows& rows, AbsScope scope) {
   std::vector<int> count(At(p.variables()), 0);
   std::vector<std::array<int, 2>> defining(At(p.variables()), {-1, -1});
   std::vector<bool> fits(At(p.variables()), true);
@@ -85,7 +85,9 @@ std::vector<Candidate> FindCandidates(const QpProblem& p, const Rows& rows) {
     const auto i = At(y);
     if (!fits[i] || count[i] != 2 || p.q[i] != 0.0 || p.lower[i] != 0.0 || p.upper[i] < kQpInfinity) continue;
     Candidate c{y, {defining[i][0], defining[i][1]}, {}};
-    if (AbsoluteValueOf(rows, y, c.defining, c.value)) out.push_back(std::move(c));
+    if (!AbsoluteValueOf(rows, y, c.defining, c.value)) continue;
+    const bool of_one_variable = c.value.s.size() == 1 && c.value.c == 0.0;
+    if (scope == AbsScope::kEvery || !of_one_variable) out.push_back(std::move(c));
   }
   return out;
 }
@@ -136,9 +138,9 @@ RowEntries RowsOf(const QpProblem& p) {
   return rows;
 }
 
-Presolved EliminateAbsoluteValues(const QpProblem& p) {
+Presolved EliminateAbsoluteValues(const QpProblem& p, AbsScope scope) {
   const Rows rows = ByRow(p);
-  const std::vector<Candidate> chosen = Independent(FindCandidates(p, rows), rows, p.variables());
+  const std::vector<Candidate> chosen = Independent(FindCandidates(p, rows, scope), rows, p.variables());
   Presolved out;
   QpProblem& reduced = out.reduced;
   reduced.q.reserve(p.q.size());

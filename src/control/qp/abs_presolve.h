@@ -59,7 +59,14 @@ struct Presolved {
   std::vector<Eliminated> eliminated;
 };
 
-Presolved EliminateAbsoluteValues(const QpProblem& problem);
+// Which auxiliaries go. kEvery: all that qualify. kCompound: only those of
+// an expression of several variables, or with an offset (the DMPC's w);
+// the absolute value of one variable (the promise's |K|) stays. Where many
+// K sit at zero (the soft fallback at H = 20), the promise's norm rows
+// took the facet search thousands of iterations that kCompound does not.
+enum class AbsScope { kEvery, kCompound };
+
+Presolved EliminateAbsoluteValues(const QpProblem& problem, AbsScope scope = AbsScope::kEvery);
 
 // The original problem's point from the reduced one's.
 std::vector<double> Recover(const Presolved& presolved, const std::vector<double>& reduced_x, int variables);

@@ -125,12 +125,32 @@ class DenseQpSolver final : public QpSolver {
   bool thread_safe() const override { return true; }  // no state: everything lives in DoSolve
 
  private:
+  // With every absolute value taken out first; where that ends at a cap or
+  // off the rows, again with the promise's |K| kept, in the time left
+  // (docs/control.md, "The dense QP solver").
   QpResult DoSolve(const QpProblem& problem) const override {
     const auto start = std::chrono::steady_clock::now();
-    const qp_detail::Presolved presolved = qp_detail::EliminateAbsoluteValues(problem);
+    QpResult result = Attempt(problem, qp_detail::AbsScope::kEvery, limits_.max_seconds);
+    const bool retry = result.status == QpStatus::kIterationLimit || result.status == QpStatus::kNumericalError;
+    const double left = limits_.max_seconds - Seconds(start);
+    if (retry && left > 0.0) {
+      const int first = result.iterations;
+      result = Attempt(problem, qp_detail::AbsScope::kCompound, left);
+      result.iterations += first;
+    }
+    result.solve_time_s = Seconds(start);
+    return result;
+  }
+
+  static double Seconds(std::chrono::steady_clock::time_point since) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+  }
+
+  QpResult Attempt(const QpProblem& problem, qp_detail::AbsScope scope, double max_seconds) const {
+    const qp_detail::Presolved presolved = qp_detail::EliminateAbsoluteValues(problem, scope);
     Eigen::VectorXd scale;
     const DenseQp qp = ToDense(presolved.reduced, presolved.norm_rows, scale);
-    auto solution = qp_detail::SolveGoldfarbIdnani(qp, kFeasibilityTolerance, limits_.max_iterations, limits_.max_seconds);
+    auto solution = qp_detail::SolveGoldfarbIdnani(qp, kFeasibilityTolerance, limits_.max_iterations, max_seconds);
     QpResult result;
     switch (solution.status) {
       case DenseStatus::kOptimal: result.status = QpStatus::kOptimal; break;
@@ -149,7 +169,6 @@ class DenseQpSolver final : public QpSolver {
     if (result.ok() && problem.MaxViolation(result.x) > kAcceptedViolation) result.status = QpStatus::kNumericalError;
     result.objective = problem.Objective(result.x);
     result.iterations = solution.iterations;
-    result.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;
   }
 

@@ -36,7 +36,7 @@ class QpSolver {
 // Caps on one solve; a capped solve returns kIterationLimit and the DMPC
 // takes its fallback (docs/method.md 2.5a).
 struct QpLimits {
-  int max_iterations{2000};  // dense: constraints added and dropped; Clp: simplex iterations
+  int max_iterations{20000};  // dense: constraints added and dropped (per attempt); Clp: simplex iterations
   double max_seconds{1.0};   // wall time, Clp and dense (Clp's leader QP stalled for 80 s at H = 10)
 };
 
