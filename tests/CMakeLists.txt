@@ -11,6 +11,7 @@ add_executable(tandem_unit_tests
   scenario/scenario_override_test.cpp
   scenario/scenario_writer_test.cpp
   control/path_cacc_test.cpp
+  control/abs_presolve_test.cpp
   control/qp_solver_test.cpp
   control/qp_catalogue_test.cpp
   control/dmpc_test.cpp
