@@ -2,6 +2,8 @@
 // QP backend, over horizon H = 5, 10, 20 and information age d = 0..4.
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "control/dmpc.h"
@@ -58,21 +60,27 @@ void BM_FollowerStep(benchmark::State& state, QpBackend backend) {
   state.counters["solved_share"] = static_cast<double>(solved) / static_cast<double>(both.size());
 }
 
-BENCHMARK_CAPTURE(BM_FollowerStep, clp, QpBackend::kClp)
-    ->ArgNames({"H", "d"})
-    ->ArgsProduct({{5, 10, 20}, {0, 1, 2, 3, 4}})
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(100);
-BENCHMARK_CAPTURE(BM_FollowerStep, dense, QpBackend::kDense)
-    ->ArgNames({"H", "d"})
-    ->ArgsProduct({{5, 10, 20}, {0, 1, 2, 3, 4}})
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(100);
-BENCHMARK_CAPTURE(BM_FollowerStep, ipopt, QpBackend::kIpopt)
-    ->ArgNames({"H", "d"})
-    ->ArgsProduct({{5, 10, 20}, {0, 2, 4}})
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(10);
+// Iterations per horizon: enough steps for a steady median where a step is
+// short, few where it is long.
+void Register(const char* name, QpBackend backend, const std::vector<int64_t>& ages,
+              const std::vector<std::pair<int64_t, int64_t>>& horizons_and_iterations) {
+  for (const auto& [h, iterations] : horizons_and_iterations) {
+    for (const int64_t d : ages) {
+      benchmark::RegisterBenchmark(name, BM_FollowerStep, backend)
+          ->Args({h, d})
+          ->ArgNames({"H", "d"})
+          ->Unit(benchmark::kMillisecond)
+          ->Iterations(iterations);
+    }
+  }
+}
+
+const bool registered = [] {
+  Register("BM_FollowerStep/clp", QpBackend::kClp, {0, 1, 2, 3, 4}, {{5, 300}, {10, 100}, {20, 20}});
+  Register("BM_FollowerStep/dense", QpBackend::kDense, {0, 1, 2, 3, 4}, {{5, 2000}, {10, 500}, {20, 50}});
+  Register("BM_FollowerStep/ipopt", QpBackend::kIpopt, {0, 2, 4}, {{5, 10}, {10, 10}, {20, 10}});
+  return true;
+}();
 
 }  // namespace
 
