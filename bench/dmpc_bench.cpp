@@ -76,7 +76,7 @@ void Register(const char* name, QpBackend backend, const std::vector<int64_t>& a
 }
 
 const bool registered = [] {
-  Register("BM_FollowerStep/clp", QpBackend::kClp, {0, 1, 2, 3, 4}, {{5, 300}, {10, 100}, {20, 20}});
+  Register("BM_FollowerStep/clp", QpBackend::kClp, {0, 1, 2, 3, 4}, {{5, 300}, {10, 50}, {20, 3}});
   Register("BM_FollowerStep/dense", QpBackend::kDense, {0, 1, 2, 3, 4}, {{5, 2000}, {10, 500}, {20, 50}});
   Register("BM_FollowerStep/ipopt", QpBackend::kIpopt, {0, 2, 4}, {{5, 10}, {10, 10}, {20, 10}});
   return true;
