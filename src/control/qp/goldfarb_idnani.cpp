@@ -96,6 +96,10 @@ class Factors {
   // only the columns of J where d2 is nonzero: row by row, as J is stored.
   void PrimalStep(const VectorXd& d, VectorXd& z) {
     Support(d);
+    if (Dense()) {
+      z.noalias() = J.rightCols(n_ - q) * d.tail(n_ - q);
+      return;
+    }
     for (int r = 0; r < n_; ++r) {
       const double* row = J.row(r).data();
       double sum = 0.0;
@@ -114,6 +118,20 @@ class Factors {
   // column. (Any orthonormal basis of J2's span serves the method.)
   void Add(VectorXd& d) {
     Support(d);
+    const int m_all = n_ - q;
+    if (Dense() && m_all > 1) {
+      // Most of d2 is nonzero: one reflection of all of J2, vectorised.
+      double tau = 0.0;
+      double beta = 0.0;
+      auto tail = d.tail(m_all);
+      tail.makeHouseholderInPlace(tau, beta);
+      J.rightCols(m_all).applyHouseholderOnTheRight(tail.tail(m_all - 1), tau, workspace_.data());
+      tail(0) = beta;
+      tail.tail(m_all - 1).setZero();
+      R.col(q).head(q + 1) = d.head(q + 1);
+      ++q;
+      return;
+    }
     if (!support_.empty() && support_.front() != q) {
       J.col(q).swap(J.col(support_.front()));
       std::swap(d(q), d(support_.front()));
@@ -173,9 +191,14 @@ class Factors {
     }
   }
 
+  // Whether the support is so large that the contiguous, vectorised
+  // product over all of J2 is cheaper than the gathered one.
+  bool Dense() const { return 3 * static_cast<int>(support_.size()) > n_ - q; }
+
   int n_;
   std::vector<int> support_;
   VectorXd householder_;
+  std::vector<double> workspace_ = std::vector<double>(static_cast<std::size_t>(n_));
 };
 
 // The state of one solve: the iterate, the active set with its
