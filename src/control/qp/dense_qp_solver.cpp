@@ -38,7 +38,7 @@ qp_detail::SparseRow Scaled(qp_detail::SparseRow row, const Eigen::VectorXd& sca
 // The QP in scaled variables y = x / scale: each curved variable gets unit
 // curvature, so that the soft fallback's slack penalty (curvature 2e4) and
 // the inputs' (about 0.2) do not strain the factorisation side by side.
-DenseQp ToDense(const QpProblem& p, const std::vector<qp_detail::NormRow>& norm_rows, Eigen::VectorXd& scale) {
+DenseQp ToDense(const QpProblem& p, std::vector<qp_detail::NormRow> norm_rows, Eigen::VectorXd& scale) {
   const int n = p.variables();
   DenseQp qp;
   qp.G = Eigen::MatrixXd::Zero(n, n);
@@ -50,9 +50,12 @@ DenseQp ToDense(const QpProblem& p, const std::vector<qp_detail::NormRow>& norm_
   for (int i = 0; i < n; ++i) {
     if (qp.G(i, i) > 0.0) scale(i) = 1.0 / std::sqrt(qp.G(i, i));
   }
-  qp.G = scale.asDiagonal() * qp.G * scale.asDiagonal();
+  // In place and column by column (G is symmetric, and stored by columns).
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) qp.G(i, j) = scale(i) * qp.G(i, j) * scale(j);
+  }
   for (int i = 0; i < n; ++i) {
-    if (qp.G.row(i).cwiseAbs().maxCoeff() == 0.0) qp.G(i, i) = kRegularisation;
+    if (qp.G.col(i).cwiseAbs().maxCoeff() == 0.0) qp.G(i, i) = kRegularisation;
   }
   qp.a = scale.cwiseProduct(Eigen::Map<const Eigen::VectorXd>(p.q.data(), n));
 
@@ -110,7 +113,7 @@ DenseQp ToDense(const QpProblem& p, const std::vector<qp_detail::NormRow>& norm_
   }
   qp.CI.resize(n, static_cast<Eigen::Index>(at_least.size()));
   qp.CI.setFromTriplets(entries.begin(), entries.end());
-  qp.norm_rows = norm_rows;
+  qp.norm_rows = std::move(norm_rows);
   for (qp_detail::NormRow& row : qp.norm_rows) {
     row.linear = Scaled(std::move(row.linear), scale);
     for (qp_detail::AbsTerm& term : row.terms) term.s = Scaled(std::move(term.s), scale);
@@ -147,9 +150,9 @@ class DenseQpSolver final : public QpSolver {
   }
 
   QpResult Attempt(const QpProblem& problem, qp_detail::AbsScope scope, double max_seconds) const {
-    const qp_detail::Presolved presolved = qp_detail::EliminateAbsoluteValues(problem, scope);
+    qp_detail::Presolved presolved = qp_detail::EliminateAbsoluteValues(problem, scope);
     Eigen::VectorXd scale;
-    const DenseQp qp = ToDense(presolved.reduced, presolved.norm_rows, scale);
+    const DenseQp qp = ToDense(presolved.reduced, std::move(presolved.norm_rows), scale);
     auto solution = qp_detail::SolveGoldfarbIdnani(qp, kFeasibilityTolerance, limits_.max_iterations, max_seconds);
     QpResult result;
     switch (solution.status) {

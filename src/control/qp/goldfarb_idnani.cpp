@@ -30,10 +30,10 @@ constexpr double kRoundingViolation = 1e-7;
 RowMajorMatrix InverseCholeskyFactor(const MatrixXd& g) {
   const Eigen::Index n = g.rows();
   std::vector<Eigen::Index> coupled;
-  MatrixXd j = MatrixXd::Zero(n, n);
+  RowMajorMatrix j = RowMajorMatrix::Zero(n, n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    bool alone = true;
-    for (Eigen::Index c = 0; c < n && alone; ++c) alone = c == i || g(i, c) == 0.0;
+    bool alone = true;  // G is symmetric: its column, stored contiguously, is its row
+    for (Eigen::Index c = 0; c < n && alone; ++c) alone = c == i || g(c, i) == 0.0;
     if (!alone) {
       coupled.push_back(i);
     } else if (g(i, i) > 0.0) {
