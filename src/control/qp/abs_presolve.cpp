@@ -123,7 +123,14 @@ RowEntries RowsOf(const QpProblem& p) {
   for (int r = 0; r < p.rows(); ++r) {
     auto* first = rows.entries.data() + rows.start[At(r)];
     auto* last = rows.entries.data() + rows.start[At(r) + 1];
-    std::stable_sort(first, last, [](const auto& a, const auto& b) { return a.first < b.first; });
+    // Insertion sort: stable, in place and without allocation; a row's
+    // entries are few and mostly in column order already.
+    for (auto* e = first + (first != last ? 1 : 0); e < last; ++e) {
+      const std::pair<int, double> moving = *e;
+      auto* hole = e;
+      for (; hole != first && (hole - 1)->first > moving.first; --hole) *hole = *(hole - 1);
+      *hole = moving;
+    }
     rows.start[At(r)] = kept;
     for (auto* e = first; e != last; ++e) {
       if (e != first && rows.entries[At(kept - 1)].first == e->first) {

@@ -1,6 +1,8 @@
 // The dense backend of QpSolver: the QP as Eigen matrices, solved by
 // Goldfarb and Idnani's dual active-set method (goldfarb_idnani.h).
 // Tandem's own solver; Clp and Ipopt check it (tests/control/qp_catalogue_test.cpp).
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -121,9 +123,24 @@ DenseQp ToDense(const QpProblem& p, std::vector<qp_detail::NormRow> norm_rows, E
   return qp;
 }
 
+// glibc gives blocks above 128 kB back to the system when they are freed,
+// so each solve's n x n matrices (G, J, R: 420 kB each at H = 20) were
+// page-faulted in anew: 12 % of a follower step at H = 20. Asked once per
+// process to keep up to 64 MB (H = 20 ran about a quarter faster).
+void KeepFreedMemory() {
+#ifdef __GLIBC__
+  static const bool kept = [] {
+    mallopt(M_TRIM_THRESHOLD, 64 << 20);
+    mallopt(M_MMAP_THRESHOLD, 64 << 20);
+    return true;
+  }();
+  static_cast<void>(kept);
+#endif
+}
+
 class DenseQpSolver final : public QpSolver {
  public:
-  explicit DenseQpSolver(const QpLimits& limits) : limits_(limits) {}
+  explicit DenseQpSolver(const QpLimits& limits) : limits_(limits) { KeepFreedMemory(); }
   std::string name() const override { return "dense"; }
   bool thread_safe() const override { return true; }  // no state: everything lives in DoSolve
 
