@@ -48,13 +48,18 @@ ColumnMajor ToColumnMajor(const MilpProblem& problem) {
 // MILP's optimum too, and branch and bound has nothing to add: R-PNC's
 // schedules are mostly of that kind, and CBC's set-up alone costs about a
 // millisecond. Returns nothing when the relaxation is fractional or Clp fails.
-std::optional<MilpResult> SolveIntegralRelaxation(const MilpProblem& problem, const ColumnMajor& matrix) {
+std::optional<MilpResult> SolveIntegralRelaxation(const MilpProblem& problem, const ColumnMajor& matrix,
+                                                  const MilpOptions& options) {
   Clp_Simplex* lp = Clp_newModel();
   Clp_setLogLevel(lp, 0);
   Clp_loadProblem(lp, problem.columns(), problem.rows(), matrix.start.data(), matrix.row.data(), matrix.value.data(),
                   problem.lower.data(), problem.upper.data(), problem.objective.data(), problem.row_lower.data(),
                   problem.row_upper.data());
-  Clp_initialSolve(lp);
+  if (problem.columns() > options.primal_above_columns) {
+    Clp_initialPrimalSolve(lp);
+  } else {
+    Clp_initialSolve(lp);
+  }
   std::optional<MilpResult> result;
   if (Clp_status(lp) == 0) {
     const double* x = Clp_primalColumnSolution(lp);
@@ -98,7 +103,7 @@ class CbcSolver final : public MilpSolver {
       return result;
     }
     const ColumnMajor matrix = ToColumnMajor(problem);
-    if (auto relaxed = SolveIntegralRelaxation(problem, matrix)) {
+    if (auto relaxed = SolveIntegralRelaxation(problem, matrix, options_)) {
       result = *relaxed;
       result.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       return result;

@@ -50,6 +50,13 @@ struct MilpResult {
 
 struct MilpOptions {
   double time_limit_s{1.0};
+  // LP relaxations with more columns than this go to Clp's primal simplex
+  // (with presolve); the rest to Clp's own choice (its dual). On the
+  // contended 100-vehicle cell (9719 columns) the primal takes 24 ms and
+  // the dual 36; below 5000 columns the primal is 5 to 15 % slower
+  // (docs/benchmarks.md, "R-PNC step"). The optimum is the same; among tied
+  // schedules the two may pick different ones.
+  int primal_above_columns{5000};
 };
 
 class MilpSolver {

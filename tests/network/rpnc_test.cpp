@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
+#include <memory>
 #include <tuple>
 
 #include "core/rng.h"
@@ -348,6 +351,53 @@ TEST(Rpnc, FlowByFlowGivesTheWholeProblemsSchedule) {
   }
   EXPECT_GT(by_flow_steps, 200) << "the roomy cells go flow by flow";
   EXPECT_GT(whole_steps, 50) << "the contended cells fall back to the whole problem";
+}
+
+// Solves every MILP of a run with Clp's primal and with its own choice for
+// the relaxation (MilpOptions::primal_above_columns), checks that they reach
+// the same optimum, and hands on the default's answer.
+struct BothRelaxations final : MilpSolver {
+  struct Tally {
+    int problems{0};
+    int same_schedule{0};
+  };
+  explicit BothRelaxations(Tally& tally) : tally_(tally) {}
+
+ private:
+  MilpResult DoSolve(const MilpProblem& problem, const std::vector<double>& warm_start) const override {
+    const MilpResult own = own_choice_->Solve(problem, warm_start);
+    const MilpResult primal = primal_->Solve(problem, warm_start);
+    EXPECT_EQ(own.status, primal.status);
+    EXPECT_NEAR(primal.objective, own.objective, 1e-9 * std::max(1.0, std::abs(own.objective)));
+    ++tally_.problems;
+    if (primal.x == own.x) ++tally_.same_schedule;
+    return own;
+  }
+  Tally& tally_;
+  std::unique_ptr<MilpSolver> own_choice_ = MakeCbcSolver({1.0, 1 << 30});
+  std::unique_ptr<MilpSolver> primal_ = MakeCbcSolver({1.0, 0});
+};
+
+TEST(Rpnc, ThePrimalAndTheDualRelaxationReachTheSameOptimum) {
+  BothRelaxations::Tally tally;
+  for (const int capacity : {1, 16}) {
+    std::vector<std::string> ids;
+    for (int v = 0; v < 8; ++v) ids.push_back(std::string("v").append(std::to_string(v)));
+    RpncConfig config;
+    config.chain = GilbertElliott(0.95, 0.4, 0.05, 0.3);
+    config.solve_by_flow = false;
+    for (int v = 1; v < 8; ++v) config.flows.push_back({"f", v - 1, v, 1, std::nullopt});
+    const Topology topology = BuildCellular(ids, {{"bs", capacity, capacity}}, false);
+    std::vector<NodePosition> positions;
+    for (std::size_t n = 0; n < topology.nodes().size(); ++n) positions.push_back({-15.0 * static_cast<double>(n), 0.0});
+    RpncNetwork network(topology, config, 3, std::make_unique<BothRelaxations>(tally));
+    for (int k = 0; k < 60; ++k) network.Step(k, positions);
+  }
+  EXPECT_GE(tally.problems, 100);
+  // Where the optimum is unique the schedules are the same; in a contended
+  // cell many schedules tie, and the two may pick different ones (23 of
+  // 120 problems here).
+  EXPECT_GT(tally.same_schedule, tally.problems / 2);
 }
 
 TEST(Rpnc, SameSeedSameRecordsAndOtherSeedOtherLuck) {
