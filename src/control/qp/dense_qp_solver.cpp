@@ -37,12 +37,11 @@ qp_detail::SparseRow Scaled(qp_detail::SparseRow row, const Eigen::VectorXd& sca
   return row;
 }
 
-// The QP in scaled variables y = x / scale: each curved variable gets unit
-// curvature, so that the soft fallback's slack penalty (curvature 2e4) and
-// the inputs' (about 0.2) do not strain the factorisation side by side.
-DenseQp ToDense(const QpProblem& p, std::vector<qp_detail::NormRow> norm_rows, Eigen::VectorXd& scale) {
+// The objective in scaled variables y = x / scale: each curved variable gets
+// unit curvature, so that the soft fallback's slack penalty (curvature 2e4)
+// and the inputs' (about 0.2) do not strain the factorisation side by side.
+void ScaledObjective(const QpProblem& p, DenseQp& qp, Eigen::VectorXd& scale) {
   const int n = p.variables();
-  DenseQp qp;
   qp.G = Eigen::MatrixXd::Zero(n, n);
   for (const QpEntry& e : p.hessian) {
     qp.G(e.row, e.column) += e.value;
@@ -60,6 +59,13 @@ DenseQp ToDense(const QpProblem& p, std::vector<qp_detail::NormRow> norm_rows, E
     if (qp.G.col(i).cwiseAbs().maxCoeff() == 0.0) qp.G(i, i) = kRegularisation;
   }
   qp.a = scale.cwiseProduct(Eigen::Map<const Eigen::VectorXd>(p.q.data(), n));
+}
+
+// The QP in scaled variables (ScaledObjective).
+DenseQp ToDense(const QpProblem& p, std::vector<qp_detail::NormRow> norm_rows, Eigen::VectorXd& scale) {
+  const int n = p.variables();
+  DenseQp qp;
+  ScaledObjective(p, qp, scale);
 
   // Each row as its sparse normal (column, value), duplicates summed in the
   // order given and sorted by column (qp_detail::RowsOf), and each bound as
