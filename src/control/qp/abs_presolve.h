@@ -14,7 +14,7 @@
 // row it tightens becomes a norm row,
 //   linear'x + sum_y weight_y |s_y'x - c_y| <= upper,
 // which the dense solver enforces through the facet that is most violated
-// (docs/control.md, "The dense QP solver"). In the DMPC these are the w of
+// (docs/control.md, "Dense"). In the DMPC these are the w of
 // the robust rows and, in stage 2, the |K| of the promise (docs/method.md
 // 2.4), where they carry no cost. (Stage 1's |K| carry the 1e-6 that keeps
 // K small; one epigraph for that sum took thousands of facets where many K

@@ -153,7 +153,7 @@ class DenseQpSolver final : public QpSolver {
  private:
   // With every absolute value taken out first; where that ends at a cap or
   // off the rows, again with the promise's |K| kept, in the time left
-  // (docs/control.md, "The dense QP solver").
+  // (docs/control.md, "Dense").
   QpResult DoSolve(const QpProblem& problem) const override {
     const auto start = std::chrono::steady_clock::now();
     QpResult result = Attempt(problem, qp_detail::AbsScope::kEvery, limits_.max_seconds);
