@@ -11,8 +11,9 @@
 // convex QPs, dense, on Eigen:
 //   minimise 1/2 x' G x + a' x  s.t.  CE' x = bE,  CI' x >= bI,
 // G positive definite; the constraints are the columns of CE and CI. It
-// starts from the unconstrained minimum and adds the most violated
-// constraint at a time, keeping every iterate dual feasible, so it ends in a
+// starts from the unconstrained minimum and adds one violated constraint at
+// a time (the most violated per unit length of its normal), keeping every
+// iterate dual feasible, so it ends in a
 // finite number of steps at the optimum, or proves the problem infeasible.
 // Norm rows stand for their (finitely many) facets, so the same holds.
 // Internal to control/qp: DenseQpSolver builds these from a QpProblem.
