@@ -84,6 +84,23 @@ TEST(AbsPresolve, LeavesAnAuxiliaryWithACostOrInATwoSidedRow) {
   EXPECT_EQ(EliminateAbsoluteValues(loosened).reduced.variables(), 3);
 }
 
+TEST(AbsPresolve, EntriesOfAnAuxiliaryThatSumToZeroLeaveARowPlain) {
+  QpProblem p = TwoAbsoluteValues();
+  const int equal = p.AddRow(1.0, 1.0);  // x0 + w - w = 1: an equality w does not enter
+  p.AddConstraint(equal, 0, 1.0);
+  p.AddConstraint(equal, 2, 1.0);
+  p.AddConstraint(equal, 2, -1.0);
+  const auto presolved = EliminateAbsoluteValues(p);
+  EXPECT_EQ(presolved.reduced.variables(), 2);
+  ASSERT_EQ(presolved.reduced.rows(), 1);
+  ASSERT_EQ(presolved.reduced.constraints.size(), 1u);
+  EXPECT_EQ(presolved.reduced.constraints[0].column, 0);
+  const QpResult dense = MakeDenseSolver()->Solve(p);
+  ASSERT_TRUE(dense.ok());
+  EXPECT_NEAR(dense.x[0], 1.0, 1e-9);
+  EXPECT_LE(p.MaxViolation(dense.x), 1e-9);
+}
+
 TEST(AbsPresolve, TheDenseSolverThroughItFindsTheWholeProblemsOptimum) {
   const QpProblem p = TwoAbsoluteValues();
   const QpResult dense = MakeDenseSolver()->Solve(p);

@@ -177,14 +177,22 @@ Presolved EliminateAbsoluteValues(const QpProblem& p, AbsScope scope) {
   };
   for (const Candidate& c : chosen) out.eliminated.push_back({c.column, term_of(c, 1.0)});
 
+  // A row holds a chosen y where its summed entry is nonzero; entries that
+  // sum to zero leave a plain row plain (and are dropped from it below).
   std::vector<bool> has_candidate(At(p.rows()), false);
-  for (const QpEntry& e : p.constraints) has_candidate[At(e.row)] = has_candidate[At(e.row)] || candidate_of[At(e.column)];
+  for (int r = 0; r < p.rows(); ++r) {
+    for (const auto* e = rows.begin(r); e != rows.end(r); ++e) {
+      if (e->second != 0.0 && candidate_of[At(e->first)]) has_candidate[At(r)] = true;
+    }
+  }
   std::vector<int> plain_row(At(p.rows()), -1);
   for (int r = 0; r < p.rows(); ++r) {
     if (!has_candidate[At(r)]) plain_row[At(r)] = reduced.AddRow(p.row_lower[At(r)], p.row_upper[At(r)]);
   }
   for (const QpEntry& e : p.constraints) {
-    if (plain_row[At(e.row)] >= 0) reduced.AddConstraint(plain_row[At(e.row)], reduced_of[At(e.column)], e.value);
+    if (plain_row[At(e.row)] >= 0 && reduced_of[At(e.column)] >= 0) {
+      reduced.AddConstraint(plain_row[At(e.row)], reduced_of[At(e.column)], e.value);
+    }
   }
   // A tightened row, normal'x >= bound with y at -weight: as
   // -normal_kept'x + sum weight |...| <= -bound.
