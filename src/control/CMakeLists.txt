@@ -11,6 +11,7 @@ add_library(tandem_control
   qp/clp_qp_solver.cpp
   qp/abs_presolve.cpp
   qp/dense_qp_solver.cpp
+  qp/gi_factors.cpp
   qp/goldfarb_idnani.cpp
   qp/ipopt_qp_solver.cpp
   qp/qp_problem.cpp

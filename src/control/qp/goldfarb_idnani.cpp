@@ -1,8 +1,5 @@
 #include "control/qp/goldfarb_idnani.h"
 
-#include <Eigen/Householder>
-#include <Eigen/Jacobi>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,65 +7,17 @@
 #include <utility>
 #include <vector>
 
+#include "control/qp/gi_factors.h"
+
 namespace tandem::control::qp_detail {
 namespace {
 
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
-// J by rows: projecting a sparse normal reads one row of J per nonzero.
-using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kDependent = 1e-16;
 constexpr double kRoundingViolation = 1e-7;
-
-// J = L^-T for G = L L', so that J J' = G^-1. A variable whose row of G
-// holds only its diagonal (the DMPC's K and box variables) gets
-// 1 / sqrt(G_ii) directly; the coupled rest (the plan v, a dense block) is
-// factorised alone, not the whole n x n matrix. Empty when G is not
-// positive definite.
-RowMajorMatrix InverseCholeskyFactor(const MatrixXd& g) {
-  const Eigen::Index n = g.rows();
-  std::vector<Eigen::Index> coupled;
-  RowMajorMatrix j = RowMajorMatrix::Zero(n, n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    bool alone = true;  // G is symmetric: its column, stored contiguously, is its row
-    for (Eigen::Index c = 0; c < n && alone; ++c) alone = c == i || g(c, i) == 0.0;
-    if (!alone) {
-      coupled.push_back(i);
-    } else if (g(i, i) > 0.0) {
-      j(i, i) = 1.0 / std::sqrt(g(i, i));
-    } else {
-      return {};
-    }
-  }
-  if (coupled.empty()) return j;
-  const auto c = static_cast<Eigen::Index>(coupled.size());
-  MatrixXd block(c, c);
-  for (Eigen::Index a = 0; a < c; ++a) {
-    for (Eigen::Index b = 0; b < c; ++b) block(a, b) = g(coupled[static_cast<std::size_t>(a)], coupled[static_cast<std::size_t>(b)]);
-  }
-  const Eigen::LLT<MatrixXd> cholesky(block);
-  if (cholesky.info() != Eigen::Success) return {};
-  const MatrixXd inverse = cholesky.matrixU().solve(MatrixXd::Identity(c, c));
-  for (Eigen::Index a = 0; a < c; ++a) {
-    for (Eigen::Index b = 0; b < c; ++b) j(coupled[static_cast<std::size_t>(a)], coupled[static_cast<std::size_t>(b)]) = inverse(a, b);
-  }
-  return j;
-}
-
-// A constraint normal, sparse, without a copy: a column of CI or a facet.
-struct NormalView {
-  const int* index;
-  const double* value;
-  int size;
-
-  double Dot(const VectorXd& x) const {
-    double sum = 0.0;
-    for (int i = 0; i < size; ++i) sum += value[i] * x(index[i]);
-    return sum;
-  }
-};
 
 double Dot(const SparseRow& row, const VectorXd& x) {
   double sum = 0.0;
@@ -76,142 +25,16 @@ double Dot(const SparseRow& row, const VectorXd& x) {
   return sum;
 }
 
-// The factors of the method: J with J J' = G^-1, whose first q columns span
-// the active normals N, and R upper triangular with J' N = [R; 0].
-class Factors {
- public:
-  explicit Factors(RowMajorMatrix j) : J(std::move(j)), R(MatrixXd::Zero(J.cols(), J.cols())), n_(static_cast<int>(J.cols())) {}
-
-  int n() const { return n_; }
-
-  // d = J' np for a constraint normal np.
-  void Project(const VectorXd& normal, VectorXd& d) const { d.noalias() = J.transpose() * normal; }
-  void Project(const NormalView& normal, VectorXd& d) const {
-    d.setZero();
-    for (int i = 0; i < normal.size; ++i) d += normal.value[i] * J.row(normal.index[i]).transpose();
-  }
-  // The primal step direction z = J2 d2 (the null space of the active normals).
-  // Where J starts out (mostly diagonal: the DMPC's auxiliaries) and long
-  // after, J' np is sparse, so both the step and the update below visit
-  // only the columns of J where d2 is nonzero: row by row, as J is stored.
-  void PrimalStep(const VectorXd& d, VectorXd& z) {
-    Support(d);
-    if (Dense()) {
-      z.noalias() = J.rightCols(n_ - q) * d.tail(n_ - q);
-      return;
-    }
-    for (int r = 0; r < n_; ++r) {
-      const double* row = J.row(r).data();
-      double sum = 0.0;
-      for (const int j : support_) sum += row[j] * d(j);
-      z(r) = sum;
-    }
-  }
-  // The dual step direction r = R^-1 d1 (its first q entries).
-  void DualStep(const VectorXd& d, VectorXd& r) const {
-    r.head(q) = R.topLeftCorner(q, q).triangularView<Eigen::Upper>().solve(d.head(q));
-  }
-
-  // Adds the constraint whose d = J' np is given: one Householder
-  // reflection of the columns of J where d2 is nonzero, the first of them
-  // moved to position q, makes d zero below q; the rest of d is R's new
-  // column. (Any orthonormal basis of J2's span serves the method.)
-  void Add(VectorXd& d) {
-    Support(d);
-    const int m_all = n_ - q;
-    if (Dense() && m_all > 1) {
-      // Most of d2 is nonzero: one reflection of all of J2, vectorised.
-      double tau = 0.0;
-      double beta = 0.0;
-      auto tail = d.tail(m_all);
-      tail.makeHouseholderInPlace(tau, beta);
-      J.rightCols(m_all).applyHouseholderOnTheRight(tail.tail(m_all - 1), tau, workspace_.data());
-      tail(0) = beta;
-      tail.tail(m_all - 1).setZero();
-      R.col(q).head(q + 1) = d.head(q + 1);
-      ++q;
-      return;
-    }
-    if (!support_.empty() && support_.front() != q) {
-      J.col(q).swap(J.col(support_.front()));
-      std::swap(d(q), d(support_.front()));
-      support_.front() = q;
-    }
-    const auto m = static_cast<Eigen::Index>(support_.size());
-    if (m > 1) {
-      VectorXd& h = householder_;
-      h.resize(m);
-      for (Eigen::Index i = 0; i < m; ++i) h(i) = d(support_[static_cast<std::size_t>(i)]);
-      double tau = 0.0;
-      double beta = 0.0;
-      h.makeHouseholderInPlace(tau, beta);
-      h(0) = 1.0;  // v = [1; essential]
-      for (int r = 0; r < n_; ++r) {
-        double* row = J.row(r).data();
-        double w = 0.0;
-        for (Eigen::Index i = 0; i < m; ++i) w += row[support_[static_cast<std::size_t>(i)]] * h(i);
-        w *= tau;
-        for (Eigen::Index i = 0; i < m; ++i) row[support_[static_cast<std::size_t>(i)]] -= w * h(i);
-      }
-      for (const int j : support_) d(j) = 0.0;
-      d(q) = beta;
-    }
-    R.col(q).head(q + 1) = d.head(q + 1);
-    ++q;
-  }
-
-  // Drops active constraint k: R loses column k, and Givens rotations of its
-  // rows (and of J's columns) make it triangular again.
-  void Drop(int k) {
-    for (int col = k; col < q - 1; ++col) R.col(col).head(col + 2) = R.col(col + 1).head(col + 2);
-    R.col(q - 1).setZero();
-    for (int j = k; j < q - 1; ++j) {
-      Eigen::JacobiRotation<double> rotation;
-      double diagonal = 0.0;
-      rotation.makeGivens(R(j, j), R(j + 1, j), &diagonal);
-      R.middleCols(j, q - 1 - j).applyOnTheLeft(j, j + 1, rotation.adjoint());
-      R(j, j) = diagonal;
-      R(j + 1, j) = 0.0;
-      J.applyOnTheRight(j, j + 1, rotation);
-    }
-    R.row(q - 1).setZero();
-    --q;
-  }
-
-  RowMajorMatrix J;
-  MatrixXd R;
-  int q{0};
-
- private:
-  // The positions j >= q where d is nonzero.
-  void Support(const VectorXd& d) {
-    support_.clear();
-    for (int j = q; j < n_; ++j) {
-      if (d(j) != 0.0) support_.push_back(j);
-    }
-  }
-
-  // Whether the support is so large that the contiguous, vectorised
-  // product over all of J2 is cheaper than the gathered one.
-  bool Dense() const { return 3 * static_cast<int>(support_.size()) > n_ - q; }
-
-  int n_;
-  std::vector<int> support_;
-  VectorXd householder_;
-  std::vector<double> workspace_ = std::vector<double>(static_cast<std::size_t>(n_));
-};
-
 // The state of one solve: the iterate, the active set with its
 // multipliers, the factors, and work vectors that are reused.
 class DualActiveSet {
  public:
-  DualActiveSet(const DenseQp& qp, RowMajorMatrix j, double feasibility_tolerance)
-      : qp_(qp), tolerance_(feasibility_tolerance), f_(std::move(j)) {
+  // `factors` holds G's factorisation, with nothing active yet.
+  DualActiveSet(const DenseQp& qp, Factors factors, double feasibility_tolerance)
+      : qp_(qp), tolerance_(feasibility_tolerance), f_(std::move(factors)) {
     const int n = f_.n();
-    // The unconstrained minimum x = -G^-1 a.
-    x_ = -(f_.J * (f_.J.transpose() * qp.a));
+    f_.UnconstrainedMinimum(qp.a, x_);
     u_ = VectorXd::Zero(n);
-    d_.resize(n);
     z_.resize(n);
     r_ = VectorXd::Zero(n);
     slack_.resize(qp.CI.cols());
@@ -238,20 +61,20 @@ class DualActiveSet {
   bool AddEqualities() {
     for (int e = 0; e < qp_.CE.cols(); ++e) {
       const VectorXd normal = qp_.CE.col(e);
-      f_.Project(normal, d_);
-      f_.PrimalStep(d_, z_);
-      f_.DualStep(d_, r_);
+      f_.Project(normal);
+      f_.PrimalStep(z_);
+      f_.DualStep(r_);
       const double zn = z_.dot(normal);
-      if (std::abs(zn) <= kDependent * d_.squaredNorm()) {
+      if (std::abs(zn) <= kDependent * f_.ImageSquaredNorm()) {
         // Dependent on those before: consistent, or the problem is infeasible.
         if (std::abs(normal.dot(x_) - qp_.bE(e)) > tolerance_) return false;
         continue;
       }
       const double t = (qp_.bE(e) - normal.dot(x_)) / zn;
       x_ += t * z_;
-      u_.head(f_.q) -= t * r_.head(f_.q);
-      f_.Add(d_);
-      u_(f_.q - 1) = t;
+      u_.head(f_.q()) -= t * r_.head(f_.q());
+      f_.Add();
+      u_(f_.q() - 1) = t;
       active_.push_back(-1 - e);
     }
     return true;
@@ -304,13 +127,13 @@ class DualActiveSet {
     const double bound = Bound(p);
     double u_new = 0.0;
     while (true) {
-      f_.Project(normal, d_);
-      f_.PrimalStep(d_, z_);
-      f_.DualStep(d_, r_);
+      f_.Project(normal);
+      f_.PrimalStep(z_);
+      f_.DualStep(r_);
       // Partial step: the largest the active inequalities' multipliers allow.
       double t1 = kInf;
       int k = -1;
-      for (int j = 0; j < f_.q; ++j) {
+      for (int j = 0; j < f_.q(); ++j) {
         if (active_[static_cast<std::size_t>(j)] < 0 || r_(j) <= 0.0) continue;
         const double ratio = u_(j) / r_(j);
         if (ratio < t1) {
@@ -323,7 +146,7 @@ class DualActiveSet {
       // vanishes against d (then only the dual step is taken). A looser test
       // (1e-14) took 23 of 503 recorded DMPC problems off the optimum.
       const double zn = normal.Dot(z_);
-      const double t2 = zn > kDependent * d_.squaredNorm() ? -s_p / zn : kInf;
+      const double t2 = zn > kDependent * f_.ImageSquaredNorm() ? -s_p / zn : kInf;
       if (t1 == kInf && t2 == kInf) {
         // p depends on the active constraints and no multiplier can give
         // way. A violation at rounding level (the DMPC's duplicate rows, at
@@ -337,11 +160,11 @@ class DualActiveSet {
       }
       const double t = std::min(t1, t2);
       if (t2 < kInf) x_ += t * z_;
-      u_.head(f_.q) -= t * r_.head(f_.q);
+      u_.head(f_.q()) -= t * r_.head(f_.q());
       u_new += t;
       if (t == t2) {
-        f_.Add(d_);
-        u_(f_.q - 1) = u_new;
+        f_.Add();
+        u_(f_.q() - 1) = u_new;
         active_.push_back(p);
         is_active_[static_cast<std::size_t>(p)] = true;
         return Outcome::kAdded;
@@ -349,8 +172,8 @@ class DualActiveSet {
       // Constraint k leaves the active set; p is tried again from there.
       is_active_[static_cast<std::size_t>(active_[static_cast<std::size_t>(k)])] = false;
       active_.erase(active_.begin() + k);
-      for (int j = k; j < f_.q - 1; ++j) u_(j) = u_(j + 1);
-      u_(f_.q - 1) = 0.0;
+      for (int j = k; j < f_.q() - 1; ++j) u_(j) = u_(j + 1);
+      u_(f_.q() - 1) = 0.0;
       f_.Drop(k);
       s_p = normal.Dot(x_) - bound;
       if (!drop_allowed()) return Outcome::kCapped;
@@ -361,14 +184,14 @@ class DualActiveSet {
   // badly scaled problems, a part per 10^7): one correction in G's metric,
   // dx = J1 R^-T (b - N' x), puts x back on them.
   void Polish() {
-    if (f_.q == 0) return;
-    VectorXd residual(f_.q);
-    for (int j = 0; j < f_.q; ++j) {
+    if (f_.q() == 0) return;
+    VectorXd residual(f_.q());
+    for (int j = 0; j < f_.q(); ++j) {
       const int index = active_[static_cast<std::size_t>(j)];
       residual(j) = index < 0 ? qp_.bE(-1 - index) - qp_.CE.col(-1 - index).dot(x_) : Bound(index) - Normal(index).Dot(x_);
     }
-    const VectorXd y = f_.R.topLeftCorner(f_.q, f_.q).transpose().triangularView<Eigen::Lower>().solve(residual);
-    x_ += f_.J.leftCols(f_.q) * y;
+    f_.Correction(residual, z_);
+    x_ += z_;
   }
 
   const VectorXd& x() const { return x_; }
@@ -423,7 +246,7 @@ class DualActiveSet {
   double tolerance_;
   Factors f_;
   VectorXd x_, u_;        // the iterate; the active constraints' multipliers, in order
-  VectorXd d_, z_, r_;    // J' np, the primal and the dual step directions
+  VectorXd z_, r_;        // the primal and the dual step directions
   VectorXd slack_;
   std::vector<int> active_;  // -1 - e for equality e, else the inequality's index
   std::vector<bool> is_active_, set_aside_;  // per inequality, facets included
@@ -445,9 +268,9 @@ DenseSolution SolveGoldfarbIdnani(const DenseQp& qp, double feasibility_toleranc
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(max_seconds);
   DenseSolution out;
   auto capped = [&] { return out.iterations >= max_iterations || std::chrono::steady_clock::now() > deadline; };
-  RowMajorMatrix j = InverseCholeskyFactor(qp.G);
-  if (j.size() == 0 && qp.G.size() > 0) return out;
-  DualActiveSet solve(qp, std::move(j), feasibility_tolerance);
+  Factors factors;
+  if (!factors.Factorise(qp.G)) return out;
+  DualActiveSet solve(qp, std::move(factors), feasibility_tolerance);
   if (!solve.AddEqualities()) {
     out.status = DenseStatus::kInfeasible;
     return out;

@@ -1,0 +1,141 @@
+#include "control/qp/gi_factors.h"
+
+#include <Eigen/Jacobi>
+
+#include <cmath>
+
+namespace tandem::control::qp_detail {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+bool Metric::Factorise(const MatrixXd& g) {
+  const auto n = static_cast<int>(g.rows());
+  diagonal_ = VectorXd::Zero(n);
+  coupled_.clear();
+  position_.assign(static_cast<std::size_t>(n), -1);
+  for (int i = 0; i < n; ++i) {
+    bool alone = true;  // G is symmetric: its column, stored contiguously, is its row
+    for (int c = 0; c < n && alone; ++c) alone = c == i || g(c, i) == 0.0;
+    if (!alone) {
+      position_[static_cast<std::size_t>(i)] = static_cast<int>(coupled_.size());
+      coupled_.push_back(i);
+    } else if (g(i, i) > 0.0) {
+      diagonal_(i) = 1.0 / std::sqrt(g(i, i));
+    } else {
+      return false;
+    }
+  }
+  const auto c = static_cast<Eigen::Index>(coupled_.size());
+  gather_.resize(c);
+  product_.resize(c);
+  if (c == 0) return true;
+  MatrixXd block(c, c);
+  for (Eigen::Index a = 0; a < c; ++a) {
+    for (Eigen::Index b = 0; b < c; ++b) block(a, b) = g(coupled_[static_cast<std::size_t>(a)], coupled_[static_cast<std::size_t>(b)]);
+  }
+  const Eigen::LLT<MatrixXd> cholesky(block);
+  if (cholesky.info() != Eigen::Success) return false;
+  block_ = cholesky.matrixU().solve(MatrixXd::Identity(c, c));
+  return true;
+}
+
+void Metric::TransposeTimes(const NormalView& x, VectorXd& out) {
+  out.setZero(n());
+  bool coupled = false;
+  if (!coupled_.empty()) gather_.setZero();
+  for (int i = 0; i < x.size; ++i) {
+    const int p = position_[static_cast<std::size_t>(x.index[i])];
+    if (p < 0) {
+      out(x.index[i]) = diagonal_(x.index[i]) * x.value[i];
+    } else {
+      gather_(p) = x.value[i];
+      coupled = true;
+    }
+  }
+  if (!coupled) return;
+  product_.noalias() = block_.triangularView<Eigen::Upper>().transpose() * gather_;
+  for (std::size_t a = 0; a < coupled_.size(); ++a) out(coupled_[a]) = product_(static_cast<Eigen::Index>(a));
+}
+
+void Metric::TransposeTimes(const VectorXd& x, VectorXd& out) {
+  out = diagonal_.cwiseProduct(x);
+  if (coupled_.empty()) return;
+  for (std::size_t a = 0; a < coupled_.size(); ++a) gather_(static_cast<Eigen::Index>(a)) = x(coupled_[a]);
+  product_.noalias() = block_.triangularView<Eigen::Upper>().transpose() * gather_;
+  for (std::size_t a = 0; a < coupled_.size(); ++a) out(coupled_[a]) = product_(static_cast<Eigen::Index>(a));
+}
+
+void Metric::Times(const VectorXd& y, VectorXd& out) {
+  out = diagonal_.cwiseProduct(y);
+  if (coupled_.empty()) return;
+  for (std::size_t a = 0; a < coupled_.size(); ++a) gather_(static_cast<Eigen::Index>(a)) = y(coupled_[a]);
+  product_.noalias() = block_.triangularView<Eigen::Upper>() * gather_;
+  for (std::size_t a = 0; a < coupled_.size(); ++a) out(coupled_[a]) = product_(static_cast<Eigen::Index>(a));
+}
+
+bool Factors::Factorise(const MatrixXd& g) {
+  if (!metric_.Factorise(g)) return false;
+  const int size = n();
+  // Not zeroed: only the first q columns are ever read, each written first
+  // (a memset of both would cost 0.8 MB per solve at H = 20).
+  q1_.resize(size, size);
+  r_.resize(size, size);
+  image_.resize(size);
+  rest_.resize(size);
+  d1_.resize(size);
+  correction_.resize(size);
+  q_ = 0;
+  return true;
+}
+
+void Factors::Split() {
+  rest_ = image_;
+  if (q_ == 0) return;
+  const auto q1 = q1_.leftCols(q_);
+  d1_.head(q_).noalias() = q1.transpose() * rest_;
+  rest_.noalias() -= q1 * d1_.head(q_);
+  correction_.head(q_).noalias() = q1.transpose() * rest_;
+  rest_.noalias() -= q1 * correction_.head(q_);
+  d1_.head(q_) += correction_.head(q_);
+}
+
+void Factors::DualStep(VectorXd& r) const {
+  r.head(q_) = r_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solve(d1_.head(q_));
+}
+
+void Factors::Add() {
+  const double length = rest_.norm();
+  q1_.col(q_) = rest_ / length;
+  r_.col(q_).head(q_) = d1_.head(q_);
+  r_(q_, q_) = length;
+  ++q_;
+}
+
+void Factors::Drop(int k) {
+  for (int col = k; col < q_ - 1; ++col) r_.col(col).head(col + 2) = r_.col(col + 1).head(col + 2);
+  for (int j = k; j < q_ - 1; ++j) {
+    Eigen::JacobiRotation<double> rotation;
+    double diagonal = 0.0;
+    rotation.makeGivens(r_(j, j), r_(j + 1, j), &diagonal);
+    r_.middleCols(j, q_ - 1 - j).applyOnTheLeft(j, j + 1, rotation.adjoint());
+    r_(j, j) = diagonal;
+    r_(j + 1, j) = 0.0;
+    q1_.applyOnTheRight(j, j + 1, rotation);
+  }
+  --q_;
+}
+
+void Factors::Correction(const VectorXd& residual, VectorXd& dx) {
+  const VectorXd y = r_.topLeftCorner(q_, q_).transpose().triangularView<Eigen::Lower>().solve(residual);
+  rest_.noalias() = q1_.leftCols(q_) * y;
+  metric_.Times(rest_, dx);
+}
+
+void Factors::UnconstrainedMinimum(const VectorXd& a, VectorXd& x) {
+  metric_.TransposeTimes(a, image_);
+  metric_.Times(image_, x);
+  x = -x;
+}
+
+}  // namespace tandem::control::qp_detail
