@@ -1,5 +1,6 @@
 #include "control/follower_qp.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tandem::control {
@@ -51,10 +52,24 @@ NominalError Nominal(const DmpcParams& p, const FollowerInputs& in) {
   return e;
 }
 
+// The columns of K_{m,t} and |K_{m,t}| by (m, t), dense: building a stage
+// looks them up about H^3 times, too often for a map at H = 20.
+struct FeedbackColumns {
+  int first_step{};
+  int steps{};
+  std::vector<int> k, abs;  // [m * steps + t - first_step], -1 where K_{m,t} is not in the pattern
+
+  int K(int m, int step) const { return Index(m, step) < 0 ? -1 : k[At(Index(m, step))]; }
+  int Abs(int m, int step) const { return Index(m, step) < 0 ? -1 : abs[At(Index(m, step))]; }
+  int Index(int m, int step) const {
+    return step < first_step || step >= first_step + steps ? -1 : m * steps + step - first_step;
+  }
+};
+
 // v, and K with |K| (column a) through the rows a >= K, a >= -K; stage 1
 // adds the cost 1e-6 K^2.
-std::map<std::pair<int, int>, int> AddVariables(const DmpcParams& p, const FollowerModel& model,
-                                                const FollowerQpSpec& spec, FollowerQp& qp) {
+FeedbackColumns AddVariables(const DmpcParams& p, const FollowerModel& model, const FollowerQpSpec& spec,
+                             FollowerQp& qp) {
   QpProblem& prob = qp.problem;
   const bool fixed = spec.stage == FollowerStage::kTwo;
   for (int m = 0; m < p.horizon_steps; ++m) {
@@ -62,13 +77,22 @@ std::map<std::pair<int, int>, int> AddVariables(const DmpcParams& p, const Follo
     const double hi = fixed ? spec.fixed_plan[At(m)] : p.input_max_mps2;
     qp.v.push_back(prob.AddVariable(0.0, lo, hi));
   }
-  std::map<std::pair<int, int>, int> abs_k;
+  FeedbackColumns columns;
+  if (!model.pattern.empty()) {
+    auto [low, high] = std::minmax_element(model.pattern.begin(), model.pattern.end(),
+                                           [](const auto& a, const auto& b) { return a.second < b.second; });
+    columns.first_step = low->second;
+    columns.steps = high->second - low->second + 1;
+  }
+  columns.k.assign(At(p.horizon_steps * columns.steps), -1);
+  columns.abs = columns.k;
   for (const auto& [m, step] : model.pattern) {
     const int kc = prob.AddVariable(0.0, -kQpInfinity, kQpInfinity);
     if (!fixed) prob.AddHessian(kc, kc, 2.0 * kFeedbackRegularisation);
     const int ac = prob.AddVariable(0.0, 0.0, kQpInfinity);
     qp.k[{m, step}] = kc;
-    abs_k[{m, step}] = ac;
+    columns.k[At(columns.Index(m, step))] = kc;
+    columns.abs[At(columns.Index(m, step))] = ac;
     const int r1 = prob.AddRow(0.0, kQpInfinity);
     prob.AddConstraint(r1, ac, 1.0);
     prob.AddConstraint(r1, kc, -1.0);
@@ -76,7 +100,7 @@ std::map<std::pair<int, int>, int> AddVariables(const DmpcParams& p, const Follo
     prob.AddConstraint(r2, ac, 1.0);
     prob.AddConstraint(r2, kc, 1.0);
   }
-  return abs_k;
+  return columns;
 }
 
 // lo <= v_m -/+ b_Delta,m <= hi: the box around v_m within [lo, hi].
@@ -97,22 +121,22 @@ void AddBoxWithin(QpProblem& prob, int v, int box, double lo, double hi) {
 // keeps within the input bounds and, nested, within its previous promise
 // (docs/method.md 2.2).
 void AddPromise(const DmpcParams& p, const FollowerInputs& in, const FollowerModel& model,
-                const std::map<std::pair<int, int>, int>& abs_k, FollowerQp& qp) {
+                const FeedbackColumns& columns, FollowerQp& qp) {
   QpProblem& prob = qp.problem;
   const int h = p.horizon_steps;
-  auto width_of = [&](int step) {
-    for (const Uncertainty& u : model.uncertainty) {
-      if (u.step == step) return u.half_width_mps2;
-    }
-    return 0.0;
-  };
+  std::vector<double> width(At(columns.steps), 0.0);  // b_t by t - first_step
+  for (const Uncertainty& u : model.uncertainty) {
+    const int index = u.step - columns.first_step;
+    if (index >= 0 && index < columns.steps && width[At(index)] == 0.0) width[At(index)] = u.half_width_mps2;
+  }
   for (int m = 0; m < h; ++m) {
     const int bc = prob.AddVariable(0.0, 0.0, kQpInfinity);
     qp.box.push_back(bc);
     const int row = prob.AddRow(0.0, kQpInfinity);
     prob.AddConstraint(row, bc, 1.0);
-    for (const auto& [key, ac] : abs_k) {
-      if (key.first == m) prob.AddConstraint(row, ac, -width_of(key.second));
+    for (int index = 0; index < columns.steps; ++index) {
+      const int ac = columns.Abs(m, columns.first_step + index);
+      if (ac >= 0) prob.AddConstraint(row, ac, -width[At(index)]);
     }
   }
   for (int m = 0; m < h; ++m) AddBoxWithin(prob, qp.v[At(m)], qp.box[At(m)], p.input_min_mps2, p.input_max_mps2);
@@ -133,8 +157,8 @@ void AddPromise(const DmpcParams& p, const FollowerInputs& in, const FollowerMod
 // through K (docs/method.md 2.4; the row-wise absolute-value form of the
 // duality slack). |G| b is a constant where G does not depend on K, and an
 // auxiliary w >= |G| where it does.
-void AddRobustRows(const DmpcParams& p, const FollowerInputs& in, const FollowerModel& model, int l, bool position,
-                   StateBox state_box, FollowerQp& qp) {
+void AddRobustRows(const DmpcParams& p, const FollowerInputs& in, const FollowerModel& model,
+                   const FeedbackColumns& columns, int l, bool position, StateBox state_box, FollowerQp& qp) {
   QpProblem& prob = qp.problem;
   const int h = p.horizon_steps;
   const double t = p.step_length_s;
@@ -149,8 +173,8 @@ void AddRobustRows(const DmpcParams& p, const FollowerInputs& in, const Follower
     const double own_pred = position ? PositionGain(t, in.k + l - u.step) : t;
     std::vector<std::pair<int, double>> k_terms;
     for (int m = 0; m < l && m < h; ++m) {
-      const auto found = qp.k.find({m, u.step});
-      if (found != qp.k.end()) k_terms.push_back({found->second, position ? OwnPositionGain(p, l - m) : t});
+      const int kc = columns.K(m, u.step);
+      if (kc >= 0) k_terms.push_back({kc, position ? OwnPositionGain(p, l - m) : t});
     }
     if (k_terms.empty()) {
       constant_spread += std::abs(own_pred) * u.half_width_mps2;
@@ -182,9 +206,11 @@ void AddRobustRows(const DmpcParams& p, const FollowerInputs& in, const Follower
 
 // J1 (the paper's V1): sum_{l=1..H-1} q (e_l)^2 + Q_T (e_H)^2 + r sum_m v_m^2,
 // with e_l = c_l - g_l . v, so (c - g.v)^2 adds 2 g g' to P and -2 c g to q.
+// P's v block is summed here, in the order of the terms, and entered once.
 void AddStage1Cost(const DmpcParams& p, const FollowerModel& model, FollowerQp& qp) {
   QpProblem& prob = qp.problem;
   const int h = p.horizon_steps;
+  std::vector<double> block(At(h * h), 0.0);  // [a * h + b], a <= b
   for (int l = 1; l <= h; ++l) {
     const double scale = l == h ? p.terminal_scale : 1.0;
     for (const bool position : {true, false}) {
@@ -197,12 +223,17 @@ void AddStage1Cost(const DmpcParams& p, const FollowerModel& model, FollowerQp& 
         if (ga == 0.0) continue;
         prob.q[At(qp.v[At(a)])] += -2.0 * weight * c * ga;
         for (int b = a; b < h; ++b) {
-          if (g[At(b)] != 0.0) prob.AddHessian(qp.v[At(a)], qp.v[At(b)], 2.0 * weight * ga * g[At(b)]);
+          if (g[At(b)] != 0.0) block[At(a * h + b)] += 2.0 * weight * ga * g[At(b)];
         }
       }
     }
   }
-  for (int m = 0; m < h; ++m) prob.AddHessian(qp.v[At(m)], qp.v[At(m)], 2.0 * p.weight_input);
+  for (int m = 0; m < h; ++m) block[At(m * h + m)] += 2.0 * p.weight_input;
+  for (int a = 0; a < h; ++a) {
+    for (int b = a; b < h; ++b) {
+      if (block[At(a * h + b)] != 0.0) prob.AddHessian(qp.v[At(a)], qp.v[At(b)], block[At(a * h + b)]);
+    }
+  }
 }
 
 // J2 (docs/method.md 2.5): sum_{l=1..H-1} (b_delta,l - b_Delta,l)^2 + sum_{l=0..tau_out} b_Delta,l^2.
@@ -241,10 +272,10 @@ FollowerModel BuildFollowerModel(const DmpcParams& p, const FollowerInputs& in) 
 FollowerQp BuildFollowerQp(const DmpcParams& p, const FollowerInputs& in, const FollowerModel& model,
                            const FollowerQpSpec& spec) {
   FollowerQp qp;
-  const auto abs_k = AddVariables(p, model, spec, qp);
-  AddPromise(p, in, model, abs_k, qp);
+  const FeedbackColumns columns = AddVariables(p, model, spec, qp);
+  AddPromise(p, in, model, columns, qp);
   for (int l = 1; l <= p.horizon_steps; ++l) {
-    for (const bool position : {true, false}) AddRobustRows(p, in, model, l, position, spec.state_box, qp);
+    for (const bool position : {true, false}) AddRobustRows(p, in, model, columns, l, position, spec.state_box, qp);
   }
   if (spec.stage == FollowerStage::kOne) {
     AddStage1Cost(p, model, qp);

@@ -55,11 +55,11 @@ TEST(AbsPresolve, TakesOutEveryAuxiliaryThatOnlyStandsForAnAbsoluteValue) {
   EXPECT_DOUBLE_EQ(budget.upper, 4.0);
   ASSERT_EQ(budget.terms.size(), 1u);
   EXPECT_DOUBLE_EQ(budget.terms[0].weight, 2.0);
-  EXPECT_DOUBLE_EQ(budget.terms[0].c, 1.0);
+  EXPECT_DOUBLE_EQ(presolved.eliminated[static_cast<std::size_t>(budget.terms[0].abs)].value.c, 1.0);
   const auto& cap = presolved.norm_rows[1];  // -x0 + |x1| <= 0.5
   EXPECT_DOUBLE_EQ(cap.upper, 0.5);
   ASSERT_EQ(cap.terms.size(), 1u);
-  EXPECT_DOUBLE_EQ(cap.terms[0].c, 0.0);
+  EXPECT_DOUBLE_EQ(presolved.eliminated[static_cast<std::size_t>(cap.terms[0].abs)].value.c, 0.0);
   const auto x = qp_detail::Recover(presolved, {2.0, -1.0}, 4);
   EXPECT_DOUBLE_EQ(x[2], 2.0) << "w = |2 + 1 - 1|";
   EXPECT_DOUBLE_EQ(x[3], 1.0) << "a = |-1|";

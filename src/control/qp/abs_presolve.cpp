@@ -39,12 +39,12 @@ Rows ByRow(const QpProblem& p) {
 // y >= |s'x - c| from its two defining rows, or nothing: each defining row
 // reads kappa y + alpha'x >= bound, that is y >= bound / kappa - alpha'x / kappa,
 // and the two must mirror each other.
-bool AbsoluteValueOf(const Rows& rows, int y, const int (&defining)[2], AbsTerm& out) {
+bool AbsoluteValueOf(const Rows& rows, int y, const int (&defining)[2], AbsValue& out) {
   const int a = defining[0], b = defining[1];
   const double ka = rows.AtLeast(a, y), kb = rows.AtLeast(b, y);
   const double beta = rows.bound[At(a)] / ka;
   if (beta != -rows.bound[At(b)] / kb || rows.size(a) != rows.size(b)) return false;
-  out = AbsTerm{{}, -beta, 1.0};
+  out = AbsValue{{}, -beta};
   for (const auto *ea = rows.begin(a), *eb = rows.begin(b); ea != rows.end(a); ++ea, ++eb) {
     if (ea->first != eb->first) return false;
     if (ea->first == y) continue;
@@ -58,7 +58,7 @@ bool AbsoluteValueOf(const Rows& rows, int y, const int (&defining)[2], AbsTerm&
 struct Candidate {
   int column{};
   int defining[2]{};
-  AbsTerm value;  // over the original columns until chosen
+  AbsValue value;  // over the original columns
 };
 
 // The candidates: no cost, no curvature, [0, inf), in one-sided rows only,
@@ -158,31 +158,32 @@ Presolved EliminateAbsoluteValues(const QpProblem& p, AbsScope scope) {
   reduced.row_lower.reserve(p.row_lower.size());
   reduced.row_upper.reserve(p.row_upper.size());
   std::vector<int> reduced_of(At(p.variables()), -1);
-  std::vector<const Candidate*> candidate_of(At(p.variables()), nullptr);
+  std::vector<int> chosen_of(At(p.variables()), -1);  // index in chosen and in out.eliminated
   std::vector<bool> defining(At(p.rows()), false);
-  for (const Candidate& c : chosen) {
-    candidate_of[At(c.column)] = &c;
+  for (std::size_t i = 0; i < chosen.size(); ++i) {
+    const Candidate& c = chosen[i];
+    chosen_of[At(c.column)] = static_cast<int>(i);
     defining[At(c.defining[0])] = defining[At(c.defining[1])] = true;
   }
   for (int i = 0; i < p.variables(); ++i) {
-    if (candidate_of[At(i)]) continue;
+    if (chosen_of[At(i)] >= 0) continue;
     reduced_of[At(i)] = reduced.AddVariable(p.q[At(i)], p.lower[At(i)], p.upper[At(i)]);
     out.kept.push_back(i);
   }
   for (const QpEntry& e : p.hessian) reduced.hessian.push_back({reduced_of[At(e.row)], reduced_of[At(e.column)], e.value});
-  auto term_of = [&](const Candidate& c, double weight) {
-    AbsTerm term{c.value.s, c.value.c, weight};
-    for (auto& entry : term.s) entry.first = reduced_of[At(entry.first)];
-    return term;
-  };
-  for (const Candidate& c : chosen) out.eliminated.push_back({c.column, term_of(c, 1.0)});
+  out.eliminated.reserve(chosen.size());
+  for (const Candidate& c : chosen) {
+    AbsValue value = c.value;
+    for (auto& entry : value.s) entry.first = reduced_of[At(entry.first)];
+    out.eliminated.push_back({c.column, std::move(value)});
+  }
 
   // A row holds a chosen y where its summed entry is nonzero; entries that
   // sum to zero leave a plain row plain (and are dropped from it below).
   std::vector<bool> has_candidate(At(p.rows()), false);
   for (int r = 0; r < p.rows(); ++r) {
     for (const auto* e = rows.begin(r); e != rows.end(r); ++e) {
-      if (e->second != 0.0 && candidate_of[At(e->first)]) has_candidate[At(r)] = true;
+      if (e->second != 0.0 && chosen_of[At(e->first)] >= 0) has_candidate[At(r)] = true;
     }
   }
   std::vector<int> plain_row(At(p.rows()), -1);
@@ -201,8 +202,8 @@ Presolved EliminateAbsoluteValues(const QpProblem& p, AbsScope scope) {
     NormRow norm{{}, -rows.bound[At(r)], {}};
     for (const auto* e = rows.begin(r); e != rows.end(r); ++e) {
       const double value = rows.sign[At(r)] * e->second;
-      if (const Candidate* c = candidate_of[At(e->first)]) {
-        norm.terms.push_back(term_of(*c, -value));
+      if (const int abs = chosen_of[At(e->first)]; abs >= 0) {
+        norm.terms.push_back({abs, -value});
       } else if (value != 0.0) {
         norm.linear.push_back({reduced_of[At(e->first)], -value});
       }

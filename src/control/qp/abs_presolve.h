@@ -36,16 +36,24 @@ struct RowEntries {
 };
 RowEntries RowsOf(const QpProblem& problem);
 
-struct AbsTerm {
+// |s'x - c|.
+struct AbsValue {
   SparseRow s;
   double c{};
+};
+
+// weight |s'x - c| for the absolute value at index `abs` (of
+// Presolved::eliminated, of DenseQp::abs_values): the norm rows share them,
+// so each is evaluated once per iterate however many rows hold it.
+struct NormTerm {
+  int abs{};
   double weight{};
 };
 
 struct NormRow {
   SparseRow linear;
   double upper{};
-  std::vector<AbsTerm> terms;
+  std::vector<NormTerm> terms;
 };
 
 struct Presolved {
@@ -53,8 +61,8 @@ struct Presolved {
   std::vector<NormRow> norm_rows;  // over the reduced variables
   std::vector<int> kept;          // reduced column -> original column
   struct Eliminated {
-    int column{};  // original
-    AbsTerm value;  // |s'x - c| over the reduced variables (weight unused)
+    int column{};    // original
+    AbsValue value;  // over the reduced variables
   };
   std::vector<Eliminated> eliminated;
 };

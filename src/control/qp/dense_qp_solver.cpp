@@ -61,8 +61,10 @@ void ScaledObjective(const QpProblem& p, DenseQp& qp, Eigen::VectorXd& scale) {
   qp.a = scale.cwiseProduct(Eigen::Map<const Eigen::VectorXd>(p.q.data(), n));
 }
 
-// The QP in scaled variables (ScaledObjective).
-DenseQp ToDense(const QpProblem& p, std::vector<qp_detail::NormRow> norm_rows, Eigen::VectorXd& scale) {
+// The presolved QP in scaled variables (ScaledObjective); its norm rows are
+// moved in.
+DenseQp ToDense(qp_detail::Presolved& presolved, Eigen::VectorXd& scale) {
+  const QpProblem& p = presolved.reduced;
   const int n = p.variables();
   DenseQp qp;
   ScaledObjective(p, qp, scale);
@@ -121,11 +123,10 @@ DenseQp ToDense(const QpProblem& p, std::vector<qp_detail::NormRow> norm_rows, E
   }
   qp.CI.resize(n, static_cast<Eigen::Index>(at_least.size()));
   qp.CI.setFromTriplets(entries.begin(), entries.end());
-  qp.norm_rows = std::move(norm_rows);
-  for (qp_detail::NormRow& row : qp.norm_rows) {
-    row.linear = Scaled(std::move(row.linear), scale);
-    for (qp_detail::AbsTerm& term : row.terms) term.s = Scaled(std::move(term.s), scale);
-  }
+  qp.norm_rows = std::move(presolved.norm_rows);
+  for (qp_detail::NormRow& row : qp.norm_rows) row.linear = Scaled(std::move(row.linear), scale);
+  qp.abs_values.reserve(presolved.eliminated.size());
+  for (const auto& eliminated : presolved.eliminated) qp.abs_values.push_back({Scaled(eliminated.value.s, scale), eliminated.value.c});
   return qp;
 }
 
@@ -175,7 +176,7 @@ class DenseQpSolver final : public QpSolver {
   QpResult Attempt(const QpProblem& problem, qp_detail::AbsScope scope, double max_seconds) const {
     qp_detail::Presolved presolved = qp_detail::EliminateAbsoluteValues(problem, scope);
     Eigen::VectorXd scale;
-    const DenseQp qp = ToDense(presolved.reduced, std::move(presolved.norm_rows), scale);
+    const DenseQp qp = ToDense(presolved, scale);
     auto solution = qp_detail::SolveGoldfarbIdnani(qp, kFeasibilityTolerance, limits_.max_iterations, max_seconds);
     QpResult result;
     switch (solution.status) {

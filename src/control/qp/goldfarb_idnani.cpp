@@ -49,11 +49,14 @@ class DualActiveSet {
     };
     for (int i = 0; i < qp.CI.cols(); ++i) row_norm_.push_back(std::max(1e-300, qp.CI.col(i).norm()));
     // An upper bound on the length of the row's facets.
+    std::vector<double> abs_length;
+    for (const AbsValue& value : qp.abs_values) abs_length.push_back(length(value.s));
     for (const NormRow& row : qp.norm_rows) {
       double norm = length(row.linear);
-      for (const AbsTerm& term : row.terms) norm += term.weight * length(term.s);
+      for (const NormTerm& term : row.terms) norm += std::abs(term.weight) * abs_length[static_cast<std::size_t>(term.abs)];
       norm_row_norm_.push_back(std::max(1e-300, norm));
     }
+    abs_inner_.resize(qp.abs_values.size());
   }
 
   // Equalities first: each is added with a full step, and never dropped.
@@ -102,6 +105,7 @@ class DualActiveSet {
       }
     }
     int row = -1;
+    for (std::size_t t = 0; t < qp_.abs_values.size(); ++t) abs_inner_[t] = Dot(qp_.abs_values[t].s, x_) - qp_.abs_values[t].c;
     for (std::size_t i = 0; i < qp_.norm_rows.size(); ++i) {
       if (norm_row_aside_[i]) continue;
       const double row_slack = NormRowSlack(qp_.norm_rows[i]);
@@ -210,10 +214,11 @@ class DualActiveSet {
   }
   double Bound(int p) const { return p < qp_.CI.cols() ? qp_.bI(p) : facet_bound_[FacetIndex(p)]; }
 
-  // upper - linear'x - sum weight |s'x - c|: negative when violated.
+  // upper - linear'x - sum weight |s'x - c|, with s'x - c from abs_inner_:
+  // negative when violated.
   double NormRowSlack(const NormRow& row) const {
     double value = Dot(row.linear, x_);
-    for (const AbsTerm& term : row.terms) value += term.weight * std::abs(Dot(term.s, x_) - term.c);
+    for (const NormTerm& term : row.terms) value += term.weight * std::abs(abs_inner_[static_cast<std::size_t>(term.abs)]);
     return row.upper - value;
   }
 
@@ -224,10 +229,12 @@ class DualActiveSet {
     facet_work_.setZero();
     for (const auto& [column, value] : norm.linear) facet_work_(column) -= value;
     double bound = -norm.upper;
-    for (const AbsTerm& term : norm.terms) {
-      const double sign = Dot(term.s, x_) - term.c < 0.0 ? -1.0 : 1.0;
-      for (const auto& [column, value] : term.s) facet_work_(column) -= sign * term.weight * value;
-      bound -= sign * term.weight * term.c;
+    for (const NormTerm& term : norm.terms) {
+      const auto t = static_cast<std::size_t>(term.abs);
+      const AbsValue& abs = qp_.abs_values[t];
+      const double sign = abs_inner_[t] < 0.0 ? -1.0 : 1.0;
+      for (const auto& [column, value] : abs.s) facet_work_(column) -= sign * term.weight * value;
+      bound -= sign * term.weight * abs.c;
     }
     for (int i = 0; i < facet_work_.size(); ++i) {
       if (facet_work_(i) == 0.0) continue;
@@ -251,6 +258,7 @@ class DualActiveSet {
   std::vector<int> active_;  // -1 - e for equality e, else the inequality's index
   std::vector<bool> is_active_, set_aside_;  // per inequality, facets included
   std::vector<bool> norm_row_aside_;
+  std::vector<double> abs_inner_;  // s'x - c of each absolute value at x_
   std::vector<double> row_norm_, norm_row_norm_;
   // The facets, flat: facet f's normal is entries facet_start_[f] .. [f + 1].
   VectorXd facet_work_;

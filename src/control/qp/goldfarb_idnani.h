@@ -29,9 +29,10 @@ struct DenseQp {
   Eigen::SparseMatrix<double> CI;
   Eigen::VectorXd bI;
   // Norm rows (abs_presolve.h), linear'x + sum_t weight_t |s_t'x - c_t| <=
-  // upper: each is enforced through its most violated facet (the signs of
-  // s_t'x - c_t at the iterate), one facet at a time, as an inequality of
-  // its own.
+  // upper, over the absolute values |s_t'x - c_t| they share: each row is
+  // enforced through its most violated facet (the signs of s_t'x - c_t at
+  // the iterate), one facet at a time, as an inequality of its own.
+  std::vector<AbsValue> abs_values;
   std::vector<NormRow> norm_rows;
 };
 
