@@ -42,21 +42,38 @@ qp_detail::SparseRow Scaled(qp_detail::SparseRow row, const Eigen::VectorXd& sca
 // and the inputs' (about 0.2) do not strain the factorisation side by side.
 void ScaledObjective(const QpProblem& p, DenseQp& qp, Eigen::VectorXd& scale) {
   const int n = p.variables();
-  qp.G = Eigen::MatrixXd::Zero(n, n);
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(2 * p.hessian.size() + static_cast<std::size_t>(n));
   for (const QpEntry& e : p.hessian) {
-    qp.G(e.row, e.column) += e.value;
-    if (e.row != e.column) qp.G(e.column, e.row) += e.value;
+    entries.emplace_back(e.row, e.column, e.value);
+    if (e.row != e.column) entries.emplace_back(e.column, e.row, e.value);
   }
+  qp.G.resize(n, n);
+  qp.G.setFromTriplets(entries.begin(), entries.end());  // duplicates summed in the order given
   scale = Eigen::VectorXd::Ones(n);
   for (int i = 0; i < n; ++i) {
-    if (qp.G(i, i) > 0.0) scale(i) = 1.0 / std::sqrt(qp.G(i, i));
+    if (qp.G.coeff(i, i) > 0.0) scale(i) = 1.0 / std::sqrt(qp.G.coeff(i, i));
   }
-  // In place and column by column (G is symmetric, and stored by columns).
+  bool uncurved = false;
   for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < n; ++i) qp.G(i, j) = scale(i) * qp.G(i, j) * scale(j);
+    bool zero = true;
+    for (Eigen::SparseMatrix<double>::InnerIterator e(qp.G, j); e; ++e) {
+      e.valueRef() = scale(e.row()) * e.value() * scale(j);
+      zero = zero && e.value() == 0.0;
+    }
+    uncurved = uncurved || zero;
   }
-  for (int i = 0; i < n; ++i) {
-    if (qp.G.col(i).cwiseAbs().maxCoeff() == 0.0) qp.G(i, i) = kRegularisation;
+  if (uncurved) {
+    entries.clear();
+    for (int j = 0; j < n; ++j) {
+      bool zero = true;
+      for (Eigen::SparseMatrix<double>::InnerIterator e(qp.G, j); e; ++e) {
+        entries.emplace_back(e.row(), j, e.value());
+        zero = zero && e.value() == 0.0;
+      }
+      if (zero) entries.emplace_back(j, j, kRegularisation);
+    }
+    qp.G.setFromTriplets(entries.begin(), entries.end());
   }
   qp.a = scale.cwiseProduct(Eigen::Map<const Eigen::VectorXd>(p.q.data(), n));
 }

@@ -9,19 +9,26 @@ namespace tandem::control::qp_detail {
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-bool Metric::Factorise(const MatrixXd& g) {
-  const auto n = static_cast<int>(g.rows());
+bool Metric::Factorise(const Eigen::SparseMatrix<double>& g) {
+  const auto n = static_cast<int>(g.cols());
   diagonal_ = VectorXd::Zero(n);
   coupled_.clear();
   position_.assign(static_cast<std::size_t>(n), -1);
   for (int i = 0; i < n; ++i) {
-    bool alone = true;  // G is symmetric: its column, stored contiguously, is its row
-    for (int c = 0; c < n && alone; ++c) alone = c == i || g(c, i) == 0.0;
+    bool alone = true;  // G is symmetric: its column is its row
+    double diagonal = 0.0;
+    for (Eigen::SparseMatrix<double>::InnerIterator e(g, i); e; ++e) {
+      if (e.row() == i) {
+        diagonal = e.value();
+      } else if (e.value() != 0.0) {
+        alone = false;
+      }
+    }
     if (!alone) {
       position_[static_cast<std::size_t>(i)] = static_cast<int>(coupled_.size());
       coupled_.push_back(i);
-    } else if (g(i, i) > 0.0) {
-      diagonal_(i) = 1.0 / std::sqrt(g(i, i));
+    } else if (diagonal > 0.0) {
+      diagonal_(i) = 1.0 / std::sqrt(diagonal);
     } else {
       return false;
     }
@@ -30,9 +37,11 @@ bool Metric::Factorise(const MatrixXd& g) {
   gather_.resize(c);
   product_.resize(c);
   if (c == 0) return true;
-  MatrixXd block(c, c);
-  for (Eigen::Index a = 0; a < c; ++a) {
-    for (Eigen::Index b = 0; b < c; ++b) block(a, b) = g(coupled_[static_cast<std::size_t>(a)], coupled_[static_cast<std::size_t>(b)]);
+  MatrixXd block = MatrixXd::Zero(c, c);
+  for (const int column : coupled_) {
+    for (Eigen::SparseMatrix<double>::InnerIterator e(g, column); e; ++e) {
+      block(position_[static_cast<std::size_t>(e.row())], position_[static_cast<std::size_t>(column)]) = e.value();
+    }
   }
   const Eigen::LLT<MatrixXd> cholesky(block);
   if (cholesky.info() != Eigen::Success) return false;
@@ -74,7 +83,7 @@ void Metric::Times(const VectorXd& y, VectorXd& out) {
   for (std::size_t a = 0; a < coupled_.size(); ++a) out(coupled_[a]) = product_(static_cast<Eigen::Index>(a));
 }
 
-bool Factors::Factorise(const MatrixXd& g) {
+bool Factors::Factorise(const Eigen::SparseMatrix<double>& g) {
   if (!metric_.Factorise(g)) return false;
   const int size = n();
   // Not zeroed: only the first q columns are ever read, each written first

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <Eigen/SparseCore>
 
 #include <vector>
 
@@ -32,8 +33,8 @@ struct NormalView {
 // coupled rest (the plan v, a dense block) is factorised alone.
 class Metric {
  public:
-  // False when G is not positive definite.
-  bool Factorise(const Eigen::MatrixXd& g);
+  // False when G (symmetric, both triangles) is not positive definite.
+  bool Factorise(const Eigen::SparseMatrix<double>& g);
   int n() const { return static_cast<int>(diagonal_.size()); }
 
   // out = J0' x.
@@ -53,7 +54,7 @@ class Metric {
 class Factors {
  public:
   // False when G is not positive definite.
-  bool Factorise(const Eigen::MatrixXd& g);
+  bool Factorise(const Eigen::SparseMatrix<double>& g);
   int n() const { return metric_.n(); }
   int q() const { return q_; }
 

@@ -20,7 +20,9 @@
 namespace tandem::control::qp_detail {
 
 struct DenseQp {
-  Eigen::MatrixXd G;
+  // Both triangles, sparse: in the DMPC only the plan's block is coupled,
+  // and Metric (gi_factors.h) factorises that block alone.
+  Eigen::SparseMatrix<double> G;
   Eigen::VectorXd a;
   Eigen::MatrixXd CE;  // n x equalities
   Eigen::VectorXd bE;
