@@ -12,6 +12,7 @@ add_executable(tandem_unit_tests
   scenario/scenario_writer_test.cpp
   control/path_cacc_test.cpp
   control/abs_presolve_test.cpp
+  control/gi_factors_test.cpp
   control/qp_solver_test.cpp
   control/qp_catalogue_test.cpp
   control/dmpc_test.cpp

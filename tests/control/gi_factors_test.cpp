@@ -1,0 +1,111 @@
+// The range-space factors of the dense solver (control/qp/gi_factors.h),
+// checked through what the method asks of them: on a metric with a coupled
+// block and a diagonal rest, as the DMPC's, after adds and drops in any
+// order, the primal step stays in the null space of the active normals and
+// reduces the new one's slack at the rate |d2|^2, the dual step solves
+// N r = G z' for the part of the new normal in their span, and the
+// correction lands on the active constraints.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCore>
+
+#include <vector>
+
+#include "control/qp/gi_factors.h"
+#include "core/rng.h"
+
+namespace tandem::control::qp_detail {
+namespace {
+
+constexpr int kN = 12;
+constexpr int kCoupled = 4;  // variables 0..3 form a dense block, the rest is diagonal
+
+Eigen::SparseMatrix<double> Metric(Rng& rng) {
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(kCoupled, kCoupled);
+  for (int i = 0; i < kCoupled; ++i) {
+    for (int j = 0; j < kCoupled; ++j) a(i, j) = rng.Uniform() - 0.5;
+  }
+  const Eigen::MatrixXd block = a * a.transpose() + Eigen::MatrixXd::Identity(kCoupled, kCoupled);
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int i = 0; i < kCoupled; ++i) {
+    for (int j = 0; j < kCoupled; ++j) entries.emplace_back(i, j, block(i, j));
+  }
+  for (int i = kCoupled; i < kN; ++i) entries.emplace_back(i, i, 0.5 + rng.Uniform());
+  Eigen::SparseMatrix<double> g(kN, kN);
+  g.setFromTriplets(entries.begin(), entries.end());
+  return g;
+}
+
+Eigen::VectorXd RandomNormal(Rng& rng) {
+  Eigen::VectorXd v(kN);
+  for (int i = 0; i < kN; ++i) v(i) = rng.Uniform() < 0.5 ? 0.0 : rng.Uniform() - 0.5;
+  v(static_cast<int>(rng.Uniform() * kN)) += 1.0;  // never all zero
+  return v;
+}
+
+TEST(GiFactors, StepsStayConsistentWithTheActiveNormalsThroughAddsAndDrops) {
+  Rng rng = MakeRng(11, RngStream::kTest);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::SparseMatrix<double> g = Metric(rng);
+    const Eigen::MatrixXd dense_g = Eigen::MatrixXd(g);
+    Factors f;
+    ASSERT_TRUE(f.Factorise(g));
+    std::vector<Eigen::VectorXd> active;
+    Eigen::VectorXd z(kN), r(kN), dx(kN);
+    for (int op = 0; op < 30; ++op) {
+      const Eigen::VectorXd np = RandomNormal(rng);
+      f.Project(np);
+      f.PrimalStep(z);
+      f.DualStep(r);
+      for (const auto& n : active) EXPECT_NEAR(n.dot(z), 0.0, 1e-10) << "trial " << trial << ", op " << op;
+      // G z' = np - N r: the step and the multipliers' change split np.
+      Eigen::VectorXd rest = np;
+      for (int j = 0; j < f.q(); ++j) rest -= r(j) * active[static_cast<std::size_t>(j)];
+      EXPECT_LT((dense_g * z - rest).norm(), 1e-9 * (1.0 + np.norm())) << "trial " << trial << ", op " << op;
+      EXPECT_GE(np.dot(z), -1e-12);
+      const bool drop = f.q() > 0 && (f.q() == kN - 1 || rng.Uniform() < 0.35);
+      if (drop) {
+        const int k = static_cast<int>(rng.Uniform() * f.q());
+        f.Drop(k);
+        active.erase(active.begin() + k);
+      } else if (np.dot(z) > 1e-8 * np.squaredNorm()) {
+        f.Add();
+        active.push_back(np);
+      }
+      ASSERT_EQ(f.q(), static_cast<int>(active.size()));
+      if (f.q() == 0) continue;
+      Eigen::VectorXd residual(f.q());
+      for (int j = 0; j < f.q(); ++j) residual(j) = rng.Uniform() - 0.5;
+      f.Correction(residual, dx);
+      for (int j = 0; j < f.q(); ++j) {
+        EXPECT_NEAR(active[static_cast<std::size_t>(j)].dot(dx), residual(j), 1e-9) << "trial " << trial << ", op " << op;
+      }
+    }
+  }
+}
+
+TEST(GiFactors, TheUnconstrainedMinimumSolvesGxEqualsMinusA) {
+  Rng rng = MakeRng(12, RngStream::kTest);
+  const Eigen::SparseMatrix<double> g = Metric(rng);
+  Factors f;
+  ASSERT_TRUE(f.Factorise(g));
+  Eigen::VectorXd a(kN), x(kN);
+  for (int i = 0; i < kN; ++i) a(i) = rng.Uniform() - 0.5;
+  f.UnconstrainedMinimum(a, x);
+  EXPECT_LT((Eigen::MatrixXd(g) * x + a).norm(), 1e-12);
+}
+
+TEST(GiFactors, AMetricThatIsNotPositiveDefiniteIsRefused) {
+  std::vector<Eigen::Triplet<double>> entries{{0, 0, 1.0}, {0, 1, 2.0}, {1, 0, 2.0}, {1, 1, 1.0}, {2, 2, 1.0}};
+  Eigen::SparseMatrix<double> coupled(3, 3);
+  coupled.setFromTriplets(entries.begin(), entries.end());
+  Factors f;
+  EXPECT_FALSE(f.Factorise(coupled)) << "the coupled block [[1, 2], [2, 1]] is indefinite";
+  Eigen::SparseMatrix<double> zero_diagonal(2, 2);
+  zero_diagonal.insert(0, 0) = 1.0;
+  EXPECT_FALSE(f.Factorise(zero_diagonal)) << "a variable without curvature";
+}
+
+}  // namespace
+}  // namespace tandem::control::qp_detail
