@@ -88,6 +88,16 @@ TEST_F(RenderedFixture, TheVideoHasAFramePerStep) {
   EXPECT_GE(capture.get(cv::CAP_PROP_FPS), 25.0);
 }
 
+// `compare` draws its nine methods into one figure (fig3): each needs a
+// colour of its own (the palette had eight, and ploeg-ideal came out in
+// predicted's blue).
+TEST(Render, ThePaletteHasTwelveDistinctColours) {
+  for (std::size_t i = 0; i < 12; ++i) {
+    for (std::size_t j = i + 1; j < 12; ++j) EXPECT_NE(PaletteColor(i), PaletteColor(j)) << i << " and " << j;
+  }
+  EXPECT_EQ(PaletteColor(12), PaletteColor(0)) << "then it repeats";
+}
+
 TEST(Render, AMissingColumnIsAClearError) {
   const auto dir = FixtureCopy("render_missing_column");
   // Drop the speed column from steps.csv.
