@@ -12,7 +12,6 @@
 namespace tandem::control::qp_detail {
 namespace {
 
-using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
