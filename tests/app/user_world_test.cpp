@@ -80,6 +80,34 @@ TEST(UserWorld, InitOnANetgenerateGridGivesAScenarioThatRuns) {
   EXPECT_EQ(summary.at("collisions"), 0);
 }
 
+// Each way init can fail names what is wrong, exits with 2 and writes no
+// scenario.
+TEST(UserWorld, InitSaysWhatIsWrongAndWritesNothing) {
+  const auto dir = testing::FreshDir("world_init_errors");
+  const auto net = Grid(dir);
+  std::ofstream(dir / "bad.net.xml") << "hello\n";
+  const auto out = dir / "a.yaml";
+  const struct {
+    std::string args;
+    std::string said;
+  } cases[] = {
+      {"--net " + (dir / "none.net.xml").string(), "none.net.xml: cannot read the SUMO network"},
+      {"--net " + (dir / "bad.net.xml").string(), "expected <net>, a SUMO network"},
+      {"--net " + net.string() + " --vehicles 200", "no passenger edge is long enough"},
+      {"--net " + net.string() + " --vehicles 1", "--vehicles: Value 1 not in range 2 to 200"},
+  };
+  for (const auto& c : cases) {
+    const auto init = testing::RunCommand(kTandem + " init " + c.args + " --out " + out.string());
+    EXPECT_EQ(init.exit_code, 2) << c.args << ": " << init.output;
+    EXPECT_NE(init.output.find(c.said), std::string::npos) << c.args << ": " << init.output;
+    EXPECT_FALSE(std::filesystem::exists(out)) << c.args;
+  }
+  const auto unwritable = testing::RunCommand(kTandem + " init --net " + net.string() + " --out " +
+                                              (dir / "missing" / "a.yaml").string());
+  EXPECT_EQ(unwritable.exit_code, 2) << unwritable.output;
+  EXPECT_NE(unwritable.output.find("a.yaml: cannot write the scenario"), std::string::npos) << unwritable.output;
+}
+
 TEST(UserWorld, PlatoonsOnTheirOwnRoutesAmongBackgroundTraffic) {
   const auto dir = testing::FreshDir("world_own");
   const auto net = Grid(dir);
