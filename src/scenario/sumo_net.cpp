@@ -147,10 +147,9 @@ SumoNet ReadSumoNet(const std::filesystem::path& file) {
   buffer << in.rdbuf();
   XmlTags xml(buffer.str(), file.string());
   const std::optional<Tag> root = xml.Next();
-  if (!root || root->name != "net") {
-    xml.Fail(root ? root->line : 1, "the root element is <" + (root ? root->name : std::string("nothing")) +
-                                        ">; expected <net>, a SUMO network as netconvert writes it (not a node or edge file)");
-  }
+  constexpr const char* kExpected = "expected <net>, a SUMO network as netconvert writes it (not a node or edge file)";
+  if (!root) xml.Fail(1, std::string("no XML element; ") + kExpected);
+  if (root->name != "net") xml.Fail(root->line, "the root element is <" + root->name + ">; " + kExpected);
   SumoNet net;
   SumoEdge* edge = nullptr;
   while (const std::optional<Tag> tag = xml.Next()) {
