@@ -1,5 +1,6 @@
 // The range-space factors of the dense solver (control/qp/gi_factors.h),
-// checked through what the method asks of them: on a metric with a coupled
+// checked through what the method asks of them, in both forms (Q1 alone,
+// and the whole Q past 3/5 of n active): on a metric with a coupled
 // block and a diagonal rest, as the DMPC's, after adds and drops in any
 // order, the primal step stays in the null space of the active normals and
 // reduces the new one's slack at the rate |d2|^2, the dual step solves

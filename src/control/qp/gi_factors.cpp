@@ -1,6 +1,8 @@
 #include "control/qp/gi_factors.h"
 
+#include <Eigen/Householder>
 #include <Eigen/Jacobi>
+#include <Eigen/QR>
 
 #include <cmath>
 
@@ -83,25 +85,45 @@ void Metric::Times(const VectorXd& y, VectorXd& out) {
   for (std::size_t a = 0; a < coupled_.size(); ++a) out(coupled_[a]) = product_(static_cast<Eigen::Index>(a));
 }
 
+namespace {
+
+// The whole Q is kept above 3/5 of n active, Q1 alone below 2/5 (between,
+// whichever was kept before): the range space costs about 4 n q per
+// operation, the whole Q n^2 + 3 n (n - q).
+bool WantsWhole(int q, int n) { return 5 * q > 3 * n; }
+bool WantsRange(int q, int n) { return 5 * q < 2 * n; }
+
+}  // namespace
+
 bool Factors::Factorise(const Eigen::SparseMatrix<double>& g) {
   if (!metric_.Factorise(g)) return false;
   const int size = n();
   // Not zeroed: only the first q columns are ever read, each written first
-  // (a memset of both would cost 0.8 MB per solve at H = 20).
-  q1_.resize(size, size);
+  // (a memset of both would cost 0.8 MB per solve at H = 20), until Complete
+  // writes the rest of Q.
+  q_matrix_.resize(size, size);
   r_.resize(size, size);
   image_.resize(size);
   rest_.resize(size);
   d1_.resize(size);
   correction_.resize(size);
+  d_.resize(size);
+  workspace_.assign(static_cast<std::size_t>(size), 0.0);
   q_ = 0;
+  whole_ = false;
   return true;
 }
 
 void Factors::Split() {
+  if (whole_) {
+    d_.noalias() = q_matrix_.transpose() * image_;
+    d1_.head(q_) = d_.head(q_);
+    rest_.noalias() = q_matrix_.rightCols(n() - q_) * d_.tail(n() - q_);
+    return;
+  }
   rest_ = image_;
   if (q_ == 0) return;
-  const auto q1 = q1_.leftCols(q_);
+  const auto q1 = q_matrix_.leftCols(q_);
   d1_.head(q_).noalias() = q1.transpose() * rest_;
   rest_.noalias() -= q1 * d1_.head(q_);
   correction_.head(q_).noalias() = q1.transpose() * rest_;
@@ -114,11 +136,34 @@ void Factors::DualStep(VectorXd& r) const {
 }
 
 void Factors::Add() {
-  const double length = rest_.norm();
-  q1_.col(q_) = rest_ / length;
   r_.col(q_).head(q_) = d1_.head(q_);
-  r_(q_, q_) = length;
+  if (whole_) {
+    // One reflection of Q2 makes d2 a multiple of its first unit vector.
+    const int m = n() - q_;
+    double tau = 0.0;
+    double beta = d_(q_);
+    if (m > 1) {
+      auto tail = d_.tail(m);
+      tail.makeHouseholderInPlace(tau, beta);
+      q_matrix_.rightCols(m).applyHouseholderOnTheRight(tail.tail(m - 1), tau, workspace_.data());
+    }
+    r_(q_, q_) = beta;
+  } else {
+    const double length = rest_.norm();
+    q_matrix_.col(q_) = rest_ / length;
+    r_(q_, q_) = length;
+  }
   ++q_;
+  if (!whole_ && WantsWhole(q_, n())) Complete();
+}
+
+void Factors::Complete() {
+  const Eigen::HouseholderQR<MatrixXd> qr(q_matrix_.leftCols(q_));
+  const MatrixXd whole = qr.householderQ();
+  // Its first q columns are Q1 up to sign and rounding; Q1 stays as it is,
+  // so R still fits it, and the rest is orthogonal to it.
+  q_matrix_.rightCols(n() - q_) = whole.rightCols(n() - q_);
+  whole_ = true;
 }
 
 void Factors::Drop(int k) {
@@ -130,14 +175,17 @@ void Factors::Drop(int k) {
     r_.middleCols(j, q_ - 1 - j).applyOnTheLeft(j, j + 1, rotation.adjoint());
     r_(j, j) = diagonal;
     r_(j + 1, j) = 0.0;
-    q1_.applyOnTheRight(j, j + 1, rotation);
+    q_matrix_.applyOnTheRight(j, j + 1, rotation);
   }
   --q_;
+  // The dropped direction is Q2's now: kept with the whole Q, forgotten
+  // with Q1 alone.
+  if (whole_ && WantsRange(q_, n())) whole_ = false;
 }
 
 void Factors::Correction(const VectorXd& residual, VectorXd& dx) {
   const VectorXd y = r_.topLeftCorner(q_, q_).transpose().triangularView<Eigen::Lower>().solve(residual);
-  rest_.noalias() = q1_.leftCols(q_) * y;
+  rest_.noalias() = q_matrix_.leftCols(q_) * y;
   metric_.Times(rest_, dx);
 }
 

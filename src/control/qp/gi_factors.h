@@ -5,14 +5,17 @@
 
 #include <vector>
 
-// The factors of Goldfarb and Idnani's method (goldfarb_idnani.h), kept in
-// the range space of the active constraints. With G = L L' and J0 = L^-T
-// (J0 J0' = G^-1), the method's J is J0 Q for an orthogonal Q whose first q
-// columns Q1 span J0' N, N the active normals, and J0' N = Q1 R with R upper
-// triangular. Only J0 (block by block), Q1 and R are stored: an operation
-// costs n q, not n^2 as with the whole J, and q stays far below n in the
-// DMPC's problems (about 40 active of 230 variables at H = 20).
-// Internal to control/qp.
+// The factors of Goldfarb and Idnani's method (goldfarb_idnani.h). With
+// G = L L' and J0 = L^-T (J0 J0' = G^-1), the method's J is J0 Q for an
+// orthogonal Q whose first q columns Q1 span J0' N, N the active normals,
+// and J0' N = Q1 R with R upper triangular. J0 is kept block by block.
+// While few constraints are active, only Q1 is kept (the range space): an
+// operation costs about 4 n q, and in the DMPC's problems q stays far
+// below n (about 40 active of 230 variables at H = 20). Where most are
+// active (the soft re-solves at H = 20: 200 of 270), the whole Q is kept
+// instead, and an operation costs about n^2 + 3 n (n - q): the factors
+// complete Q1 to the whole Q once q passes 3/5 of n, and go back to Q1 alone
+// below 2/5. Internal to control/qp.
 namespace tandem::control::qp_detail {
 
 // A constraint normal, sparse, without a copy: a column of CI or a facet.
@@ -60,7 +63,8 @@ class Factors {
 
   // Splits the image d = J' np of a constraint normal np into d1 (its first
   // q entries, R's new column if np is added) and the rest d2, kept as the
-  // vector J0' np - Q1 d1 (Gram-Schmidt twice: "twice is enough").
+  // vector J0' np - Q1 d1 = Q2 d2: by Gram-Schmidt twice ("twice is
+  // enough") while only Q1 is kept, as Q' J0' np with the whole Q.
   template <typename Normal>
   void Project(const Normal& normal) {
     metric_.TransposeTimes(normal, image_);
@@ -73,10 +77,10 @@ class Factors {
   // The dual step direction r = R^-1 d1 (its first q entries).
   void DualStep(Eigen::VectorXd& r) const;
   // Adds the constraint projected last: Q1 gains d2's direction, R the
-  // column [d1; |d2|].
+  // column [d1; |d2|] (with the whole Q, by a Householder reflection of Q2).
   void Add();
   // Drops active constraint k: R loses column k, and Givens rotations of
-  // its rows (and of Q1's columns) make it triangular again.
+  // its rows (and of Q's columns) make it triangular again.
   void Drop(int k);
   // dx = J1 R^-T residual: the correction in G's metric that moves x onto
   // the active constraints by `residual` each.
@@ -86,12 +90,16 @@ class Factors {
 
  private:
   void Split();
+  // Q1 completed to the whole orthogonal Q (a Householder QR of Q1).
+  void Complete();
 
   Metric metric_;
-  Eigen::MatrixXd q1_;  // n x n capacity: the first q columns are Q1
-  Eigen::MatrixXd r_;   // n x n capacity: the upper triangle of the first q columns is R
+  Eigen::MatrixXd q_matrix_;  // n x n: Q1 in the first q columns; all of Q when whole_
+  Eigen::MatrixXd r_;         // n x n capacity: the upper triangle of the first q columns is R
   int q_{0};
-  Eigen::VectorXd image_, rest_, d1_, correction_;  // work
+  bool whole_{false};
+  Eigen::VectorXd image_, rest_, d1_, correction_, d_;  // work
+  std::vector<double> workspace_;                       // of the Householder reflections
 };
 
 }  // namespace tandem::control::qp_detail
