@@ -14,11 +14,10 @@
 // row it tightens becomes a norm row,
 //   linear'x + sum_y weight_y |s_y'x - c_y| <= upper,
 // which the dense solver enforces through the facet that is most violated
-// (docs/control.md, "Dense"). In the DMPC these are the w of
-// the robust rows and, in stage 2, the |K| of the promise (docs/method.md
-// 2.4), where they carry no cost. (Stage 1's |K| carry the 1e-6 that keeps
-// K small; one epigraph for that sum took thousands of facets where many K
-// are 0, so they stay variables.) Internal to control/qp.
+// (docs/control.md, "Dense"). In the DMPC these are the w of the robust
+// rows and the |K| of the promise (docs/method.md 2.4), in both stages:
+// stage 1's tie-break is on K^2, not on |K|, so that its |K| carry no cost
+// either (docs/method.md 2.5). Internal to control/qp.
 namespace tandem::control::qp_detail {
 
 using SparseRow = std::vector<std::pair<int, double>>;  // (column, value), by column
