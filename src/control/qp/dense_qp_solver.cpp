@@ -22,13 +22,14 @@ using qp_detail::DenseStatus;
 
 constexpr double kFeasibilityTolerance = 1e-10;
 constexpr double kAcceptedViolation = 1e-7;
-// Variables the objective does not curve (the DMPC's K, |K|, w and box
-// auxiliaries) get this much curvature, so that the method's strict
-// convexity holds; it moves the objective by 1e-8 / 2 * x_i^2 for each such
-// x_i, below the 1e-6 cost on |K| that decides among equal plans. (1e-9
-// broke down on 1 of 95 catalogue entries; 1e-8 and 1e-7 on none.)
-// Absolute, not relative to the largest curvature: the soft fallback's
-// slack penalty (2e4) would make a relative one outweigh the |K| cost.
+// Variables the objective does not curve (the DMPC's boxes, stage 2's K,
+// and |K| and w where the presolve keeps them) get this much curvature, so
+// that the method's strict convexity holds; it moves the objective by
+// 1e-8 / 2 * x_i^2 for each such x_i, below stage 1's tie-break 1e-6 K^2
+// that decides among equal plans (docs/method.md 2.5). (1e-9 broke down on
+// 1 of 95 catalogue entries; 1e-8 and 1e-7 on none.) Absolute, not relative
+// to the largest curvature: the soft fallback's slack penalty (2e4) would
+// make a relative one outweigh the tie-break.
 constexpr double kRegularisation = 1e-8;
 
 // A sparse row over the scaled variables.
