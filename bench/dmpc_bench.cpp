@@ -60,6 +60,28 @@ void BM_FollowerStep(benchmark::State& state, QpBackend backend) {
   state.counters["solved_share"] = static_cast<double>(solved) / static_cast<double>(both.size());
 }
 
+// The fallback path (docs/method.md 2.5a): the predecessor 25 m further
+// ahead than the relative-state box allows, so the hard stage 1 is
+// infeasible and the soft re-solve decides, with most of its constraints
+// active (the case the dense factors keep the whole Q for, docs/control.md).
+void BM_SoftFallback(benchmark::State& state, QpBackend backend) {
+  DmpcParams p;
+  p.horizon_steps = static_cast<int>(state.range(0));
+  const auto solver = MakeQpSolver(backend);
+  FollowerInputs in = Problem(p, 2);
+  in.predecessor.position_m += 25.0;
+  std::vector<double> both;
+  int soft = 0;
+  for (auto _ : state) {
+    const DmpcDecision d = SolveFollower(p, in, *solver);
+    both.push_back(d.stage1_ms + d.stage2_ms);
+    soft += d.stage1 == StageStatus::kFallbackSoft ? 1 : 0;
+  }
+  state.counters["both_median_ms"] = tandem::Median(both);
+  state.counters["both_p95_ms"] = tandem::Quantile(both, 0.95);
+  state.counters["soft_share"] = static_cast<double>(soft) / static_cast<double>(both.size());
+}
+
 // Iterations per horizon: enough steps for a steady median where a step is
 // short, few where it is long.
 void Register(const char* name, QpBackend backend, const std::vector<int64_t>& ages,
@@ -79,6 +101,13 @@ const bool registered = [] {
   Register("BM_FollowerStep/clp", QpBackend::kClp, {0, 1, 2, 3, 4}, {{5, 300}, {10, 50}, {20, 3}});
   Register("BM_FollowerStep/dense", QpBackend::kDense, {0, 1, 2, 3, 4}, {{5, 2000}, {10, 500}, {20, 50}});
   Register("BM_FollowerStep/ipopt", QpBackend::kIpopt, {0, 2, 4}, {{5, 10}, {10, 10}, {20, 10}});
+  for (const auto& [h, iterations] : std::vector<std::pair<int64_t, int64_t>>{{5, 500}, {10, 50}, {20, 10}}) {
+    benchmark::RegisterBenchmark("BM_SoftFallback/dense", BM_SoftFallback, QpBackend::kDense)
+        ->Arg(h)
+        ->ArgName("H")
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(iterations);
+  }
   return true;
 }();
 

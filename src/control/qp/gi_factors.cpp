@@ -89,8 +89,12 @@ namespace {
 
 // The whole Q is kept above 3/5 of n active, Q1 alone below 2/5 (between,
 // whichever was kept before): the range space costs about 4 n q per
-// operation, the whole Q n^2 + 3 n (n - q).
-bool WantsWhole(int q, int n) { return 5 * q > 3 * n; }
+// operation, the whole Q n^2 + 3 n (n - q). Below kWholeFrom variables
+// both are cheap, and completing Q costs more than it saves (the soft
+// re-solve at H = 5, about 30 variables: 0.117 ms with Q1 alone, 0.133 with
+// the switch).
+constexpr int kWholeFrom = 100;
+bool WantsWhole(int q, int n) { return n >= kWholeFrom && 5 * q > 3 * n; }
 bool WantsRange(int q, int n) { return 5 * q < 2 * n; }
 
 }  // namespace

@@ -14,8 +14,9 @@
 // below n (about 40 active of 230 variables at H = 20). Where most are
 // active (the soft re-solves at H = 20: 200 of 270), the whole Q is kept
 // instead, and an operation costs about n^2 + 3 n (n - q): the factors
-// complete Q1 to the whole Q once q passes 3/5 of n, and go back to Q1 alone
-// below 2/5. Internal to control/qp.
+// complete Q1 to the whole Q once q passes 3/5 of n (in problems of 100
+// variables or more), and go back to Q1 alone below 2/5. Internal to
+// control/qp.
 namespace tandem::control::qp_detail {
 
 // A constraint normal, sparse, without a copy: a column of CI or a facet.
