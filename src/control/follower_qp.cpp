@@ -124,10 +124,13 @@ void AddPromise(const DmpcParams& p, const FollowerInputs& in, const FollowerMod
                 const FeedbackColumns& columns, FollowerQp& qp) {
   QpProblem& prob = qp.problem;
   const int h = p.horizon_steps;
-  std::vector<double> width(At(columns.steps), 0.0);  // b_t by t - first_step
+  std::vector<double> width(At(columns.steps), 0.0);  // b_t by t - first_step: the first entry of a step
+  std::vector<bool> seen(At(columns.steps), false);
   for (const Uncertainty& u : model.uncertainty) {
     const int index = u.step - columns.first_step;
-    if (index >= 0 && index < columns.steps && width[At(index)] == 0.0) width[At(index)] = u.half_width_mps2;
+    if (index < 0 || index >= columns.steps || seen[At(index)]) continue;
+    width[At(index)] = u.half_width_mps2;
+    seen[At(index)] = true;
   }
   for (int m = 0; m < h; ++m) {
     const int bc = prob.AddVariable(0.0, 0.0, kQpInfinity);
