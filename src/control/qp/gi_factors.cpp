@@ -64,24 +64,26 @@ void Metric::TransposeTimes(const NormalView& x, VectorXd& out) {
       coupled = true;
     }
   }
-  if (!coupled) return;
-  product_.noalias() = block_.triangularView<Eigen::Upper>().transpose() * gather_;
-  for (std::size_t a = 0; a < coupled_.size(); ++a) out(coupled_[a]) = product_(static_cast<Eigen::Index>(a));
+  if (coupled) ScatterCoupled(true, out);
 }
 
-void Metric::TransposeTimes(const VectorXd& x, VectorXd& out) {
+void Metric::TransposeTimes(const VectorXd& x, VectorXd& out) { Apply(x, true, out); }
+
+void Metric::Times(const VectorXd& y, VectorXd& out) { Apply(y, false, out); }
+
+void Metric::Apply(const VectorXd& x, bool transpose, VectorXd& out) {
   out = diagonal_.cwiseProduct(x);
   if (coupled_.empty()) return;
   for (std::size_t a = 0; a < coupled_.size(); ++a) gather_(static_cast<Eigen::Index>(a)) = x(coupled_[a]);
-  product_.noalias() = block_.triangularView<Eigen::Upper>().transpose() * gather_;
-  for (std::size_t a = 0; a < coupled_.size(); ++a) out(coupled_[a]) = product_(static_cast<Eigen::Index>(a));
+  ScatterCoupled(transpose, out);
 }
 
-void Metric::Times(const VectorXd& y, VectorXd& out) {
-  out = diagonal_.cwiseProduct(y);
-  if (coupled_.empty()) return;
-  for (std::size_t a = 0; a < coupled_.size(); ++a) gather_(static_cast<Eigen::Index>(a)) = y(coupled_[a]);
-  product_.noalias() = block_.triangularView<Eigen::Upper>() * gather_;
+void Metric::ScatterCoupled(bool transpose, VectorXd& out) {
+  if (transpose) {
+    product_.noalias() = block_.triangularView<Eigen::Upper>().transpose() * gather_;
+  } else {
+    product_.noalias() = block_.triangularView<Eigen::Upper>() * gather_;
+  }
   for (std::size_t a = 0; a < coupled_.size(); ++a) out(coupled_[a]) = product_(static_cast<Eigen::Index>(a));
 }
 

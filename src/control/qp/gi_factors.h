@@ -48,6 +48,11 @@ class Metric {
   void Times(const Eigen::VectorXd& y, Eigen::VectorXd& out);
 
  private:
+  // out = J0 x or J0' x for a dense x.
+  void Apply(const Eigen::VectorXd& x, bool transpose, Eigen::VectorXd& out);
+  // out's coupled entries: the block's U^-1 (or its transpose) times gather_.
+  void ScatterCoupled(bool transpose, Eigen::VectorXd& out);
+
   Eigen::VectorXd diagonal_;           // 0 where the variable is coupled
   std::vector<int> coupled_;           // the coupled variables, in order
   std::vector<int> position_;          // variable -> index in coupled_, or -1
