@@ -10,7 +10,7 @@
 #include "campaign/report.h"
 #include "core/errors.h"
 #include "render/campaign_plots.h"
-#include "sim/interrupt.h"
+#include "sim/process/interrupt.h"
 
 namespace tandem::app {
 namespace {

@@ -10,14 +10,14 @@
 #include "render/render.h"
 #include "scenario/scenario_loader.h"
 #include "scenario/starter_scenario.h"
-#include "sim/child_process.h"
+#include "sim/process/child_process.h"
 #include "sim/compare.h"
-#include "sim/interrupt.h"
+#include "sim/process/interrupt.h"
 #include "sim/network_run.h"
-#include "sim/progress.h"
+#include "sim/process/progress.h"
 #include "sim/run.h"
-#include "sim/sumo_plant.h"
-#include "sim/sumo_session.h"
+#include "sim/sumo/sumo_plant.h"
+#include "sim/sumo/sumo_session.h"
 
 namespace tandem::app {
 namespace {

@@ -14,8 +14,8 @@
 #include "campaign/results_db.h"
 #include "campaign/run_table.h"
 #include "core/errors.h"
-#include "sim/interrupt.h"
-#include "sim/progress.h"
+#include "sim/process/interrupt.h"
+#include "sim/process/progress.h"
 
 namespace tandem::campaign {
 namespace {

@@ -13,7 +13,7 @@
 #include <thread>
 
 #include "core/errors.h"
-#include "sim/interrupt.h"
+#include "sim/process/interrupt.h"
 
 namespace tandem::campaign {
 namespace {

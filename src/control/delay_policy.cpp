@@ -4,10 +4,27 @@
 #include <stdexcept>
 
 namespace tandem::control {
+namespace {
 
-DelayPolicy::DelayPolicy(Method method, int horizon_steps, int worst_case_age_steps)
-    : method_(method), horizon_steps_(horizon_steps), worst_case_age_steps_(worst_case_age_steps) {
-  if (!IsDmpc(method)) throw std::invalid_argument("delay policy: expected a DMPC method, got " + MethodName(method));
+bool PlansWithMessages(Information information) {
+  switch (information) {
+    case Information::kPredicted:
+    case Information::kWorstCase:
+    case Information::kLatest:
+    case Information::kSameStep: return true;
+    case Information::kNewestBeacon:
+    case Information::kPlexeIdeal: return false;
+  }
+  return false;
+}
+
+}  // namespace
+
+DelayPolicy::DelayPolicy(Information information, int horizon_steps, int worst_case_age_steps)
+    : information_(information), horizon_steps_(horizon_steps), worst_case_age_steps_(worst_case_age_steps) {
+  if (!PlansWithMessages(information)) {
+    throw std::invalid_argument("delay policy: expected the information of a DMPC method, got a CACC's");
+  }
   if (horizon_steps < 1) throw std::invalid_argument("delay policy horizon: expected >= 1 step");
 }
 
@@ -16,37 +33,46 @@ InformationUsed DelayPolicy::Choose(int k, const Mailbox& mailbox, const DelayPr
   const int newest = mailbox.Newest().sent_step;
   InformationUsed used;
   used.newest_age = k - newest;
-  if (method_ == Method::kZeroDelay) {
-    // The predecessor's message of this very step, over an ideal link.
-    used.message = &mailbox.Newest();
-    used.ages.assign(h, 0);
-  } else if (method_ == Method::kWorstCase) {
-    // As through a constant-delay buffer: the newest information sent the
-    // worst case ago.
-    const int wanted = k - worst_case_age_steps_;
-    used.message = &mailbox.NewestSentBy(std::min(newest, wanted));
-    used.prediction_failed = newest < wanted;
-    used.ages.assign(h, std::max(worst_case_age_steps_, k - used.message->sent_step));
-  } else if (method_ == Method::kLatest) {
-    // The newest delivered message at its true age a; for step k + l the
-    // worst case that needs no prediction, min(a + l, tau_wc): what using
-    // fresh packets is worth without R-PNC's forecast (docs/method.md 2.6).
-    used.message = &mailbox.Newest();
-    const int age = k - newest;
-    used.prediction_failed = age > worst_case_age_steps_;
-    for (std::size_t l = 0; l < h; ++l) {
-      used.ages.push_back(l == 0 ? age : std::min(age + static_cast<int>(l), worst_case_age_steps_));
+  switch (information_) {
+    case Information::kSameStep:
+      // The predecessor's message of this very step, over an ideal link.
+      used.message = &mailbox.Newest();
+      used.ages.assign(h, 0);
+      break;
+    case Information::kWorstCase: {
+      // As through a constant-delay buffer: the newest information sent the
+      // worst case ago.
+      const int wanted = k - worst_case_age_steps_;
+      used.message = &mailbox.NewestSentBy(std::min(newest, wanted));
+      used.prediction_failed = newest < wanted;
+      used.ages.assign(h, std::max(worst_case_age_steps_, k - used.message->sent_step));
+      break;
     }
-  } else {  // predicted (the constructor admits no other method)
-    used.message = &mailbox.Newest();
-    used.ages.assign(h, k - newest);
-    if (prediction) {
-      const auto& ages = prediction->age_steps;
-      for (std::size_t l = 1; l < h && l < ages.size(); ++l) used.ages[l] = ages[l];
+    case Information::kLatest: {
+      // The newest delivered message at its true age a; for step k + l the
+      // worst case that needs no prediction, min(a + l, tau_wc): what using
+      // fresh packets is worth without R-PNC's forecast (docs/method.md 2.6).
+      used.message = &mailbox.Newest();
+      const int age = k - newest;
+      used.prediction_failed = age > worst_case_age_steps_;
+      for (std::size_t l = 0; l < h; ++l) {
+        used.ages.push_back(l == 0 ? age : std::min(age + static_cast<int>(l), worst_case_age_steps_));
+      }
+      break;
     }
+    case Information::kPredicted:
+      used.message = &mailbox.Newest();
+      used.ages.assign(h, k - newest);
+      if (prediction) {
+        const auto& ages = prediction->age_steps;
+        for (std::size_t l = 1; l < h && l < ages.size(); ++l) used.ages[l] = ages[l];
+      }
+      break;
+    case Information::kNewestBeacon:
+    case Information::kPlexeIdeal: throw std::logic_error("delay policy: a CACC's information");  // refused above
   }
   used.ages[0] = k - used.message->sent_step;
-  if (method_ == Method::kPredicted) {
+  if (information_ == Information::kPredicted) {
     // A realised age above the one it planned with last step: the plan it
     // made then counted on information that has not come.
     used.prediction_failed = counted_age_ && used.ages[0] > *counted_age_;
@@ -55,8 +81,8 @@ InformationUsed DelayPolicy::Choose(int k, const Mailbox& mailbox, const DelayPr
   return used;
 }
 
-int DelayPolicy::OutgoingDelay(Method method, const DelayPrediction* outgoing, int tau_bar_steps) {
-  if (method != Method::kPredicted) return 0;
+int DelayPolicy::OutgoingDelay(Information information, const DelayPrediction* outgoing, int tau_bar_steps) {
+  if (information != Information::kPredicted) return 0;
   return outgoing && outgoing->tau_steps ? *outgoing->tau_steps : tau_bar_steps;
 }
 

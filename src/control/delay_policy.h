@@ -30,7 +30,8 @@ class DelayPolicy {
  public:
   // worst_case_age_steps: the flow's worst case, tau_bar for a scheduled
   // flow and the fixed delay for a pinned one.
-  DelayPolicy(Method method, int horizon_steps, int worst_case_age_steps);
+  // Throws std::invalid_argument for a CACC's information.
+  DelayPolicy(Information information, int horizon_steps, int worst_case_age_steps);
 
   // `prediction`: what the network published at k for the incoming flow,
   // or nullptr where there is none.
@@ -39,11 +40,10 @@ class DelayPolicy {
   // tau_out: the predicted delay of the vehicle's own message, which its
   // stage 2 tightens its promise for. Only predicted counts on one:
   // R-PNC's tau_k, or tau_bar where the packet has no predicted arrival.
-  static int OutgoingDelay(Method method, const DelayPrediction* outgoing, int tau_bar_steps);
-  static bool RunsStage2(Method method) { return method != Method::kWorstCase && method != Method::kLatest; }
+  static int OutgoingDelay(Information information, const DelayPrediction* outgoing, int tau_bar_steps);
 
  private:
-  Method method_;
+  Information information_;
   int horizon_steps_;
   int worst_case_age_steps_;
   std::optional<int> counted_age_;  // d_{k|k-1}: what it counted on for this step

@@ -1,60 +1,90 @@
 #include "control/method.h"
 
-namespace tandem::control {
+#include <stdexcept>
 
-std::string MethodName(Method method) {
-  switch (method) {
-    case Method::kPredicted: return "predicted";
-    case Method::kWorstCase: return "worst-case";
-    case Method::kZeroDelay: return "zero-delay";
-    case Method::kLatest: return "latest";
-    case Method::kCacc: return "cacc";
-    case Method::kCaccIdeal: return "cacc-ideal";
-    case Method::kCaccOracle: return "cacc-oracle";
-    case Method::kPloeg: return "ploeg";
-    case Method::kPloegIdeal: return "ploeg-ideal";
+namespace tandem::control {
+namespace {
+
+// Every method, named once. docs/method.md 2.6 says what each one is.
+const std::vector<MethodSpec> kMethods = {
+    {Method::kPredicted, "predicted", "R-PNC cell, predicted delays", Controller::kDmpc, Information::kPredicted, true,
+     NetworkKind::kCell},
+    {Method::kWorstCase, "worst-case", "R-PNC cell, delay tau_bar", Controller::kDmpc, Information::kWorstCase, false,
+     NetworkKind::kCell},
+    {Method::kZeroDelay, "zero-delay", "same step, no loss (bound)", Controller::kDmpc, Information::kSameStep, true,
+     NetworkKind::kCellAndSameStepLink},
+    {Method::kLatest, "latest", "R-PNC cell, newest, no prediction", Controller::kDmpc, Information::kLatest, false,
+     NetworkKind::kCell},
+    {Method::kCacc, "cacc", "R-PNC cell, newest beacon", Controller::kPathCacc, Information::kNewestBeacon, false,
+     NetworkKind::kCell},
+    {Method::kCaccIdeal, "cacc-ideal", "ideal, 1 step old", Controller::kPathCacc, Information::kPlexeIdeal, false,
+     NetworkKind::kIdeal},
+    {Method::kCaccOracle, "cacc-oracle", "same step (acausal)", Controller::kPathCacc, Information::kSameStep, false,
+     NetworkKind::kSameStepLink},
+    {Method::kPloeg, "ploeg", "R-PNC cell, newest beacon", Controller::kPloeg, Information::kNewestBeacon, false,
+     NetworkKind::kCell},
+    {Method::kPloegIdeal, "ploeg-ideal", "ideal, 1 step old", Controller::kPloeg, Information::kPlexeIdeal, false,
+     NetworkKind::kIdeal},
+};
+
+}  // namespace
+
+const std::vector<MethodSpec>& MethodTable() { return kMethods; }
+
+const MethodSpec& SpecOf(Method method) {
+  for (const MethodSpec& spec : kMethods) {
+    if (spec.method == method) return spec;
   }
-  return "predicted";
+  throw std::logic_error("method " + std::to_string(static_cast<int>(method)) + " has no row in the method table");
 }
 
+std::string MethodName(Method method) { return std::string(SpecOf(method).name); }
+
 std::optional<Method> ParseMethod(const std::string& name) {
-  for (Method method : AllMethods()) {
-    if (MethodName(method) == name) return method;
+  for (const MethodSpec& spec : kMethods) {
+    if (spec.name == name) return spec.method;
   }
   return std::nullopt;
 }
 
 std::vector<Method> AllMethods() {
-  return {Method::kPredicted,  Method::kWorstCase,  Method::kZeroDelay, Method::kLatest, Method::kCacc,
-          Method::kCaccIdeal,  Method::kCaccOracle, Method::kPloeg,     Method::kPloegIdeal};
+  std::vector<Method> methods;
+  for (const MethodSpec& spec : kMethods) methods.push_back(spec.method);
+  return methods;
 }
 
 std::vector<std::string> MethodNames() {
   std::vector<std::string> names;
-  for (Method method : AllMethods()) names.push_back(MethodName(method));
+  for (const MethodSpec& spec : kMethods) names.emplace_back(spec.name);
   return names;
 }
 
-bool IsDmpc(Method method) {
-  return method == Method::kPredicted || method == Method::kWorstCase || method == Method::kZeroDelay ||
-         method == Method::kLatest;
-}
+bool IsDmpc(Method method) { return SpecOf(method).controller == Controller::kDmpc; }
 
-bool UsesNetwork(Method method) { return IsDmpc(method) || method == Method::kCacc || method == Method::kPloeg; }
-
-std::string MethodInformation(Method method) {
-  switch (method) {
-    case Method::kPredicted: return "R-PNC cell, predicted delays";
-    case Method::kWorstCase: return "R-PNC cell, delay tau_bar";
-    case Method::kZeroDelay: return "same step, no loss (bound)";
-    case Method::kLatest: return "R-PNC cell, newest, no prediction";
-    case Method::kCacc: return "R-PNC cell, newest beacon";
-    case Method::kCaccIdeal: return "ideal, 1 step old";
-    case Method::kCaccOracle: return "same step (acausal)";
-    case Method::kPloeg: return "R-PNC cell, newest beacon";
-    case Method::kPloegIdeal: return "ideal, 1 step old";
+bool UsesCell(Method method) {
+  switch (SpecOf(method).network) {
+    case NetworkKind::kCell:
+    case NetworkKind::kCellAndSameStepLink: return true;
+    case NetworkKind::kIdeal:
+    case NetworkKind::kSameStepLink: return false;
   }
-  return "";
+  return false;
 }
+
+std::string MethodInformation(Method method) { return std::string(SpecOf(method).description); }
+
+bool DecidesInTurn(Information information) {
+  switch (information) {
+    case Information::kSameStep: return true;
+    case Information::kPredicted:
+    case Information::kWorstCase:
+    case Information::kLatest:
+    case Information::kNewestBeacon:
+    case Information::kPlexeIdeal: return false;
+  }
+  return false;
+}
+
+bool NestsPromises(Information information) { return !DecidesInTurn(information); }
 
 }  // namespace tandem::control

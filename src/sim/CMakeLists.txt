@@ -1,35 +1,22 @@
+# sim/ in rooms (docs/architecture.md), each a library with its own include
+# root, so that the build enforces who may include whom:
+#   parts    <- process, net, platoon, sumo, record <- sim (the loop and the wiring)
+# parts: the interfaces the loop is made of (Plant, Controllers, Network, Member);
+# process: child processes, signals, run folders, threads (core only).
+add_subdirectory(parts)
+add_subdirectory(process)
+add_subdirectory(net)
+add_subdirectory(platoon)
+add_subdirectory(sumo)
+add_subdirectory(record)
+
 add_library(tandem_sim
-  cacc_platoon.cpp
-  child_process.cpp
   compare.cpp
   cosim_loop.cpp
-  dmpc_platoon.cpp
-  interrupt.cpp
-  libsumo_backend.cpp
-  libtraci_backend.cpp
-  local_port.cpp
-  metrics.cpp
   model_plant.cpp
-  network_outputs.cpp
   network_run.cpp
-  network_setup.cpp
-  platoon_mail.cpp
-  platoon_members.cpp
-  progress.cpp
-  provenance.cpp
-  recorder.cpp
-  reference_signal.cpp
-  run.cpp
-  run_folder.cpp
-  run_summary.cpp
-  step_files.cpp
-  stream_lines.cpp
-  sumo_config.cpp
-  sumo_gui.cpp
-  sumo_plant.cpp
-  sumo_session.cpp
-  thread_pool.cpp)
+  run.cpp)
 tandem_expose_headers(tandem_sim)
 target_link_libraries(tandem_sim
-  PUBLIC tandem_core tandem_scenario tandem_network tandem_control nlohmann_json::nlohmann_json
-  PRIVATE tandem_warnings Sumo::libsumo Sumo::libtraci Threads::Threads)
+  PUBLIC tandem_sim_parts tandem_sim_process tandem_sim_net tandem_sim_platoon tandem_sim_sumo tandem_sim_record
+  PRIVATE tandem_warnings)

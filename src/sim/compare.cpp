@@ -1,7 +1,7 @@
 #include "sim/compare.h"
 
 #include "core/number_format.h"
-#include "sim/run_folder.h"
+#include "sim/process/run_folder.h"
 
 namespace tandem::sim {
 

@@ -9,7 +9,7 @@
 #include "control/qp/qp_solver.h"
 #include "scenario/scenario.h"
 #include "sim/run.h"
-#include "sim/run_summary.h"
+#include "sim/record/run_summary.h"
 
 namespace tandem::sim {
 

@@ -3,21 +3,19 @@
 #include <string>
 #include <vector>
 
-#include "network/rpnc.h"
-#include "sim/controllers.h"
-#include "sim/plant.h"
-#include "sim/recorder.h"
+#include "sim/parts/controllers.h"
+#include "sim/parts/network.h"
+#include "sim/parts/plant.h"
+#include "sim/record/recorder.h"
 
 namespace tandem::sim {
 
-// The parts of one run. `network` is null where nothing crosses one.
+// The parts of one run.
 struct LoopParts {
   Plant& plant;
   Controllers& controllers;
-  network::RpncNetwork* network;
+  Network& network;
   Recorder& recorder;
-  // Where the base stations stand: the network's nodes after the vehicles.
-  std::vector<network::NodePosition> base_station_positions;
 };
 
 // The one co-simulation loop (docs/architecture.md), for steps 0..steps-1:

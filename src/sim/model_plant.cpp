@@ -29,7 +29,7 @@ std::vector<Contact> ModelPlant::Contacts() const {
   for (std::size_t i = 0; i < members_.size(); ++i) {
     const Member& m = members_[i];
     if (m.is_leader()) continue;
-    const auto pred = static_cast<std::size_t>(m.predecessor);
+    const std::size_t pred = *m.predecessor;
     const double gap_m = states_[pred].position_m - members_[pred].spec->length_m - states_[i].position_m;
     if (gap_m < 0.0) contacts.push_back({m.spec->id, members_[pred].spec->id, "model"});
   }

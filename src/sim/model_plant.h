@@ -4,8 +4,8 @@
 
 #include "core/vehicle_model.h"
 #include "scenario/scenario.h"
-#include "sim/plant.h"
-#include "sim/platoon_members.h"
+#include "sim/parts/plant.h"
+#include "sim/parts/platoon_members.h"
 
 namespace tandem::sim {
 

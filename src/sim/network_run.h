@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "scenario/scenario.h"
-#include "sim/run_summary.h"
+#include "sim/record/run_summary.h"
 
 namespace tandem::sim {
 

@@ -3,36 +3,40 @@
 #include <algorithm>
 #include <fstream>
 #include <memory>
+#include <stdexcept>
 
 #include "core/errors.h"
-#include "network/rpnc.h"
 #include "scenario/scenario_loader.h"
-#include "sim/cacc_platoon.h"
+#include "sim/platoon/cacc_platoon.h"
 #include "sim/cosim_loop.h"
-#include "sim/dmpc_platoon.h"
-#include "sim/interrupt.h"
+#include "sim/platoon/dmpc_platoon.h"
+#include "sim/process/interrupt.h"
 #include "sim/model_plant.h"
-#include "sim/network_setup.h"
-#include "sim/platoon_members.h"
-#include "sim/provenance.h"
-#include "sim/recorder.h"
-#include "sim/run_folder.h"
-#include "sim/sumo_plant.h"
-#include "sim/thread_pool.h"
+#include "sim/net/make_network.h"
+#include "sim/parts/platoon_members.h"
+#include "sim/record/provenance.h"
+#include "sim/record/recorder.h"
+#include "sim/process/run_folder.h"
+#include "sim/sumo/sumo_plant.h"
+#include "sim/process/thread_pool.h"
 
 namespace tandem::sim {
 namespace {
 
 std::unique_ptr<Controllers> MakeControllers(const Scenario& scenario, const std::vector<Member>& members,
                                              const RunOptions& options) {
-  if (control::IsDmpc(options.method)) {
-    auto platoon = options.qp_solver_factory
-                       ? std::make_unique<DmpcPlatoon>(scenario, members, options.method, options.qp_solver_factory())
-                       : std::make_unique<DmpcPlatoon>(scenario, members, options.method, options.qp_backend);
-    platoon->SetThreads(options.threads == 0 ? DefaultThreads() : options.threads);
-    return platoon;
+  switch (control::SpecOf(options.method).controller) {
+    case control::Controller::kDmpc: {
+      auto platoon = options.qp_solver_factory
+                         ? std::make_unique<DmpcPlatoon>(scenario, members, options.method, options.qp_solver_factory())
+                         : std::make_unique<DmpcPlatoon>(scenario, members, options.method, options.qp_backend);
+      platoon->SetThreads(options.threads == 0 ? DefaultThreads() : options.threads);
+      return platoon;
+    }
+    case control::Controller::kPathCacc:
+    case control::Controller::kPloeg: return std::make_unique<CaccPlatoon>(scenario, members, options.method);
   }
-  return std::make_unique<CaccPlatoon>(scenario, members, options.method);
+  throw std::logic_error("MakeControllers: a controller without a case");
 }
 
 std::unique_ptr<Plant> MakePlant(const Scenario& scenario, const std::vector<Member>& members,
@@ -51,11 +55,12 @@ std::unique_ptr<Plant> MakePlant(const Scenario& scenario, const std::vector<Mem
 }  // namespace
 
 SpacingPolicy SpacingOf(const Scenario& scenario, control::Method method) {
-  if (method == control::Method::kPloeg || method == control::Method::kPloegIdeal) {
-    return {scenario.ploeg.standstill_m, scenario.ploeg.headway_s};
+  switch (control::SpecOf(method).controller) {
+    case control::Controller::kPloeg: return {scenario.ploeg.standstill_m, scenario.ploeg.headway_s};
+    case control::Controller::kDmpc: return {scenario.control.desired_gap_m, scenario.control.time_headway_s};
+    case control::Controller::kPathCacc: return {scenario.control.desired_gap_m, 0.0};
   }
-  if (control::IsDmpc(method)) return {scenario.control.desired_gap_m, scenario.control.time_headway_s};
-  return {scenario.control.desired_gap_m, 0.0};
+  throw std::logic_error("SpacingOf: a controller without a case");
 }
 
 std::string PlantKindName(PlantKind plant) { return plant == PlantKind::kModel ? "model" : "sumo"; }
@@ -67,13 +72,7 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   const RunFolder folder(options.out_dir, options.force, keep);
   const std::vector<Member> members = PlatoonMembers(scenario);
   const std::unique_ptr<Controllers> controllers = MakeControllers(scenario, members, options);
-  // The messages of the DMPC methods, cacc and ploeg cross the scenario's R-PNC network.
-  std::optional<NetworkSetup> setup;
-  std::optional<network::RpncNetwork> network;
-  if (control::UsesNetwork(options.method)) {
-    setup = BuildNetworkSetup(scenario);
-    network.emplace(setup->topology, setup->config, scenario.seed);
-  }
+  const std::unique_ptr<Network> network = MakeNetwork(control::SpecOf(options.method).network, scenario, members);
   Recorder recorder(scenario, members, options.out_dir, control::MethodName(options.method),
                     PlantKindName(options.plant), SpacingOf(scenario, options.method));
   try {
@@ -84,14 +83,12 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
                     {control::MethodName(options.method), PlantKindName(options.plant),
                      control::QpBackendName(options.qp_backend), plant->backend(), plant->version(),
                      options.command_line});
-    RunLoop({*plant, *controllers, network ? &*network : nullptr, recorder,
-             setup ? setup->base_station_positions : std::vector<network::NodePosition>{}},
-            scenario.steps, scenario.name + " " + control::MethodName(options.method), options.show_progress);
+    RunLoop({*plant, *controllers, *network, recorder}, scenario.steps, scenario.name + " " + control::MethodName(options.method), options.show_progress);
   } catch (const RuntimeFailure& failure) {
-    recorder.Finish(network ? &*network : nullptr, failure.what());
+    recorder.Finish(*network, failure.what());
     throw;
   }
-  return recorder.Finish(network ? &*network : nullptr, "");
+  return recorder.Finish(*network, "");
 }
 
 bool WriteSummaryAfterCrash(const Scenario& scenario, const RunOptions& options, int signal) {

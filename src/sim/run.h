@@ -10,8 +10,8 @@
 #include "control/method.h"
 #include "control/qp/qp_solver.h"
 #include "scenario/scenario.h"
-#include "sim/recorder.h"
-#include "sim/run_summary.h"
+#include "sim/record/recorder.h"
+#include "sim/record/run_summary.h"
 
 namespace tandem::sim {
 

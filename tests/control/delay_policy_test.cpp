@@ -17,40 +17,40 @@ Mailbox Holding() {
 }
 
 TEST(DelayPolicy, LatestUsesTheNewestAtItsTrueAgeAndTheWorstCaseAfter) {
-  DelayPolicy latest(Method::kLatest, 5, 4);
+  DelayPolicy latest(SpecOf(Method::kLatest).information, 5, 4);
   const InformationUsed used = latest.Choose(20, Holding(), nullptr);
   EXPECT_EQ(used.message->sent_step, 18);
   EXPECT_EQ(used.ages, (std::vector<int>{2, 3, 4, 4, 4}));
   EXPECT_FALSE(used.prediction_failed);
-  EXPECT_FALSE(DelayPolicy::RunsStage2(Method::kLatest));
-  EXPECT_EQ(DelayPolicy::OutgoingDelay(Method::kLatest, nullptr, 4), 0);
+  EXPECT_FALSE(SpecOf(Method::kLatest).runs_stage2);
+  EXPECT_EQ(DelayPolicy::OutgoingDelay(SpecOf(Method::kLatest).information, nullptr, 4), 0);
 }
 
 TEST(DelayPolicy, LatestCountsAnAgeBeyondTheWorstCase) {
-  DelayPolicy latest(Method::kLatest, 5, 4);
+  DelayPolicy latest(SpecOf(Method::kLatest).information, 5, 4);
   const InformationUsed used = latest.Choose(25, Holding(), nullptr);
   EXPECT_EQ(used.ages, (std::vector<int>{7, 4, 4, 4, 4}));
   EXPECT_TRUE(used.prediction_failed);
 }
 
 TEST(DelayPolicy, WorstCaseUsesTheNewestDeliveredOneAsOldAsTheWorstCase) {
-  DelayPolicy worst(Method::kWorstCase, 5, 4);
+  DelayPolicy worst(SpecOf(Method::kWorstCase).information, 5, 4);
   const InformationUsed used = worst.Choose(20, Holding(), nullptr);
   EXPECT_EQ(used.message->sent_step, 14) << "sent at 16 was never delivered: the newest older one";
   EXPECT_EQ(used.ages, (std::vector<int>{6, 6, 6, 6, 6}));
 }
 
 TEST(DelayPolicy, PredictedUsesTheNewestAndThePublishedAges) {
-  DelayPolicy predicted(Method::kPredicted, 5, 4);
+  DelayPolicy predicted(SpecOf(Method::kPredicted).information, 5, 4);
   DelayPrediction prediction{2, {2, 1, 2, 3, 1}};
   const InformationUsed used = predicted.Choose(20, Holding(), &prediction);
   EXPECT_EQ(used.message->sent_step, 18);
   EXPECT_EQ(used.ages, (std::vector<int>{2, 1, 2, 3, 1}));
-  EXPECT_EQ(DelayPolicy::OutgoingDelay(Method::kPredicted, &prediction, 4), 2);
+  EXPECT_EQ(DelayPolicy::OutgoingDelay(SpecOf(Method::kPredicted).information, &prediction, 4), 2);
 }
 
 TEST(DelayPolicy, RejectsTheCaccMethods) {
-  EXPECT_THROW(DelayPolicy(Method::kCacc, 5, 4), std::invalid_argument);
+  EXPECT_THROW(DelayPolicy(SpecOf(Method::kCacc).information, 5, 4), std::invalid_argument);
 }
 
 }  // namespace

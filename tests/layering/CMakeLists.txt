@@ -3,23 +3,45 @@
 # with "No such file" for exactly that header; an allowed one must build,
 # so that the forbidden probes cannot pass for another reason.
 set(TANDEM_PROBES
-  # library        header                 expectation
-  "tandem_network  sim/run.h              forbidden"
-  "tandem_network  control/dmpc.h         forbidden"
-  "tandem_network  render/render.h        forbidden"
-  "tandem_control  network/rpnc.h         forbidden"
-  "tandem_control  sim/dmpc_platoon.h     forbidden"
-  "tandem_core     network/rpnc.h         forbidden"
-  "tandem_scenario sim/run.h              forbidden"
-  "tandem_render   sim/run_summary.h      forbidden"
-  "tandem_sim      app/report.h           forbidden"
-  "tandem_sim      campaign/engine.h      forbidden"
-  "tandem_render   campaign/report.h      forbidden"
-  "tandem_network  core/message.h         allowed"
-  "tandem_control  core/message.h         allowed"
-  "tandem_sim      network/rpnc.h         allowed"
-  "tandem_sim      control/dmpc.h         allowed"
-  "tandem_campaign sim/interrupt.h        allowed")
+  # library           header                         expectation
+  "tandem_network     sim/run.h                      forbidden"
+  "tandem_network     control/dmpc.h                 forbidden"
+  "tandem_network     render/render.h                forbidden"
+  "tandem_control     network/rpnc.h                 forbidden"
+  "tandem_control     sim/platoon/dmpc_platoon.h     forbidden"
+  "tandem_core        network/rpnc.h                 forbidden"
+  "tandem_scenario    sim/run.h                      forbidden"
+  "tandem_render      sim/record/run_summary.h       forbidden"
+  "tandem_sim         app/report.h                   forbidden"
+  "tandem_sim         campaign/engine.h              forbidden"
+  "tandem_render      campaign/report.h              forbidden"
+  # sim/'s rooms (docs/architecture.md): parts <- process, net, platoon,
+  # sumo, record <- the loop. The recorder knows the network only by its
+  # interface, the controllers never see R-PNC, SUMO stays in sim/sumo.
+  "tandem_sim_parts   sim/record/recorder.h          forbidden"
+  "tandem_sim_parts   sim/cosim_loop.h               forbidden"
+  "tandem_sim_process scenario/scenario.h            forbidden"
+  "tandem_sim_record  sim/sumo/sumo_session.h        forbidden"
+  "tandem_sim_record  sim/net/rpnc_cell.h            forbidden"
+  "tandem_sim_record  network/rpnc.h                 forbidden"
+  "tandem_sim_platoon network/rpnc.h                 forbidden"
+  "tandem_sim_platoon sim/sumo/sumo_plant.h          forbidden"
+  "tandem_sim_platoon sim/net/rpnc_cell.h            forbidden"
+  "tandem_sim_sumo    sim/platoon/dmpc_platoon.h     forbidden"
+  "tandem_sim_sumo    sim/record/recorder.h          forbidden"
+  "tandem_sim_net     sim/platoon/dmpc_platoon.h     forbidden"
+  "tandem_sim_net     sim/record/recorder.h          forbidden"
+  "tandem_network     core/message.h                 allowed"
+  "tandem_control     core/message.h                 allowed"
+  "tandem_sim         network/rpnc.h                 allowed"
+  "tandem_sim         control/dmpc.h                 allowed"
+  "tandem_sim         sim/sumo/sumo_plant.h          allowed"
+  "tandem_sim_record  sim/parts/network.h            allowed"
+  "tandem_sim_platoon sim/parts/controllers.h        allowed"
+  "tandem_sim_platoon sim/process/thread_pool.h      allowed"
+  "tandem_sim_net     network/rpnc.h                 allowed"
+  "tandem_sim_sumo    sim/process/local_port.h       allowed"
+  "tandem_campaign    sim/process/interrupt.h        allowed")
 
 set(index 0)
 foreach(probe IN LISTS TANDEM_PROBES)

@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "scenario/scenario_loader.h"
-#include "sim/platoon_members.h"
+#include "sim/parts/platoon_members.h"
 #include "sim/run.h"
-#include "sim/sumo_session.h"
+#include "sim/sumo/sumo_session.h"
 #include "test_support.h"
 
 namespace tandem::sim {
@@ -95,8 +95,8 @@ Trajectories RunOnSumosCcModel(const Scenario& scenario, control::Method method,
         session.CommandAcceleration(m.spec->id, speeds[i], m.reference.InputAt(k));
         continue;
       }
-      const auto pred = static_cast<std::size_t>(m.predecessor);
-      const auto lead = static_cast<std::size_t>(m.leader);
+      const std::size_t pred = *m.predecessor;
+      const std::size_t lead = m.leader;
       session.SetParameter(m.spec->id, "carFollowModel.ccpsa", SpeedAndAcceleration(speeds[pred], accels[pred]));
       session.SetParameter(m.spec->id, "carFollowModel.cclsa", SpeedAndAcceleration(speeds[lead], accels[lead]));
     }

@@ -125,7 +125,7 @@ TEST(Cosim, EveryMethodOnBothPlantsWritesTheSameSummaryKeys) {
       RunScenario(scenario, options);
       const auto summary = nlohmann::json::parse(testing::ReadFile(options.out_dir / "summary.json"));
       // Where a network ran its blocks are filled, and null where none did.
-      EXPECT_EQ(summary.at("network_packets").is_object(), control::UsesNetwork(method)) << run;
+      EXPECT_EQ(summary.at("network_packets").is_object(), control::UsesCell(method)) << run;
       EXPECT_EQ(summary.at("timing").at("dmpc_ms").is_object(), control::IsDmpc(method)) << run;
       EXPECT_EQ(summary.at("sumo").at("backend").is_string(), plant == PlantKind::kSumo) << run;
       std::set<std::string> paths;

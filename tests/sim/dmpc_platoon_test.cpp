@@ -1,6 +1,6 @@
 // Closed-loop DMPC runs on the exact vehicle model (the plant in these tests
 // is the model, not SUMO), with the scenario's R-PNC network.
-#include "sim/dmpc_platoon.h"
+#include "sim/platoon/dmpc_platoon.h"
 
 #include <gtest/gtest.h>
 
@@ -14,9 +14,11 @@
 #include "sim/compare.h"
 #include "sim/cosim_loop.h"
 #include "sim/model_plant.h"
-#include "sim/network_setup.h"
-#include "sim/platoon_members.h"
-#include "sim/recorder.h"
+#include "sim/net/make_network.h"
+#include "sim/net/network_setup.h"
+#include "sim/net/rpnc_cell.h"
+#include "sim/parts/platoon_members.h"
+#include "sim/record/recorder.h"
 
 namespace tandem::sim {
 namespace {
@@ -29,15 +31,15 @@ class Checked : public Controllers {
  public:
   Checked(Controllers& inner, Check& check) : inner_(inner), check_(check) {}
   std::vector<VehicleCommand> Decide(int k, const std::vector<VehicleObservation>& observed,
-                                     const std::vector<DelayPrediction>* predictions) override {
-    std::vector<VehicleCommand> commands = inner_.Decide(k, observed, predictions);
+                                     Network& network) override {
+    std::vector<VehicleCommand> commands = inner_.Decide(k, observed, network);
     std::vector<DmpcTrace> traces;
     for (const VehicleCommand& c : commands) traces.push_back(*c.dmpc);
     check_(k, traces);
     return commands;
   }
-  std::vector<Message> Outbox() const override { return inner_.Outbox(); }
-  void Receive(const std::vector<network::Delivery>& deliveries) override { inner_.Receive(deliveries); }
+  std::vector<Message> Sent() const override { return inner_.Sent(); }
+  void Receive(const std::vector<Arrival>& arrivals) override { inner_.Receive(arrivals); }
 
  private:
   Controllers& inner_;
@@ -49,8 +51,7 @@ class Checked : public Controllers {
 template <typename Check>
 void ClosedLoop(const Scenario& scenario, control::Method method, Check check) {
   const std::vector<Member> members = PlatoonMembers(scenario);
-  NetworkSetup setup = BuildNetworkSetup(scenario);
-  network::RpncNetwork network(setup.topology, setup.config, scenario.seed);
+  const std::unique_ptr<Network> network = MakeNetwork(control::SpecOf(method).network, scenario, members);
   DmpcPlatoon platoon(scenario, members, method, control::QpBackend::kClp);
   Checked<Check> checked(platoon, check);
   ModelPlant plant(scenario, members);
@@ -58,7 +59,7 @@ void ClosedLoop(const Scenario& scenario, control::Method method, Check check) {
                    ("tandem_closed_loop_" + std::to_string(::getpid()) + "_" + control::MethodName(method));
   std::filesystem::create_directories(out);
   Recorder recorder(scenario, members, out, control::MethodName(method), plant.kind(), SpacingOf(scenario, method));
-  RunLoop({plant, checked, &network, recorder, setup.base_station_positions}, scenario.steps, "", false);
+  RunLoop({plant, checked, *network, recorder}, scenario.steps, "", false);
 }
 
 // The receiver plans with what its packets carried, not with what the
@@ -69,24 +70,20 @@ void ClosedLoop(const Scenario& scenario, control::Method method, Check check) {
 TEST(DmpcPlatoon, AFollowerUsesWhatItsPacketsCarried) {
   const Scenario scenario = Paper();
   const std::vector<Member> members = PlatoonMembers(scenario);
-  NetworkSetup setup = BuildNetworkSetup(scenario);
-  network::RpncNetwork network(setup.topology, setup.config, scenario.seed);
+  RpncCell network(scenario, BuildNetworkSetup(scenario), members);
   DmpcPlatoon truthful(scenario, members, control::Method::kPredicted, control::QpBackend::kClp);
   DmpcPlatoon misled(scenario, members, control::Method::kPredicted, control::QpBackend::kClp);
   std::vector<VehicleObservation> observed;
-  std::vector<network::NodePosition> positions;
   for (const Member& m : members) {
     observed.push_back({m.spec->initial_position_m, m.spec->initial_speed_mps, 0.0, m.spec->initial_position_m, 0.0, 90.0,
                         "model", m.spec->initial_position_m});
-    positions.push_back({m.spec->initial_position_m, 0.0});
   }
-  positions.insert(positions.end(), setup.base_station_positions.begin(), setup.base_station_positions.end());
   std::optional<int> first_arrival;
   int differing = 0;
   for (int k = 0; k < 12; ++k) {
-    network.Plan(k, positions);
-    const auto a = truthful.Decide(k, observed, &network.predictions());
-    const auto b = misled.Decide(k, observed, &network.predictions());
+    network.Plan(k, observed);
+    const auto a = truthful.Decide(k, observed, network);
+    const auto b = misled.Decide(k, observed, network);
     EXPECT_EQ(a[0].input_mps2, b[0].input_mps2) << "the leaders decide alike, k " << k;
     EXPECT_EQ(a[1].dmpc->info_age_used, b[1].dmpc->info_age_used);
     if (!first_arrival) {
@@ -94,11 +91,11 @@ TEST(DmpcPlatoon, AFollowerUsesWhatItsPacketsCarried) {
     } else if (a[1].dmpc->decision.plan != b[1].dmpc->decision.plan) {
       ++differing;
     }
-    const std::vector<network::Delivery> deliveries = network.Send(k, truthful.Outbox());
-    std::vector<network::Delivery> changed = deliveries;
-    for (network::Delivery& d : changed) {
-      if (d.flow != members[1].flow_in) continue;
-      d.payload.speed_mps += 1.0;
+    const std::vector<Arrival> deliveries = network.Send(k, truthful.Sent());
+    std::vector<Arrival> changed = deliveries;
+    for (Arrival& d : changed) {
+      if (d.receiver != 1) continue;
+      d.message.speed_mps += 1.0;
       if (!first_arrival) first_arrival = k + 1;
     }
     truthful.Receive(deliveries);

@@ -1,4 +1,4 @@
-#include "sim/metrics.h"
+#include "sim/record/metrics.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "sim/reference_signal.h"
+#include "sim/parts/reference_signal.h"
 
 #include <gtest/gtest.h>
 

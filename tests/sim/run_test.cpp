@@ -19,7 +19,7 @@
 
 #include "core/errors.h"
 #include "scenario/scenario_loader.h"
-#include "sim/sumo_session.h"
+#include "sim/sumo/sumo_session.h"
 #include "test_support.h"
 
 extern char** environ;

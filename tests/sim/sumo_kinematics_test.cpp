@@ -9,7 +9,7 @@
 
 #include "core/rng.h"
 #include "core/vehicle_model.h"
-#include "sim/sumo_session.h"
+#include "sim/sumo/sumo_session.h"
 #include "test_support.h"
 
 namespace tandem::sim {

@@ -6,7 +6,7 @@
 #include <unistd.h>
 
 #include "scenario/scenario_loader.h"
-#include "sim/dmpc_platoon.h"
+#include "sim/platoon/dmpc_platoon.h"
 #include "sim/run.h"
 #include "test_support.h"
 

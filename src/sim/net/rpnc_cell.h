@@ -1,0 +1,36 @@
+#pragma once
+
+#include <vector>
+
+#include "network/rpnc.h"
+#include "sim/net/network_setup.h"
+#include "sim/parts/network.h"
+#include "sim/parts/platoon_members.h"
+
+namespace tandem::sim {
+
+// The scenario's cell under R-PNC (docs/method.md 1): a flow's packets carry
+// its sender's message, scheduled, lost and delivered as R-PNC decides. A
+// delivery reaches the member whose predecessor sends the flow.
+class RpncCell : public Network {
+ public:
+  RpncCell(const Scenario& scenario, const NetworkSetup& setup, const std::vector<Member>& members);
+
+  void Plan(int k, const std::vector<VehicleObservation>& observed) override;
+  const std::vector<DelayPrediction>& predictions() const override { return rpnc_.predictions(); }
+  std::optional<double> plan_ms() const override;
+  std::vector<Arrival> Hand(int, std::size_t, const Message&) override { return {}; }
+  std::vector<Arrival> Send(int k, const std::vector<Message>& sent) override;
+  void WriteFiles(const std::filesystem::path& out_dir) const override;
+  std::optional<nlohmann::ordered_json> Summary() const override;
+
+  const network::RpncNetwork& rpnc() const { return rpnc_; }
+
+ private:
+  network::RpncNetwork rpnc_;
+  std::vector<network::NodePosition> base_stations_;  // the nodes after the vehicles
+  std::vector<std::optional<std::size_t>> flow_senders_;    // per flow: the member that sends it
+  std::vector<std::optional<std::size_t>> flow_receivers_;  // per flow: the member it feeds (flow_in)
+};
+
+}  // namespace tandem::sim

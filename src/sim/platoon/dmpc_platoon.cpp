@@ -1,0 +1,176 @@
+#include "sim/platoon/dmpc_platoon.h"
+
+#include "core/errors.h"
+#include "sim/parts/reference_signal.h"
+
+namespace tandem::sim {
+
+control::DmpcParams DmpcParamsOf(const Scenario& scenario) {
+  const ControlConfig& c = scenario.control;
+  control::DmpcParams params;
+  params.step_length_s = scenario.step_length_s;
+  params.horizon_steps = c.horizon_steps;
+  params.input_min_mps2 = c.input_bounds.min_mps2;
+  params.input_max_mps2 = c.input_bounds.max_mps2;
+  params.box_position_m = c.relative_state_bounds.position_m;
+  params.box_speed_mps = c.relative_state_bounds.speed_mps;
+  params.weight_position = c.weights.position;
+  params.weight_speed = c.weights.speed;
+  params.weight_input = c.weights.input;
+  params.terminal_scale = c.weights.terminal_scale;
+  params.desired_gap_m = c.desired_gap_m;
+  params.time_headway_s = c.time_headway_s;
+  params.leader_box_mps2 = c.leader_box_mps2;
+  params.disturbance_feedback = c.disturbance_feedback;
+  return params;
+}
+
+namespace {
+
+// What the network published for `flow`, if it published anything.
+const DelayPrediction* PredictionOf(const std::vector<DelayPrediction>& predictions,
+                                    const std::optional<std::size_t>& flow) {
+  return flow && *flow < predictions.size() ? &predictions[*flow] : nullptr;
+}
+
+std::vector<Message> InitialKnowledge(const std::vector<Member>& members, int horizon_steps, double step_length_s) {
+  std::vector<Message> initial;
+  for (const Member& m : members) {
+    initial.push_back(control::CommonInitialKnowledge(m.spec->initial_position_m, m.spec->initial_speed_mps,
+                                                      horizon_steps, step_length_s));
+  }
+  return initial;
+}
+
+}  // namespace
+
+DmpcPlatoon::DmpcPlatoon(const Scenario& scenario, const std::vector<Member>& members, control::Method method,
+                         control::QpBackend backend)
+    : DmpcPlatoon(scenario, members, method, control::MakeQpSolver(backend)) {}
+
+DmpcPlatoon::DmpcPlatoon(const Scenario& scenario, const std::vector<Member>& members, control::Method method,
+                         std::unique_ptr<control::QpSolver> solver)
+    : scenario_(scenario),
+      members_(members),
+      method_(control::SpecOf(method)),
+      params_(DmpcParamsOf(scenario)),
+      solver_(std::move(solver)),
+      mail_(members, InitialKnowledge(members, params_.horizon_steps, scenario.step_length_s)) {
+  for (const Member& m : members) {
+    if (m.is_leader()) {
+      policies_.emplace_back();
+      continue;
+    }
+    if (!m.flow_in) {
+      throw InputError(scenario.source_file.string() + ": vehicle '" + m.spec->id +
+                       "': expected a flow from its predecessor in network.flows");
+    }
+    const FlowSpec& flow = scenario.network.flows[*m.flow_in];
+    const int worst_age = flow.fixed_delay_steps.value_or(scenario.network.tau_bar_steps);
+    policies_.emplace_back(control::DelayPolicy(method_.information, params_.horizon_steps, worst_age));
+  }
+}
+
+int DmpcPlatoon::SetThreads(int threads) {
+  pool_.reset();
+  if (threads > 1 && solver_->thread_safe() && !control::DecidesInTurn(method_.information) && members_.size() > 1) {
+    pool_ = std::make_unique<ThreadPool>(threads);
+  }
+  return pool_ ? pool_->threads() : 1;
+}
+
+DmpcTrace DmpcPlatoon::DecideOne(int k, std::size_t i, const std::vector<VehicleObservation>& observed,
+                                 const std::vector<DelayPrediction>& predictions) {
+  const Member& m = members_[i];
+  const int tau_out = m.flow_out ? control::DelayPolicy::OutgoingDelay(method_.information,
+                                                                       PredictionOf(predictions, m.flow_out),
+                                                                       scenario_.network.tau_bar_steps)
+                                 : 0;
+  return m.is_leader() ? DecideLeader(k, i, observed[i], tau_out) : DecideFollower(k, i, observed, tau_out, predictions);
+}
+
+std::vector<VehicleCommand> DmpcPlatoon::Decide(int k, const std::vector<VehicleObservation>& observed,
+                                                Network& network) {
+  const std::vector<DelayPrediction>& predictions = network.predictions();
+  std::vector<VehicleCommand> commands(members_.size());
+  // In parallel, each vehicle reads only its own mailbox and last message
+  // and writes only its own slot; they are published after all decided,
+  // in platoon order, as in turn.
+  std::vector<DmpcTrace> traces(members_.size());
+  if (pool_) {
+    pool_->ParallelFor(members_.size(), [&](std::size_t i) { traces[i] = DecideOne(k, i, observed, predictions); });
+  }
+  for (std::size_t i = 0; i < members_.size(); ++i) {
+    const Member& m = members_[i];
+    if (!pool_) traces[i] = DecideOne(k, i, observed, predictions);
+    DmpcTrace& trace = traces[i];
+    mail_.Sent(i, {k, observed[i].position_m, observed[i].speed_mps, trace.decision.plan, trace.decision.box,
+                   std::nullopt});
+    // A same-step link delivers it before the follower decides (zero-delay).
+    mail_.Receive(network.Hand(k, i, mail_.last_sent(i)));
+    std::optional<int> age, newest;
+    if (!m.is_leader()) {
+      age = trace.info_age_used;
+      newest = trace.newest_age;
+    }
+    commands[i] = {trace.decision.input_mps2, std::move(trace), age, newest};
+  }
+  return commands;
+}
+
+control::OwnInputs DmpcPlatoon::OwnOf(int k, std::size_t i, const VehicleObservation& observed, int tau_out) const {
+  control::OwnInputs own;
+  own.k = k;
+  own.position_m = observed.position_m;
+  own.speed_mps = observed.speed_mps;
+  own.own_previous = mail_.last_sent(i);
+  own.has_follower = members_[i].has_follower;
+  // Nothing is delayed under zero-delay: a follower never holds an old
+  // promise, so none needs nesting (docs/method.md 2.6).
+  own.nest_promises = control::NestsPromises(method_.information);
+  own.tau_out_steps = tau_out;
+  own.run_stage2 = method_.runs_stage2;
+  return own;
+}
+
+DmpcTrace DmpcPlatoon::DecideLeader(int k, std::size_t i, const VehicleObservation& observed, int tau_out) {
+  const Member& m = members_[i];
+  const VehicleState reference = m.reference.StateAt(k);
+  control::LeaderInputs in;
+  static_cast<control::OwnInputs&>(in) = OwnOf(k, i, observed, tau_out);
+  in.reference_position_m = reference.position_m;
+  in.reference_speed_mps = reference.speed_mps;
+  for (int l = 0; l < params_.horizon_steps; ++l) in.reference_inputs.push_back(m.reference.KnownInputAt(k, l));
+  DmpcTrace trace;
+  trace.tau_out_steps = tau_out;
+  trace.decision = control::SolveLeader(params_, in, *solver_);
+  return trace;
+}
+
+DmpcTrace DmpcPlatoon::DecideFollower(int k, std::size_t i, const std::vector<VehicleObservation>& observed, int tau_out,
+                                      const std::vector<DelayPrediction>& predictions) {
+  const Member& m = members_[i];
+  const std::size_t pred = *m.predecessor;
+  const control::InformationUsed used =
+      policies_[i]->Choose(k, mail_.mailbox(i), PredictionOf(predictions, m.flow_in));
+  control::FollowerInputs in;
+  static_cast<control::OwnInputs&>(in) = OwnOf(k, i, observed[i], tau_out);
+  in.predecessor = *used.message;
+  in.predecessor_length_m = members_[pred].spec->length_m;
+  in.ages = used.ages;
+  if (scenario_.control.predecessor_state == PredecessorState::kMeasured) {
+    const VehicleObservation& seen = observed[pred];
+    in.predecessor = control::RebasedOnMeasurement(params_, in.predecessor, k,
+                                                   {seen.position_m, seen.speed_mps, seen.accel_mps2}, in.ages);
+  }
+  DmpcTrace trace;
+  trace.tau_out_steps = tau_out;
+  trace.prediction_failed = used.prediction_failed;
+  trace.info_age_used = used.ages[0];
+  trace.newest_age = used.newest_age;
+  trace.predicted_age_head = used.ages.size() > 1 ? used.ages[1] : used.ages[0];
+  trace.decision = control::SolveFollower(params_, in, *solver_);
+  return trace;
+}
+
+}  // namespace tandem::sim

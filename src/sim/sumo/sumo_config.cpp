@@ -1,0 +1,88 @@
+#include "sim/sumo/sumo_config.h"
+
+#include <fstream>
+#include <set>
+
+#include "core/errors.h"
+#include "core/number_format.h"
+#include "sim/sumo/sumo_plant.h"
+
+namespace tandem::sim {
+namespace {
+
+std::string Escaped(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::ofstream Open(const std::filesystem::path& file) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  if (!out) throw RuntimeFailure("cannot write " + file.string());
+  return out;
+}
+
+void WriteVehicles(const std::filesystem::path& file, const Scenario& scenario, const std::vector<Member>& members) {
+  std::ofstream out = Open(file);
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      << "<!-- The platoons of scenario '" << Escaped(scenario.name) << "' as Tandem inserts them. -->\n<routes>\n";
+  for (const Member& m : members) {
+    // The types Tandem makes: the vehicle's length, no minimum gap, and no
+    // driver imperfection (sim/sumo_backend_impl.inc sets the same).
+    out << "  <vType id=\"" << Escaped(SumoTypeId(*m.spec)) << "\" length=\"" << FormatDouble(m.spec->length_m)
+        << "\" minGap=\"0\" tau=\"0.01\" accel=\"10\" decel=\"10\" emergencyDecel=\"10\" sigma=\"0\""
+        << " speedFactor=\"1\" speedDev=\"0\"/>\n";
+  }
+  std::set<std::string> routes;
+  for (const Member& m : members) {
+    const std::string id = SumoRouteId(*m.platoon);
+    if (!routes.insert(id).second) continue;
+    std::string edges;
+    for (const std::string& edge : SumoRouteEdges(scenario, *m.platoon)) edges += (edges.empty() ? "" : " ") + edge;
+    out << "  <route id=\"" << Escaped(id) << "\" edges=\"" << Escaped(edges) << "\"/>\n";
+  }
+  for (const Member& m : members) {
+    const std::string type = m.spec->vtype.empty() ? SumoTypeId(*m.spec) : m.spec->vtype;
+    out << "  <vehicle id=\"" << Escaped(m.spec->id) << "\" type=\"" << Escaped(type) << "\" route=\""
+        << Escaped(SumoRouteId(*m.platoon)) << "\" depart=\"0\" departLane=\"" << m.platoon->lane << "\" departPos=\""
+        << FormatDouble(m.spec->initial_position_m) << "\" departSpeed=\"" << FormatDouble(m.spec->initial_speed_mps)
+        << "\"/>\n";
+  }
+  out << "</routes>\n";
+}
+
+}  // namespace
+
+void WriteSumoConfig(const std::filesystem::path& dir, const Scenario& scenario, const std::vector<Member>& members,
+                     const SumoOptions& options) {
+  WriteVehicles(dir / "vehicles.rou.xml", scenario, members);
+  SumoOptions world = options;
+  world.fcd_output.reset();
+  world.log_file.reset();
+  world.tripinfo_output.reset();
+  world.emission_output.reset();
+  world.quiet = false;
+  world.route_files.insert(world.route_files.begin(), "vehicles.rou.xml");
+  const std::vector<std::string> args = SumoArguments(world);
+  std::ofstream out = Open(dir / "run.sumocfg");
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      << "<!-- The SUMO side of a Tandem run of '" << Escaped(scenario.name)
+      << "'; open with sumo-gui -c run.sumocfg. -->\n<configuration>\n";
+  // "--name value" pairs; a name followed by another name is a switch.
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i].rfind("--", 0) != 0) continue;
+    const bool has_value = i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0;
+    out << "  <" << Escaped(args[i].substr(2)) << " value=\"" << Escaped(has_value ? args[i + 1] : "true") << "\"/>\n";
+  }
+  out << "  <end value=\"" << FormatDouble((scenario.steps + 1) * scenario.step_length_s) << "\"/>\n</configuration>\n";
+}
+
+}  // namespace tandem::sim

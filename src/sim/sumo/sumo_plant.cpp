@@ -1,0 +1,131 @@
+#include "sim/sumo/sumo_plant.h"
+
+#include <algorithm>
+#include <set>
+
+#include "core/errors.h"
+#include "core/number_format.h"
+#include "sim/sumo/sumo_config.h"
+
+namespace tandem::sim {
+namespace {
+
+void InsertVehicles(SumoSession& session, const Scenario& scenario, const std::vector<Member>& members) {
+  std::set<std::string> added;
+  for (const Member& m : members) {
+    const std::string route_id = SumoRouteId(*m.platoon);
+    if (added.insert(route_id).second) session.AddRoute(route_id, SumoRouteEdges(scenario, *m.platoon));
+    const std::string type_id = SumoTypeId(*m.spec);
+    session.AddVehicleType(
+        {type_id, m.spec->length_m, m.spec->vtype.empty() ? std::string("DEFAULT_VEHTYPE") : m.spec->vtype});
+    session.AddVehicle({m.spec->id, route_id, type_id, m.platoon->lane, m.spec->initial_position_m,
+                        m.spec->initial_speed_mps});
+  }
+  session.Step();  // SUMO inserts the vehicles during this step
+  for (const Member& m : members) {
+    if (!session.HasVehicle(m.spec->id)) {
+      throw InputError("SUMO did not insert vehicle '" + m.spec->id + "' at " +
+                       FormatDouble(m.spec->initial_position_m) + " m on lane " +
+                       std::to_string(m.platoon->lane) + " of edge '" + scenario.RouteOf(*m.platoon).front() +
+                       "'; check that the position fits on the first edge and the lane exists (see sumo.log)");
+    }
+  }
+}
+
+SumoPlantOptions WithPort(SumoPlantOptions options, int port) {
+  options.traci_port = port;
+  options.traci_host = "localhost";
+  return options;
+}
+
+}  // namespace
+
+std::string SumoRouteId(const Platoon& platoon) {
+  return platoon.route_edges.empty() ? "tandem_route" : "tandem_route_" + platoon.id;
+}
+
+std::string SumoTypeId(const VehicleSpec& vehicle) { return "tandem_" + vehicle.id; }
+
+std::vector<std::string> SumoRouteEdges(const Scenario& scenario, const Platoon& platoon) {
+  // A loop starts two laps long; ExtendLoopRoute keeps it so.
+  std::vector<std::string> route = scenario.RouteOf(platoon);
+  if (scenario.sumo.loop) route.insert(route.end(), scenario.sumo.route_edges.begin(), scenario.sumo.route_edges.end());
+  return route;
+}
+
+SumoOptions SumoOptionsFor(const Scenario& scenario, const SumoPlantOptions& options) {
+  SumoOptions sumo;
+  sumo.network_file = scenario.sumo.network_file;
+  sumo.step_length_s = scenario.step_length_s;
+  sumo.fcd_output = options.out_dir / "fcd.xml";
+  sumo.log_file = options.out_dir / "sumo.log";
+  sumo.traci_port = options.traci_port;
+  sumo.traci_host = options.traci_host;
+  sumo.quiet = options.quiet;
+  sumo.seed = scenario.seed;
+  sumo.additional_files = scenario.sumo.additional_files;
+  sumo.route_files = scenario.sumo.route_files;
+  if (scenario.sumo.outputs.tripinfo) sumo.tripinfo_output = options.out_dir / "tripinfo.xml";
+  if (scenario.sumo.outputs.emission) sumo.emission_output = options.out_dir / "emission.xml";
+  sumo.extra_args = scenario.sumo.extra_args;
+  return sumo;
+}
+
+SumoPlant::SumoPlant(const Scenario& scenario, const std::vector<Member>& members, const SumoPlantOptions& options)
+    : scenario_(scenario),
+      members_(members),
+      gui_(options.gui ? std::make_unique<SumoGuiProcess>(SumoArguments(SumoOptionsFor(scenario, options)))
+                       : nullptr),
+      session_(SumoOptionsFor(scenario, gui_ ? WithPort(options, gui_->port()) : options)),
+      lags_(members.size(), ActuatorLag(scenario.vehicle.actuator_lag_s, scenario.step_length_s)) {
+  WriteSumoConfig(options.out_dir, scenario, members, SumoOptionsFor(scenario, options));
+  InsertVehicles(session_, scenario, members);
+  if (gui_ && !members.empty()) {
+    session_.GuiTrack(members.front().spec->id);
+    screenshot_ = options.screenshot;
+  }
+}
+
+
+std::vector<VehicleObservation> SumoPlant::Observe() {
+  std::vector<VehicleObservation> observed;
+  observed.reserve(members_.size());
+  for (std::size_t i = 0; i < members_.size(); ++i) {
+    const Member& m = members_[i];
+    const SumoVehicleReading r = session_.ReadVehicle(m.spec->id);
+    observed.push_back({m.spec->initial_position_m + r.odometer_m, r.speed_mps, lags_[i].applied_mps2(), r.x_m, r.y_m,
+                        r.angle_deg, r.lane_id, r.lane_position_m});
+  }
+  return observed;
+}
+
+std::vector<Contact> SumoPlant::Contacts() const {
+  // Only the platoons' contacts count: background traffic is the user's.
+  std::vector<Contact> contacts;
+  for (const SumoCollision& c : session_.Collisions()) {
+    const bool ours = std::any_of(members_.begin(), members_.end(), [&](const Member& m) {
+      return m.spec->id == c.collider || m.spec->id == c.victim;
+    });
+    if (ours) contacts.push_back({c.collider, c.victim, c.lane_id});
+  }
+  return contacts;
+}
+
+double SumoPlant::Command(std::size_t vehicle, double speed_mps, double accel_mps2) {
+  ActuatorLag& lag = lags_[vehicle];
+  const double applied = session_.CommandAcceleration(members_[vehicle].spec->id, speed_mps, lag.Apply(accel_mps2));
+  lag.Correct(applied);
+  return applied;
+}
+
+void SumoPlant::Advance() {
+  if (screenshot_ && ++steps_advanced_ == std::max(1, scenario_.steps / 2)) {
+    session_.GuiTrack(members_.front().spec->id);  // again: SUMO's view settles on the network at first
+    session_.GuiScreenshot(*screenshot_);
+  }
+  session_.Step();
+  if (!scenario_.sumo.loop) return;
+  for (const Member& m : members_) session_.ExtendLoopRoute(m.spec->id, scenario_.sumo.route_edges);
+}
+
+}  // namespace tandem::sim

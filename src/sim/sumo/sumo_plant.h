@@ -1,0 +1,64 @@
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/vehicle_model.h"
+#include "scenario/scenario.h"
+#include "sim/parts/plant.h"
+#include "sim/parts/platoon_members.h"
+#include "sim/sumo/sumo_gui.h"
+#include "sim/sumo/sumo_session.h"
+
+namespace tandem::sim {
+
+struct SumoPlantOptions {
+  std::filesystem::path out_dir;  // fcd.xml and sumo.log go here
+  std::optional<int> traci_port;
+  std::string traci_host{"localhost"};
+  bool quiet{false};
+  // Start a sumo-gui and connect to it over TraCI (tandem run --gui); its
+  // view follows the first leader, and is saved to `screenshot` half-way.
+  bool gui{false};
+  std::optional<std::filesystem::path> screenshot;
+};
+
+// SUMO as the plant (docs/method.md 3): it owns the SumoSession, inserts the
+// platoons on the scenario's route, and reads positions as the initial
+// position plus SUMO's odometer. Contacts are SUMO's own collision events.
+class SumoPlant : public Plant {
+ public:
+  SumoPlant(const Scenario& scenario, const std::vector<Member>& members, const SumoPlantOptions& options);
+
+  std::string kind() const override { return "sumo"; }
+  std::string backend() const override { return session_.backend_name(); }
+  std::string version() const override { return session_.sumo_version(); }
+  double state_time_s() const override { return session_.state_time_s(); }
+  std::vector<VehicleObservation> Observe() override;
+  std::vector<Contact> Contacts() const override;
+  double Command(std::size_t vehicle, double speed_mps, double accel_mps2) override;
+  void Advance() override;
+
+ private:
+  const Scenario& scenario_;
+  const std::vector<Member>& members_;
+  std::unique_ptr<SumoGuiProcess> gui_;  // before session_: it outlives the connection to it
+  SumoSession session_;
+  std::vector<ActuatorLag> lags_;
+  std::optional<std::filesystem::path> screenshot_;
+  int steps_advanced_{0};
+};
+
+SumoOptions SumoOptionsFor(const Scenario& scenario, const SumoPlantOptions& options);
+
+// The names and routes the plant gives SUMO, shared with the run's .sumocfg.
+std::string SumoRouteId(const Platoon& platoon);
+std::string SumoTypeId(const VehicleSpec& vehicle);
+std::vector<std::string> SumoRouteEdges(const Scenario& scenario, const Platoon& platoon);
+
+}  // namespace tandem::sim
