@@ -5,7 +5,7 @@ BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build demo test bench clean
+.PHONY: all deps configure build demo test bench format clean
 
 all: build
 
@@ -33,6 +33,10 @@ bench: build
 	@$(BUILD_DIR)/bench/tandem_bench_rpnc --benchmark_out=bench/results/rpnc.json --benchmark_out_format=json
 	@$(BUILD_DIR)/bench/tandem_bench_dmpc --benchmark_out=bench/results/dmpc.json --benchmark_out_format=json
 	@bench/campaign_speedup.sh $(BUILD_DIR)
+
+# Rewrites every C++ file to .clang-format (the test Format.TreeFollowsClangFormat checks it).
+format:
+	@git ls-files '*.cpp' '*.h' '*.inc' | xargs clang-format -i
 
 clean:
 	@rm -rf $(BUILD_DIR) out bench/results

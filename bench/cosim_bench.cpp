@@ -55,9 +55,13 @@ void Run(benchmark::State& state, const tandem::Scenario& scenario, Method metho
   state.counters["follower_dmpc_median_ms"] = dmpc_ms;
 }
 
-void BM_Paper(benchmark::State& state, QpBackend backend) { Run(state, Load("paper.yaml"), Method::kPredicted, backend); }
+void BM_Paper(benchmark::State& state, QpBackend backend) {
+  Run(state, Load("paper.yaml"), Method::kPredicted, backend);
+}
 void BM_Twenty(benchmark::State& state, QpBackend backend) { Run(state, LongPlatoon(20), Method::kPredicted, backend); }
-void BM_Hundred(benchmark::State& state, QpBackend backend) { Run(state, LongPlatoon(100), Method::kPredicted, backend); }
+void BM_Hundred(benchmark::State& state, QpBackend backend) {
+  Run(state, LongPlatoon(100), Method::kPredicted, backend);
+}
 void BM_TenPlatoons(benchmark::State& state, QpBackend backend) {
   Run(state, Load("ten_platoons.yaml"), Method::kPredicted, backend);
 }

@@ -70,7 +70,8 @@ std::vector<const Recorded*> Chosen(const std::vector<Recorded>& all, std::size_
   for (const Recorded& r : all) sorted.push_back(&r);
   std::stable_sort(sorted.begin(), sorted.end(),
                    [](const Recorded* a, const Recorded* b) { return a->result.iterations > b->result.iterations; });
-  std::vector<const Recorded*> chosen(sorted.begin(), sorted.begin() + static_cast<long>(std::min(hardest, sorted.size())));
+  std::vector<const Recorded*> chosen(sorted.begin(),
+                                      sorted.begin() + static_cast<long>(std::min(hardest, sorted.size())));
   std::size_t failed = 0;
   for (const Recorded& r : all) {
     if (!r.result.ok() && failed < 2 && std::find(chosen.begin(), chosen.end(), &r) == chosen.end()) {
@@ -118,9 +119,9 @@ int main(int argc, char** argv) {
     int horizon;
     std::size_t hardest, spaced;
   };
-  const Case cases[] = {{"paper", 5, 3, 2},      {"paper", 10, 3, 1},       {"paper", 20, 2, 0},
+  const Case cases[] = {{"paper", 5, 3, 2},        {"paper", 10, 3, 1},        {"paper", 20, 2, 0},
                         {"hard_braking", 5, 3, 2}, {"hard_braking", 10, 2, 1}, {"sinusoid", 5, 3, 2},
-                        {"sinusoid", 10, 2, 1},  {"tight_box", 5, 3, 2},     {"tight_box", 10, 2, 1},
+                        {"sinusoid", 10, 2, 1},    {"tight_box", 5, 3, 2},     {"tight_box", 10, 2, 1},
                         {"tight_box", 20, 2, 0}};
   for (const Case& c : cases) {
     ScenarioLoadOptions load;
@@ -140,9 +141,9 @@ int main(int argc, char** argv) {
       for (const Recorded* r : Chosen(recorded, c.hardest, c.spaced)) {
         const std::string name = std::string(c.scenario) + "_h" + std::to_string(c.horizon) + "_" +
                                  control::MethodName(method) + "_" + std::to_string(index++);
-        Write(out / (name + ".json"), std::string(c.scenario) + ".yaml, H = " + std::to_string(c.horizon) + ", " +
-                                          control::MethodName(method) + ", QP call " + std::to_string(r->call) +
-                                          " of the run",
+        Write(out / (name + ".json"),
+              std::string(c.scenario) + ".yaml, H = " + std::to_string(c.horizon) + ", " + control::MethodName(method) +
+                  ", QP call " + std::to_string(r->call) + " of the run",
               *r);
       }
       std::cerr << c.scenario << " H=" << c.horizon << " " << control::MethodName(method) << ": " << recorded.size()

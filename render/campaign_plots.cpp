@@ -206,7 +206,8 @@ std::filesystem::path DrawRatioFigure(const TableFile& report, const std::filesy
   const auto areas = Grid(canvas, 2, static_cast<int>(groups.size()));
   for (std::size_t g = 0; g < groups.size(); ++g) {
     for (int measure = 0; measure < 2; ++measure) {
-      Panel panel = RatioPanel(report, rows_of[groups[g]], methods, axis, swept, measures[static_cast<std::size_t>(measure)]);
+      Panel panel =
+          RatioPanel(report, rows_of[groups[g]], methods, axis, swept, measures[static_cast<std::size_t>(measure)]);
       panel.area = areas[static_cast<std::size_t>(measure) * groups.size() + g];
       const std::size_t room = 150 / groups.size();
       panel.title = Shortened((measure == 0 ? "full measure" : "state-only measure") +
@@ -224,7 +225,8 @@ std::filesystem::path DrawRatioFigure(const TableFile& report, const std::filesy
 
 // Box (quartiles), whiskers (the farthest runs within 1.5 IQR) and the
 // median, at x = position; outliers as rings.
-void AddBox(Panel& panel, const std::string& label, const cv::Scalar& color, double position, std::vector<double> values) {
+void AddBox(Panel& panel, const std::string& label, const cv::Scalar& color, double position,
+            std::vector<double> values) {
   if (values.empty()) return;
   const double q1 = Quantile(values, 0.25), q2 = Median(values), q3 = Quantile(values, 0.75);
   const double reach = 1.5 * (q3 - q1);
@@ -241,8 +243,9 @@ void AddBox(Panel& panel, const std::string& label, const cv::Scalar& color, dou
   }
   const double w = 0.3;
   Series box{label, color, {}, {}, false, false, 2};
-  box.x = {position - w, position + w, position + w, position - w, position - w, kNan, position - w, position + w, kNan,
-           position, position, kNan, position, position, kNan, position - w / 2, position + w / 2, kNan,
+  box.x = {position - w,     position + w,    position + w, position - w,     position - w,     kNan,
+           position - w,     position + w,    kNan,         position,         position,         kNan,
+           position,         position,        kNan,         position - w / 2, position + w / 2, kNan,
            position - w / 2, position + w / 2};
   box.y = {q1, q1, q3, q3, q1, kNan, q2, q2, kNan, q3, hi, kNan, q1, lo, kNan, hi, hi, kNan, lo, lo};
   panel.series.push_back(box);
@@ -277,7 +280,8 @@ std::filesystem::path DrawBoxFigure(const TableFile& runs, const std::filesystem
   DrawHeading(canvas, "Total cost over seeds (box: quartiles, whiskers: 1.5 IQR, rings: outliers)" +
                           std::string(variants.size() > shown ? ", first 6 variants" : ""));
   const int columns = shown <= 1 ? 1 : (shown <= 4 ? 2 : 3);
-  const int rows = static_cast<int>((shown + static_cast<std::size_t>(columns) - 1) / static_cast<std::size_t>(columns));
+  const int rows =
+      static_cast<int>((shown + static_cast<std::size_t>(columns) - 1) / static_cast<std::size_t>(columns));
   const auto areas = Grid(canvas, std::max(rows, 1), columns);
   for (std::size_t v = 0; v < shown; ++v) {
     Panel panel;
@@ -297,7 +301,8 @@ std::filesystem::path DrawBoxFigure(const TableFile& runs, const std::filesystem
       AddBox(panel, methods[m], PaletteColor(m), static_cast<double>(m + 1), totals);
     }
     // Room beside the outer boxes: two lone points, which draw nothing.
-    panel.series.push_back({"", cv::Scalar(255, 255, 255), {0.4, kNan, static_cast<double>(methods.size()) + 0.6}, {kNan, kNan, kNan}});
+    panel.series.push_back(
+        {"", cv::Scalar(255, 255, 255), {0.4, kNan, static_cast<double>(methods.size()) + 0.6}, {kNan, kNan, kNan}});
     if (!panel.series.empty() && !panel.series.front().y.empty()) {
       const double y = panel.series.front().y.front();
       panel.series.back().y = {y, kNan, y};

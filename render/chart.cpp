@@ -3,11 +3,11 @@
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
-#include <cmath>
-#include <tuple>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <limits>
+#include <tuple>
 
 namespace tandem::render {
 namespace {
@@ -97,7 +97,8 @@ cv::Size TextSize(const std::string& text, double scale, int thickness) {
   int baseline = 0;
   cv::Size total(0, 0);
   for (const auto& [piece, raised] : Pieces(text)) {
-    const cv::Size size = cv::getTextSize(piece, kFont, raised ? scale * kSuperscriptScale : scale, thickness, &baseline);
+    const cv::Size size =
+        cv::getTextSize(piece, kFont, raised ? scale * kSuperscriptScale : scale, thickness, &baseline);
     total.width += size.width;
     total.height = std::max(total.height, size.height);
   }
@@ -226,8 +227,8 @@ void DrawBand(cv::Mat& inside, const Axes& a, const cv::Point2d& origin, const S
       const cv::Point2d p = a.ToPx(x, y) - origin;
       return cv::Point(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
     };
-    const std::vector<cv::Point> quad = {at(s.x[i], s.y_low[i]), at(s.x[i], s.y_high[i]), at(s.x[i + 1], s.y_high[i + 1]),
-                                         at(s.x[i + 1], s.y_low[i + 1])};
+    const std::vector<cv::Point> quad = {at(s.x[i], s.y_low[i]), at(s.x[i], s.y_high[i]),
+                                         at(s.x[i + 1], s.y_high[i + 1]), at(s.x[i + 1], s.y_low[i + 1])};
     cv::fillConvexPoly(overlay, quad, s.color, cv::LINE_AA);
   }
   cv::addWeighted(overlay, 0.25, inside, 0.75, 0.0, inside);

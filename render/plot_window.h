@@ -9,9 +9,10 @@
 // plots show the whole run decimated, and a window at full resolution.
 namespace tandem::render {
 
-constexpr int kWindowSteps = 200;       // the window shown at full resolution
+constexpr int kWindowSteps = 200;                // the window shown at full resolution
 constexpr int kLongRunSteps = 2 * kWindowSteps;  // longer runs are decimated and windowed
-constexpr std::size_t kDecimatedPoints = 80;  // buckets of a whole-run series: long enough to average an oscillation out
+constexpr std::size_t kDecimatedPoints =
+    80;  // buckets of a whole-run series: long enough to average an oscillation out
 
 struct StepWindow {
   int begin{0};  // steps [begin, end)

@@ -51,7 +51,8 @@ void PlotFigure3(const std::vector<RunData>& runs, const std::filesystem::path& 
     }
   }
   const std::string leader = runs.empty() || runs.front().vehicles.empty() ? "leader" : runs.front().vehicles[0].id;
-  const std::string follower = runs.empty() || runs.front().vehicles.size() < 2 ? "follower" : runs.front().vehicles[1].id;
+  const std::string follower =
+      runs.empty() || runs.front().vehicles.size() < 2 ? "follower" : runs.front().vehicles[1].id;
   panels[0].title = "(a) input of the leader, " + leader;
   panels[1].title = "(b) input of the first follower, " + follower;
   panels[2].title = "(c) " + leader + ": position minus its reference trajectory";
@@ -78,9 +79,8 @@ bool PlotSchedule(const RunData& run, const std::filesystem::path& file) {
   // A long run's schedule is a carpet: show a window of it, at a readable scale.
   const bool windowed = IsLongRun(run);
   const StepWindow window = windowed ? WindowOf(run) : StepWindow{0, std::max(run.steps, 1), ""};
-  const std::string span = windowed ? ", steps " + std::to_string(window.begin) + "-" + std::to_string(window.end) +
-                                          " " + window.why
-                                    : "";
+  const std::string span =
+      windowed ? ", steps " + std::to_string(window.begin) + "-" + std::to_string(window.end) + " " + window.why : "";
   DrawHeading(canvas, "Network schedule by conflict group (" + run.scenario + ", " + run.method + span + ")");
   const cv::Rect area(0, 55, canvas.cols, canvas.rows - 55);
   const cv::Rect plot(area.x + 150, area.y + 40, area.width - 180, area.height - 120);
@@ -186,7 +186,8 @@ void PlotTable(const std::vector<RunData>& runs, const std::map<std::string, std
   const int bottom = top + 18 + row_height * static_cast<int>(rows.size()) + 10;
   cv::line(canvas, {left, bottom}, {left + width, bottom}, {0, 0, 0}, 2, cv::LINE_AA);
   const std::string caption =
-      "Sum over the run of the weighted quadratic deviations of J1 (docs/method.md 2.7); state only: without the input term";
+      "Sum over the run of the weighted quadratic deviations of J1 (docs/method.md 2.7); state only: without the input "
+      "term";
   PutText(canvas, caption + (paper.empty() ? "." : "; grey: the paper's Table 1."), {left, bottom + 40}, 0.6,
           {60, 60, 60});
   Save(canvas, file);

@@ -42,8 +42,8 @@ void NetworkPlots(const RunData& run, const std::filesystem::path& plots, const 
   if (PlotSchedule(run, schedule)) result.plots.push_back(schedule);
 }
 
-void SpeedAndGap(const RunData& run, const std::filesystem::path& plots, const std::string& prefix,
-                 const Steps& steps, RenderResult& result) {
+void SpeedAndGap(const RunData& run, const std::filesystem::path& plots, const std::string& prefix, const Steps& steps,
+                 RenderResult& result) {
   steps.Say("speed and gap of " + run.method);
   const auto speed_gap = plots / (prefix + "speed_gap.png");
   PlotSpeedAndGap(run, speed_gap);

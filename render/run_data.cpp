@@ -53,9 +53,11 @@ void ReadSummary(const std::filesystem::path& dir, RunData& run) {
   for (auto it = vehicles.begin(); it != vehicles.end(); ++it) {
     const nlohmann::ordered_json& v = *it;
     const double cost = v.contains("cost") && v.at("cost").is_number() ? v.at("cost").get<double>() : 0.0;
-    auto number = [&v](const char* key) { return v.contains(key) && v.at(key).is_number() ? v.at(key).get<double>() : Nan(); };
-    run.costs.push_back({v.value("id", std::string()), cost, number("max_abs_spacing_error_m"),
-                         number("spacing_error_amplification")});
+    auto number = [&v](const char* key) {
+      return v.contains(key) && v.at(key).is_number() ? v.at(key).get<double>() : Nan();
+    };
+    run.costs.push_back(
+        {v.value("id", std::string()), cost, number("max_abs_spacing_error_m"), number("spacing_error_amplification")});
     run.total_cost += cost;
   }
   if (summary.contains("total_state_cost") && summary.at("total_state_cost").is_number()) {
@@ -63,7 +65,8 @@ void ReadSummary(const std::filesystem::path& dir, RunData& run) {
   }
   if (summary.contains("collision_events") && summary.at("collision_events").is_array()) {
     for (const auto& c : summary.at("collision_events")) {
-      run.collisions.push_back({c.value("step", 0), c.value("collider", std::string()), c.value("victim", std::string())});
+      run.collisions.push_back(
+          {c.value("step", 0), c.value("collider", std::string()), c.value("victim", std::string())});
     }
   }
   if (summary.contains("base_stations")) {
@@ -78,8 +81,8 @@ void ReadSteps(const std::filesystem::path& dir, RunData& run) {
   const TableFile steps = TableFile::Read(dir / "steps.csv");
   const std::size_t c_vehicle = steps.Column("vehicle"), c_platoon = steps.Column("platoon"),
                     c_time = steps.Column("time_s"), c_speed = steps.Column("speed_mps"),
-                    c_accel = steps.Column("accel_mps2"), c_gap = steps.Column("gap_m"),
-                    c_x = steps.Column("x_m"), c_y = steps.Column("y_m"), c_angle = steps.Column("angle_deg");
+                    c_accel = steps.Column("accel_mps2"), c_gap = steps.Column("gap_m"), c_x = steps.Column("x_m"),
+                    c_y = steps.Column("y_m"), c_angle = steps.Column("angle_deg");
   // Schema 1 (before the split of tracking_error and the _steps suffixes)
   // is still read, so that old run folders can be drawn again.
   const bool schema1 = steps.HasColumn("tracking_error");
@@ -131,9 +134,10 @@ void ReadNetworkFiles(const std::filesystem::path& dir, RunData& run) {
   }
   if (std::filesystem::exists(dir / "hops.csv")) {
     const TableFile hops = TableFile::Read(dir / "hops.csv");
-    const std::size_t c_packet = hops.Column("packet_id"), c_link = hops.Column("link"), c_groups = hops.Column("groups"),
-                      c_start = hops.Column("start_step"), c_reserved = hops.Column("reserved_steps"),
-                      c_attempts = hops.Column("attempts"), c_success = hops.Column("success_step");
+    const std::size_t c_packet = hops.Column("packet_id"), c_link = hops.Column("link"),
+                      c_groups = hops.Column("groups"), c_start = hops.Column("start_step"),
+                      c_reserved = hops.Column("reserved_steps"), c_attempts = hops.Column("attempts"),
+                      c_success = hops.Column("success_step");
     for (std::size_t r = 0; r < hops.rows(); ++r) {
       HopRow hop;
       hop.packet_id = static_cast<int>(hops.Number(r, c_packet));

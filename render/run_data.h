@@ -79,7 +79,7 @@ RunData ReadRun(const std::filesystem::path& dir);
 struct ComparisonData {
   std::filesystem::path dir;
   std::string scenario;
-  std::vector<RunData> runs;  // in comparison.json's order
+  std::vector<RunData> runs;                         // in comparison.json's order
   std::map<std::string, std::vector<double>> paper;  // method -> per-vehicle costs, total last
 };
 

@@ -94,11 +94,15 @@ bool PlotString(const std::vector<RunData>& runs, const std::filesystem::path& f
   const std::string omitted = left_out == 0 ? "" : "; " + std::to_string(left_out) + " smaller lines left out";
   DrawHeading(canvas, "String behaviour: spacing errors down the platoon (" + runs.front().scenario + omitted + ")");
   const auto areas = Grid(canvas, 1, 2);
-  Panel peak{areas[0], "peak |spacing error| of each follower", "position in the platoon (leader 1)", "error [m]", {},
-             std::nullopt};
-  Panel ratio{areas[1], "peak / peak ahead (< 1: shrinking), where ahead >= 1 % of max",
+  Panel peak{
+      areas[0],    "peak |spacing error| of each follower", "position in the platoon (leader 1)", "error [m]", {},
+      std::nullopt};
+  Panel ratio{areas[1],
+              "peak / peak ahead (< 1: shrinking), where ahead >= 1 % of max",
               "position in the platoon",
-              "amplification", {}, std::nullopt};
+              "amplification",
+              {},
+              std::nullopt};
   double last_position = 2.0;
   peak.integer_x = true;
   ratio.integer_x = true;

@@ -44,13 +44,15 @@ std::vector<Series> DesiredGaps(const RunData& run) {
       shared = (std::isnan(a) && std::isnan(b)) || std::abs(a - b) < 1e-9;
     }
   }
-  if (shared) return {{"desired gap", kDesiredGapColor, followers.front()->time_s, followers.front()->desired_gap_m, false,
-                       false, 2}};
+  if (shared)
+    return {{"desired gap", kDesiredGapColor, followers.front()->time_s, followers.front()->desired_gap_m, false, false,
+             2}};
   std::vector<Series> gaps;
   for (std::size_t v = 0; v < run.vehicles.size(); ++v) {
     const VehicleTrace& t = run.vehicles[v];
     if (t.leader || t.desired_gap_m.empty()) continue;
-    gaps.push_back({gaps.empty() ? "desired gaps (thin)" : "", PaletteColor(v), t.time_s, t.desired_gap_m, false, false, 1});
+    gaps.push_back(
+        {gaps.empty() ? "desired gaps (thin)" : "", PaletteColor(v), t.time_s, t.desired_gap_m, false, false, 1});
   }
   return gaps;
 }
@@ -114,8 +116,8 @@ void PlotSpeedAndGap(const RunData& run, const std::filesystem::path& file) {
   DrawPanel(canvas, speed);
   DrawPanel(canvas, gap);
   const StepWindow window = WindowOf(run);
-  const std::string span = Seconds(window.begin * run.step_length_s) + "-" + Seconds(window.end * run.step_length_s) +
-                           " s, " + window.why;
+  const std::string span =
+      Seconds(window.begin * run.step_length_s) + "-" + Seconds(window.end * run.step_length_s) + " s, " + window.why;
   Panel speed_zoom{areas[2], "speed, " + span, "time [s]", "speed [m/s]", {}, std::nullopt};
   Panel gap_zoom{areas[3], "gap, " + span, "time [s]", "gap [m]", {}, std::nullopt};
   for (const Series& s : all.speed) speed_zoom.series.push_back(InWindow(s, window, run.step_length_s));
@@ -136,7 +138,8 @@ bool PlotDelays(const RunData& run, const std::filesystem::path& file) {
   DrawHeading(canvas, "Predicted and realised delays, and information age (" + run.scenario + ", " + run.method + ")");
   const auto areas = Grid(canvas, 2, static_cast<int>(std::max<std::size_t>(shown, 1)));
   for (std::size_t f = 0; f < shown; ++f) {
-    Panel panel{areas[f], "flow " + flows[f] + ": delay by sending step", "sending step", "delay [steps]", {}, std::nullopt};
+    Panel panel{areas[f],    "flow " + flows[f] + ": delay by sending step", "sending step", "delay [steps]", {},
+                std::nullopt};
     Series predicted{"predicted", PaletteColor(0), {}, {}, true, true};
     Series realised{"realised", PaletteColor(1), {}, {}, true};
     for (const PacketRow& p : run.packets) {

@@ -18,13 +18,13 @@ add_executable(tandem_unit_tests
   control/dmpc_test.cpp
   control/delay_policy_test.cpp
   network/reliability_test.cpp
-  network/time_graph_test.cpp
   network/rpnc_test.cpp
   network/milp_test.cpp
   sim/metrics_test.cpp
   sim/reference_signal_test.cpp
   sim/dmpc_platoon_test.cpp
   sim/threads_test.cpp
+  sim/defaults_test.cpp
   campaign/campaign_file_test.cpp)
 target_link_libraries(tandem_unit_tests PRIVATE
   tandem_core tandem_scenario tandem_control tandem_network tandem_sim tandem_campaign tandem_warnings GTest::gtest_main
@@ -42,6 +42,7 @@ add_executable(tandem_integration_tests
   sim/cc_peer_test.cpp
   sim/baselines_test.cpp
   sim/string_test.cpp
+  sim/method_table_test.cpp
   app/cli_test.cpp
   app/reliability_test.cpp
   app/fuzz_test.cpp
@@ -71,3 +72,9 @@ add_test(NAME Tutorial.RunsAsWritten
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tutorial/run_tutorial.sh ${PROJECT_SOURCE_DIR}/docs/tutorial.md
           $<TARGET_FILE_DIR:tandem>)
 set_tests_properties(Tutorial.RunsAsWritten PROPERTIES LABELS integration TIMEOUT 600)
+
+# The tree follows .clang-format (docs/architecture.md).
+find_program(CLANG_FORMAT clang-format REQUIRED)
+add_test(NAME Format.TreeFollowsClangFormat
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(Format.TreeFollowsClangFormat PROPERTIES LABELS unit ENVIRONMENT "CLANG_FORMAT=${CLANG_FORMAT}")

@@ -93,8 +93,7 @@ int CampaignReportCommand(const std::string& dir, bool quiet) {
   if (quiet) return kExitOk;
   campaign::PrintReport(std::cout, report);
   std::cout << "\nreport: " << (out_dir / "report.csv").string() << ", runs: " << (out_dir / "runs.csv").string()
-            << "; " << plots.size() << " plots in "
-            << (out_dir / "plots").string() << "\n";
+            << "; " << plots.size() << " plots in " << (out_dir / "plots").string() << "\n";
   return kExitOk;
 }
 

@@ -10,10 +10,10 @@
 #include "render/render.h"
 #include "scenario/scenario_loader.h"
 #include "scenario/starter_scenario.h"
-#include "sim/process/child_process.h"
 #include "sim/compare.h"
-#include "sim/process/interrupt.h"
 #include "sim/network_run.h"
+#include "sim/process/child_process.h"
+#include "sim/process/interrupt.h"
 #include "sim/process/progress.h"
 #include "sim/run.h"
 #include "sim/sumo/sumo_plant.h"
@@ -137,9 +137,9 @@ int NetworkCommand(const RunFlags& flags) {
         const sim::RunSummary summary = sim::RunNetworkOnly(scenario, options);
         if (flags.quiet) return kExitOk;
         const auto& packets = summary.network->at("packets");
-        std::cout << scenario.name << " / network alone: " << summary.steps_done << " steps, "
-                  << packets.at("promised") << " packets promised, on time " << packets.at("on_time_fraction")
-                  << " (phi " << scenario.network.phi << "), " << summary.wall_s << " s\n"
+        std::cout << scenario.name << " / network alone: " << summary.steps_done << " steps, " << packets.at("promised")
+                  << " packets promised, on time " << packets.at("on_time_fraction") << " (phi " << scenario.network.phi
+                  << "), " << summary.wall_s << " s\n"
                   << "outputs: " << options.out_dir.string()
                   << "/{topology.json, packets.csv, hops.csv, steps.csv, summary.json}\n";
         return kExitOk;
@@ -200,8 +200,9 @@ namespace {
 // A word for a POSIX shell: as it is when it holds nothing the shell would
 // split or expand, else in single quotes.
 std::string ShellWord(const std::string& word) {
-  const bool plain = !word.empty() && word.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                                             "0123456789_-.,/:=+@%") == std::string::npos;
+  const bool plain = !word.empty() && word.find_first_not_of(
+                                          "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                          "0123456789_-.,/:=+@%") == std::string::npos;
   if (plain) return word;
   std::string quoted = "'";
   for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -217,7 +218,8 @@ int SumoArgsCommand(const RunFlags& flags, int port) {
   // The server writes fcd.xml and sumo.log there before tandem connects.
   std::error_code error;
   std::filesystem::create_directories(plant.out_dir, error);
-  if (error) throw InputError("--out " + plant.out_dir.string() + ": cannot create the folder (" + error.message() + ")");
+  if (error)
+    throw InputError("--out " + plant.out_dir.string() + ": cannot create the folder (" + error.message() + ")");
   const sim::SumoOptions options = sim::SumoOptionsFor(scenario, plant);
   std::cout << "sumo";
   for (const std::string& arg : sim::SumoArguments(options)) std::cout << ' ' << ShellWord(arg);
@@ -229,7 +231,8 @@ int InitCommand(const InitFlags& flags) {
   const std::filesystem::path net = flags.network_file;
   std::string stem = net.filename().string();
   if (const auto dot = stem.find('.'); dot != std::string::npos) stem.resize(dot);
-  const std::filesystem::path out = flags.out_file.empty() ? std::filesystem::path(stem + ".yaml") : std::filesystem::path(flags.out_file);
+  const std::filesystem::path out =
+      flags.out_file.empty() ? std::filesystem::path(stem + ".yaml") : std::filesystem::path(flags.out_file);
   if (std::filesystem::exists(out) && !flags.force) {
     throw InputError(out.string() + " exists; choose another --out or add --force");
   }
@@ -246,7 +249,8 @@ int InitCommand(const InitFlags& flags) {
               << " vehicles on " << scenario.sumo.route_edges.size() << " edges, " << scenario.steps << " steps\n"
               << "next: tandem run " << out.string() << "\n";
   } catch (const InputError& error) {
-    throw RuntimeFailure(std::string("tandem init wrote a scenario that does not load (please report): ") + error.what());
+    throw RuntimeFailure(std::string("tandem init wrote a scenario that does not load (please report): ") +
+                         error.what());
   }
   return kExitOk;
 }

@@ -38,17 +38,18 @@ void AddRunFlags(CLI::App& command, RunFlags& flags) {
 
 // Only where vehicles decide: run and compare (not network or sumo-args).
 void AddThreadsOption(CLI::App& command, RunFlags& flags) {
-  command.add_option("--threads", flags.threads,
-                     "Vehicles that decide at once (default 0: the machine's cores; with the dense QP solver, the "
-                     "default; outputs byte-identical to one thread's)")
+  command
+      .add_option("--threads", flags.threads,
+                  "Vehicles that decide at once (default 0: the machine's cores; with the dense QP solver, the "
+                  "default; outputs byte-identical to one thread's)")
       ->check(CLI::Range(0, 256));
 }
 
 void AddOutputFlags(CLI::App& command, RunFlags& flags) {
-  command.add_flag("--force", flags.force, "Replace whatever the output folder holds (an earlier run is always replaced)");
+  command.add_flag("--force", flags.force,
+                   "Replace whatever the output folder holds (an earlier run is always replaced)");
   command.add_flag("--quiet", flags.quiet, "Print nothing but errors; no progress bar");
 }
-
 
 // Every subcommand's flags, filled in by CLI11.
 struct Commands {
@@ -78,15 +79,18 @@ void AddCampaignCommand(CLI::App& app, Commands& c) {
       "campaign", "Run many runs of one scenario (methods x seeds x a grid) into SQLite; see docs/campaigns.md");
   campaign->add_option("CAMPAIGN", c.campaign.file, "Campaign file (YAML, see docs/campaigns.md)");
   campaign->add_option("--out", c.campaign.out_dir, "Campaign folder (default: out/campaigns/<name>)");
-  campaign->add_option("--jobs", c.campaign.jobs, "Runs at once on this machine (default: the number of cores; "
-                                                  "1 per rank under mpirun)")
+  campaign
+      ->add_option("--jobs", c.campaign.jobs,
+                   "Runs at once on this machine (default: the number of cores; "
+                   "1 per rank under mpirun)")
       ->check(CLI::Range(1, 1024));
   campaign->add_flag("--resume", c.campaign.resume, "Continue the campaign in the folder: run only what it lacks");
   campaign->add_flag("--force", c.campaign.force, "Replace the campaign the folder holds");
   campaign->add_flag("--quiet", c.campaign.quiet, "Print nothing but errors; no progress bar");
-  c.campaign_report_command = campaign->add_subcommand(
-      "report", "Statistics, report.csv, runs.csv and plots of a campaign folder");
-  c.campaign_report_command->add_option("DIR", c.campaign_report_dir, "A folder that tandem campaign wrote")->required();
+  c.campaign_report_command =
+      campaign->add_subcommand("report", "Statistics, report.csv, runs.csv and plots of a campaign folder");
+  c.campaign_report_command->add_option("DIR", c.campaign_report_dir, "A folder that tandem campaign wrote")
+      ->required();
 }
 
 void AddRunCommand(CLI::App& app, Commands& c) {
@@ -115,13 +119,14 @@ void AddRunCommand(CLI::App& app, Commands& c) {
 }
 
 void AddCompareCommand(CLI::App& app, Commands& c) {
-  CLI::App* compare = c.compare_command = app.add_subcommand(
-      "compare", "Run every method on the same seed (SUMO or the model plant) and print the table");
+  CLI::App* compare = c.compare_command =
+      app.add_subcommand("compare", "Run every method on the same seed (SUMO or the model plant) and print the table");
   AddRunFlags(*compare, c.compare.run);
   compare->add_option("--plant", c.compare.run.plant, "Plant: sumo, or model (the exact vehicle model)")
       ->check(CLI::IsMember({"sumo", "model"}))
       ->capture_default_str();
-  compare->add_option("--traci", c.compare.run.traci_port, "Connect with TraCI (as for run)")->check(CLI::Range(1, 65535));
+  compare->add_option("--traci", c.compare.run.traci_port, "Connect with TraCI (as for run)")
+      ->check(CLI::Range(1, 65535));
   compare->add_option("--qp", c.compare.run.qp_backend, "QP backend")
       ->check(CLI::IsMember(tandem::control::QpBackendNames()))
       ->capture_default_str();
@@ -136,8 +141,8 @@ void AddCompareCommand(CLI::App& app, Commands& c) {
 }
 
 void AddOtherCommands(CLI::App& app, Commands& c) {
-  c.network_command = app.add_subcommand(
-      "network", "Run the communication realm alone (R-PNC), vehicles on straight scripted paths");
+  c.network_command =
+      app.add_subcommand("network", "Run the communication realm alone (R-PNC), vehicles on straight scripted paths");
   AddRunFlags(*c.network_command, c.network);
   AddOutputFlags(*c.network_command, c.network);
 
@@ -150,8 +155,8 @@ void AddOtherCommands(CLI::App& app, Commands& c) {
                                "Skip checking the scenario against its SUMO network");
   AddSetOption(*c.validate_command, c.validate_sets);
 
-  c.sumo_command = app.add_subcommand(
-      "sumo-args", "Print the sumo command line that a TraCI server for this scenario needs");
+  c.sumo_command =
+      app.add_subcommand("sumo-args", "Print the sumo command line that a TraCI server for this scenario needs");
   AddRunFlags(*c.sumo_command, c.sumo);
   c.sumo_command->add_option("--port", c.sumo_port, "Remote port")->capture_default_str()->check(CLI::Range(1, 65535));
 }
@@ -160,7 +165,9 @@ void AddInitCommand(CLI::App& app, Commands& c) {
   CLI::App* init = c.init_command =
       app.add_subcommand("init", "Write a starter scenario for your own SUMO network (see docs/tutorial.md)");
   init->add_option("--net", c.init.network_file, "A SUMO network (.net.xml)")->required();
-  init->add_option("--vehicles", c.init.vehicles, "Vehicles in the platoon")->capture_default_str()->check(CLI::Range(2, 200));
+  init->add_option("--vehicles", c.init.vehicles, "Vehicles in the platoon")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 200));
   init->add_option("--out", c.init.out_file, "Scenario file to write (default: <network name>.yaml)");
   init->add_option("--name", c.init.name, "Scenario name (default: the network's)");
   init->add_flag("--force", c.init.force, "Overwrite the scenario file if it exists");
@@ -177,7 +184,8 @@ int Dispatch(const Commands& c) {
   if (*c.sumo_command) return SumoArgsCommand(c.sumo, c.sumo_port);
   if (*c.campaign_report_command) return CampaignReportCommand(c.campaign_report_dir, false);
   if (*c.campaign_command) {
-    if (c.campaign.file.empty()) throw tandem::InputError("campaign: a CAMPAIGN file is required (or: campaign report DIR)");
+    if (c.campaign.file.empty())
+      throw tandem::InputError("campaign: a CAMPAIGN file is required (or: campaign report DIR)");
     return CampaignCommand(c.campaign);
   }
   return kExitInput;

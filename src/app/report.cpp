@@ -32,7 +32,8 @@ void PrintRunReport(std::ostream& out, const sim::RunSummary& summary, const std
   out << std::left << std::setw(12) << "total" << std::right << std::setw(12) << total << '\n';
   out << "collisions: " << summary.collisions.size() << ", speed clamps: " << summary.speed_clamps
       << ", real-time factor: " << std::setprecision(1) << summary.real_time_factor << "x\n";
-  out << "outputs: " << out_dir.string() << "/{steps.csv, timing.csv, summary.json, provenance.json, scenario.resolved.yaml"
+  out << "outputs: " << out_dir.string()
+      << "/{steps.csv, timing.csv, summary.json, provenance.json, scenario.resolved.yaml"
       << (summary.plant == "model" ? "" : ", fcd.xml, sumo.log, run.sumocfg")
       << (summary.network ? ", packets.csv, hops.csv, rpnc_timing.csv" : "") << "}\n";
   out.unsetf(std::ios::floatfield);
@@ -46,15 +47,16 @@ void PrintComparison(std::ostream& out, const Scenario& scenario, const std::vec
   out << std::left << std::setw(22) << "method";
   for (std::size_t v = 0; v < vehicles; ++v) out << std::right << std::setw(11) << results.front().vehicles[v].id;
   out << std::setw(11) << "total" << std::setw(11) << "state" << std::setw(7) << "coll." << std::setw(7) << "fallb."
-      << std::setw(7) << "viol." << "  information\n";
+      << std::setw(7) << "viol."
+      << "  information\n";
   out << std::fixed << std::setprecision(2);
   for (const sim::RunSummary& r : results) {
     out << std::left << std::setw(22) << ("tandem " + r.method) << std::right;
     for (const sim::VehicleMetrics& v : r.vehicles) out << std::setw(11) << v.cost;
     const auto method = control::ParseMethod(r.method);
     out << std::setw(11) << r.total_cost() << std::setw(11) << r.total_state_cost() << std::setw(7)
-        << r.collisions.size() << std::setw(7) << r.fallbacks
-        << std::setw(7) << r.bound_violations << "  " << (method ? control::MethodInformation(*method) : "") << '\n';
+        << r.collisions.size() << std::setw(7) << r.fallbacks << std::setw(7) << r.bound_violations << "  "
+        << (method ? control::MethodInformation(*method) : "") << '\n';
   }
   if (scenario.name == "paper") {
     for (const sim::PaperRow& row : sim::PaperTable()) {
@@ -73,22 +75,25 @@ void PrintComparison(std::ostream& out, const Scenario& scenario, const std::vec
   }
   for (const sim::RunSummary& r : results) {
     if (r.method != "ploeg" && r.method != "ploeg-ideal") continue;
-    out << std::setprecision(2) << r.method << " tracks its own time-headway gap (" << FormatDouble(scenario.ploeg.standstill_m) << " m + "
-        << FormatDouble(scenario.ploeg.headway_s) << " s x speed); at the scenario's "
-        << FormatDouble(scenario.control.desired_gap_m) << " m gap its total is " << r.total_cost_scenario_gap() << "\n";
+    out << std::setprecision(2) << r.method << " tracks its own time-headway gap ("
+        << FormatDouble(scenario.ploeg.standstill_m) << " m + " << FormatDouble(scenario.ploeg.headway_s)
+        << " s x speed); at the scenario's " << FormatDouble(scenario.control.desired_gap_m) << " m gap its total is "
+        << r.total_cost_scenario_gap() << "\n";
   }
   out << "state: the same measure without its input term (docs/method.md 2.7)\n";
   out << "leader (" << (results.empty() ? "" : results.front().vehicles.front().id)
       << "): state and input deviation from its reference; input-only:";
-  for (const sim::RunSummary& r : results) out << " " << r.method << " " << std::setprecision(2) << r.vehicles.front().input_cost;
+  for (const sim::RunSummary& r : results)
+    out << " " << r.method << " " << std::setprecision(2) << r.vehicles.front().input_cost;
   out << "\noutputs: " << out_dir.string() << "/{comparison.json, <method>/steps.csv, ...}\n";
   out.unsetf(std::ios::floatfield);
 }
 void PrintSweep(std::ostream& out, const Scenario& scenario, const std::vector<sim::SweepCell>& cells,
                 const std::filesystem::path& out_dir) {
   out << scenario.name << ": total cost by input weight r and speed weight q_v (position weight "
-      << FormatDouble(scenario.control.weights.position) << "), plant: "
-      << (cells.empty() || cells.front().results.empty() ? "" : cells.front().results.front().plant) << "\n";
+      << FormatDouble(scenario.control.weights.position)
+      << "), plant: " << (cells.empty() || cells.front().results.empty() ? "" : cells.front().results.front().plant)
+      << "\n";
   out << std::right << std::setw(6) << "r" << std::setw(6) << "q_v";
   if (!cells.empty()) {
     for (const sim::RunSummary& r : cells.front().results) out << std::setw(12) << r.method;

@@ -10,5 +10,5 @@ add_library(tandem_campaign
   run_table.cpp)
 tandem_expose_headers(tandem_campaign)
 target_link_libraries(tandem_campaign
-  PUBLIC tandem_core tandem_scenario tandem_sim SQLite::SQLite3
-  PRIVATE tandem_warnings tandem_control MPI::MPI_CXX nlohmann_json::nlohmann_json)
+  PUBLIC tandem_core tandem_scenario tandem_sim
+  PRIVATE tandem_warnings tandem_control SQLite::SQLite3 MPI::MPI_CXX nlohmann_json::nlohmann_json)

@@ -78,7 +78,8 @@ std::vector<std::vector<std::string>> ReadZipGroups(MapReader& root, const std::
       if (std::find(grid_paths.begin(), grid_paths.end(), path) == grid_paths.end()) {
         throw InputError(where + "; expected paths given in 'grid' ('" + path + "' is not)");
       }
-      if (!zipped.insert(path).second) throw InputError(where + "; expected each path in one zip group ('" + path + "' is twice)");
+      if (!zipped.insert(path).second)
+        throw InputError(where + "; expected each path in one zip group ('" + path + "' is twice)");
       paths.push_back(path);
     }
     groups.push_back(paths);
@@ -110,9 +111,8 @@ std::vector<GridAxis> ReadGrid(MapReader& root) {
   std::set<std::string> done;
   for (const std::string& path : order) {
     if (done.count(path)) continue;
-    const auto group = std::find_if(groups.begin(), groups.end(), [&](const auto& g) {
-      return std::find(g.begin(), g.end(), path) != g.end();
-    });
+    const auto group = std::find_if(groups.begin(), groups.end(),
+                                    [&](const auto& g) { return std::find(g.begin(), g.end(), path) != g.end(); });
     if (group == groups.end()) {
       axes.push_back(single.at(path));
       done.insert(path);
@@ -226,8 +226,8 @@ std::vector<Variant> ExpandVariants(const Campaign& campaign) {
         const std::string& value = axis.values[p][at];
         variant.values.emplace_back(axis.paths[p], value);
         variant.overrides.push_back({axis.paths[p], value,
-                                     campaign.file_label + ":" + std::to_string(axis.lines[p][at]) +
-                                         " (grid " + axis.paths[p] + ": " + value + ")"});
+                                     campaign.file_label + ":" + std::to_string(axis.lines[p][at]) + " (grid " +
+                                         axis.paths[p] + ": " + value + ")"});
       }
     }
     variants.push_back(variant);

@@ -28,8 +28,8 @@ struct Campaign {
   std::filesystem::path scenario_file;  // absolute
   std::vector<std::string> methods;
   std::vector<std::uint64_t> seeds;
-  std::vector<GridAxis> axes;                // in the file's order
-  std::vector<ScenarioOverride> fixed;       // `set:`, applied to every variant before the grid
+  std::vector<GridAxis> axes;           // in the file's order
+  std::vector<ScenarioOverride> fixed;  // `set:`, applied to every variant before the grid
   std::string plant{"sumo"};
   std::optional<int> max_steps;
   bool render{false};

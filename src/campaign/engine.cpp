@@ -1,8 +1,8 @@
 #include "campaign/engine.h"
 
-#include <sys/file.h>
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -68,18 +68,19 @@ class Recorder {
       : db_(db), tables_(tables), variants_(variants), runs_(runs), tally_(tally) {}
 
   void Record(int index, const RunOutcome& outcome) {
-    if (outcome.status == "interrupted") {
+    if (outcome.status == RunStatus::kInterrupted) {
       ++tally_.not_run;
       return;
     }
     const RunSpec& run = runs_[static_cast<std::size_t>(index)];
     const std::string dir = "runs/" + run.run_id;
-    db_.Insert("runs", tables_.run_columns, RunRow(tables_, variants_[static_cast<std::size_t>(run.variant)], run, outcome, dir));
-    if (outcome.status == "ok") ++tally_.ok;
-    if (outcome.status == "failed") ++tally_.failed;
-    if (outcome.status == "crashed") ++tally_.crashed;
-    if (outcome.status != "ok") {
-      failures_.push_back(run.run_id + ": " + outcome.status + ": " + outcome.reason);
+    db_.Insert("runs", tables_.run_columns,
+               RunRow(tables_, variants_[static_cast<std::size_t>(run.variant)], run, outcome, dir));
+    if (outcome.status == RunStatus::kOk) ++tally_.ok;
+    if (outcome.status == RunStatus::kFailed) ++tally_.failed;
+    if (outcome.status == RunStatus::kCrashed) ++tally_.crashed;
+    if (outcome.status != RunStatus::kOk) {
+      failures_.push_back(run.run_id + ": " + RunStatusName(outcome.status) + ": " + outcome.reason);
     }
   }
   const std::vector<std::string>& failures() const { return failures_; }
@@ -133,9 +134,10 @@ CampaignTally RunCampaign(const Campaign& campaign, const CampaignOptions& optio
   const std::size_t to_run = pending.size();
   auto start_run = [&](int index) {
     const RunSpec& run = runs[static_cast<std::size_t>(index)];
-    const auto args = RunArguments(campaign, variants[static_cast<std::size_t>(run.variant)], run, RunDir(options.out_dir, run));
+    const auto args =
+        RunArguments(campaign, variants[static_cast<std::size_t>(run.variant)], run, RunDir(options.out_dir, run));
     local.push_back({index, std::make_unique<RunProcess>(executable, args, RunDir(options.out_dir, run),
-                                                          LogFile(options.out_dir, run))});
+                                                         LogFile(options.out_dir, run))});
   };
   std::size_t finished = 0;
   while (!pending.empty() || !local.empty() || (pool && pool->Busy() > 0)) {

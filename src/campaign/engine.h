@@ -16,9 +16,9 @@ namespace tandem::campaign {
 
 struct CampaignOptions {
   std::filesystem::path out_dir;
-  int jobs{1};          // local runs at once
-  bool resume{false};   // continue the campaign already in out_dir
-  bool force{false};    // replace what out_dir holds
+  int jobs{1};         // local runs at once
+  bool resume{false};  // continue the campaign already in out_dir
+  bool force{false};   // replace what out_dir holds
   bool show_progress{true};
 };
 
@@ -28,7 +28,7 @@ struct CampaignTally {
   int ok{};
   int failed{};
   int crashed{};
-  int not_run{};          // left for --resume by an interruption
+  int not_run{};                      // left for --resume by an interruption
   std::optional<int> interrupted_by;  // the signal
   double wall_s{};
 };

@@ -3,6 +3,7 @@
 #include <mpi.h>
 
 #include <cstdlib>
+#include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -20,9 +21,12 @@ namespace {
 enum Tag : int { kAsk = 1, kResult = 2, kWork = 3, kStop = 4 };
 
 std::string Serialise(int index, const RunOutcome& outcome) {
-  const nlohmann::json json = {{"index", index},         {"status", outcome.status},
-                               {"reason", outcome.reason}, {"exit_code", outcome.exit_code},
-                               {"summary", outcome.summary_json}, {"wall_s", outcome.wall_s},
+  const nlohmann::json json = {{"index", index},
+                               {"status", RunStatusName(outcome.status)},
+                               {"reason", outcome.reason},
+                               {"exit_code", outcome.exit_code},
+                               {"summary", outcome.summary_json},
+                               {"wall_s", outcome.wall_s},
                                {"host", outcome.host}};
   return json.dump();
 }
@@ -30,7 +34,9 @@ std::string Serialise(int index, const RunOutcome& outcome) {
 std::pair<int, RunOutcome> Deserialise(const std::string& text) {
   const nlohmann::json json = nlohmann::json::parse(text);
   RunOutcome outcome;
-  outcome.status = json.at("status");
+  const std::optional<RunStatus> status = ParseRunStatus(json.at("status").get<std::string>());
+  if (!status) throw std::runtime_error("MPI worker sent an unknown run status: " + json.at("status").dump());
+  outcome.status = *status;
   outcome.reason = json.at("reason");
   outcome.exit_code = json.at("exit_code");
   outcome.summary_json = json.at("summary");
@@ -122,7 +128,8 @@ void ServeAsWorker(const Campaign& campaign, const std::filesystem::path& out_di
     PMPI_Recv(&index, 1, MPI_INT, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &status);
     if (status.MPI_TAG == kStop) return;
     const RunSpec& run = runs.at(static_cast<std::size_t>(index));
-    const auto args = RunArguments(campaign, variants.at(static_cast<std::size_t>(run.variant)), run, RunDir(out_dir, run));
+    const auto args =
+        RunArguments(campaign, variants.at(static_cast<std::size_t>(run.variant)), run, RunDir(out_dir, run));
     const RunOutcome outcome = RunToEnd(executable, args, RunDir(out_dir, run), LogFile(out_dir, run));
     const std::string text = Serialise(index, outcome);
     PMPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, kResult, MPI_COMM_WORLD);

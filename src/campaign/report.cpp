@@ -65,9 +65,12 @@ std::vector<Run> ReadRuns(ResultsDb& db) {
   return runs;
 }
 
-const Run* Find(const std::vector<Run>& runs, const std::string& variant, std::int64_t seed, const std::string& method) {
+const Run* Find(const std::vector<Run>& runs, const std::string& variant, std::int64_t seed,
+                const std::string& method) {
   for (const Run& run : runs) {
-    if (run.variant == variant && run.seed == seed && run.method == method && run.status == "ok") return &run;
+    if (run.variant == variant && run.seed == seed && run.method == method &&
+        run.status == RunStatusName(RunStatus::kOk))
+      return &run;
   }
   return nullptr;
 }
@@ -147,7 +150,7 @@ CampaignReport BuildReport(const std::filesystem::path& out_dir) {
       for (const Run& run : runs) {
         if (run.variant != variant || run.method != method) continue;
         ++row.runs;
-        if (run.status != "ok") continue;
+        if (run.status != RunStatusName(RunStatus::kOk)) continue;
         ++row.ok;
         row.collisions += run.collisions;
         row.fallbacks += run.fallbacks;
@@ -197,7 +200,8 @@ void WriteReportCsv(const std::filesystem::path& file, const CampaignReport& rep
   std::vector<std::string> header = {"variant"};
   header.insert(header.end(), report.grid_paths.begin(), report.grid_paths.end());
   for (const char* column : {"method", "runs", "ok"}) header.emplace_back(column);
-  for (const char* measure : {"total", "state_total", "ratio_to_worst_case", "state_ratio_to_worst_case", "gap_closed"}) {
+  for (const char* measure :
+       {"total", "state_total", "ratio_to_worst_case", "state_ratio_to_worst_case", "gap_closed"}) {
     for (const char* part : {"_median", "_ci_low", "_ci_high"}) header.push_back(std::string(measure) + part);
   }
   header.emplace_back("collisions");

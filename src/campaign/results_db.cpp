@@ -1,5 +1,7 @@
 #include "campaign/results_db.h"
 
+#include <sqlite3.h>
+
 #include <memory>
 
 #include "core/errors.h"
@@ -68,7 +70,8 @@ void ResultsDb::CreateTable(const std::string& table, const std::vector<Column>&
 
 std::vector<std::string> ResultsDb::ColumnNames(const std::string& table) {
   std::vector<std::string> names;
-  for (const Row& row : Query("PRAGMA table_info(" + Quoted(table) + ")")) names.push_back(std::get<std::string>(row[1]));
+  for (const Row& row : Query("PRAGMA table_info(" + Quoted(table) + ")"))
+    names.push_back(std::get<std::string>(row[1]));
   return names;
 }
 

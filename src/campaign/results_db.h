@@ -1,7 +1,5 @@
 #pragma once
 
-#include <sqlite3.h>
-
 #include <cstdint>
 #include <filesystem>
 #include <set>
@@ -13,6 +11,9 @@
 // `runs`, one per variant in `variants`, and the campaign's identity in
 // `campaign`. Every row is its own transaction, so a campaign that dies
 // keeps every row it finished.
+// SQLite's handle, declared here so that sqlite3.h stays in results_db.cpp.
+struct sqlite3;
+
 namespace tandem::campaign {
 
 using Cell = std::variant<std::monostate, std::int64_t, double, std::string>;

@@ -16,6 +16,23 @@
 #include "sim/process/interrupt.h"
 
 namespace tandem::campaign {
+
+std::string RunStatusName(RunStatus status) {
+  switch (status) {
+    case RunStatus::kOk: return "ok";
+    case RunStatus::kFailed: return "failed";
+    case RunStatus::kCrashed: return "crashed";
+    case RunStatus::kInterrupted: return "interrupted";
+  }
+  return "failed";
+}
+
+std::optional<RunStatus> ParseRunStatus(const std::string& name) {
+  for (RunStatus status : {RunStatus::kOk, RunStatus::kFailed, RunStatus::kCrashed, RunStatus::kInterrupted}) {
+    if (RunStatusName(status) == name) return status;
+  }
+  return std::nullopt;
+}
 namespace {
 
 std::string ReadText(const std::filesystem::path& file) {
@@ -49,12 +66,9 @@ std::string HostName() {
 
 std::vector<std::string> RunArguments(const Campaign& campaign, const Variant& variant, const RunSpec& run,
                                       const std::filesystem::path& run_dir) {
-  std::vector<std::string> args = {"run",     campaign.scenario_file.string(),
-                                   "--method", run.method,
-                                   "--seed",   std::to_string(run.seed),
-                                   "--plant",  campaign.plant,
-                                   "--out",    run_dir.string(),
-                                   "--force",  "--quiet",
+  std::vector<std::string> args = {"run", campaign.scenario_file.string(), "--method", run.method, "--seed",
+                                   std::to_string(run.seed), "--plant", campaign.plant, "--out", run_dir.string(),
+                                   "--force", "--quiet",
                                    // The campaign's workers share the cores already.
                                    "--threads", "1"};
   if (!campaign.render) args.push_back("--no-render");
@@ -109,14 +123,14 @@ std::optional<RunOutcome> RunProcess::Poll() {
   if (done == 0) return std::nullopt;
   if (done < 0) {
     RunOutcome lost;
-    lost.status = "crashed";
+    lost.status = RunStatus::kCrashed;
     lost.reason = std::string("the run process was lost (") + std::strerror(errno) + ")";
     lost.exit_code = -1;
     return lost;
   }
   RunOutcome outcome = OutcomeOf(status);
   // A run stopped on the campaign's behalf did not fail: it has not run yet.
-  if (signalled_ && outcome.status != "ok") outcome.status = "interrupted";
+  if (signalled_ && outcome.status != RunStatus::kOk) outcome.status = RunStatus::kInterrupted;
   return outcome;
 }
 
@@ -134,31 +148,31 @@ RunOutcome RunProcess::OutcomeOf(int wait_status) const {
     outcome.exit_code = 128 + WTERMSIG(wait_status);
     // Stopped by an interrupt before it could install its handlers.
     const bool asked_to_stop = WTERMSIG(wait_status) == SIGINT || WTERMSIG(wait_status) == SIGTERM;
-    outcome.status = asked_to_stop ? "interrupted" : "crashed";
+    outcome.status = asked_to_stop ? RunStatus::kInterrupted : RunStatus::kCrashed;
     outcome.reason = "the run process died by " + sim::SignalName(WTERMSIG(wait_status));
     return outcome;
   }
   outcome.exit_code = WEXITSTATUS(wait_status);
   if (outcome.exit_code == 0) {
-    outcome.status = outcome.summary_json.empty() ? "failed" : "ok";
+    outcome.status = outcome.summary_json.empty() ? RunStatus::kFailed : RunStatus::kOk;
     if (outcome.summary_json.empty()) outcome.reason = "the run wrote no summary.json";
     return outcome;
   }
   if (outcome.exit_code == 128 + SIGINT || outcome.exit_code == 128 + SIGTERM) {
-    outcome.status = "interrupted";
+    outcome.status = RunStatus::kInterrupted;
   } else if (outcome.exit_code == 127) {
-    outcome.status = "failed";
+    outcome.status = RunStatus::kFailed;
     outcome.reason = "cannot start the tandem executable";
     return outcome;
   } else {
     // Exit 1: SUMO died or failed (the run itself turned that into an exit
     // code); exit 2: input the campaign's checks could not foresee.
-    outcome.status = "failed";
+    outcome.status = RunStatus::kFailed;
   }
   outcome.reason = ReasonFromLog(log_file_);
   if (outcome.reason.empty()) outcome.reason = "exit code " + std::to_string(outcome.exit_code);
   // SUMO died inside the run's own simulation process (docs/reliability.md).
-  if (outcome.reason.rfind("the simulation process died by", 0) == 0) outcome.status = "crashed";
+  if (outcome.reason.rfind("the simulation process died by", 0) == 0) outcome.status = RunStatus::kCrashed;
   return outcome;
 }
 

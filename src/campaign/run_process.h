@@ -15,9 +15,15 @@
 // process is the unit of parallel work (docs/campaigns.md).
 namespace tandem::campaign {
 
+// How a run ended. An interrupted run is not recorded: --resume runs it again.
+enum class RunStatus { kOk, kFailed, kCrashed, kInterrupted };
+// "ok", "failed", "crashed", "interrupted": as the runs table stores it.
+std::string RunStatusName(RunStatus status);
+std::optional<RunStatus> ParseRunStatus(const std::string& name);
+
 // How one run ended, as the campaign records it.
 struct RunOutcome {
-  std::string status;        // ok, failed, crashed; or interrupted (not recorded)
+  RunStatus status{RunStatus::kFailed};
   std::string reason;        // empty when ok
   int exit_code{0};          // the process's, or 128 + the signal that killed it
   std::string summary_json;  // the run's summary.json, when it wrote one

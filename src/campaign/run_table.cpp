@@ -42,15 +42,19 @@ Cell NumberOf(const nlohmann::json& json, const char* key) {
 }
 
 const std::vector<Column> kHead = {{"run_id", "TEXT"}, {"variant", "TEXT"}, {"seed", "INTEGER"}, {"method", "TEXT"}};
-const std::vector<Column> kResult = {
-    {"status", "TEXT"},          {"reason", "TEXT"},          {"exit_code", "INTEGER"},
-    {"completed", "INTEGER"},    {"steps_done", "INTEGER"},   {"total_cost", "REAL"},
-    {"state_cost_total", "REAL"}};
-const std::vector<Column> kTail = {
-    {"collisions", "INTEGER"}, {"fallbacks", "INTEGER"},        {"bound_violations", "INTEGER"},
-    {"prediction_failures", "INTEGER"}, {"tau_bar_exceeded", "INTEGER"}, {"peak_spacing_error_m", "REAL"},
-    {"on_time_fraction", "REAL"},
-    {"wall_s", "REAL"},        {"host", "TEXT"},                {"run_dir", "TEXT"}};
+const std::vector<Column> kResult = {{"status", "TEXT"},          {"reason", "TEXT"},        {"exit_code", "INTEGER"},
+                                     {"completed", "INTEGER"},    {"steps_done", "INTEGER"}, {"total_cost", "REAL"},
+                                     {"state_cost_total", "REAL"}};
+const std::vector<Column> kTail = {{"collisions", "INTEGER"},
+                                   {"fallbacks", "INTEGER"},
+                                   {"bound_violations", "INTEGER"},
+                                   {"prediction_failures", "INTEGER"},
+                                   {"tau_bar_exceeded", "INTEGER"},
+                                   {"peak_spacing_error_m", "REAL"},
+                                   {"on_time_fraction", "REAL"},
+                                   {"wall_s", "REAL"},
+                                   {"host", "TEXT"},
+                                   {"run_dir", "TEXT"}};
 
 std::vector<Column> RunColumns(const Campaign& campaign, const std::vector<std::string>& vehicle_ids) {
   std::vector<Column> columns = kHead;
@@ -76,8 +80,9 @@ CampaignTables PrepareTables(ResultsDb& db, const Campaign& campaign, const std:
   if (db.HasTable("campaign")) {
     const auto stored = db.Query("SELECT value FROM campaign WHERE key='fingerprint'");
     if (stored.empty() || std::get<std::string>(stored.front().front()) != fingerprint) {
-      throw InputError("the campaign folder holds another campaign, or this one's campaign or scenario file "
-                       "changed since it started; expected the same files (use a new --out, or --force to start again)");
+      throw InputError(
+          "the campaign folder holds another campaign, or this one's campaign or scenario file "
+          "changed since it started; expected the same files (use a new --out, or --force to start again)");
     }
     tables.run_columns = db.ColumnNames("runs");
     for (const std::string& column : tables.run_columns) {
@@ -134,10 +139,11 @@ Row RunRow(const CampaignTables& tables, const Variant& variant, const RunSpec& 
   cells["seed"] = static_cast<std::int64_t>(run.seed);
   cells["method"] = run.method;
   for (const auto& [path, value] : variant.values) cells[path] = ValueCell(value);
-  cells["status"] = outcome.status;
+  cells["status"] = RunStatusName(outcome.status);
   cells["reason"] = outcome.reason;
   cells["exit_code"] = static_cast<std::int64_t>(outcome.exit_code);
-  if (summary.contains("completed")) cells["completed"] = static_cast<std::int64_t>(summary.at("completed").get<bool>());
+  if (summary.contains("completed"))
+    cells["completed"] = static_cast<std::int64_t>(summary.at("completed").get<bool>());
   cells["steps_done"] = NumberOf(summary, "steps");
   cells["total_cost"] = NumberOf(summary, "total_cost");
   cells["state_cost_total"] = NumberOf(summary, "total_state_cost");
@@ -150,7 +156,8 @@ Row RunRow(const CampaignTables& tables, const Variant& variant, const RunSpec& 
     }
     if (peak >= 0.0) cells["peak_spacing_error_m"] = peak;
   }
-  for (const char* key : {"collisions", "fallbacks", "bound_violations", "prediction_failures"}) cells[key] = NumberOf(summary, key);
+  for (const char* key : {"collisions", "fallbacks", "bound_violations", "prediction_failures"})
+    cells[key] = NumberOf(summary, key);
   if (summary.contains("tau_bar_exceeded")) {
     std::int64_t breaches = 0;
     for (const auto& [flow, count] : summary.at("tau_bar_exceeded").items()) breaches += count.get<std::int64_t>();

@@ -24,10 +24,9 @@ std::vector<double> LargestBoxes(const DmpcParams& p, int k, const std::vector<d
     double lo = p.input_min_mps2;
     double hi = p.input_max_mps2;
     if (nested && previous) {
-      const int index = k + static_cast<int>(m) - previous->sent_step;
-      if (index >= 0 && index < static_cast<int>(previous->plan.size())) {
-        lo = std::max(lo, previous->plan[static_cast<std::size_t>(index)] - previous->box[static_cast<std::size_t>(index)]);
-        hi = std::min(hi, previous->plan[static_cast<std::size_t>(index)] + previous->box[static_cast<std::size_t>(index)]);
+      if (const auto entry = EntryAt(*previous, k + static_cast<int>(m))) {
+        lo = std::max(lo, entry->input_mps2 - entry->half_width_mps2);
+        hi = std::min(hi, entry->input_mps2 + entry->half_width_mps2);
       }
     }
     boxes[m] = std::clamp(std::min(plan[m] - lo, hi - plan[m]), 0.0, cap);
@@ -44,10 +43,9 @@ DmpcDecision PreviousPlan(const DmpcParams& p, int k, const std::optional<Promis
   d.box.assign(h, 0.0);
   if (previous) {
     for (std::size_t m = 0; m < h; ++m) {
-      const int index = k + static_cast<int>(m) - previous->sent_step;
-      if (index >= 0 && index < static_cast<int>(previous->plan.size())) {
-        d.plan[m] = previous->plan[static_cast<std::size_t>(index)];
-        d.box[m] = m == 0 ? 0.0 : previous->box[static_cast<std::size_t>(index)];
+      if (const auto entry = EntryAt(*previous, k + static_cast<int>(m))) {
+        d.plan[m] = entry->input_mps2;
+        d.box[m] = m == 0 ? 0.0 : entry->half_width_mps2;
       }
     }
   }
@@ -71,12 +69,11 @@ std::string StageStatusName(StageStatus status) {
 std::vector<Uncertainty> PredecessorUncertainty(const DmpcParams& params, const Message& message, int k) {
   std::vector<Uncertainty> list;
   for (int step = message.sent_step + 1; step <= k + params.horizon_steps - 1; ++step) {
-    const int index = step - message.sent_step;
     Uncertainty u;
     u.step = step;
-    if (index < static_cast<int>(message.plan.size())) {
-      u.nominal_mps2 = message.plan[static_cast<std::size_t>(index)];
-      u.half_width_mps2 = message.box[static_cast<std::size_t>(index)];
+    if (const auto entry = EntryAt(message, step)) {
+      u.nominal_mps2 = entry->input_mps2;
+      u.half_width_mps2 = entry->half_width_mps2;
     } else {
       u.half_width_mps2 = params.full_range_mps2();
     }
@@ -107,7 +104,8 @@ std::vector<std::pair<int, int>> FeedbackPattern(const DmpcParams& params, int k
                                                  const std::vector<int>& ages) {
   std::vector<std::pair<int, int>> pattern;
   for (int m = 0; m < params.horizon_steps; ++m) {
-    const int age = m < static_cast<int>(ages.size()) ? ages[static_cast<std::size_t>(m)] : ages.back() + (m - static_cast<int>(ages.size()) + 1);
+    const int age = m < static_cast<int>(ages.size()) ? ages[static_cast<std::size_t>(m)]
+                                                      : ages.back() + (m - static_cast<int>(ages.size()) + 1);
     const int newest_known = k + m - age;
     for (int step = sent_step + 1; step <= newest_known && step <= k + params.horizon_steps - 1; ++step) {
       pattern.push_back({m, step});
@@ -128,7 +126,7 @@ DmpcDecision SolveFollower(const DmpcParams& params, const FollowerInputs& in, c
   FollowerQp stage1 = BuildFollowerQp(params, in, model, spec);
   QpResult result = solver.Solve(stage1.problem);
   if (!result.ok()) {
-    decision.fallback_cause = QpStatusName(result.status);
+    decision.fallback_cause = result.status;
     spec.state_box = StateBox::kSoft;
     stage1 = BuildFollowerQp(params, in, model, spec);
     result = solver.Solve(stage1.problem);
@@ -137,16 +135,18 @@ DmpcDecision SolveFollower(const DmpcParams& params, const FollowerInputs& in, c
   if (!result.ok()) {
     DmpcDecision fallback = PreviousPlan(params, in.k, in.own_previous);
     fallback.stage1_ms = decision.stage1_ms;
-    fallback.fallback_cause = QpStatusName(result.status);
+    fallback.fallback_cause = result.status;
     return fallback;
   }
   decision.stage1 = spec.state_box == StateBox::kSoft ? StageStatus::kFallbackSoft : StageStatus::kSolved;
   for (std::size_t m = 0; m < h; ++m) decision.plan.push_back(result.x[static_cast<std::size_t>(stage1.v[m])]);
   for (std::size_t m = 0; m < h; ++m) decision.box.push_back(result.x[static_cast<std::size_t>(stage1.box[m])]);
-  for (int c : stage1.slacks) decision.max_box_slack = std::max(decision.max_box_slack, result.x[static_cast<std::size_t>(c)]);
+  for (int c : stage1.slacks)
+    decision.max_box_slack = std::max(decision.max_box_slack, result.x[static_cast<std::size_t>(c)]);
   auto read_feedback = [&decision](const FollowerQp& qp, const QpResult& r) {
     decision.feedback.clear();
-    for (const auto& [key, column] : qp.k) decision.feedback.push_back({key.first, key.second, r.x[static_cast<std::size_t>(column)]});
+    for (const auto& [key, column] : qp.k)
+      decision.feedback.push_back({key.first, key.second, r.x[static_cast<std::size_t>(column)]});
   };
   read_feedback(stage1, result);
 
@@ -161,13 +161,15 @@ DmpcDecision SolveFollower(const DmpcParams& params, const FollowerInputs& in, c
     if (second.ok()) {
       decision.stage2 = StageStatus::kSolved;
       for (std::size_t m = 0; m < h; ++m) decision.box[m] = second.x[static_cast<std::size_t>(stage2.box[m])];
-      for (std::size_t m = 0; m < h; ++m) decision.stage2_plan.push_back(second.x[static_cast<std::size_t>(stage2.v[m])]);
+      for (std::size_t m = 0; m < h; ++m)
+        decision.stage2_plan.push_back(second.x[static_cast<std::size_t>(stage2.v[m])]);
       read_feedback(stage2, second);
     } else {
       decision.stage2 = StageStatus::kFallbackPreviousPlan;  // stage 1's boxes stand: they are feasible
     }
   } else if (in.has_follower) {
-    decision.box = LargestBoxes(params, in.k, decision.plan, in.own_previous, in.nest_promises, params.full_range_mps2());
+    decision.box =
+        LargestBoxes(params, in.k, decision.plan, in.own_previous, in.nest_promises, params.full_range_mps2());
   }
   for (double& b : decision.box) b = std::max(0.0, b);
   decision.box[0] = 0.0;
@@ -189,10 +191,9 @@ DmpcDecision SolveLeader(const DmpcParams& params, const LeaderInputs& in, const
     double lo = params.input_min_mps2;
     double hi = params.input_max_mps2;
     if (nested) {
-      const int index = in.k + m - in.own_previous->sent_step;
-      if (index >= 0 && index < static_cast<int>(in.own_previous->plan.size())) {
-        lo = std::max(lo, in.own_previous->plan[static_cast<std::size_t>(index)] - in.own_previous->box[static_cast<std::size_t>(index)]);
-        hi = std::min(hi, in.own_previous->plan[static_cast<std::size_t>(index)] + in.own_previous->box[static_cast<std::size_t>(index)]);
+      if (const auto entry = EntryAt(*in.own_previous, in.k + m)) {
+        lo = std::max(lo, entry->input_mps2 - entry->half_width_mps2);
+        hi = std::min(hi, entry->input_mps2 + entry->half_width_mps2);
       }
     }
     const double ref = in.reference_inputs[static_cast<std::size_t>(m)];
@@ -222,7 +223,7 @@ DmpcDecision SolveLeader(const DmpcParams& params, const LeaderInputs& in, const
   if (!result.ok()) {
     DmpcDecision fallback = PreviousPlan(params, in.k, in.own_previous);
     fallback.stage1_ms = decision.stage1_ms;
-    fallback.fallback_cause = QpStatusName(result.status);
+    fallback.fallback_cause = result.status;
     return fallback;
   }
   for (int m = 0; m < h; ++m) {
@@ -232,7 +233,8 @@ DmpcDecision SolveLeader(const DmpcParams& params, const LeaderInputs& in, const
   // Stage 2 in closed form: its objective is separable per box, so each box
   // is its target clipped to what nesting and the input bounds allow:
   // 0 while the follower cannot hear it yet (l <= tau_out), b_lead after.
-  const std::vector<double> room = LargestBoxes(params, in.k, decision.plan, in.own_previous, nested, params.full_range_mps2());
+  const std::vector<double> room =
+      LargestBoxes(params, in.k, decision.plan, in.own_previous, nested, params.full_range_mps2());
   decision.box.assign(static_cast<std::size_t>(h), 0.0);
   if (in.has_follower) {
     for (int m = 1; m < h; ++m) {

@@ -27,8 +27,8 @@ struct DmpcParams {
   // The follower's gap grows with its own speed, desired_gap_m + h v (an
   // extension, docs/method.md 2.4a); 0 is the paper's constant gap.
   double time_headway_s{0.0};
-  double leader_box_mps2{1.5};     // b_lead
-  double slack_penalty{1e4};       // fallback's quadratic penalty on box slack (docs/method.md 2.5a)
+  double leader_box_mps2{1.5};      // b_lead
+  double slack_penalty{1e4};        // fallback's quadratic penalty on box slack (docs/method.md 2.5a)
   bool disturbance_feedback{true};  // false: K = 0, an ablation
   double full_range_mps2() const { return std::max(-input_min_mps2, input_max_mps2); }
 };
@@ -44,18 +44,18 @@ enum class StageStatus { kSolved, kFallbackSoft, kFallbackPreviousPlan, kSkipped
 std::string StageStatusName(StageStatus status);
 
 struct DmpcDecision {
-  double input_mps2{};          // applied now: plan[0]
-  std::vector<double> plan;     // v, k..k+H-1
-  std::vector<double> box;      // b_Delta promised, k..k+H-1
+  double input_mps2{};       // applied now: plan[0]
+  std::vector<double> plan;  // v, k..k+H-1
+  std::vector<double> box;   // b_Delta promised, k..k+H-1
   StageStatus stage1{StageStatus::kSolved};
   StageStatus stage2{StageStatus::kSkipped};
   double stage1_ms{};
   double stage2_ms{};
   double max_box_slack{};  // size of the fallback's relative-state violation, 0 when none
-  // Why stage 1 fell back (QpStatusName of the solve that failed: the hard
+  // Why stage 1 fell back (the status of the solve that failed: the hard
   // problem's before the soft re-solve, the soft one's before the previous
-  // plan); empty when it did not.
-  std::string fallback_cause;
+  // plan); nothing when it did not.
+  std::optional<QpStatus> fallback_cause;
   // The disturbance feedback u_{k+m} = v_m + sum K_{m,t} du_t of the final
   // stage, as (m, t, K_{m,t}); empty for a leader.
   struct Gain {
@@ -82,7 +82,7 @@ struct OwnInputs {
 
 // What a follower knows at step k (docs/method.md 2.3, 2.4).
 struct FollowerInputs : OwnInputs {
-  Message predecessor;            // the message it uses, sent at s = k - d_k
+  Message predecessor;  // the message it uses, sent at s = k - d_k
   double predecessor_length_m{5.0};
   // Information age at k + l, l = 0..H-1, that the policy may count on: the
   // sparsity of K follows it. ages[0] = k - predecessor.sent_step.

@@ -26,8 +26,8 @@ NominalError Nominal(const DmpcParams& p, const FollowerInputs& in) {
   const double t = p.step_length_s;
   const Message& msg = in.predecessor;
   auto nominal_input = [&](int step) {
-    const int index = step - msg.sent_step;
-    return index >= 0 && index < static_cast<int>(msg.plan.size()) ? msg.plan[At(index)] : 0.0;
+    const auto entry = EntryAt(msg, step);
+    return entry ? entry->input_mps2 : 0.0;
   };
   NominalError e;
   for (int l = 0; l <= h; ++l) {
@@ -146,11 +146,10 @@ void AddPromise(const DmpcParams& p, const FollowerInputs& in, const FollowerMod
   if (!in.has_follower || !in.nest_promises || !in.own_previous) return;
   const Promise& prev = *in.own_previous;
   for (int m = 0; m < h; ++m) {
-    const int index = in.k + m - prev.sent_step;
-    if (index < 0 || index >= static_cast<int>(prev.plan.size())) continue;
-    const double centre = prev.plan[At(index)];
-    const double half = prev.box[At(index)];
-    AddBoxWithin(prob, qp.v[At(m)], qp.box[At(m)], centre - half, centre + half);
+    const auto entry = EntryAt(prev, in.k + m);
+    if (!entry) continue;
+    AddBoxWithin(prob, qp.v[At(m)], qp.box[At(m)], entry->input_mps2 - entry->half_width_mps2,
+                 entry->input_mps2 + entry->half_width_mps2);
   }
 }
 
@@ -264,9 +263,14 @@ FollowerModel BuildFollowerModel(const DmpcParams& p, const FollowerInputs& in) 
   if (p.disturbance_feedback) model.pattern = FeedbackPattern(p, in.k, msg.sent_step, in.ages);
   model.nominal = Nominal(p, in);
   for (int l = 0; l < p.horizon_steps; ++l) {
-    const int index = in.k + l - msg.sent_step;
+    // Nothing is uncertain up to the sending step; beyond the message's
+    // horizon, the whole input range.
+    const int step = in.k + l;
     double width = 0.0;
-    if (index >= 1) width = index < static_cast<int>(msg.box.size()) ? msg.box[At(index)] : p.full_range_mps2();
+    if (step > msg.sent_step) {
+      const auto entry = EntryAt(msg, step);
+      width = entry ? entry->half_width_mps2 : p.full_range_mps2();
+    }
     model.incoming_width.push_back(width);
   }
   return model;

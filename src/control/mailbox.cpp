@@ -13,8 +13,9 @@ Message CommonInitialKnowledge(double initial_position_m, double initial_speed_m
   const auto h = static_cast<std::size_t>(horizon_steps);
   // Its state one step before step 0, so that cruising brings it to the
   // initial state at step 0.
-  return {kInitialKnowledgeSentStep, initial_position_m - initial_speed_mps * step_length_s, initial_speed_mps,
-          std::vector<double>(h, 0.0), std::vector<double>(h, 0.0), std::nullopt};
+  return {kInitialKnowledgeSentStep,   initial_position_m - initial_speed_mps * step_length_s,
+          initial_speed_mps,           std::vector<double>(h, 0.0),
+          std::vector<double>(h, 0.0), std::nullopt};
 }
 
 Mailbox::Mailbox(Message initial) {

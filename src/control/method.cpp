@@ -87,4 +87,16 @@ bool DecidesInTurn(Information information) {
 
 bool NestsPromises(Information information) { return !DecidesInTurn(information); }
 
+bool ReadsSpeedOfNow(Information information) {
+  switch (information) {
+    case Information::kPlexeIdeal: return true;
+    case Information::kPredicted:
+    case Information::kWorstCase:
+    case Information::kLatest:
+    case Information::kSameStep:
+    case Information::kNewestBeacon: return false;
+  }
+  return false;
+}
+
 }  // namespace tandem::control

@@ -51,10 +51,10 @@ enum class Information {
 
 // The network a method's messages cross (sim/net builds it).
 enum class NetworkKind {
-  kCell,                // the scenario's R-PNC cell
+  kCell,                 // the scenario's R-PNC cell
   kCellAndSameStepLink,  // the cell runs and is recorded, but the follower is handed the same-step message
-  kIdeal,               // Plexe's ideal network: every beacon at the end of its step, never lost
-  kSameStepLink,        // nothing but the same-step link
+  kIdeal,                // Plexe's ideal network: every beacon at the end of its step, never lost
+  kSameStepLink,         // nothing but the same-step link
 };
 
 struct MethodSpec {
@@ -84,6 +84,10 @@ std::string MethodInformation(Method method);
 // Whether a follower must wait for its predecessor's decision of the same
 // step, so that the vehicles of a step decide in turn.
 bool DecidesInTurn(Information information);
+// Whether a follower reads its predecessor's and leader's speed of now
+// rather than the one their beacon carried: Plexe's ideal network, as its
+// CC model's auto-feeding reads the other vehicles (docs/method.md 2.6).
+bool ReadsSpeedOfNow(Information information);
 // Whether a vehicle's promise must nest the one it made last step: wherever
 // a follower may still hold an old promise (docs/method.md 2.6).
 bool NestsPromises(Information information);

@@ -17,7 +17,7 @@ struct PloegGains {
 
 // What a follower measures or receives at step k.
 struct PloegInputs {
-  double gap_m{};                   // bumper to bumper, by radar
+  double gap_m{};  // bumper to bumper, by radar
   double speed_mps{};
   double accel_mps2{};              // its own acceleration over the last step
   double predecessor_speed_mps{};   // by radar

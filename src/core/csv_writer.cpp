@@ -63,9 +63,8 @@ CsvWriter::Row& CsvWriter::Row::AddEmpty() {
 
 void CsvWriter::Write(const Row& row) {
   if (row.cells_.size() != columns_.size()) {
-    throw std::logic_error("CSV row for " + path_.string() + ": expected " +
-                           std::to_string(columns_.size()) + " cells, got " +
-                           std::to_string(row.cells_.size()));
+    throw std::logic_error("CSV row for " + path_.string() + ": expected " + std::to_string(columns_.size()) +
+                           " cells, got " + std::to_string(row.cells_.size()));
   }
   WriteLine(out_, row.cells_);
   if (!out_) throw RuntimeFailure("write failed: " + path_.string());

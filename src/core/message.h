@@ -39,6 +39,24 @@ struct Message {
   std::optional<LeaderBeacon> leader;  // CACC only
 };
 
+// What a message says of one step: the input planned for it and the
+// half-width of the box promised around that input.
+struct PlannedEntry {
+  double input_mps2{};
+  double half_width_mps2{};
+};
+
+// The entry of `message` for `step`; nothing where its plan does not reach
+// (before it was sent, or beyond its horizon).
+inline std::optional<PlannedEntry> EntryAt(const Message& message, int step) {
+  const long index = static_cast<long>(step) - message.sent_step;
+  if (index < 0 || index >= static_cast<long>(message.plan.size()) || index >= static_cast<long>(message.box.size())) {
+    return std::nullopt;
+  }
+  const auto i = static_cast<std::size_t>(index);
+  return PlannedEntry{message.plan[i], message.box[i]};
+}
+
 // What the network tells a flow's two ends at step k (docs/method.md 1.6).
 struct DelayPrediction {
   // tau_k: the predicted delay of the packet the origin sends at k; nothing

@@ -40,8 +40,6 @@ class Rng {
 // Stream ids, one per consumer of randomness.
 enum class RngStream : std::uint64_t { kChannel = 1, kTraffic = 2, kBootstrap = 3, kTest = 100 };
 
-inline Rng MakeRng(std::uint64_t seed, RngStream stream) {
-  return Rng(seed, static_cast<std::uint64_t>(stream));
-}
+inline Rng MakeRng(std::uint64_t seed, RngStream stream) { return Rng(seed, static_cast<std::uint64_t>(stream)); }
 
 }  // namespace tandem

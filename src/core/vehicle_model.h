@@ -17,8 +17,7 @@ class DoubleIntegrator {
 
   VehicleState Step(const VehicleState& x, double accel_mps2) const {
     const double t = step_length_s_;
-    return {x.position_m + t * x.speed_mps + 0.5 * t * t * accel_mps2,
-            x.speed_mps + t * accel_mps2};
+    return {x.position_m + t * x.speed_mps + 0.5 * t * t * accel_mps2, x.speed_mps + t * accel_mps2};
   }
 
   double step_length_s() const { return step_length_s_; }

@@ -12,7 +12,6 @@ add_library(tandem_network
   schedule_apply.cpp
   schedule_milp.cpp
   schedule_plan.cpp
-  time_graph.cpp
   topology.cpp
   traffic.cpp)
 tandem_expose_headers(tandem_network)

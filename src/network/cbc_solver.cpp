@@ -74,7 +74,8 @@ std::optional<MilpResult> SolveIntegralRelaxation(const MilpProblem& problem, co
       integral_result.status = MilpStatus::kOptimal;
       integral_result.x.assign(x, x + problem.columns());
       for (int c = 0; c < problem.columns(); ++c) {
-        if (problem.integer[static_cast<std::size_t>(c)]) integral_result.x[static_cast<std::size_t>(c)] = std::round(x[c]);
+        if (problem.integer[static_cast<std::size_t>(c)])
+          integral_result.x[static_cast<std::size_t>(c)] = std::round(x[c]);
       }
       integral_result.objective = Clp_objectiveValue(lp);
       integral_result.by_relaxation = true;
@@ -136,7 +137,7 @@ class CbcSolver final : public MilpSolver {
       result.status = MilpStatus::kInfeasible;
     } else if (Cbc_status(model) == 1) {
       result.status = Cbc_getObjValue(model) < kMilpInfinity && solution != nullptr ? MilpStatus::kFeasible
-                                                                                     : MilpStatus::kLimitReached;
+                                                                                    : MilpStatus::kLimitReached;
     } else {
       result.status = MilpStatus::kError;
     }

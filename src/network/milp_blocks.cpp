@@ -45,7 +45,8 @@ std::vector<Block> SplitBlocks(const MilpProblem& problem, const std::vector<int
   std::vector<int> local_row(row_block.size(), -1);
   for (std::size_t r = 0; r < row_block.size(); ++r) {
     if (row_block[r] < 0) continue;
-    local_row[r] = split[static_cast<std::size_t>(row_block[r])].problem.AddRow(problem.row_lower[r], problem.row_upper[r]);
+    local_row[r] =
+        split[static_cast<std::size_t>(row_block[r])].problem.AddRow(problem.row_lower[r], problem.row_upper[r]);
   }
   for (const MilpProblem::Entry& e : problem.entries) {
     const int block = row_block[static_cast<std::size_t>(e.row)];
@@ -74,7 +75,8 @@ bool KeepsSharedRows(const MilpProblem& problem, const std::vector<int>& row_blo
 
 }  // namespace
 
-BlockSolve SolveByBlocks(const MilpProblem& problem, const std::vector<int>& block_of_column, const MilpSolver& solver) {
+BlockSolve SolveByBlocks(const MilpProblem& problem, const std::vector<int>& block_of_column,
+                         const MilpSolver& solver) {
   if (block_of_column.size() != static_cast<std::size_t>(problem.columns())) {
     throw std::invalid_argument("MILP blocks: expected " + std::to_string(problem.columns()) + " column blocks, got " +
                                 std::to_string(block_of_column.size()));

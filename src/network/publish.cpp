@@ -14,7 +14,8 @@ std::vector<std::pair<int, int>> KnownArrivals(const RpncState& state, const Rpn
   std::vector<std::pair<int, int>> known;
   for (int id : state.active) {
     const PacketRecord& record = state.packet(id);
-    if (record.flow == f && record.holds_active_promise()) known.push_back({record.sent_step, *record.current_promise_step});
+    if (record.flow == f && record.holds_active_promise())
+      known.push_back({record.sent_step, *record.current_promise_step});
   }
   const auto& future = state.planned_future[static_cast<std::size_t>(f)];
   known.insert(known.end(), future.begin(), future.end());

@@ -16,7 +16,6 @@ double AllAttemptsFailProbability(const Dtmc& chain, const Eigen::RowVectorXd& d
 // r_k: the smallest r >= 1 such that at least one of r consecutive attempts
 // succeeds with probability >= phi, or nothing if no r <= max_attempts does
 // (the link is unusable from this step).
-std::optional<int> Repetitions(const Dtmc& chain, const Eigen::RowVectorXd& distribution, double phi,
-                               int max_attempts);
+std::optional<int> Repetitions(const Dtmc& chain, const Eigen::RowVectorXd& distribution, double phi, int max_attempts);
 
 }  // namespace tandem::network

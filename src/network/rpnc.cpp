@@ -37,7 +37,8 @@ void RpncNetwork::Plan(int k, const std::vector<NodePosition>& positions) {
                                 std::to_string(positions.size()));
   }
   if (k != planned_step_ + 1) {
-    throw std::logic_error("R-PNC Plan: expected step " + std::to_string(planned_step_ + 1) + ", got " + std::to_string(k));
+    throw std::logic_error("R-PNC Plan: expected step " + std::to_string(planned_step_ + 1) + ", got " +
+                           std::to_string(k));
   }
   const auto start = std::chrono::steady_clock::now();
   positions_ = positions;
@@ -91,7 +92,7 @@ RepetitionTable RpncNetwork::ComputeRepetitions() const {
       // must end within the horizon.
       const auto r = Repetitions(chain, pi, phi_hop, horizon - t);
       table[j][static_cast<std::size_t>(t)] = r.value_or(0);
-      pi = pi * chain.transition;
+      pi = PredictDistribution(chain, pi, 1);
     }
   }
   return table;

@@ -30,13 +30,13 @@ struct PacketRecord {
   std::optional<int> current_promise_step;    // the promise now (later only after a failure or relaxation)
   std::optional<int> arrival_step;            // the step from which the receiver holds it
   PacketOutcome outcome{PacketOutcome::kPending};
-  int failures{};      // hops whose every reserved attempt failed
-  int relaxations{};   // promises that a worsened channel made impossible
+  int failures{};     // hops whose every reserved attempt failed
+  int relaxations{};  // promises that a worsened channel made impossible
   bool forced{false};
   bool pinned{false};
-  int node{};                  // where it is now
-  bool promise_active{true};   // false once the channel broke the promise
-  Message payload;             // what the sender handed it; the receiver gets exactly this
+  int node{};                 // where it is now
+  bool promise_active{true};  // false once the channel broke the promise
+  Message payload;            // what the sender handed it; the receiver gets exactly this
 
   bool scheduled() const { return !pinned && !forced; }
   bool holds_active_promise() const { return promise_active && current_promise_step.has_value(); }
@@ -98,8 +98,8 @@ struct RpncState {
   std::vector<int> active;            // ids of the packets still in the network
   std::vector<InFlight> in_flight;
   std::vector<HopRecord> hops;
-  std::vector<DelayPrediction> predictions;           // per flow, published at the last step
-  std::vector<std::optional<int>> newest_delivered;   // per flow: the sending step the receiver holds
+  std::vector<DelayPrediction> predictions;          // per flow, published at the last step
+  std::vector<std::optional<int>> newest_delivered;  // per flow: the sending step the receiver holds
   std::vector<RpncStepStats> step_stats;
   RpncCounters counters;
   // Planned arrivals (absolute steps) of the packets that flows will send in
@@ -108,8 +108,7 @@ struct RpncState {
   // The hops the last solve planned for each packet it promised, by (flow, sent step).
   std::map<std::pair<int, int>, std::vector<PlannedHop>> committed;
 
-  explicit RpncState(std::size_t flows = 0)
-      : predictions(flows), newest_delivered(flows), planned_future(flows) {}
+  explicit RpncState(std::size_t flows = 0) : predictions(flows), newest_delivered(flows), planned_future(flows) {}
 
   PacketRecord& packet(int id) { return packets[static_cast<std::size_t>(id)]; }
   const PacketRecord& packet(int id) const { return packets[static_cast<std::size_t>(id)]; }

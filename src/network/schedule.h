@@ -47,8 +47,7 @@ struct ScheduleMilp {
   std::vector<std::pair<int, int>> slacks;  // (plan packet, slack column)
 };
 
-std::vector<PlanPacket> CollectPlan(const Topology& topology, const RpncConfig& config, const RpncState& state,
-                                    int k);
+std::vector<PlanPacket> CollectPlan(const Topology& topology, const RpncConfig& config, const RpncState& state, int k);
 
 // Group occupancy [group][t] of the hops already under way: their
 // reservations stay fixed (processability).

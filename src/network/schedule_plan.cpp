@@ -24,8 +24,7 @@ PlanPacket FromRecord(const Topology& topology, const RpncState& state, const Pa
 
 }  // namespace
 
-std::vector<PlanPacket> CollectPlan(const Topology& topology, const RpncConfig& config, const RpncState& state,
-                                    int k) {
+std::vector<PlanPacket> CollectPlan(const Topology& topology, const RpncConfig& config, const RpncState& state, int k) {
   std::vector<PlanPacket> plan;
   for (int id : state.active) {
     const PacketRecord& record = state.packet(id);
@@ -54,7 +53,8 @@ std::vector<PlanPacket> CollectPlan(const Topology& topology, const RpncConfig& 
 std::vector<std::vector<int>> Occupancy(const Topology& topology, const RpncConfig& config, const RpncState& state,
                                         int k) {
   const int horizon = config.horizon_steps;
-  std::vector<std::vector<int>> occupied(topology.groups().size(), std::vector<int>(static_cast<std::size_t>(horizon), 0));
+  std::vector<std::vector<int>> occupied(topology.groups().size(),
+                                         std::vector<int>(static_cast<std::size_t>(horizon), 0));
   for (const InFlight& hop : state.in_flight) {
     const int end = std::min(hop.end_step() - k, horizon);
     for (int g : topology.links()[static_cast<std::size_t>(hop.link)].groups) {

@@ -10,7 +10,8 @@ int Topology::AddNode(const std::string& id, NodeKind kind) {
 }
 
 int Topology::AddGroup(const std::string& id, int capacity) {
-  if (capacity < 1) throw std::invalid_argument("group " + id + " capacity: expected >= 1, got " + std::to_string(capacity));
+  if (capacity < 1)
+    throw std::invalid_argument("group " + id + " capacity: expected >= 1, got " + std::to_string(capacity));
   groups_.push_back({id, capacity, {}});
   return static_cast<int>(groups_.size()) - 1;
 }
@@ -22,8 +23,8 @@ int Topology::AddLink(int from, int to, const std::vector<int>& groups) {
                                 std::to_string(from) + " -> " + std::to_string(to));
   }
   const int link = static_cast<int>(links_.size());
-  links_.push_back({nodes_[static_cast<std::size_t>(from)].id + "->" + nodes_[static_cast<std::size_t>(to)].id, from,
-                    to, groups});
+  links_.push_back(
+      {nodes_[static_cast<std::size_t>(from)].id + "->" + nodes_[static_cast<std::size_t>(to)].id, from, to, groups});
   for (int g : groups) groups_.at(static_cast<std::size_t>(g)).links.push_back(link);
   return link;
 }
@@ -36,8 +37,8 @@ int Topology::NodeIndex(const std::string& id) const {
 }
 
 Eigen::MatrixXi Topology::RoutingMatrix() const {
-  Eigen::MatrixXi r = Eigen::MatrixXi::Zero(static_cast<Eigen::Index>(nodes_.size()),
-                                            static_cast<Eigen::Index>(links_.size()));
+  Eigen::MatrixXi r =
+      Eigen::MatrixXi::Zero(static_cast<Eigen::Index>(nodes_.size()), static_cast<Eigen::Index>(links_.size()));
   for (std::size_t j = 0; j < links_.size(); ++j) {
     r(links_[j].from, static_cast<Eigen::Index>(j)) = -1;
     r(links_[j].to, static_cast<Eigen::Index>(j)) = 1;
@@ -46,8 +47,8 @@ Eigen::MatrixXi Topology::RoutingMatrix() const {
 }
 
 Eigen::MatrixXi Topology::ConstituencyMatrix() const {
-  Eigen::MatrixXi c = Eigen::MatrixXi::Zero(static_cast<Eigen::Index>(groups_.size()),
-                                            static_cast<Eigen::Index>(links_.size()));
+  Eigen::MatrixXi c =
+      Eigen::MatrixXi::Zero(static_cast<Eigen::Index>(groups_.size()), static_cast<Eigen::Index>(links_.size()));
   for (std::size_t g = 0; g < groups_.size(); ++g) {
     for (int j : groups_[g].links) c(static_cast<Eigen::Index>(g), j) = 1;
   }

@@ -125,11 +125,10 @@ void DropObsolete(RpncState& state) {
       ++state.counters.superseded;
     }
   }
-  state.in_flight.erase(std::remove_if(state.in_flight.begin(), state.in_flight.end(),
-                                       [&](const InFlight& h) {
-                                         return state.packet(h.packet).outcome != PacketOutcome::kPending;
-                                       }),
-                        state.in_flight.end());
+  state.in_flight.erase(
+      std::remove_if(state.in_flight.begin(), state.in_flight.end(),
+                     [&](const InFlight& h) { return state.packet(h.packet).outcome != PacketOutcome::kPending; }),
+      state.in_flight.end());
   state.ForgetFinished();
 }
 

@@ -44,7 +44,7 @@ struct Platoon {
   std::string id;
   int lane{0};
   std::vector<std::string> route_edges;  // its own route; empty: the scenario's sumo.route
-  std::vector<VehicleSpec> vehicles;  // platoon order: the leader first
+  std::vector<VehicleSpec> vehicles;     // platoon order: the leader first
 };
 
 struct InputBounds {

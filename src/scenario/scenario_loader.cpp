@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <optional>
 #include <limits>
+#include <optional>
 #include <set>
 
 #include "core/errors.h"
@@ -32,13 +32,14 @@ using RouteFactsOf = std::function<RouteFacts(MapReader&, const std::vector<std:
 
 // The default gap between initial bumpers is the one the followers track:
 // control.desired_gap_m plus control.time_headway_s times the vehicle's speed.
-Platoon ReadPlatoon(MapReader reader, const ControlConfig& control, std::set<std::string>& seen_ids, const SumoSetup& sumo,
-                    const RouteFactsOf& facts_of) {
+Platoon ReadPlatoon(MapReader reader, const ControlConfig& control, std::set<std::string>& seen_ids,
+                    const SumoSetup& sumo, const RouteFactsOf& facts_of) {
   Platoon platoon;
   platoon.id = reader.Name("id");
   if (reader.Has("route")) {
     platoon.route_edges = reader.TextList("route");
-    reader.Check(!sumo.loop, "route", "no route of its own in a scenario with sumo.loop (every platoon drives the loop)");
+    reader.Check(!sumo.loop, "route",
+                 "no route of its own in a scenario with sumo.loop (every platoon drives the loop)");
   }
   const RouteFacts route = facts_of(reader, platoon.route_edges.empty() ? sumo.route_edges : platoon.route_edges);
   platoon.lane = reader.Integer("lane", 0);
@@ -77,12 +78,11 @@ Platoon ReadPlatoon(MapReader reader, const ControlConfig& control, std::set<std
             : "; unset, it defaults to " + FormatDouble(default_position_m) +
                   " m (the rear of the vehicle ahead less the desired gap): move the platoon's leader_position_m "
                   "forward";
-    vehicle_reader.Check(vehicle.initial_position_m - vehicle.length_m >= 0.0 &&
-                             vehicle.initial_position_m <= route.first_edge_length_m,
-                         "position_m",
-                         "a position from the vehicle's length to the length of the route's first edge '" +
-                             route.first_edge + "' (" + FormatDouble(route.first_edge_length_m) +
-                             " m), so that it starts on the route" + defaulted);
+    vehicle_reader.Check(
+        vehicle.initial_position_m - vehicle.length_m >= 0.0 && vehicle.initial_position_m <= route.first_edge_length_m,
+        "position_m",
+        "a position from the vehicle's length to the length of the route's first edge '" + route.first_edge + "' (" +
+            FormatDouble(route.first_edge_length_m) + " m), so that it starts on the route" + defaulted);
     if (!platoon.vehicles.empty()) {
       const VehicleSpec& ahead = platoon.vehicles.back();
       vehicle_reader.Check(
@@ -99,12 +99,10 @@ Platoon ReadPlatoon(MapReader reader, const ControlConfig& control, std::set<std
 }
 
 bool IsLeader(const std::vector<Platoon>& platoons, const std::string& id) {
-  return std::any_of(platoons.begin(), platoons.end(),
-                     [&](const Platoon& p) { return p.vehicles.front().id == id; });
+  return std::any_of(platoons.begin(), platoons.end(), [&](const Platoon& p) { return p.vehicles.front().id == id; });
 }
 
-ReferenceProfile ReadReference(MapReader reader, const Scenario& scenario,
-                               const std::set<std::string>& vehicle_ids) {
+ReferenceProfile ReadReference(MapReader reader, const Scenario& scenario, const std::set<std::string>& vehicle_ids) {
   ReferenceProfile reference;
   reference.vehicle = reader.Text("vehicle");
   reader.Check(vehicle_ids.count(reference.vehicle) == 1, "vehicle", "the id of a vehicle in 'platoons'");
@@ -118,8 +116,7 @@ ReferenceProfile ReadReference(MapReader reader, const Scenario& scenario,
       ReferenceStep step;
       step.step = step_reader.Integer("step");
       step_reader.Check(step.step > previous_step && step.step < scenario.steps, "step",
-                        "a step after the previous one and before 'steps' (" +
-                            std::to_string(scenario.steps) + ")");
+                        "a step after the previous one and before 'steps' (" + std::to_string(scenario.steps) + ")");
       step.accel_mps2 = step_reader.Number("accel_mps2");
       step_reader.Check(step.accel_mps2 >= scenario.control.input_bounds.min_mps2 &&
                             step.accel_mps2 <= scenario.control.input_bounds.max_mps2,
@@ -328,9 +325,8 @@ NetworkConfig ReadNetwork(std::optional<MapReader> maybe_reader, const Scenario&
     ForcedDelay forced;
     forced.from = read_endpoint(forced_reader, "from");
     forced.to = read_endpoint(forced_reader, "to");
-    const bool has_flow = std::any_of(network.flows.begin(), network.flows.end(), [&](const FlowSpec& f) {
-      return f.from == forced.from && f.to == forced.to;
-    });
+    const bool has_flow = std::any_of(network.flows.begin(), network.flows.end(),
+                                      [&](const FlowSpec& f) { return f.from == forced.from && f.to == forced.to; });
     forced_reader.Check(has_flow, "to", "the receiver of a flow from '" + forced.from + "' in network.flows");
     forced.sent_step = forced_reader.Integer("sent_step");
     forced_reader.Check(forced.sent_step >= 0 && forced.sent_step < scenario.steps, "sent_step",
@@ -399,7 +395,8 @@ void CheckNetworkServesThePlatoons(MapReader& root, const Scenario& scenario) {
                        (reversed ? " (a flow runs the other way, from '" + to + "' to '" + from + "')" : ""));
     }
   }
-  const bool scheduled = std::any_of(net.flows.begin(), net.flows.end(), [](const FlowSpec& f) { return !f.fixed_delay_steps; });
+  const bool scheduled =
+      std::any_of(net.flows.begin(), net.flows.end(), [](const FlowSpec& f) { return !f.fixed_delay_steps; });
   reader.Check(!scheduled || !net.base_stations.empty() || net.v2v_links, prefix + "base_stations",
                "a base station, or network.v2v_links: true, so that scheduled flows can move");
 }
@@ -433,9 +430,9 @@ Scenario LoadScenario(const std::filesystem::path& file, const ScenarioLoadOptio
     net = ReadSumoNet(scenario.sumo.network_file);
     scenario_detail::CheckRoute(*sumo, "route", scenario.sumo.route_edges, *net, scenario.sumo.network_file);
     const auto& route = scenario.sumo.route_edges;
-    sumo->Check(!scenario.sumo.loop || net->Connects(route.back(), route.front()), "loop",
-                "false, or a route whose last edge '" + route.back() + "' leads back to its first '" + route.front() +
-                    "'");
+    sumo->Check(
+        !scenario.sumo.loop || net->Connects(route.back(), route.front()), "loop",
+        "false, or a route whose last edge '" + route.back() + "' leads back to its first '" + route.front() + "'");
   }
   std::vector<RouteFacts> routes;
   auto facts_of = [&](MapReader& reader, const std::vector<std::string>& edges) {
@@ -448,8 +445,7 @@ Scenario LoadScenario(const std::filesystem::path& file, const ScenarioLoadOptio
   scenario.control = ReadControl(root.Child("control"));
   std::set<std::string> vehicle_ids;
   for (MapReader platoon_reader : root.ChildList("platoons", true)) {
-    scenario.platoons.push_back(
-        ReadPlatoon(platoon_reader, scenario.control, vehicle_ids, scenario.sumo, facts_of));
+    scenario.platoons.push_back(ReadPlatoon(platoon_reader, scenario.control, vehicle_ids, scenario.sumo, facts_of));
   }
   CheckPlatoonsFit(root, scenario, routes);
   std::set<std::string> leaders;

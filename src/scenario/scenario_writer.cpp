@@ -50,7 +50,8 @@ void PutControl(YAML::Emitter& out, const ControlConfig& c) {
   Put(out, "desired_gap_m", c.desired_gap_m);
   Put(out, "time_headway_s", c.time_headway_s);
   Put(out, "disturbance_feedback", c.disturbance_feedback);
-  Put(out, "predecessor_state", std::string(c.predecessor_state == PredecessorState::kMeasured ? "measured" : "message"));
+  Put(out, "predecessor_state",
+      std::string(c.predecessor_state == PredecessorState::kMeasured ? "measured" : "message"));
   Put(out, "leader_box_mps2", c.leader_box_mps2);
   out << YAML::Key << "input_bounds" << YAML::Value << YAML::BeginMap;
   Put(out, "min_mps2", c.input_bounds.min_mps2);

@@ -10,6 +10,7 @@
 
 #include "core/errors.h"
 #include "core/number_format.h"
+#include "scenario/scenario.h"
 #include "scenario/sumo_net.h"
 
 namespace tandem {
@@ -94,7 +95,7 @@ Route LongestRoute(const SumoNet& net, double platoon_length_m) {
 
 // The point at `along_m` on the route's lane-0 shapes, and the unit normal there.
 std::pair<std::pair<double, double>, std::pair<double, double>> PointAlong(const SumoNet& net, const Route& route,
-                                                                          double along_m) {
+                                                                           double along_m) {
   std::pair<double, double> last{0.0, 0.0}, normal{0.0, 1.0};
   double walked = 0.0;
   for (const std::string& id : route.edges) {
@@ -186,8 +187,11 @@ std::string StarterScenarioYaml(const StarterOptions& options) {
       << "references:\n  - vehicle: v1\n    kind: steps\n    steps:\n"
       << "      - {step: 10, accel_mps2: -1.0, announced_steps_ahead: 0}\n"
       << "      - {step: 20, accel_mps2: 0.0, announced_steps_ahead: 5}\n\n"
-      << "control:\n  horizon_steps: 5\n  desired_gap_m: " << FormatDouble(kGapM) << "\n\n"
-      << "network:\n  phi: 0.99\n  tau_bar_steps: 4\n  horizon_steps: 10\n  base_stations:\n"
+      << "control:\n  horizon_steps: " << ControlConfig{}.horizon_steps << "\n  desired_gap_m: " << FormatDouble(kGapM)
+      << "\n\n"
+      << "network:\n  phi: " << FormatDouble(NetworkConfig{}.phi)
+      << "\n  tau_bar_steps: " << NetworkConfig{}.tau_bar_steps
+      << "\n  horizon_steps: " << NetworkConfig{}.horizon_steps << "\n  base_stations:\n"
       << "    - {id: bs, x_m: " << Round(middle.first + kStationOffsetM * normal.first, 1.0)
       << ", y_m: " << Round(middle.second + kStationOffsetM * normal.second, 1.0) << ", receiver_capacity: " << capacity
       << ", transmitter_capacity: " << capacity << "}\n"

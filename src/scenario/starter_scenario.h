@@ -6,7 +6,7 @@
 namespace tandem {
 
 struct StarterOptions {
-  std::filesystem::path network_file;  // a SUMO .net.xml
+  std::filesystem::path network_file;   // a SUMO .net.xml
   std::filesystem::path scenario_file;  // where the scenario will be written (paths are relative to it)
   int vehicles{3};
   std::string name;  // default: the network file's stem

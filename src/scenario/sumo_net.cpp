@@ -30,7 +30,8 @@ class XmlTags {
     while (true) {
       const std::size_t open = text_.find('<', pos_);
       if (open == std::string::npos) return std::nullopt;
-      line_ += static_cast<int>(std::count(text_.begin() + static_cast<long>(pos_), text_.begin() + static_cast<long>(open), '\n'));
+      line_ += static_cast<int>(
+          std::count(text_.begin() + static_cast<long>(pos_), text_.begin() + static_cast<long>(open), '\n'));
       pos_ = open;
       if (Skip("<!--", "-->") || Skip("<?", "?>") || Skip("<!", ">")) continue;
       return ReadTag();
@@ -46,7 +47,8 @@ class XmlTags {
     if (text_.compare(pos_, start.size(), start) != 0) return false;
     const std::size_t close = text_.find(stop, pos_ + start.size());
     if (close == std::string::npos) Fail(line_, "unterminated '" + start + "'; expected '" + stop + "'");
-    line_ += static_cast<int>(std::count(text_.begin() + static_cast<long>(pos_), text_.begin() + static_cast<long>(close), '\n'));
+    line_ += static_cast<int>(
+        std::count(text_.begin() + static_cast<long>(pos_), text_.begin() + static_cast<long>(close), '\n'));
     pos_ = close + stop.size();
     return true;
   }
@@ -73,7 +75,8 @@ class XmlTags {
         break;
       }
       const std::size_t equals = text_.find('=', i);
-      if (equals == std::string::npos || equals + 1 >= text_.size()) Fail(tag.line, "malformed attribute in <" + tag.name + ">");
+      if (equals == std::string::npos || equals + 1 >= text_.size())
+        Fail(tag.line, "malformed attribute in <" + tag.name + ">");
       const char quote = text_[equals + 1];
       const std::size_t close = quote == '"' || quote == '\'' ? text_.find(quote, equals + 2) : std::string::npos;
       if (close == std::string::npos) Fail(tag.line, "unquoted or unterminated attribute in <" + tag.name + ">");
@@ -82,7 +85,8 @@ class XmlTags {
       tag.attributes[key] = text_.substr(equals + 2, close - equals - 2);
       i = close + 1;
     }
-    line_ += static_cast<int>(std::count(text_.begin() + static_cast<long>(pos_), text_.begin() + static_cast<long>(i), '\n'));
+    line_ += static_cast<int>(
+        std::count(text_.begin() + static_cast<long>(pos_), text_.begin() + static_cast<long>(i), '\n'));
     pos_ = i + 1;
     return tag;
   }

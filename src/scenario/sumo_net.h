@@ -17,7 +17,7 @@ struct SumoLane {
   int index{};
   double length_m{};
   double speed_limit_mps{};
-  bool allows_passenger{true};  // from the lane's allow / disallow lists
+  bool allows_passenger{true};                   // from the lane's allow / disallow lists
   std::vector<std::pair<double, double>> shape;  // (x, y) in network coordinates, in driving direction
 };
 
@@ -29,7 +29,7 @@ struct SumoEdge {
 };
 
 struct SumoNet {
-  std::map<std::string, SumoEdge> edges;              // normal edges only (no internal ':' edges)
+  std::map<std::string, SumoEdge> edges;                      // normal edges only (no internal ':' edges)
   std::set<std::pair<std::string, std::string>> connections;  // (from edge, to edge)
 
   bool Connects(const std::string& from, const std::string& to) const { return connections.count({from, to}) > 0; }

@@ -29,7 +29,8 @@ std::vector<std::filesystem::path> ReadFiles(MapReader& reader, const std::strin
 std::string OptionName(const std::string& word) {
   const std::size_t start = word.find_first_not_of('-');
   const std::size_t end = word.find('=');
-  return start == std::string::npos ? "" : word.substr(start, end == std::string::npos ? std::string::npos : end - start);
+  return start == std::string::npos ? ""
+                                    : word.substr(start, end == std::string::npos ? std::string::npos : end - start);
 }
 
 std::vector<std::string> ReadExtraArgs(MapReader& reader) {
@@ -109,11 +110,12 @@ SumoSetup ReadSumo(MapReader reader, const std::filesystem::path& scenario_dir) 
   return sumo;
 }
 
-void CheckRoute(MapReader& reader, const std::string& field, const std::vector<std::string>& route,
-                const SumoNet& net, const std::filesystem::path& network_file) {
+void CheckRoute(MapReader& reader, const std::string& field, const std::vector<std::string>& route, const SumoNet& net,
+                const std::filesystem::path& network_file) {
   for (std::size_t i = 0; i < route.size(); ++i) {
-    reader.Check(net.edges.count(route[i]) == 1, field,
-                 "edges of the network ('" + route[i] + "' is not an edge of " + network_file.filename().string() + ")");
+    reader.Check(
+        net.edges.count(route[i]) == 1, field,
+        "edges of the network ('" + route[i] + "' is not an edge of " + network_file.filename().string() + ")");
     if (i > 0) {
       reader.Check(net.Connects(route[i - 1], route[i]), field,
                    "edges that each lead to the next ('" + route[i - 1] + "' has no connection to '" + route[i] + "')");

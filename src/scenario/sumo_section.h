@@ -24,8 +24,8 @@ const std::vector<ControlledOption>& ControlledSumoOptions();
 
 // A route against the network: every edge exists and each leads to the
 // next (SUMO would repair a gap silently); `field` names it in errors.
-void CheckRoute(MapReader& reader, const std::string& field, const std::vector<std::string>& route,
-                const SumoNet& net, const std::filesystem::path& network_file);
+void CheckRoute(MapReader& reader, const std::string& field, const std::vector<std::string>& route, const SumoNet& net,
+                const std::filesystem::path& network_file);
 
 // What a platoon's vehicles must fit: its route as the network has it.
 // Without the network check every limit is open.
@@ -33,9 +33,9 @@ struct RouteFacts {
   std::string first_edge;
   double first_edge_length_m{std::numeric_limits<double>::infinity()};
   double length_m{std::numeric_limits<double>::infinity()};  // the whole route, one pass
-  double top_speed_limit_mps{0.0};                            // the highest limit along the route
-  int lanes{std::numeric_limits<int>::max()};                 // lanes that every edge of the route has
-  std::vector<double> first_lane_speed_limits_mps;            // by lane index, on the first edge
+  double top_speed_limit_mps{0.0};                           // the highest limit along the route
+  int lanes{std::numeric_limits<int>::max()};                // lanes that every edge of the route has
+  std::vector<double> first_lane_speed_limits_mps;           // by lane index, on the first edge
   double SpeedLimit(int lane) const {
     return lane < static_cast<int>(first_lane_speed_limits_mps.size())
                ? first_lane_speed_limits_mps[static_cast<std::size_t>(lane)]

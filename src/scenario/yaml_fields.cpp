@@ -47,9 +47,7 @@ MapReader::MapReader(YAML::Node node, std::string path, std::string file,
   }
 }
 
-std::string MapReader::FieldPath(const std::string& key) const {
-  return path_.empty() ? key : path_ + "." + key;
-}
+std::string MapReader::FieldPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
 int MapReader::Line(const std::string& key) const {
   const YAML::Node child = node_[key];
@@ -225,8 +223,7 @@ void MapReader::Finish() const {
     if (read_keys_.count(key) == 0) {
       std::string known;
       for (const auto& k : read_keys_) known += (known.empty() ? "" : ", ") + k;
-      FailAt(LineOf(entry.first), FieldPath(key), "(unknown key)",
-             "one of the known keys here: " + known);
+      FailAt(LineOf(entry.first), FieldPath(key), "(unknown key)", "one of the known keys here: " + known);
     }
   }
 }
@@ -238,7 +235,8 @@ namespace {
 // however deep, may name a key once.
 void RejectDuplicateKeys(const YAML::Node& node, const std::string& path, const std::string& file) {
   if (node.IsSequence()) {
-    for (std::size_t i = 0; i < node.size(); ++i) RejectDuplicateKeys(node[i], path + "[" + std::to_string(i) + "]", file);
+    for (std::size_t i = 0; i < node.size(); ++i)
+      RejectDuplicateKeys(node[i], path + "[" + std::to_string(i) + "]", file);
     return;
   }
   if (!node.IsMap()) return;
@@ -249,8 +247,8 @@ void RejectDuplicateKeys(const YAML::Node& node, const std::string& path, const 
     const auto [it, inserted] = first_line.emplace(key, LineOf(entry.first));
     if (!inserted) {
       throw InputError(file + ":" + std::to_string(LineOf(entry.first)) + ": field '" + field +
-                       "' is given again; expected each key once (first given on line " +
-                       std::to_string(it->second) + ")");
+                       "' is given again; expected each key once (first given on line " + std::to_string(it->second) +
+                       ")");
     }
     RejectDuplicateKeys(entry.second, field, file);
   }
@@ -298,7 +296,8 @@ std::vector<PathStep> SplitPath(const ScenarioOverride& change) {
   std::string word;
   auto flush = [&] {
     if (word.empty()) return false;
-    const bool digits = std::all_of(word.begin(), word.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+    const bool digits =
+        std::all_of(word.begin(), word.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
     steps.push_back(digits ? PathStep{"", std::stoul(word)} : PathStep{word, std::nullopt});
     word.clear();
     return true;
@@ -312,7 +311,8 @@ std::vector<PathStep> SplitPath(const ScenarioOverride& change) {
       const std::size_t close = change.path.find(']', i);
       if (close == std::string::npos) return fail("has an unclosed [");
       word = change.path.substr(i + 1, close - i - 1);
-      if (word.empty() || !std::all_of(word.begin(), word.end(), [](char d) { return std::isdigit(static_cast<unsigned char>(d)); })) {
+      if (word.empty() ||
+          !std::all_of(word.begin(), word.end(), [](char d) { return std::isdigit(static_cast<unsigned char>(d)); })) {
         return fail("has a list item that is not a whole number");
       }
       flush();
@@ -409,8 +409,8 @@ MapReader OpenYamlFile(const std::string& file, const std::vector<ScenarioOverri
 std::string MapReader::Name(const std::string& key, std::optional<std::string> fallback) {
   const std::string value = Text(key, std::move(fallback));
   const bool safe = value != "." && value != ".." && std::all_of(value.begin(), value.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
-  });
+                      return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+                    });
   if (!safe || value.size() > 64) {
     Fail(key, "a name of at most 64 letters, digits and the characters _ - . (it names files and folders)");
   }

@@ -36,7 +36,8 @@ std::vector<RunSummary> RunComparison(const Scenario& scenario, const CompareOpt
       {"methods", methods}};
   if (scenario.name == "paper") {
     nlohmann::ordered_json paper = nlohmann::ordered_json::object();
-    for (const PaperRow& row : PaperTable()) paper[row.method] = {{"vehicles", row.vehicles}, {"total_cost", row.total}};
+    for (const PaperRow& row : PaperTable())
+      paper[row.method] = {{"vehicles", row.vehicles}, {"total_cost", row.total}};
     comparison["paper"] = paper;
   }
   WriteJsonFile(options.out_dir / "comparison.json", comparison);
@@ -54,7 +55,8 @@ std::vector<SweepCell> RunWeightSweep(const Scenario& scenario, const CompareOpt
       variant.control.weights.speed = qv;
       CompareOptions cell_options = options;
       // Appended, not "r" + ...: GCC 12 warns falsely (-Wrestrict) on that form.
-      cell_options.out_dir = options.out_dir / std::string("r").append(FormatDouble(r)).append("_qv").append(FormatDouble(qv));
+      cell_options.out_dir =
+          options.out_dir / std::string("r").append(FormatDouble(r)).append("_qv").append(FormatDouble(qv));
       SweepCell cell{r, qv, RunComparison(variant, cell_options)};
       nlohmann::ordered_json totals = nlohmann::ordered_json::object();
       for (const RunSummary& m : cell.results) totals[m.method] = m.total_cost();

@@ -8,8 +8,8 @@
 #include "control/method.h"
 #include "control/qp/qp_solver.h"
 #include "scenario/scenario.h"
-#include "sim/run.h"
 #include "sim/record/run_summary.h"
+#include "sim/run.h"
 
 namespace tandem::sim {
 

@@ -1,14 +1,14 @@
 #include "sim/network_run.h"
 
-#include "sim/platoon/cruise.h"
 #include "sim/cosim_loop.h"
 #include "sim/model_plant.h"
 #include "sim/net/network_outputs.h"
 #include "sim/net/network_setup.h"
 #include "sim/net/rpnc_cell.h"
 #include "sim/parts/platoon_members.h"
-#include "sim/record/recorder.h"
+#include "sim/platoon/cruise.h"
 #include "sim/process/run_folder.h"
+#include "sim/record/recorder.h"
 
 namespace tandem::sim {
 

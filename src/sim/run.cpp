@@ -7,18 +7,18 @@
 
 #include "core/errors.h"
 #include "scenario/scenario_loader.h"
-#include "sim/platoon/cacc_platoon.h"
 #include "sim/cosim_loop.h"
-#include "sim/platoon/dmpc_platoon.h"
-#include "sim/process/interrupt.h"
 #include "sim/model_plant.h"
 #include "sim/net/make_network.h"
 #include "sim/parts/platoon_members.h"
+#include "sim/platoon/cacc_platoon.h"
+#include "sim/platoon/dmpc_platoon.h"
+#include "sim/process/interrupt.h"
+#include "sim/process/run_folder.h"
+#include "sim/process/thread_pool.h"
 #include "sim/record/provenance.h"
 #include "sim/record/recorder.h"
-#include "sim/process/run_folder.h"
 #include "sim/sumo/sumo_plant.h"
-#include "sim/process/thread_pool.h"
 
 namespace tandem::sim {
 namespace {
@@ -67,8 +67,8 @@ std::string PlantKindName(PlantKind plant) { return plant == PlantKind::kModel ?
 
 RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   // A TraCI server writes its own fcd.xml and sumo.log into the folder.
-  const std::vector<std::string> keep = options.traci_port ? std::vector<std::string>{"fcd.xml", "sumo.log"}
-                                                           : std::vector<std::string>{};
+  const std::vector<std::string> keep =
+      options.traci_port ? std::vector<std::string>{"fcd.xml", "sumo.log"} : std::vector<std::string>{};
   const RunFolder folder(options.out_dir, options.force, keep);
   const std::vector<Member> members = PlatoonMembers(scenario);
   const std::unique_ptr<Controllers> controllers = MakeControllers(scenario, members, options);
@@ -79,11 +79,12 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
     // The plant closes, and SUMO flushes fcd.xml, before the summary is written.
     const std::unique_ptr<Plant> plant = MakePlant(scenario, members, options);
     recorder.SetPlantInfo(plant->backend(), plant->version());
-    WriteProvenance(options.out_dir, scenario,
-                    {control::MethodName(options.method), PlantKindName(options.plant),
-                     control::QpBackendName(options.qp_backend), plant->backend(), plant->version(),
-                     options.command_line});
-    RunLoop({*plant, *controllers, *network, recorder}, scenario.steps, scenario.name + " " + control::MethodName(options.method), options.show_progress);
+    WriteProvenance(
+        options.out_dir, scenario,
+        {control::MethodName(options.method), PlantKindName(options.plant), control::QpBackendName(options.qp_backend),
+         plant->backend(), plant->version(), options.command_line});
+    RunLoop({*plant, *controllers, *network, recorder}, scenario.steps,
+            scenario.name + " " + control::MethodName(options.method), options.show_progress);
   } catch (const RuntimeFailure& failure) {
     recorder.Finish(*network, failure.what());
     throw;
@@ -108,8 +109,8 @@ bool WriteSummaryAfterCrash(const Scenario& scenario, const RunOptions& options,
   summary.steps_done = static_cast<int>(std::max(0L, lines - 1) / std::max(1L, vehicles));
   summary.step_length_s = scenario.step_length_s;
   summary.base_stations = scenario.network.base_stations;
-  const std::string when = summary.steps_done == 0 ? "before the first step"
-                                                   : "after step " + std::to_string(summary.steps_done - 1);
+  const std::string when =
+      summary.steps_done == 0 ? "before the first step" : "after step " + std::to_string(summary.steps_done - 1);
   summary.failure = "the simulation process died by " + SignalName(signal) + " " + when +
                     " (an abort inside SUMO, most likely; see sumo.log); costs were not computed";
   WriteSummaryJson(summary_file, summary);

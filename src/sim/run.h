@@ -19,7 +19,7 @@ enum class PlantKind { kSumo, kModel };
 std::string PlantKindName(PlantKind plant);
 
 struct RunOptions {
-  control::Method method{control::Method::kCaccOracle};  // the CLI defaults to predicted
+  control::Method method{control::Method::kPredicted};  // as the command line
   PlantKind plant{PlantKind::kSumo};
   std::filesystem::path out_dir;
   std::optional<int> traci_port;  // SUMO only
@@ -31,7 +31,7 @@ struct RunOptions {
   // embedding libsumo; traci_port picks its port (default: a free one).
   bool gui{false};
   std::optional<std::filesystem::path> gui_screenshot;  // with gui: sumo-gui's view half-way, as a PNG
-  std::vector<std::string> command_line;  // for provenance.json
+  std::vector<std::string> command_line;                // for provenance.json
   // Threads the vehicles of a step decide on (DmpcPlatoon::SetThreads): 0
   // means the machine's cores. The outputs are the same for any number.
   int threads{1};

@@ -103,7 +103,8 @@ TEST(Cli, NetworkAloneWritesItsFilesAndIsReproducible) {
   }
   const auto hops = testing::ReadCsv(a / "hops.csv");
   ASSERT_FALSE(hops.empty());
-  for (const char* column : {"packet_id", "link", "groups", "start_step", "reserved_steps", "attempts", "success_step"}) {
+  for (const char* column :
+       {"packet_id", "link", "groups", "start_step", "reserved_steps", "attempts", "success_step"}) {
     EXPECT_EQ(hops.front().count(column), 1u) << column;
   }
   // The paper's forced delays: the packets cps1 sends at 10..12 arrive 4 steps later.
@@ -122,7 +123,8 @@ TEST(Cli, NetworkAloneWritesItsFilesAndIsReproducible) {
   const auto summary = nlohmann::json::parse(testing::ReadFile(a / "summary.json"));
   EXPECT_EQ(summary.at("network_packets").at("phi"), 0.99);
   EXPECT_EQ(summary.at("network_schedule").at("capacity_violations"), 0);
-  EXPECT_GE(summary.at("network_solve_ms").at("p95").get<double>(), summary.at("network_solve_ms").at("median").get<double>());
+  EXPECT_GE(summary.at("network_solve_ms").at("p95").get<double>(),
+            summary.at("network_solve_ms").at("median").get<double>());
 }
 
 }  // namespace
@@ -142,12 +144,13 @@ TEST(Cli, TheReadmesTraciRecipeWorksFromAFreshFolder) {
   ASSERT_EQ(args.exit_code, 0) << args.output;
   EXPECT_TRUE(std::filesystem::is_directory(out)) << "sumo-args creates the folder the server writes into";
   EXPECT_NE(args.output.find("--seed 7 "), std::string::npos) << args.output;
-  const std::string words = args.output.substr(args.output.find(' ') + 1, args.output.find('\n') - args.output.find(' ') - 1);
+  const std::string words =
+      args.output.substr(args.output.find(' ') + 1, args.output.find('\n') - args.output.find(' ') - 1);
   const std::string server = std::string(SUMO_BINARY) + " " + words + " > /dev/null 2>&1 &";
   ASSERT_EQ(std::system(server.c_str()), 0);
-  const auto run = testing::RunCommand(kTandem + " run " + Scenario("quickstart.yaml") + " --traci " +
-                                       std::to_string(port) + " --method cacc-oracle --quiet --no-render --out " +
-                                       out.string());
+  const auto run =
+      testing::RunCommand(kTandem + " run " + Scenario("quickstart.yaml") + " --traci " + std::to_string(port) +
+                          " --method cacc-oracle --quiet --no-render --out " + out.string());
   EXPECT_EQ(run.exit_code, 0) << run.output;
   const auto summary = nlohmann::json::parse(testing::ReadFile(out / "summary.json"));
   EXPECT_EQ(summary.at("sumo").at("backend"), "traci");

@@ -35,8 +35,8 @@ std::size_t Pick(Rng& rng, std::size_t n) { return static_cast<std::size_t>(rng.
 // One mutation of a scenario's lines.
 std::string Mutate(std::vector<std::string> lines, Rng& rng) {
   static const std::vector<std::string> kValues = {
-      "-1", "0", "1e308", "-1e308", "nan", ".nan", ".inf", "-.inf", "abc", "[]", "{}", "99999999999", "~", "\"\"",
-      "2147483648", "0.0000001", "true", "[1, 2", "{a: ", "*anchor", "!!binary AA=="};
+      "-1",          "0", "1e308", "-1e308",     "nan",       ".nan", ".inf",  "-.inf", "abc",     "[]",           "{}",
+      "99999999999", "~", "\"\"",  "2147483648", "0.0000001", "true", "[1, 2", "{a: ",  "*anchor", "!!binary AA=="};
   const std::size_t i = Pick(rng, lines.size());
   std::string& line = lines[i];
   switch (Pick(rng, 5)) {
@@ -89,20 +89,25 @@ TEST_P(Fuzz, MutantsLoadOrFailAsInputErrorsAndValidOnesRun) {
     if (m % (kMutantsPerScenario / kExecutableChecksPerScenario) != 0) continue;
     ++checked;
     const auto validate = testing::RunCommand(kTandem + " validate " + file.string());
-    EXPECT_TRUE(validate.exit_code == 0 || validate.exit_code == 2) << name << " mutant " << m << ": exit "
-                                                                     << validate.exit_code << "\n" << validate.output;
+    EXPECT_TRUE(validate.exit_code == 0 || validate.exit_code == 2)
+        << name << " mutant " << m << ": exit " << validate.exit_code << "\n"
+        << validate.output;
     EXPECT_EQ(validate.exit_code == 0, loads) << name << " mutant " << m;
     if (!loads) continue;
-    const auto run = testing::RunCommand(kTandem + " run " + file.string() + " --max-steps 3 --quiet --no-render --out " +
-                                         (dir / ("run_" + std::to_string(m))).string());
-    EXPECT_TRUE(run.exit_code == 0 || run.exit_code == 2) << name << " mutant " << m << ": exit " << run.exit_code
-                                                          << "\n" << run.output << "\n" << text;
+    const auto run =
+        testing::RunCommand(kTandem + " run " + file.string() + " --max-steps 3 --quiet --no-render --out " +
+                            (dir / ("run_" + std::to_string(m))).string());
+    EXPECT_TRUE(run.exit_code == 0 || run.exit_code == 2)
+        << name << " mutant " << m << ": exit " << run.exit_code << "\n"
+        << run.output << "\n"
+        << text;
   }
   RecordProperty("valid_mutants", valid);
   RecordProperty("invalid_mutants", invalid);
   EXPECT_GT(invalid, 0);
   EXPECT_GT(valid, 0);
-  EXPECT_EQ(checked, kExecutableChecksPerScenario + (kMutantsPerScenario % (kMutantsPerScenario / kExecutableChecksPerScenario) ? 1 : 0));
+  EXPECT_EQ(checked, kExecutableChecksPerScenario +
+                         (kMutantsPerScenario % (kMutantsPerScenario / kExecutableChecksPerScenario) ? 1 : 0));
   std::filesystem::remove_all(dir);
 }
 

@@ -73,8 +73,9 @@ TEST(Reliability, AnAbortInsideSumoStillLeavesASummary) {
   std::string net = testing::ReadFile(testing::SourceDir() / "sumo_networks/highway/highway.net.xml");
   net.replace(net.find("length=\"20000.00\""), 17, "length=\"-5.00\"");
   std::ofstream(dir / "negative.net.xml") << net;
-  const auto scenario = Variant(dir, "quickstart.yaml", (testing::SourceDir() / "sumo_networks/highway/highway.net.xml").string(),
-                                (dir / "negative.net.xml").string());
+  const auto scenario =
+      Variant(dir, "quickstart.yaml", (testing::SourceDir() / "sumo_networks/highway/highway.net.xml").string(),
+              (dir / "negative.net.xml").string());
   const auto checked = testing::RunCommand(kTandem + " validate " + scenario.string());
   EXPECT_EQ(checked.exit_code, 2) << checked.output;
   EXPECT_NE(checked.output.find("has length '-5.00'; expected a number > 0"), std::string::npos) << checked.output;
@@ -100,8 +101,8 @@ TEST(Reliability, SignalsEndARunWithAWholeSummary) {
     std::error_code missing;
     const auto size_at_kill = std::filesystem::file_size(out / "steps.csv", missing);
     kill(pid, signal);
-    EXPECT_EQ(Wait(pid), 128 + signal) << "steps.csv held " << size_at_kill << " bytes at the signal; tandem said: "
-                                       << testing::ReadFile(log);
+    EXPECT_EQ(Wait(pid), 128 + signal) << "steps.csv held " << size_at_kill
+                                       << " bytes at the signal; tandem said: " << testing::ReadFile(log);
     const auto summary = Summary(out);
     EXPECT_FALSE(summary.at("completed").get<bool>());
     EXPECT_NE(summary.at("failure").get<std::string>().find(signal == SIGINT ? "SIGINT" : "SIGTERM"),
@@ -121,8 +122,8 @@ TEST(Reliability, RunFoldersNeverMix) {
   const auto out = testing::FreshDir("rel_folder");
   const pid_t pid = Start("run " + Shipped("ring.yaml") + " --quiet --no-render --out " + out.string());
   WaitForRows(out / "steps.csv", 5000);
-  const auto second = testing::RunCommand(kTandem + " run " + Shipped("paper.yaml") +
-                                          " --quiet --no-render --out " + out.string());
+  const auto second =
+      testing::RunCommand(kTandem + " run " + Shipped("paper.yaml") + " --quiet --no-render --out " + out.string());
   EXPECT_EQ(second.exit_code, 2) << second.output;
   EXPECT_NE(second.output.find("another tandem run is writing into this folder"), std::string::npos) << second.output;
   kill(pid, SIGTERM);
@@ -137,8 +138,8 @@ TEST(Reliability, RunFoldersNeverMix) {
 
   const auto foreign = testing::FreshDir("rel_foreign");
   std::ofstream(foreign / "thesis.tex") << "mine";
-  const auto refused = testing::RunCommand(kTandem + " run " + Shipped("paper.yaml") +
-                                           " --quiet --no-render --out " + foreign.string());
+  const auto refused =
+      testing::RunCommand(kTandem + " run " + Shipped("paper.yaml") + " --quiet --no-render --out " + foreign.string());
   EXPECT_EQ(refused.exit_code, 2) << refused.output;
   EXPECT_TRUE(std::filesystem::exists(foreign / "thesis.tex"));
   const auto forced = testing::RunCommand(kTandem + " run " + Shipped("paper.yaml") +
@@ -152,8 +153,8 @@ TEST(Reliability, BadOutputFoldersAndScenarioPathsAreInputErrors) {
   const auto dir = testing::FreshDir("rel_out");
   std::ofstream(dir / "a_file") << "x";
   for (const auto& out : {dir / "a_file", dir / "a_file" / "below", std::filesystem::path("/proc/no/such")}) {
-    const auto result = testing::RunCommand(kTandem + " run " + Shipped("paper.yaml") + " --quiet --no-render --out " +
-                                            out.string());
+    const auto result =
+        testing::RunCommand(kTandem + " run " + Shipped("paper.yaml") + " --quiet --no-render --out " + out.string());
     EXPECT_EQ(result.exit_code, 2) << out << "\n" << result.output;
     EXPECT_NE(result.output.find("--out " + out.string()), std::string::npos) << result.output;
     EXPECT_EQ(result.output.find("summary.json"), std::string::npos) << "no summary is promised: " << result.output;
@@ -170,7 +171,8 @@ TEST(Reliability, MemoryDoesNotGrowWithTheStepsPlanned) {
   const auto dir = testing::FreshDir("rel_memory");
   const auto scenario = Variant(dir, "ring.yaml", "steps: 2000", "steps: 100000000");
   const auto out = dir / "out";
-  const pid_t pid = Start("run " + scenario.string() + " --method cacc-oracle --quiet --no-render --out " + out.string());
+  const pid_t pid =
+      Start("run " + scenario.string() + " --method cacc-oracle --quiet --no-render --out " + out.string());
   WaitForRows(out / "steps.csv", 200000);
   long peak_kb = 0;
   // The simulation runs in tandem's child process.

@@ -23,13 +23,15 @@ std::string SumoTool(const std::string& name) {
   return (std::filesystem::path(SUMO_BINARY).parent_path() / name).string();
 }
 
-bool OnPath(const std::string& program) { return std::system(("command -v " + program + " > /dev/null 2>&1").c_str()) == 0; }
+bool OnPath(const std::string& program) {
+  return std::system(("command -v " + program + " > /dev/null 2>&1").c_str()) == 0;
+}
 
 // A 3 x 3 grid of 200 m blocks, as a user would make one.
 std::filesystem::path Grid(const std::filesystem::path& dir) {
   const auto net = dir / "grid.net.xml";
-  const auto made = testing::RunCommand(SumoTool("netgenerate") + " --grid --grid.number 3 --grid.length 200 -o " +
-                                        net.string());
+  const auto made =
+      testing::RunCommand(SumoTool("netgenerate") + " --grid --grid.number 3 --grid.length 200 -o " + net.string());
   EXPECT_EQ(made.exit_code, 0) << made.output;
   return net;
 }
@@ -39,7 +41,8 @@ TEST(UserWorld, ARunFolderSaysWhereItCameFromAndReopensInSumo) {
   const auto out = dir / "run";
   const auto run = testing::RunCommand(kTandem + " run " + Shipped("quickstart.yaml") +
                                        " --method cacc-oracle --quiet --no-render --seed 5 --set "
-                                       "control.weights.input=0.25 --out " + out.string());
+                                       "control.weights.input=0.25 --out " +
+                                       out.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto provenance = nlohmann::json::parse(testing::ReadFile(out / "provenance.json"));
   EXPECT_EQ(provenance.at("tandem_version").get<std::string>().rfind("0.1.0", 0), 0u) << provenance.dump();
@@ -65,8 +68,8 @@ TEST(UserWorld, InitOnANetgenerateGridGivesAScenarioThatRuns) {
   const auto dir = testing::FreshDir("world_init");
   const auto net = Grid(dir);
   const auto scenario = dir / "mine.yaml";
-  const auto init = testing::RunCommand(kTandem + " init --net " + net.string() + " --vehicles 4 --out " +
-                                        scenario.string());
+  const auto init =
+      testing::RunCommand(kTandem + " init --net " + net.string() + " --vehicles 4 --out " + scenario.string());
   ASSERT_EQ(init.exit_code, 0) << init.output;
   EXPECT_EQ(testing::RunCommand(kTandem + " validate " + scenario.string()).exit_code, 0);
   const auto again = testing::RunCommand(kTandem + " init --net " + net.string() + " --out " + scenario.string());
@@ -102,8 +105,8 @@ TEST(UserWorld, InitSaysWhatIsWrongAndWritesNothing) {
     EXPECT_NE(init.output.find(c.said), std::string::npos) << c.args << ": " << init.output;
     EXPECT_FALSE(std::filesystem::exists(out)) << c.args;
   }
-  const auto unwritable = testing::RunCommand(kTandem + " init --net " + net.string() + " --out " +
-                                              (dir / "missing" / "a.yaml").string());
+  const auto unwritable =
+      testing::RunCommand(kTandem + " init --net " + net.string() + " --out " + (dir / "missing" / "a.yaml").string());
   EXPECT_EQ(unwritable.exit_code, 2) << unwritable.output;
   EXPECT_NE(unwritable.output.find("a.yaml: cannot write the scenario"), std::string::npos) << unwritable.output;
 }
@@ -154,9 +157,9 @@ TEST(UserWorld, TheGuiRunsUnderXvfbAndTheSumocfgOpensInSumoGui) {
   const auto dir = testing::FreshDir("world_gui");
   const auto out = dir / "run";
   const auto shot = dir / "sumo_gui.png";
-  const auto run = testing::RunCommand("xvfb-run -a -s '-screen 0 1600x900x24' " + kTandem + " run " +
-                                       Shipped("paper.yaml") + " --gui --screenshot " + shot.string() +
-                                       " --quiet --no-render --out " + out.string());
+  const auto run =
+      testing::RunCommand("xvfb-run -a -s '-screen 0 1600x900x24' " + kTandem + " run " + Shipped("paper.yaml") +
+                          " --gui --screenshot " + shot.string() + " --quiet --no-render --out " + out.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto summary = nlohmann::json::parse(testing::ReadFile(out / "summary.json"));
   EXPECT_EQ(summary.at("sumo").at("backend"), "traci");
@@ -169,9 +172,9 @@ TEST(UserWorld, TheGuiRunsUnderXvfbAndTheSumocfgOpensInSumoGui) {
 }
 
 TEST(UserWorld, WithoutADisplayTheGuiSaysHowToGetOne) {
-  const auto run = testing::RunCommand("env -u DISPLAY -u WAYLAND_DISPLAY " + kTandem + " run " +
-                                       Shipped("quickstart.yaml") + " --gui --quiet --no-render --out " +
-                                       testing::FreshDir("world_nodisplay").string());
+  const auto run =
+      testing::RunCommand("env -u DISPLAY -u WAYLAND_DISPLAY " + kTandem + " run " + Shipped("quickstart.yaml") +
+                          " --gui --quiet --no-render --out " + testing::FreshDir("world_nodisplay").string());
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_NE(run.output.find("xvfb-run"), std::string::npos) << run.output;
 }
@@ -182,8 +185,10 @@ TEST(UserWorld, TheVideoIsH264) {
   const auto run = testing::RunCommand(kTandem + " run " + Shipped("quickstart.yaml") +
                                        " --method cacc-oracle --max-steps 30 --quiet --out " + out.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  const auto probe = testing::RunCommand("ffprobe -v error -select_streams v:0 -show_entries stream=codec_name -of "
-                                         "csv=p=0 " + (out / "video" / "quickstart_cacc-oracle.mp4").string());
+  const auto probe = testing::RunCommand(
+      "ffprobe -v error -select_streams v:0 -show_entries stream=codec_name -of "
+      "csv=p=0 " +
+      (out / "video" / "quickstart_cacc-oracle.mp4").string());
   EXPECT_EQ(probe.exit_code, 0) << probe.output;
   EXPECT_NE(probe.output.find("h264"), std::string::npos) << probe.output;
 }

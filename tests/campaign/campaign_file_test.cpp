@@ -39,18 +39,21 @@ class CampaignFile : public ::testing::Test {
 };
 
 TEST_F(CampaignFile, ExpandsTheGridFirstAxisSlowestAndZipsGroups) {
-  const Campaign campaign = LoadCampaign(Write("name: c\nscenario: " + kPaper +
-                                              "\nmethods: [predicted, worst-case]\nseeds: [3, 5]\n"
-                                              "grid:\n  control.weights.input: [0.1, 1]\n"
-                                              "  network.channel.p_success_good: [0.99, 0.9, 0.8]\n"
-                                              "  network.channel.p_success_bad: [0.5, 0.4, 0.3]\n"
-                                              "zip:\n  - [network.channel.p_success_good, network.channel.p_success_bad]\n"));
+  const Campaign campaign =
+      LoadCampaign(Write("name: c\nscenario: " + kPaper +
+                         "\nmethods: [predicted, worst-case]\nseeds: [3, 5]\n"
+                         "grid:\n  control.weights.input: [0.1, 1]\n"
+                         "  network.channel.p_success_good: [0.99, 0.9, 0.8]\n"
+                         "  network.channel.p_success_bad: [0.5, 0.4, 0.3]\n"
+                         "zip:\n  - [network.channel.p_success_good, network.channel.p_success_bad]\n"));
   const auto variants = ExpandVariants(campaign);
   ASSERT_EQ(variants.size(), 6u);  // 2 x (3 zipped)
-  EXPECT_EQ(variants[0].Label(), "control.weights.input=0.1, network.channel.p_success_good=0.99, "
-                                 "network.channel.p_success_bad=0.5");
-  EXPECT_EQ(variants[4].Label(), "control.weights.input=1, network.channel.p_success_good=0.9, "
-                                 "network.channel.p_success_bad=0.4");
+  EXPECT_EQ(variants[0].Label(),
+            "control.weights.input=0.1, network.channel.p_success_good=0.99, "
+            "network.channel.p_success_bad=0.5");
+  EXPECT_EQ(variants[4].Label(),
+            "control.weights.input=1, network.channel.p_success_good=0.9, "
+            "network.channel.p_success_bad=0.4");
   const auto runs = ExpandRuns(campaign, variants);
   ASSERT_EQ(runs.size(), 24u);
   EXPECT_EQ(runs[0].run_id, "v00-s0003-predicted");
@@ -67,7 +70,8 @@ TEST_F(CampaignFile, SeedsAsARangeAndEveryMethodByDefault) {
 }
 
 TEST_F(CampaignFile, ZipGroupsMustHaveOneLength) {
-  const std::string message = ErrorFor("name: c\nscenario: " + kPaper + "\nseeds: [1]\ngrid:\n  seed: [1, 2]\n"
+  const std::string message = ErrorFor("name: c\nscenario: " + kPaper +
+                                       "\nseeds: [1]\ngrid:\n  seed: [1, 2]\n"
                                        "  steps: [20, 30, 40]\nzip:\n  - [seed, steps]\n");
   EXPECT_NE(message.find("grid lists of one length in each zip group"), std::string::npos) << message;
 }
@@ -82,8 +86,10 @@ TEST_F(CampaignFile, RefusesWhatItCannotRun) {
   EXPECT_NE(ErrorFor("name: c\nscenario: " + kPaper + "\nseeds: [1]\nzip:\n  - [a, b]\n").find("paths given in 'grid'"),
             std::string::npos);
   // A grid value is checked as the scenario's own field, and blamed on its line.
-  const std::string bad = ErrorFor("name: c\nscenario: " + kPaper + "\nseeds: [1]\ngrid:\n  control.horizon_steps: [5, 0]\n");
-  EXPECT_NE(bad.find(":5 (grid control.horizon_steps: 0): field 'control.horizon_steps' has value '0'"), std::string::npos)
+  const std::string bad =
+      ErrorFor("name: c\nscenario: " + kPaper + "\nseeds: [1]\ngrid:\n  control.horizon_steps: [5, 0]\n");
+  EXPECT_NE(bad.find(":5 (grid control.horizon_steps: 0): field 'control.horizon_steps' has value '0'"),
+            std::string::npos)
       << bad;
   EXPECT_NE(bad.find("(in variant v01: control.horizon_steps=0)"), std::string::npos) << bad;
 }

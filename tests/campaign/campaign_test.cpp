@@ -25,12 +25,15 @@ const std::string kTandem = TANDEM_EXECUTABLE;
 // Two weights x two seeds x two methods, 20 steps of paper.yaml.
 std::string TinyCampaign(const std::string& extra = "") {
   return "name: tiny\n"
-         "scenario: " + (SourceDir() / "scenarios/paper.yaml").string() + "\n"
+         "scenario: " +
+         (SourceDir() / "scenarios/paper.yaml").string() +
+         "\n"
          "methods: [predicted, worst-case]\n"
          "seeds: {first: 1, count: 2}\n"
          "max_steps: 20\n"
          "grid:\n"
-         "  control.weights.input: [0.1, 1]\n" + extra;
+         "  control.weights.input: [0.1, 1]\n" +
+         extra;
 }
 
 std::filesystem::path WriteCampaign(const std::filesystem::path& dir, const std::string& text) {
@@ -70,9 +73,11 @@ std::string MpiRun() {
 TEST(Campaign, OneAndTwoWorkersAndTwoMpiRanksGiveTheSameRows) {
   const auto dir = FreshDir("campaign_same_rows");
   const auto file = WriteCampaign(dir, TinyCampaign());
-  const auto one = RunCommand(kTandem + " campaign " + file.string() + " --quiet --jobs 1 --out " + (dir / "one").string());
+  const auto one =
+      RunCommand(kTandem + " campaign " + file.string() + " --quiet --jobs 1 --out " + (dir / "one").string());
   ASSERT_EQ(one.exit_code, 0) << one.output;
-  const auto two = RunCommand(kTandem + " campaign " + file.string() + " --quiet --jobs 2 --out " + (dir / "two").string());
+  const auto two =
+      RunCommand(kTandem + " campaign " + file.string() + " --quiet --jobs 2 --out " + (dir / "two").string());
   ASSERT_EQ(two.exit_code, 0) << two.output;
   const auto mpi = RunCommand(MpiRun() + " -n 2 " + kTandem + " campaign " + file.string() + " --quiet --out " +
                               (dir / "mpi").string());
@@ -104,8 +109,8 @@ int CountRows(const std::filesystem::path& db_file) {
 TEST(Campaign, AKilledCampaignResumesToTheSameRowsWithoutDuplicates) {
   const auto dir = FreshDir("campaign_resume");
   const auto file = WriteCampaign(dir, TinyCampaign());
-  const auto reference = RunCommand(kTandem + " campaign " + file.string() + " --quiet --jobs 1 --out " +
-                                    (dir / "reference").string());
+  const auto reference =
+      RunCommand(kTandem + " campaign " + file.string() + " --quiet --jobs 1 --out " + (dir / "reference").string());
   ASSERT_EQ(reference.exit_code, 0) << reference.output;
 
   const auto out = dir / "killed";
@@ -132,7 +137,8 @@ TEST(Campaign, AKilledCampaignResumesToTheSameRowsWithoutDuplicates) {
   EXPECT_EQ(again.exit_code, 2) << "a folder with a campaign needs --resume or --force: " << again.output;
   const auto resumed = RunCommand(kTandem + " campaign " + file.string() + " --resume --jobs 2 --out " + out.string());
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
-  EXPECT_NE(resumed.output.find("(" + std::to_string(before) + " recorded before)"), std::string::npos) << resumed.output;
+  EXPECT_NE(resumed.output.find("(" + std::to_string(before) + " recorded before)"), std::string::npos)
+      << resumed.output;
   EXPECT_EQ(StableRows(out), StableRows(dir / "reference"));
   const auto done = RunCommand(kTandem + " campaign " + file.string() + " --resume --quiet --out " + out.string());
   ASSERT_EQ(done.exit_code, 0) << done.output;
@@ -146,14 +152,17 @@ TEST(Campaign, AFailingVariantIsRecordedAndTheOthersComplete) {
                                            "speed=\"30\" length=\"100\" shape=\"0,0 100,0\"/></edge></net>\n";
   const std::string text =
       "name: failing\n"
-      "scenario: " + (SourceDir() / "scenarios/paper.yaml").string() + "\n"
+      "scenario: " +
+      (SourceDir() / "scenarios/paper.yaml").string() +
+      "\n"
       "methods: [predicted]\n"
       "seeds: [1]\n"
       "max_steps: 10\n"
       "network_check: false\n"
       "grid:\n"
-      "  sumo.network: [" + (SourceDir() / "sumo_networks/highway/highway.net.xml").string() + ", " +
-      (dir / "broken.net.xml").string() + "]\n";
+      "  sumo.network: [" +
+      (SourceDir() / "sumo_networks/highway/highway.net.xml").string() + ", " + (dir / "broken.net.xml").string() +
+      "]\n";
   const auto file = WriteCampaign(dir, text);
   const auto result = RunCommand(kTandem + " campaign " + file.string() + " --jobs 2 --out " + (dir / "out").string());
   ASSERT_EQ(result.exit_code, 0) << result.output;
@@ -178,10 +187,11 @@ TEST(Campaign, ABrokenCampaignFileGivesExit2WithItsLine) {
             std::string::npos)
       << unknown.output;
   EXPECT_FALSE(std::filesystem::exists(dir / "out/runs")) << "no run may start before every variant is checked";
-  const auto method = RunCommand(kTandem + " campaign " +
-                                 WriteCampaign(dir, "name: x\nscenario: " + (SourceDir() / "scenarios/paper.yaml").string() +
-                                                        "\nmethods: [predicted, telepathy]\nseeds: [1]\n")
-                                     .string());
+  const auto method =
+      RunCommand(kTandem + " campaign " +
+                 WriteCampaign(dir, "name: x\nscenario: " + (SourceDir() / "scenarios/paper.yaml").string() +
+                                        "\nmethods: [predicted, telepathy]\nseeds: [1]\n")
+                     .string());
   EXPECT_EQ(method.exit_code, 2) << method.output;
   EXPECT_NE(method.output.find("campaign.yaml:3: field 'methods' has value 'telepathy'; expected one of:"),
             std::string::npos)

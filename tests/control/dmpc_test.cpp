@@ -94,7 +94,8 @@ void ExpectRobustAtEveryVertexAndInside(const DmpcParams& p) {
     ASSERT_LE(u.size(), 12u);
     for (std::uint32_t vertex = 0; vertex < (1u << u.size()); ++vertex) {
       std::vector<double> du;
-      for (std::size_t i = 0; i < u.size(); ++i) du.push_back(((vertex >> i) & 1u) ? u[i].half_width_mps2 : -u[i].half_width_mps2);
+      for (std::size_t i = 0; i < u.size(); ++i)
+        du.push_back(((vertex >> i) & 1u) ? u[i].half_width_mps2 : -u[i].half_width_mps2);
       ASSERT_LE(WorstExcess(p, in, d, u, du), 1e-6) << "trial " << trial << ", vertex " << vertex;
     }
     for (int sample = 0; sample < 100; ++sample) {

@@ -31,7 +31,8 @@ constexpr double kBackendToleranceViolation = 1e-7;
 // example every QP of one run, from record_qp_catalogue --all).
 std::filesystem::path CatalogueDir() {
   const char* other = std::getenv("TANDEM_QP_CATALOGUE");
-  return other ? std::filesystem::path(other) : std::filesystem::path(TANDEM_SOURCE_DIR) / "tests" / "data" / "qp_catalogue";
+  return other ? std::filesystem::path(other)
+               : std::filesystem::path(TANDEM_SOURCE_DIR) / "tests" / "data" / "qp_catalogue";
 }
 
 // The entries of the catalogue (or of one of its folders): the top level

@@ -28,7 +28,8 @@ std::vector<CatalogueEntry> Catalogue() {
          p.AddHessian(1, 1, 1.0);
          return p;
        },
-       {0.5, -2.0}, 0.125 - 0.5 - 2.0},
+       {0.5, -2.0},
+       0.125 - 0.5 - 2.0},
       {"equality",
        [] {
          // x^2 + y^2 s.t. x + y = 1.
@@ -42,7 +43,8 @@ std::vector<CatalogueEntry> Catalogue() {
          p.AddConstraint(r, 1, 1.0);
          return p;
        },
-       {0.5, 0.5}, 0.5},
+       {0.5, 0.5},
+       0.5},
       {"coupled_hessian_active_row",
        [] {
          // 1/2 x' [[2, 1], [1, 2]] x - x1 - x2 s.t. x1 + x2 <= 0.5.
@@ -57,7 +59,8 @@ std::vector<CatalogueEntry> Catalogue() {
          p.AddConstraint(r, 1, 1.0);
          return p;
        },
-       {0.25, 0.25}, -0.3125},
+       {0.25, 0.25},
+       -0.3125},
       {"linear_program",
        [] {
          // -x - y s.t. x + 2y <= 4, 3x + y <= 6, x, y >= 0.
@@ -72,7 +75,8 @@ std::vector<CatalogueEntry> Catalogue() {
          p.AddConstraint(b, 1, 1.0);
          return p;
        },
-       {1.6, 1.2}, -2.8},
+       {1.6, 1.2},
+       -2.8},
       {"repeated_entries_add_up",
        [] {
          // The coupled problem again, its Hessian and row given in pieces
@@ -91,7 +95,8 @@ std::vector<CatalogueEntry> Catalogue() {
          p.AddConstraint(r, 1, 1.0);
          return p;
        },
-       {0.25, 0.25}, -0.3125},
+       {0.25, 0.25},
+       -0.3125},
       {"tracking_three_steps",
        [] {
          // A small MPC-like problem: sum (u_i - 2)^2 with u_0 + u_1 + u_2 <= 3
@@ -105,7 +110,8 @@ std::vector<CatalogueEntry> Catalogue() {
          for (int i = 0; i < 3; ++i) p.AddConstraint(r, i, 1.0);
          return p;
        },
-       {1.0, 1.0, 1.0}, 3.0 * (1.0 - 4.0)},
+       {1.0, 1.0, 1.0},
+       3.0 * (1.0 - 4.0)},
   };
 }
 
@@ -118,7 +124,8 @@ TEST_P(QpBackend, SolvesTheCatalogueToItsKnownOptima) {
     const QpResult result = solver->Solve(problem);
     ASSERT_EQ(result.status, QpStatus::kOptimal) << entry.name;
     ASSERT_EQ(result.x.size(), entry.x.size()) << entry.name;
-    for (std::size_t i = 0; i < entry.x.size(); ++i) EXPECT_NEAR(result.x[i], entry.x[i], 1e-6) << entry.name << " x" << i;
+    for (std::size_t i = 0; i < entry.x.size(); ++i)
+      EXPECT_NEAR(result.x[i], entry.x[i], 1e-6) << entry.name << " x" << i;
     EXPECT_NEAR(result.objective, entry.objective, 1e-6) << entry.name;
     EXPECT_LT(problem.MaxViolation(result.x), 1e-7) << entry.name;
   }

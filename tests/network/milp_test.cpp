@@ -65,7 +65,6 @@ TEST(CbcSolver, RejectsAMalformedProblem) {
   EXPECT_THROW(MakeCbcSolver()->Solve(p), std::invalid_argument);
 }
 
-
 // Two blocks, {a, b} and {c, d}, each choosing one of its columns (a, c
 // cheaper), and a shared row a + c <= capacity. Room for both: the blocks'
 // optimum stands. Room for one: it breaks the shared row, and the whole

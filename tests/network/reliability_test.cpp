@@ -71,8 +71,8 @@ TEST(Repetitions, ABadStateNeedsMoreAttemptsThanAGoodOne) {
   // they are less likely than at the bad state's.
   EXPECT_GT(AllAttemptsFailProbability(chain, Eigen::RowVector2d(1.0, 0.0), 2), 0.05 * 0.05);
   EXPECT_LT(AllAttemptsFailProbability(chain, Eigen::RowVector2d(0.0, 1.0), 2), 0.7 * 0.7);
-  EXPECT_NEAR(AllAttemptsFailProbability(chain, Eigen::RowVector2d(1.0, 0.0), 2),
-              0.05 * (0.95 * 0.05 + 0.05 * 0.7), 1e-15);
+  EXPECT_NEAR(AllAttemptsFailProbability(chain, Eigen::RowVector2d(1.0, 0.0), 2), 0.05 * (0.95 * 0.05 + 0.05 * 0.7),
+              1e-15);
 }
 
 TEST(Dtmc, PredictsTowardsTheStationaryDistribution) {

@@ -9,7 +9,6 @@
 #include <tuple>
 
 #include "core/rng.h"
-#include "network/time_graph.h"
 
 namespace tandem::network {
 namespace {
@@ -169,10 +168,11 @@ TEST(Rpnc, DeliversByThePromiseWithReliabilityPhi) {
   EXPECT_EQ(network.counters().capacity_violations, 0);
   int searched = 0;
   for (const auto& s : network.step_stats()) searched += s.branch_and_bound ? 1 : 0;
-  std::printf("on time %d of %d promised packets (%.4f, phi %.2f); deactivations %d, relaxations %d; "
-              "branch and bound in %d of %d steps\n",
-              on_time, promised, share, config.phi, network.counters().consistency_deactivations,
-              network.counters().consistency_relaxations, searched, kSteps);
+  std::printf(
+      "on time %d of %d promised packets (%.4f, phi %.2f); deactivations %d, relaxations %d; "
+      "branch and bound in %d of %d steps\n",
+      on_time, promised, share, config.phi, network.counters().consistency_deactivations,
+      network.counters().consistency_relaxations, searched, kSteps);
 }
 
 }  // namespace
@@ -204,7 +204,8 @@ TEST(Rpnc, RandomNetworksRespectCapacityAndProcessability) {
       config.flows.push_back({"f", v - 1, v, 1 + static_cast<int>(rng.Uniform() * 2), std::nullopt});
     }
     std::vector<NodePosition> positions;
-    for (std::size_t n = 0; n < topology.nodes().size(); ++n) positions.push_back({rng.Uniform(0, 500), rng.Uniform(0, 50)});
+    for (std::size_t n = 0; n < topology.nodes().size(); ++n)
+      positions.push_back({rng.Uniform(0, 500), rng.Uniform(0, 50)});
     RpncNetwork network(topology, config, static_cast<std::uint64_t>(trial));
     constexpr int kSteps = 150;
     for (int k = 0; k < kSteps; ++k) network.Step(k, positions);
@@ -214,7 +215,8 @@ TEST(Rpnc, RandomNetworksRespectCapacityAndProcessability) {
     for (const HopRecord& hop : network.hops()) {
       ASSERT_LE(hop.attempts, hop.reserved_steps);
       for (int g : topology.links()[static_cast<std::size_t>(hop.link)].groups) {
-        for (int t = hop.start_step; t < hop.start_step + hop.attempts; ++t) ++load[static_cast<std::size_t>(g)][static_cast<std::size_t>(t)];
+        for (int t = hop.start_step; t < hop.start_step + hop.attempts; ++t)
+          ++load[static_cast<std::size_t>(g)][static_cast<std::size_t>(t)];
       }
     }
     for (std::size_t g = 0; g < load.size(); ++g) {
@@ -322,7 +324,8 @@ TEST(Rpnc, FlowByFlowGivesTheWholeProblemsSchedule) {
     config.horizon_steps = 5 + static_cast<int>(rng.Uniform() * 8);
     for (int v = 1; v < vehicles; ++v) config.flows.push_back({"f", v - 1, v, 1, std::nullopt});
     std::vector<NodePosition> positions;
-    for (std::size_t n = 0; n < topology.nodes().size(); ++n) positions.push_back({-15.0 * static_cast<double>(n), 0.0});
+    for (std::size_t n = 0; n < topology.nodes().size(); ++n)
+      positions.push_back({-15.0 * static_cast<double>(n), 0.0});
     RpncConfig whole_config = config;
     whole_config.solve_by_flow = false;
     RpncNetwork by_flow(topology, config, static_cast<std::uint64_t>(trial));
@@ -332,8 +335,10 @@ TEST(Rpnc, FlowByFlowGivesTheWholeProblemsSchedule) {
       whole.Step(k, positions);
       ASSERT_EQ(by_flow.predictions().size(), whole.predictions().size());
       for (std::size_t f = 0; f < whole.predictions().size(); ++f) {
-        ASSERT_EQ(by_flow.predictions()[f].tau_steps, whole.predictions()[f].tau_steps) << "trial " << trial << ", k " << k;
-        ASSERT_EQ(by_flow.predictions()[f].age_steps, whole.predictions()[f].age_steps) << "trial " << trial << ", k " << k;
+        ASSERT_EQ(by_flow.predictions()[f].tau_steps, whole.predictions()[f].tau_steps)
+            << "trial " << trial << ", k " << k;
+        ASSERT_EQ(by_flow.predictions()[f].age_steps, whole.predictions()[f].age_steps)
+            << "trial " << trial << ", k " << k;
       }
       (by_flow.step_stats().back().by_flow ? by_flow_steps : whole_steps) += 1;
     }
@@ -346,7 +351,8 @@ TEST(Rpnc, FlowByFlowGivesTheWholeProblemsSchedule) {
           << "trial " << trial << ", hop " << h;
     }
     for (std::size_t p = 0; p < whole.packets().size(); ++p) {
-      EXPECT_EQ(by_flow.packets()[p].arrival_step, whole.packets()[p].arrival_step) << "trial " << trial << ", packet " << p;
+      EXPECT_EQ(by_flow.packets()[p].arrival_step, whole.packets()[p].arrival_step)
+          << "trial " << trial << ", packet " << p;
     }
   }
   EXPECT_GT(by_flow_steps, 200) << "the roomy cells go flow by flow";
@@ -389,7 +395,8 @@ TEST(Rpnc, ThePrimalAndTheDualRelaxationReachTheSameOptimum) {
     for (int v = 1; v < 8; ++v) config.flows.push_back({"f", v - 1, v, 1, std::nullopt});
     const Topology topology = BuildCellular(ids, {{"bs", capacity, capacity}}, false);
     std::vector<NodePosition> positions;
-    for (std::size_t n = 0; n < topology.nodes().size(); ++n) positions.push_back({-15.0 * static_cast<double>(n), 0.0});
+    for (std::size_t n = 0; n < topology.nodes().size(); ++n)
+      positions.push_back({-15.0 * static_cast<double>(n), 0.0});
     RpncNetwork network(topology, config, 3, std::make_unique<BothRelaxations>(tally));
     for (int k = 0; k < 60; ++k) network.Step(k, positions);
   }

@@ -12,8 +12,8 @@
 #include <sstream>
 
 #include "core/errors.h"
-#include "render/chart.h"
 #include "render/campaign_plots.h"
+#include "render/chart.h"
 #include "render/plots.h"
 #include "test_support.h"
 

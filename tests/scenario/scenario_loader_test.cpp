@@ -17,31 +17,33 @@ const std::string kNetwork = std::string(TANDEM_SOURCE_DIR) + "/sumo_networks/hi
 
 // A valid scenario; tests replace one line to make it invalid.
 std::string ValidText() {
-  return "name: unit\n"                                  // line 1
-         "seed: 3\n"                                     // line 2
-         "steps: 50\n"                                   // line 3
-         "step_length_s: 0.3\n"                          // line 4
-         "sumo:\n"                                       // line 5
-         "  network: " + kNetwork + "\n"                 // line 6
-         "  route: [hw]\n"                               // line 7
-         "platoons:\n"                                   // line 8
-         "  - id: p1\n"                                  // line 9
-         "    vehicles:\n"                               // line 10
-         "      - id: v1\n"                              // line 11
-         "      - id: v2\n"                              // line 12
-         "        length_m: 4\n"                         // line 13
-         "      - id: v3\n"                              // line 14
-         "references:\n"                                 // line 15
-         "  - vehicle: v1\n"                             // line 16
-         "    steps:\n"                                  // line 17
-         "      - {step: 10, accel_mps2: 1.5}\n"         // line 18
-         "control:\n"                                    // line 19
-         "  desired_gap_m: 8\n"                          // line 20
-         "  weights: {position: 1, speed: 1, input: 0.1}\n"  // line 21
-         "network:\n"                                    // line 22
-         "  phi: 0.99\n"                                 // line 23
-         "  base_stations: [{id: bs1, x_m: 500, y_m: 30}]\n"  // line 24
-         "  forced_delays:\n"                            // line 25
+  return "name: unit\n"          // line 1
+         "seed: 3\n"             // line 2
+         "steps: 50\n"           // line 3
+         "step_length_s: 0.3\n"  // line 4
+         "sumo:\n"               // line 5
+         "  network: " +
+         kNetwork +
+         "\n"                                                          // line 6
+         "  route: [hw]\n"                                             // line 7
+         "platoons:\n"                                                 // line 8
+         "  - id: p1\n"                                                // line 9
+         "    vehicles:\n"                                             // line 10
+         "      - id: v1\n"                                            // line 11
+         "      - id: v2\n"                                            // line 12
+         "        length_m: 4\n"                                       // line 13
+         "      - id: v3\n"                                            // line 14
+         "references:\n"                                               // line 15
+         "  - vehicle: v1\n"                                           // line 16
+         "    steps:\n"                                                // line 17
+         "      - {step: 10, accel_mps2: 1.5}\n"                       // line 18
+         "control:\n"                                                  // line 19
+         "  desired_gap_m: 8\n"                                        // line 20
+         "  weights: {position: 1, speed: 1, input: 0.1}\n"            // line 21
+         "network:\n"                                                  // line 22
+         "  phi: 0.99\n"                                               // line 23
+         "  base_stations: [{id: bs1, x_m: 500, y_m: 30}]\n"           // line 24
+         "  forced_delays:\n"                                          // line 25
          "    - {from: v1, to: v2, sent_step: 10, delay_steps: 4}\n";  // line 26
 }
 
@@ -110,8 +112,9 @@ TEST_F(ScenarioFile, RejectsAnUnknownKeyWithItsLine) {
 
 TEST_F(ScenarioFile, RejectsANegativeStepLength) {
   const std::string message = ErrorFor(Replace(ValidText(), "step_length_s: 0.3", "step_length_s: -0.3"));
-  EXPECT_NE(message.find(":4: field 'step_length_s' has value '-0.3'; expected a whole number of milliseconds from 0.001 s"),
-            std::string::npos)
+  EXPECT_NE(
+      message.find(":4: field 'step_length_s' has value '-0.3'; expected a whole number of milliseconds from 0.001 s"),
+      std::string::npos)
       << message;
 }
 
@@ -142,7 +145,8 @@ TEST_F(ScenarioFile, RejectsAReferenceOnAFollower) {
 }
 
 TEST_F(ScenarioFile, RejectsAForcedDelayOnAFlowThatDoesNotExist) {
-  const std::string message = ErrorFor(Replace(ValidText(), "{from: v1, to: v2, sent_step", "{from: v1, to: v3, sent_step"));
+  const std::string message =
+      ErrorFor(Replace(ValidText(), "{from: v1, to: v2, sent_step", "{from: v1, to: v3, sent_step"));
   EXPECT_NE(message.find("field 'network.forced_delays[0].to' has value 'v3'"), std::string::npos) << message;
 }
 

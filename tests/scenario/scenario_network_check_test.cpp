@@ -21,25 +21,29 @@ const std::string kHighway = kSource + "/sumo_networks/highway/highway.net.xml";
 const std::string kRing = kSource + "/sumo_networks/ring/ring.net.xml";
 
 std::string Valid(const std::string& network = kHighway, const std::string& route = "[hw]") {
-  return "name: check\n"                                                  // 1
-         "seed: 3\n"                                                      // 2
-         "steps: 50\n"                                                    // 3
-         "step_length_s: 0.3\n"                                           // 4
-         "sumo:\n"                                                        // 5
-         "  network: " + network + "\n"                                   // 6
-         "  route: " + route + "\n"                                       // 7
-         "platoons:\n"                                                    // 8
-         "  - id: p1\n"                                                   // 9
-         "    lane: 0\n"                                                  // 10
-         "    leader_position_m: 100\n"                                   // 11
-         "    cruise_speed_mps: 25\n"                                     // 12
-         "    vehicles:\n"                                                // 13
-         "      - id: v1\n"                                               // 14
-         "      - id: v2\n"                                               // 15
-         "control:\n"                                                     // 16
-         "  desired_gap_m: 8\n"                                           // 17
-         "network:\n"                                                     // 18
-         "  base_stations: [{id: bs1, x_m: 500, y_m: 30}]\n";             // 19
+  return "name: check\n"         // 1
+         "seed: 3\n"             // 2
+         "steps: 50\n"           // 3
+         "step_length_s: 0.3\n"  // 4
+         "sumo:\n"               // 5
+         "  network: " +
+         network +
+         "\n"  // 6
+         "  route: " +
+         route +
+         "\n"                                                  // 7
+         "platoons:\n"                                         // 8
+         "  - id: p1\n"                                        // 9
+         "    lane: 0\n"                                       // 10
+         "    leader_position_m: 100\n"                        // 11
+         "    cruise_speed_mps: 25\n"                          // 12
+         "    vehicles:\n"                                     // 13
+         "      - id: v1\n"                                    // 14
+         "      - id: v2\n"                                    // 15
+         "control:\n"                                          // 16
+         "  desired_gap_m: 8\n"                                // 17
+         "network:\n"                                          // 18
+         "  base_stations: [{id: bs1, x_m: 500, y_m: 30}]\n";  // 19
 }
 
 class NetworkCheck : public ::testing::Test {
@@ -71,19 +75,23 @@ class NetworkCheck : public ::testing::Test {
   std::filesystem::path path_;
 };
 
-TEST_F(NetworkCheck, TheValidTextLoads) { EXPECT_NO_THROW(LoadScenario([&] {
-  path_ = std::filesystem::temp_directory_path() / "tandem_check_valid.yaml";
-  std::ofstream(path_) << Valid();
-  return path_;
-}())); }
+TEST_F(NetworkCheck, TheValidTextLoads) {
+  EXPECT_NO_THROW(LoadScenario([&] {
+    path_ = std::filesystem::temp_directory_path() / "tandem_check_valid.yaml";
+    std::ofstream(path_) << Valid();
+    return path_;
+  }()));
+}
 
 TEST_F(NetworkCheck, ARouteEdgeThatDoesNotExist) {
-  ExpectError(Valid(kHighway, "[hw, nowhere]"), ":7: field 'sumo.route'", "'nowhere' is not an edge of highway.net.xml");
+  ExpectError(Valid(kHighway, "[hw, nowhere]"), ":7: field 'sumo.route'",
+              "'nowhere' is not an edge of highway.net.xml");
 }
 
 TEST_F(NetworkCheck, ARouteWhoseEdgesDoNotConnect) {
-  const std::string text = Replace(Replace(Valid(kRing, "[ring_0, ring_2]"), "cruise_speed_mps: 25", "cruise_speed_mps: 10"),
-                                   "leader_position_m: 100", "leader_position_m: 60");
+  const std::string text =
+      Replace(Replace(Valid(kRing, "[ring_0, ring_2]"), "cruise_speed_mps: 25", "cruise_speed_mps: 10"),
+              "leader_position_m: 100", "leader_position_m: 60");
   ExpectError(text, ":7: field 'sumo.route'", "'ring_0' has no connection to 'ring_2'");
 }
 
@@ -162,8 +170,8 @@ TEST_F(NetworkCheck, ASecondYamlDocumentIsAnError) {
 TEST_F(NetworkCheck, NamesAreSafeForFilesAndCsv) {
   ExpectError(Replace(Valid(), "name: check", "name: ../../escape"), ":1: field 'name'", "letters, digits");
   ExpectError(Replace(Valid(), "name: check", "name: /tmp/absolute"), ":1: field 'name'", "letters, digits");
-  ExpectError(Replace(Valid(), "      - id: v2\n", "      - id: \"v\\nx\"\n"), ":15: field 'platoons[0].vehicles[1].id'",
-              "letters, digits");
+  ExpectError(Replace(Valid(), "      - id: v2\n", "      - id: \"v\\nx\"\n"),
+              ":15: field 'platoons[0].vehicles[1].id'", "letters, digits");
 }
 
 TEST_F(NetworkCheck, AFolderGivenAsTheScenario) {
@@ -199,7 +207,8 @@ namespace tandem {
 namespace {
 
 TEST_F(NetworkCheck, ThePloegAndVehicleSectionsAreRead) {
-  const std::string text = Valid() + "ploeg: {headway_s: 0.8, kp: 0.3, kd: 0.6, standstill_m: 3}\nvehicle: {actuator_lag_s: 0.4}\n";
+  const std::string text =
+      Valid() + "ploeg: {headway_s: 0.8, kp: 0.3, kd: 0.6, standstill_m: 3}\nvehicle: {actuator_lag_s: 0.4}\n";
   path_ = std::filesystem::temp_directory_path() / "tandem_check_ploeg.yaml";
   std::ofstream(path_) << text;
   const Scenario scenario = LoadScenario(path_);

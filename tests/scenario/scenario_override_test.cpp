@@ -67,7 +67,8 @@ TEST(ScenarioOverride, LaterOverridesWin) {
 
 TEST(ScenarioOverride, ABadValueNamesTheOverrideNotTheFileLine) {
   const std::string message = ErrorWith({"control.weights.input=abc"});
-  EXPECT_EQ(message, "--set control.weights.input=abc: field 'control.weights.input' has value 'abc'; expected a number");
+  EXPECT_EQ(message,
+            "--set control.weights.input=abc: field 'control.weights.input' has value 'abc'; expected a number");
 }
 
 TEST(ScenarioOverride, AnUnknownKeyIsRefusedAndBlamedOnTheOverride) {

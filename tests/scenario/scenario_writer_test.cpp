@@ -57,7 +57,8 @@ class SumoSection : public ::testing::Test {
   std::string Scenario(const std::string& sumo_lines, const std::string& platoon_lines = "") {
     const std::string source = testing::SourceDir().string();
     return "name: s\nseed: 1\nsteps: 20\nstep_length_s: 0.3\n"
-           "sumo:\n  network: " + source + "/sumo_networks/highway/highway.net.xml\n  route: [hw]\n" + sumo_lines +
+           "sumo:\n  network: " +
+           source + "/sumo_networks/highway/highway.net.xml\n  route: [hw]\n" + sumo_lines +
            "platoons:\n  - id: p\n    leader_position_m: 100\n" + platoon_lines +
            "    vehicles: [{id: a}, {id: b}]\n"
            "network:\n  base_stations: [{id: bs, x_m: 100, y_m: 30}]\n";
@@ -77,7 +78,8 @@ class SumoSection : public ::testing::Test {
 };
 
 TEST_F(SumoSection, AnOptionTandemSetsIsRefusedWithTheReason) {
-  const std::string error = ErrorFor(Scenario("  extra_args: [\"--lateral-resolution\", \"0.8\", \"--step-length=1\"]\n"));
+  const std::string error =
+      ErrorFor(Scenario("  extra_args: [\"--lateral-resolution\", \"0.8\", \"--step-length=1\"]\n"));
   EXPECT_NE(error.find("sumo.extra_args"), std::string::npos) << error;
   EXPECT_NE(error.find("--step-length=1"), std::string::npos) << error;
   EXPECT_NE(error.find("step_length_s"), std::string::npos) << "the reason: " << error;

@@ -36,7 +36,8 @@ TEST(Baselines, CaccOverABadCellPaysForItsNetwork) {
   }
   EXPECT_EQ(flows, (std::set<std::string>{"c1->c2", "c2->c3"}));
   EXPECT_GT(late, 0);
-  EXPECT_FALSE(std::filesystem::exists(options.out_dir / "cacc-ideal" / "packets.csv")) << "the ideal network is no cell";
+  EXPECT_FALSE(std::filesystem::exists(options.out_dir / "cacc-ideal" / "packets.csv"))
+      << "the ideal network is no cell";
   const auto rows = testing::ReadCsv(options.out_dir / "cacc" / "steps.csv");
   int stale = 0;
   for (const auto& row : rows) {

@@ -37,7 +37,9 @@ std::string SpeedAndAcceleration(double speed_mps, double accel_mps2) {
 
 void SetController(SumoSession& session, const Scenario& scenario, const std::string& id, control::Method method) {
   const bool ploeg = method == control::Method::kPloegIdeal;
-  auto set = [&](const std::string& key, const std::string& value) { session.SetParameter(id, "carFollowModel." + key, value); };
+  auto set = [&](const std::string& key, const std::string& value) {
+    session.SetParameter(id, "carFollowModel." + key, value);
+  };
   set("ccac", ploeg ? "4" : "2");  // Plexe's CACC or PLOEG
   set("ccsp", Number(scenario.control.desired_gap_m));
   set("ccc1", Number(scenario.cacc.c1));

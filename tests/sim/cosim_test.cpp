@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
-#include <nlohmann/json.hpp>
 
 #include "scenario/scenario_loader.h"
 #include "sim/compare.h"
@@ -56,11 +56,11 @@ TEST_P(EveryScenario, HasNoCollisionUnderPredicted) {
   ScenarioLoadOptions load;
   if (GetParam() == "long_platoon.yaml") load.overrides.push_back({"control.time_headway_s", "1", "the test"});
   const Scenario scenario = LoadScenario(testing::SourceDir() / "scenarios" / GetParam(), load);
-  const RunSummary summary = RunScenario(scenario, Options(testing::FreshDir("cosim_every_" + scenario.name), control::Method::kPredicted));
+  const RunSummary summary =
+      RunScenario(scenario, Options(testing::FreshDir("cosim_every_" + scenario.name), control::Method::kPredicted));
   EXPECT_TRUE(summary.completed);
   EXPECT_TRUE(summary.collisions.empty()) << summary.collisions.size() << " collisions";
 }
-
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, EveryScenario, ::testing::ValuesIn(testing::ShippedScenarioFiles()),
                          [](const ::testing::TestParamInfo<std::string>& param_info) {
@@ -70,7 +70,8 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, EveryScenario, ::testing::ValuesIn(testing::
 // Every output of the run, less what measures wall-clock time.
 std::map<std::string, std::string> DeterministicOutputs(const std::filesystem::path& dir) {
   std::map<std::string, std::string> files;
-  for (const char* name : {"steps.csv", "packets.csv", "hops.csv", "scenario.resolved.yaml", "run.sumocfg", "vehicles.rou.xml"}) {
+  for (const char* name :
+       {"steps.csv", "packets.csv", "hops.csv", "scenario.resolved.yaml", "run.sumocfg", "vehicles.rou.xml"}) {
     files[name] = testing::ReadFile(dir / name);
   }
   auto summary = nlohmann::json::parse(testing::ReadFile(dir / "summary.json"));
@@ -131,8 +132,8 @@ TEST(Cosim, EveryMethodOnBothPlantsWritesTheSameSummaryKeys) {
       std::set<std::string> paths;
       KeyPaths(summary, "", paths);
       // A null block has no inner keys: compare what every run fills.
-      const std::vector<std::string> nullable = {"network_packets.", "network_schedule.", "network_solve_ms.",
-                                                 "timing.dmpc_ms.", "timing.leader_dmpc_ms.", "timing.rpnc_ms."};
+      const std::vector<std::string> nullable = {"network_packets.", "network_schedule.",      "network_solve_ms.",
+                                                 "timing.dmpc_ms.",  "timing.leader_dmpc_ms.", "timing.rpnc_ms."};
       std::erase_if(paths, [&](const std::string& p) {
         return std::any_of(nullable.begin(), nullable.end(), [&](const std::string& n) { return p.rfind(n, 0) == 0; });
       });
@@ -158,7 +159,8 @@ TEST(Cosim, ALatePredictionIsRecordedAndTheRunGoesOn) {
   int outside = 0;
   for (const auto& row : rows) {
     if (row.at("prediction_failed") == "1") ++marked;
-    if (!row.at("gap_m").empty() && std::abs(std::stod(row.at("gap_error_m"))) > scenario.control.relative_state_bounds.position_m + 1e-6) {
+    if (!row.at("gap_m").empty() &&
+        std::abs(std::stod(row.at("gap_error_m"))) > scenario.control.relative_state_bounds.position_m + 1e-6) {
       ++outside;
     }
   }

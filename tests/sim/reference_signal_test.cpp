@@ -27,7 +27,7 @@ TEST(ReferenceSignal, StepsArePiecewiseConstant) {
 TEST(ReferenceSignal, AnUnannouncedStepIsUnknownUntilItHappens) {
   const auto profile = PaperProfile();
   const auto u = ReferenceInputs(profile, 60, 0.3);
-  EXPECT_EQ(KnownReferenceInput(profile, 9, 1, 60, 0.3), 0.0);   // k = 9 cannot see the step at 10
+  EXPECT_EQ(KnownReferenceInput(profile, 9, 1, 60, 0.3), 0.0);  // k = 9 cannot see the step at 10
   EXPECT_EQ(KnownReferenceInput(profile, 10, 0, 60, 0.3), 1.5);
 }
 

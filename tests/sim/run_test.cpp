@@ -9,13 +9,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <csignal>
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <nlohmann/json.hpp>
-#include <thread>
 #include <regex>
+#include <thread>
 
 #include "core/errors.h"
 #include "scenario/scenario_loader.h"
@@ -89,7 +89,6 @@ TEST_P(ShippedScenario, StepsCsvMatchesSumosFcdOutput) {
     ASSERT_EQ(row.at("lane"), found->second.lane);
   }
 }
-
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedScenario, ::testing::ValuesIn(testing::ShippedScenarioFiles()),
                          [](const ::testing::TestParamInfo<std::string>& param_info) {
@@ -191,7 +190,8 @@ TEST(Run, TraciGivesTheSameStepsAsLibsumo) {
     options.traci_port = server.port();
     const RunSummary summary = RunScenario(scenario, options);
     EXPECT_EQ(summary.sumo_backend, "traci");
-    EXPECT_EQ(testing::ReadFile(embedded / "steps.csv"), testing::ReadFile(remote / "steps.csv")) << control::MethodName(method);
+    EXPECT_EQ(testing::ReadFile(embedded / "steps.csv"), testing::ReadFile(remote / "steps.csv"))
+        << control::MethodName(method);
   }
 }
 

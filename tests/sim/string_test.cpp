@@ -26,7 +26,9 @@ RunSummary RunFirstTwenty(double time_headway_s, const std::string& name) {
   return RunScenario(scenario, options);
 }
 
-double PeakError(const RunSummary& run, std::size_t vehicle) { return run.vehicles.at(vehicle).max_abs_spacing_error_m; }
+double PeakError(const RunSummary& run, std::size_t vehicle) {
+  return run.vehicles.at(vehicle).max_abs_spacing_error_m;
+}
 
 // The paper's constant gap: a spacing error grows down the string.
 TEST(String, UnderAConstantGapErrorsGrowDownThePlatoon) {

@@ -21,7 +21,8 @@ std::filesystem::path RunWith(const Scenario& scenario, int threads, const std::
   options.threads = threads;
   options.show_progress = false;
   options.force = true;
-  options.out_dir = std::filesystem::temp_directory_path() / ("tandem_threads_" + name + "_" + std::to_string(getpid()));
+  options.out_dir =
+      std::filesystem::temp_directory_path() / ("tandem_threads_" + name + "_" + std::to_string(getpid()));
   RunScenario(scenario, options);
   return options.out_dir;
 }

@@ -102,7 +102,8 @@ std::vector<Candidate> Independent(std::vector<Candidate> candidates, const Rows
   for (Candidate& c : candidates) {
     bool clean = true;
     for (const int r : c.defining) {
-      for (const auto* e = rows.begin(r); e != rows.end(r); ++e) clean = clean && (e->first == c.column || !is_candidate[At(e->first)]);
+      for (const auto* e = rows.begin(r); e != rows.end(r); ++e)
+        clean = clean && (e->first == c.column || !is_candidate[At(e->first)]);
     }
     if (clean) out.push_back(std::move(c));
   }
@@ -170,7 +171,8 @@ Presolved EliminateAbsoluteValues(const QpProblem& p, AbsScope scope) {
     reduced_of[At(i)] = reduced.AddVariable(p.q[At(i)], p.lower[At(i)], p.upper[At(i)]);
     out.kept.push_back(i);
   }
-  for (const QpEntry& e : p.hessian) reduced.hessian.push_back({reduced_of[At(e.row)], reduced_of[At(e.column)], e.value});
+  for (const QpEntry& e : p.hessian)
+    reduced.hessian.push_back({reduced_of[At(e.row)], reduced_of[At(e.column)], e.value});
   out.eliminated.reserve(chosen.size());
   for (const Candidate& c : chosen) {
     AbsValue value = c.value;

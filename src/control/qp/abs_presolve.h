@@ -56,9 +56,9 @@ struct NormRow {
 };
 
 struct Presolved {
-  QpProblem reduced;              // the kept variables, in their order and the plain rows
+  QpProblem reduced;               // the kept variables, in their order and the plain rows
   std::vector<NormRow> norm_rows;  // over the reduced variables
-  std::vector<int> kept;          // reduced column -> original column
+  std::vector<int> kept;           // reduced column -> original column
   struct Eliminated {
     int column{};    // original
     AbsValue value;  // over the reduced variables

@@ -111,13 +111,14 @@ DenseQp ToDense(qp_detail::Presolved& presolved, Eigen::VectorXd& scale) {
     if (high < kQpInfinity) at_least.push_back({normal, -1.0, -high});
   };
   for (int r = 0; r < p.rows(); ++r) {
-    add({rows.begin(r), rows.end(r), false}, p.row_lower[static_cast<std::size_t>(r)], p.row_upper[static_cast<std::size_t>(r)]);
+    add({rows.begin(r), rows.end(r), false}, p.row_lower[static_cast<std::size_t>(r)],
+        p.row_upper[static_cast<std::size_t>(r)]);
   }
   for (int i = 0; i < n; ++i) {
     const double low = p.lower[static_cast<std::size_t>(i)];
     const double high = p.upper[static_cast<std::size_t>(i)];
-    add({&units[static_cast<std::size_t>(i)], &units[static_cast<std::size_t>(i)] + 1, true}, low > -kQpInfinity ? low / scale(i) : low,
-        high < kQpInfinity ? high / scale(i) : high);
+    add({&units[static_cast<std::size_t>(i)], &units[static_cast<std::size_t>(i)] + 1, true},
+        low > -kQpInfinity ? low / scale(i) : low, high < kQpInfinity ? high / scale(i) : high);
   }
   qp.CE = Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(equal.size()));
   qp.bE.resize(static_cast<Eigen::Index>(equal.size()));
@@ -144,7 +145,8 @@ DenseQp ToDense(qp_detail::Presolved& presolved, Eigen::VectorXd& scale) {
   qp.norm_rows = std::move(presolved.norm_rows);
   for (qp_detail::NormRow& row : qp.norm_rows) row.linear = Scaled(std::move(row.linear), scale);
   qp.abs_values.reserve(presolved.eliminated.size());
-  for (const auto& eliminated : presolved.eliminated) qp.abs_values.push_back({Scaled(eliminated.value.s, scale), eliminated.value.c});
+  for (const auto& eliminated : presolved.eliminated)
+    qp.abs_values.push_back({Scaled(eliminated.value.s, scale), eliminated.value.c});
   return qp;
 }
 
@@ -205,7 +207,8 @@ class DenseQpSolver final : public QpSolver {
     }
     if (solution.x.size() == scale.size()) {
       solution.x = solution.x.cwiseProduct(scale);
-      result.x = qp_detail::Recover(presolved, {solution.x.data(), solution.x.data() + solution.x.size()}, problem.variables());
+      result.x = qp_detail::Recover(presolved, {solution.x.data(), solution.x.data() + solution.x.size()},
+                                    problem.variables());
     } else {
       result.x.assign(static_cast<std::size_t>(problem.variables()), 0.0);
     }

@@ -53,10 +53,10 @@ class Metric {
   // out's coupled entries: the block's U^-1 (or its transpose) times gather_.
   void ScatterCoupled(bool transpose, Eigen::VectorXd& out);
 
-  Eigen::VectorXd diagonal_;           // 0 where the variable is coupled
-  std::vector<int> coupled_;           // the coupled variables, in order
-  std::vector<int> position_;          // variable -> index in coupled_, or -1
-  Eigen::MatrixXd block_;              // U^-1 for the coupled block's U'U
+  Eigen::VectorXd diagonal_;          // 0 where the variable is coupled
+  std::vector<int> coupled_;          // the coupled variables, in order
+  std::vector<int> position_;         // variable -> index in coupled_, or -1
+  Eigen::MatrixXd block_;             // U^-1 for the coupled block's U'U
   Eigen::VectorXd gather_, product_;  // work
 };
 

@@ -52,7 +52,8 @@ class DualActiveSet {
     for (const AbsValue& value : qp.abs_values) abs_length.push_back(length(value.s));
     for (const NormRow& row : qp.norm_rows) {
       double norm = length(row.linear);
-      for (const NormTerm& term : row.terms) norm += std::abs(term.weight) * abs_length[static_cast<std::size_t>(term.abs)];
+      for (const NormTerm& term : row.terms)
+        norm += std::abs(term.weight) * abs_length[static_cast<std::size_t>(term.abs)];
       norm_row_norm_.push_back(std::max(1e-300, norm));
     }
     abs_inner_.resize(qp.abs_values.size());
@@ -104,7 +105,8 @@ class DualActiveSet {
       }
     }
     int row = -1;
-    for (std::size_t t = 0; t < qp_.abs_values.size(); ++t) abs_inner_[t] = Dot(qp_.abs_values[t].s, x_) - qp_.abs_values[t].c;
+    for (std::size_t t = 0; t < qp_.abs_values.size(); ++t)
+      abs_inner_[t] = Dot(qp_.abs_values[t].s, x_) - qp_.abs_values[t].c;
     for (std::size_t i = 0; i < qp_.norm_rows.size(); ++i) {
       if (norm_row_aside_[i]) continue;
       const double row_slack = NormRowSlack(qp_.norm_rows[i]);
@@ -191,7 +193,8 @@ class DualActiveSet {
     VectorXd residual(f_.q());
     for (int j = 0; j < f_.q(); ++j) {
       const int index = active_[static_cast<std::size_t>(j)];
-      residual(j) = index < 0 ? qp_.bE(-1 - index) - qp_.CE.col(-1 - index).dot(x_) : Bound(index) - Normal(index).Dot(x_);
+      residual(j) =
+          index < 0 ? qp_.bE(-1 - index) - qp_.CE.col(-1 - index).dot(x_) : Bound(index) - Normal(index).Dot(x_);
     }
     f_.Correction(residual, z_);
     x_ += z_;
@@ -217,7 +220,8 @@ class DualActiveSet {
   // negative when violated.
   double NormRowSlack(const NormRow& row) const {
     double value = Dot(row.linear, x_);
-    for (const NormTerm& term : row.terms) value += term.weight * std::abs(abs_inner_[static_cast<std::size_t>(term.abs)]);
+    for (const NormTerm& term : row.terms)
+      value += term.weight * std::abs(abs_inner_[static_cast<std::size_t>(term.abs)]);
     return row.upper - value;
   }
 
@@ -251,10 +255,10 @@ class DualActiveSet {
   const DenseQp& qp_;
   double tolerance_;
   Factors f_;
-  VectorXd x_, u_;        // the iterate; the active constraints' multipliers, in order
-  VectorXd z_, r_;        // the primal and the dual step directions
+  VectorXd x_, u_;  // the iterate; the active constraints' multipliers, in order
+  VectorXd z_, r_;  // the primal and the dual step directions
   VectorXd slack_;
-  std::vector<int> active_;  // -1 - e for equality e, else the inequality's index
+  std::vector<int> active_;                  // -1 - e for equality e, else the inequality's index
   std::vector<bool> is_active_, set_aside_;  // per inequality, facets included
   std::vector<bool> norm_row_aside_;
   std::vector<double> abs_inner_;  // s'x - c of each absolute value at x_
@@ -293,7 +297,8 @@ DenseSolution SolveGoldfarbIdnani(const DenseQp& qp, double feasibility_toleranc
     if (p < 0) break;
     const auto outcome = solve.Enforce(p, worst, [&] { return !(++out.iterations, capped()); });
     if (outcome == DualActiveSet::Outcome::kInfeasible || outcome == DualActiveSet::Outcome::kCapped) {
-      out.status = outcome == DualActiveSet::Outcome::kInfeasible ? DenseStatus::kInfeasible : DenseStatus::kIterationLimit;
+      out.status =
+          outcome == DualActiveSet::Outcome::kInfeasible ? DenseStatus::kInfeasible : DenseStatus::kIterationLimit;
       out.x = solve.x();
       return out;
     }

@@ -13,7 +13,8 @@ namespace {
 
 class QpNlp final : public Ipopt::TNLP {
  public:
-  explicit QpNlp(const QpProblem& problem) : problem_(problem), x_(static_cast<std::size_t>(problem.variables()), 0.0) {}
+  explicit QpNlp(const QpProblem& problem)
+      : problem_(problem), x_(static_cast<std::size_t>(problem.variables()), 0.0) {}
 
   const std::vector<double>& x() const { return x_; }
   Ipopt::SolverReturn status() const { return status_; }
@@ -48,7 +49,8 @@ class QpNlp final : public Ipopt::TNLP {
         const auto j = static_cast<std::size_t>(i);
         const double lo = problem_.lower[j];
         const double hi = problem_.upper[j];
-        x[i] = lo > -kQpInfinity && hi < kQpInfinity ? 0.5 * (lo + hi) : (lo > -kQpInfinity ? lo : (hi < kQpInfinity ? hi : 0.0));
+        x[i] = lo > -kQpInfinity && hi < kQpInfinity ? 0.5 * (lo + hi)
+                                                     : (lo > -kQpInfinity ? lo : (hi < kQpInfinity ? hi : 0.0));
       }
     }
     return true;

@@ -18,9 +18,7 @@ int QpProblem::AddRow(double low, double high) {
   return rows() - 1;
 }
 
-void QpProblem::AddHessian(int i, int j, double value) {
-  hessian.push_back({std::min(i, j), std::max(i, j), value});
-}
+void QpProblem::AddHessian(int i, int j, double value) { hessian.push_back({std::min(i, j), std::max(i, j), value}); }
 
 double QpProblem::Objective(const std::vector<double>& x) const {
   double value = 0.0;
@@ -35,7 +33,8 @@ double QpProblem::Objective(const std::vector<double>& x) const {
 
 double QpProblem::MaxViolation(const std::vector<double>& x) const {
   std::vector<double> ax(static_cast<std::size_t>(rows()), 0.0);
-  for (const QpEntry& e : constraints) ax[static_cast<std::size_t>(e.row)] += e.value * x[static_cast<std::size_t>(e.column)];
+  for (const QpEntry& e : constraints)
+    ax[static_cast<std::size_t>(e.row)] += e.value * x[static_cast<std::size_t>(e.column)];
   double worst = 0.0;
   for (int r = 0; r < rows(); ++r) {
     const auto i = static_cast<std::size_t>(r);

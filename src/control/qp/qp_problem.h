@@ -21,7 +21,7 @@ struct QpProblem {
   std::vector<double> q;
   std::vector<double> lower;
   std::vector<double> upper;
-  std::vector<QpEntry> hessian;  // P, upper triangle only (row <= column)
+  std::vector<QpEntry> hessian;      // P, upper triangle only (row <= column)
   std::vector<QpEntry> constraints;  // A
   std::vector<double> row_lower;
   std::vector<double> row_upper;

@@ -37,7 +37,7 @@ class QpSolver {
 // takes its fallback (docs/method.md 2.5a).
 struct QpLimits {
   int max_iterations{20000};  // dense: constraints added and dropped (per attempt); Clp: simplex iterations
-  double max_seconds{1.0};   // wall time, Clp and dense (Clp's leader QP stalled for 80 s at H = 10)
+  double max_seconds{1.0};    // wall time, Clp and dense (Clp's leader QP stalled for 80 s at H = 10)
 };
 
 // The backends a run can choose (--qp): Tandem's dense active-set solver,

@@ -10,8 +10,7 @@ namespace tandem::sim {
 std::unique_ptr<Network> MakeNetwork(control::NetworkKind kind, const Scenario& scenario,
                                      const std::vector<Member>& members) {
   switch (kind) {
-    case control::NetworkKind::kCell:
-      return std::make_unique<RpncCell>(scenario, BuildNetworkSetup(scenario), members);
+    case control::NetworkKind::kCell: return std::make_unique<RpncCell>(scenario, BuildNetworkSetup(scenario), members);
     case control::NetworkKind::kCellAndSameStepLink:
       return std::make_unique<SameStepLink>(members,
                                             std::make_unique<RpncCell>(scenario, BuildNetworkSetup(scenario), members));

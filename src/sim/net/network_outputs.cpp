@@ -67,9 +67,9 @@ std::vector<std::optional<bool>> OnTime(const network::RpncNetwork& network) {
 }
 
 void WritePacketsCsv(const std::filesystem::path& path, const network::RpncNetwork& network) {
-  CsvWriter csv(path, {"packet_id", "flow", "origin", "destination", "sent_step", "predicted_arrival_step",
-                       "arrival_step", "delay_steps", "on_time", "outcome", "forced", "pinned", "failures",
-                       "relaxations"});
+  CsvWriter csv(path,
+                {"packet_id", "flow", "origin", "destination", "sent_step", "predicted_arrival_step", "arrival_step",
+                 "delay_steps", "on_time", "outcome", "forced", "pinned", "failures", "relaxations"});
   const auto& nodes = network.topology().nodes();
   const auto on_time = OnTime(network);
   for (std::size_t i = 0; i < network.packets().size(); ++i) {
@@ -89,8 +89,8 @@ void WritePacketsCsv(const std::filesystem::path& path, const network::RpncNetwo
 }
 
 void WriteHopsCsv(const std::filesystem::path& path, const network::RpncNetwork& network) {
-  CsvWriter csv(path, {"packet_id", "link", "groups", "start_step", "reserved_steps", "attempts", "success_step",
-                       "best_effort"});
+  CsvWriter csv(
+      path, {"packet_id", "link", "groups", "start_step", "reserved_steps", "attempts", "success_step", "best_effort"});
   const auto& topology = network.topology();
   for (const auto& hop : network.hops()) {
     const auto& link = topology.links()[static_cast<std::size_t>(hop.link)];
@@ -133,7 +133,8 @@ nlohmann::ordered_json NetworkSummary(const network::RpncNetwork& network) {
         {"delivered", delivered},
         {"promised", promised},
         {"on_time", met},
-        {"on_time_fraction", promised > 0 ? nlohmann::ordered_json(static_cast<double>(met) / promised) : nlohmann::ordered_json()},
+        {"on_time_fraction",
+         promised > 0 ? nlohmann::ordered_json(static_cast<double>(met) / promised) : nlohmann::ordered_json()},
         {"phi", network.config().phi},
         {"consistency_deactivations", c.consistency_deactivations},
         {"consistency_relaxations", c.consistency_relaxations},

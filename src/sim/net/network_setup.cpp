@@ -14,8 +14,8 @@ NetworkSetup BuildNetworkSetup(const Scenario& scenario) {
     stations.push_back({bs.id, bs.receiver_capacity, bs.transmitter_capacity});
     setup.base_station_positions.push_back({bs.x_m, bs.y_m});
   }
-  const bool scheduled_flows = std::any_of(net.flows.begin(), net.flows.end(),
-                                           [](const FlowSpec& f) { return !f.fixed_delay_steps; });
+  const bool scheduled_flows =
+      std::any_of(net.flows.begin(), net.flows.end(), [](const FlowSpec& f) { return !f.fixed_delay_steps; });
   if (scheduled_flows && stations.empty() && !net.v2v_links) {
     throw InputError(scenario.source_file.string() +
                      ": field 'network.base_stations' is empty and 'network.v2v_links' is false; expected a base "

@@ -37,7 +37,8 @@ std::vector<Arrival> RpncCell::Send(int k, const std::vector<Message>& sent) {
   for (network::Delivery& delivery : rpnc_.Send(k, outbox)) {
     const std::optional<std::size_t>& receiver = flow_receivers_[static_cast<std::size_t>(delivery.flow)];
     if (!receiver) continue;  // a flow between members that are not neighbours feeds no controller
-    arrivals.push_back({*receiver, *flow_senders_[static_cast<std::size_t>(delivery.flow)], std::move(delivery.payload)});
+    arrivals.push_back(
+        {*receiver, *flow_senders_[static_cast<std::size_t>(delivery.flow)], std::move(delivery.payload)});
   }
   return arrivals;
 }

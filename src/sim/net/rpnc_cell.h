@@ -28,7 +28,7 @@ class RpncCell : public Network {
 
  private:
   network::RpncNetwork rpnc_;
-  std::vector<network::NodePosition> base_stations_;  // the nodes after the vehicles
+  std::vector<network::NodePosition> base_stations_;        // the nodes after the vehicles
   std::vector<std::optional<std::size_t>> flow_senders_;    // per flow: the member that sends it
   std::vector<std::optional<std::size_t>> flow_receivers_;  // per flow: the member it feeds (flow_in)
 };

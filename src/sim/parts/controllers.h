@@ -23,9 +23,9 @@ struct DmpcTrace {
 // One vehicle's command at one step.
 struct VehicleCommand {
   double input_mps2{};
-  std::optional<DmpcTrace> dmpc;      // the DMPC methods only
-  std::optional<int> info_age_used;   // a follower's: k minus the sending step of what it used
-  std::optional<int> newest_age;      // a follower's: k minus the sending step of the newest it holds
+  std::optional<DmpcTrace> dmpc;     // the DMPC methods only
+  std::optional<int> info_age_used;  // a follower's: k minus the sending step of what it used
+  std::optional<int> newest_age;     // a follower's: k minus the sending step of the newest it holds
 };
 
 // Every platoon member's controller, run in platoon order each step. They

@@ -10,7 +10,7 @@ struct VehicleObservation {
   double position_m{};  // front bumper, along the route
   double speed_mps{};
   double accel_mps2{};  // applied over the last step (0 before the first)
-  double x_m{};  // map coordinates, for the channel's distances and the video
+  double x_m{};         // map coordinates, for the channel's distances and the video
   double y_m{};
   double angle_deg{};
   std::string lane;

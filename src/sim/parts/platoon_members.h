@@ -20,7 +20,7 @@ struct Member {
   bool has_follower{false};
   std::optional<std::size_t> flow_in;   // the flow predecessor -> this vehicle, if any
   std::optional<std::size_t> flow_out;  // the flow this vehicle -> its follower, if any
-  LeaderReference reference;  // leaders only (docs/method.md 2.7)
+  LeaderReference reference;            // leaders only (docs/method.md 2.7)
 
   bool is_leader() const { return predecessor < 0; }
 };

@@ -11,20 +11,6 @@ namespace tandem::sim {
 
 namespace {
 
-// Plexe's ideal network, as its CC model's auto-feeding reads it: the speed
-// of now, the acceleration applied over the last step.
-bool SpeedOfNow(control::Information information) {
-  switch (information) {
-    case control::Information::kPlexeIdeal: return true;
-    case control::Information::kPredicted:
-    case control::Information::kWorstCase:
-    case control::Information::kLatest:
-    case control::Information::kSameStep:
-    case control::Information::kNewestBeacon: return false;
-  }
-  return false;
-}
-
 // One entry of plan and box: a beacon carries the acceleration now.
 std::vector<Message> InitialBeacons(const std::vector<Member>& members, double step_length_s) {
   std::vector<Message> initial;
@@ -46,7 +32,8 @@ CaccPlatoon::CaccPlatoon(const Scenario& scenario, const std::vector<Member>& me
 
 CaccPlatoon::Beacon CaccPlatoon::BeaconOf(const Message& message, std::size_t sender,
                                           const std::vector<VehicleObservation>& observed) const {
-  return {message.sent_step, SpeedOfNow(method_.information) ? observed[sender].speed_mps : message.speed_mps,
+  return {message.sent_step,
+          control::ReadsSpeedOfNow(method_.information) ? observed[sender].speed_mps : message.speed_mps,
           message.plan.front()};
 }
 

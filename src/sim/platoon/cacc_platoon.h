@@ -6,8 +6,8 @@
 #include "scenario/scenario.h"
 #include "sim/parts/controllers.h"
 #include "sim/parts/network.h"
-#include "sim/platoon/platoon_mail.h"
 #include "sim/parts/platoon_members.h"
+#include "sim/platoon/platoon_mail.h"
 
 namespace tandem::sim {
 
@@ -31,8 +31,7 @@ namespace tandem::sim {
 class CaccPlatoon : public Controllers {
  public:
   CaccPlatoon(const Scenario& scenario, const std::vector<Member>& members, control::Method method);
-  std::vector<VehicleCommand> Decide(int k, const std::vector<VehicleObservation>& observed,
-                                     Network& network) override;
+  std::vector<VehicleCommand> Decide(int k, const std::vector<VehicleObservation>& observed, Network& network) override;
   std::vector<Message> Sent() const override { return mail_.all_sent(); }
   void Receive(const std::vector<Arrival>& arrivals) override { mail_.Receive(arrivals); }
 

@@ -82,11 +82,12 @@ int DmpcPlatoon::SetThreads(int threads) {
 DmpcTrace DmpcPlatoon::DecideOne(int k, std::size_t i, const std::vector<VehicleObservation>& observed,
                                  const std::vector<DelayPrediction>& predictions) {
   const Member& m = members_[i];
-  const int tau_out = m.flow_out ? control::DelayPolicy::OutgoingDelay(method_.information,
-                                                                       PredictionOf(predictions, m.flow_out),
-                                                                       scenario_.network.tau_bar_steps)
-                                 : 0;
-  return m.is_leader() ? DecideLeader(k, i, observed[i], tau_out) : DecideFollower(k, i, observed, tau_out, predictions);
+  const int tau_out =
+      m.flow_out ? control::DelayPolicy::OutgoingDelay(method_.information, PredictionOf(predictions, m.flow_out),
+                                                       scenario_.network.tau_bar_steps)
+                 : 0;
+  return m.is_leader() ? DecideLeader(k, i, observed[i], tau_out)
+                       : DecideFollower(k, i, observed, tau_out, predictions);
 }
 
 std::vector<VehicleCommand> DmpcPlatoon::Decide(int k, const std::vector<VehicleObservation>& observed,
@@ -104,8 +105,8 @@ std::vector<VehicleCommand> DmpcPlatoon::Decide(int k, const std::vector<Vehicle
     const Member& m = members_[i];
     if (!pool_) traces[i] = DecideOne(k, i, observed, predictions);
     DmpcTrace& trace = traces[i];
-    mail_.Sent(i, {k, observed[i].position_m, observed[i].speed_mps, trace.decision.plan, trace.decision.box,
-                   std::nullopt});
+    mail_.Sent(
+        i, {k, observed[i].position_m, observed[i].speed_mps, trace.decision.plan, trace.decision.box, std::nullopt});
     // A same-step link delivers it before the follower decides (zero-delay).
     mail_.Receive(network.Hand(k, i, mail_.last_sent(i)));
     std::optional<int> age, newest;
@@ -147,12 +148,11 @@ DmpcTrace DmpcPlatoon::DecideLeader(int k, std::size_t i, const VehicleObservati
   return trace;
 }
 
-DmpcTrace DmpcPlatoon::DecideFollower(int k, std::size_t i, const std::vector<VehicleObservation>& observed, int tau_out,
-                                      const std::vector<DelayPrediction>& predictions) {
+DmpcTrace DmpcPlatoon::DecideFollower(int k, std::size_t i, const std::vector<VehicleObservation>& observed,
+                                      int tau_out, const std::vector<DelayPrediction>& predictions) {
   const Member& m = members_[i];
   const std::size_t pred = *m.predecessor;
-  const control::InformationUsed used =
-      policies_[i]->Choose(k, mail_.mailbox(i), PredictionOf(predictions, m.flow_in));
+  const control::InformationUsed used = policies_[i]->Choose(k, mail_.mailbox(i), PredictionOf(predictions, m.flow_in));
   control::FollowerInputs in;
   static_cast<control::OwnInputs&>(in) = OwnOf(k, i, observed[i], tau_out);
   in.predecessor = *used.message;

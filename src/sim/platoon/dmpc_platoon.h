@@ -9,8 +9,8 @@
 #include "control/qp/qp_solver.h"
 #include "scenario/scenario.h"
 #include "sim/parts/controllers.h"
-#include "sim/platoon/platoon_mail.h"
 #include "sim/parts/platoon_members.h"
+#include "sim/platoon/platoon_mail.h"
 #include "sim/process/thread_pool.h"
 
 namespace tandem::sim {
@@ -31,8 +31,7 @@ class DmpcPlatoon : public Controllers {
   DmpcPlatoon(const Scenario& scenario, const std::vector<Member>& members, control::Method method,
               control::QpBackend backend);
 
-  std::vector<VehicleCommand> Decide(int k, const std::vector<VehicleObservation>& observed,
-                                     Network& network) override;
+  std::vector<VehicleCommand> Decide(int k, const std::vector<VehicleObservation>& observed, Network& network) override;
   std::vector<Message> Sent() const override { return mail_.all_sent(); }
   void Receive(const std::vector<Arrival>& arrivals) override { mail_.Receive(arrivals); }
 
@@ -57,7 +56,7 @@ class DmpcPlatoon : public Controllers {
   control::DmpcParams params_;
   std::unique_ptr<control::QpSolver> solver_;
   std::unique_ptr<ThreadPool> pool_;  // the vehicles of a step decide at once (see Decide)
-  PlatoonMail mail_;  // a member's last message is its promise to nest the next one in
+  PlatoonMail mail_;                  // a member's last message is its promise to nest the next one in
   std::vector<std::optional<control::DelayPolicy>> policies_;  // followers only
 };
 

@@ -24,10 +24,10 @@ struct StepDeviation {
 struct VehicleMetrics {
   std::string id;
   bool is_leader{false};
-  double cost{};        // state_cost + input_cost
+  double cost{};               // state_cost + input_cost
   double cost_scenario_gap{};  // the same with the scenario's desired gap, for methods that track another
-  double state_cost{};  // sum of q_p e_p^2 + q_v e_v^2
-  double input_cost{};  // sum of r e_u^2
+  double state_cost{};         // sum of q_p e_p^2 + q_v e_v^2
+  double input_cost{};         // sum of r e_u^2
   double rms_spacing_error_m{};
   double max_abs_spacing_error_m{};
   double min_gap_m{};

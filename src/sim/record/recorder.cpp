@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 
-
 namespace tandem::sim {
 namespace {
 
@@ -52,7 +51,8 @@ void Recorder::NoteContacts(int k, const std::vector<Contact>& contacts) {
   for (const Contact& c : contacts) {
     const auto pair = std::minmax(c.collider, c.victim);
     now.insert({pair.first, pair.second});
-    if (touching_.count({pair.first, pair.second}) == 0) summary_.collisions.push_back({k, c.collider, c.victim, c.lane});
+    if (touching_.count({pair.first, pair.second}) == 0)
+      summary_.collisions.push_back({k, c.collider, c.victim, c.lane});
   }
   touching_ = std::move(now);
 }
@@ -150,7 +150,7 @@ void Recorder::NoteDmpc(int k, std::size_t i, const DmpcTrace& trace, StepRecord
   (members_[i].is_leader() ? summary_.leader_dmpc_ms : summary_.dmpc_ms).push_back(d.stage1_ms + d.stage2_ms);
   if (d.stage1 != control::StageStatus::kSolved) {
     ++summary_.fallbacks;
-    ++summary_.fallbacks_by_reason[d.fallback_cause];
+    ++summary_.fallbacks_by_reason[d.fallback_cause.value_or(control::QpStatus::kNumericalError)];
   }
   if (trace.prediction_failed) ++summary_.prediction_failures;
 }
@@ -162,7 +162,8 @@ void Recorder::NoteTauBar(std::size_t i, const std::optional<int>& age) {
 const RunSummary& Recorder::Finish(const Network& network, const std::string& failure) {
   summary_.vehicles = metrics_.Finish();
   const std::vector<VehicleMetrics> at_scenario_gap = scenario_gap_metrics_.Finish();
-  for (std::size_t i = 0; i < summary_.vehicles.size(); ++i) summary_.vehicles[i].cost_scenario_gap = at_scenario_gap[i].cost;
+  for (std::size_t i = 0; i < summary_.vehicles.size(); ++i)
+    summary_.vehicles[i].cost_scenario_gap = at_scenario_gap[i].cost;
   network.WriteFiles(out_dir_);
   summary_.network = network.Summary();
   summary_.completed = failure.empty();

@@ -10,9 +10,9 @@
 #include "scenario/scenario.h"
 #include "sim/parts/controllers.h"
 #include "sim/parts/network.h"
-#include "sim/record/metrics.h"
 #include "sim/parts/plant.h"
 #include "sim/parts/platoon_members.h"
+#include "sim/record/metrics.h"
 #include "sim/record/run_summary.h"
 #include "sim/record/step_files.h"
 

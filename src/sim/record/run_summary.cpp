@@ -18,6 +18,13 @@ using Json = nlohmann::ordered_json;
 Json Number(double value) { return std::isfinite(value) ? Json(value) : Json(); }
 Json Text(const std::string& value) { return value.empty() ? Json() : Json(value); }
 
+// By the status's name; the enum's order is the names' alphabetical one.
+Json FallbacksJson(const std::map<control::QpStatus, int>& by_reason) {
+  Json json = Json::object();
+  for (const auto& [status, count] : by_reason) json[control::QpStatusName(status)] = count;
+  return json;
+}
+
 Json VehiclesJson(const std::vector<VehicleMetrics>& vehicles) {
   Json list = Json::array();
   for (const VehicleMetrics& v : vehicles) {
@@ -52,7 +59,8 @@ Json CostsJson(const std::vector<VehicleMetrics>& vehicles) {
 
 Json Stats(const std::vector<double>& samples) {
   if (samples.empty()) return Json();
-  return Json{{"median", Median(samples)}, {"p95", Quantile(samples, 0.95)},
+  return Json{{"median", Median(samples)},
+              {"p95", Quantile(samples, 0.95)},
               {"max", *std::max_element(samples.begin(), samples.end())}};
 }
 
@@ -111,7 +119,7 @@ void WriteSummaryJson(const std::filesystem::path& path, const RunSummary& s) {
       {"collision_events", CollisionsJson(s.collisions)},
       {"speed_clamps", s.speed_clamps},
       {"fallbacks", s.fallbacks},
-      {"fallbacks_by_reason", s.fallbacks_by_reason},
+      {"fallbacks_by_reason", FallbacksJson(s.fallbacks_by_reason)},
       {"bound_violations", s.bound_violations},
       {"max_violation", s.max_violation},
       {"prediction_failures", s.prediction_failures},
@@ -141,7 +149,7 @@ Json ComparisonEntryJson(const RunSummary& r) {
           {"bound_violations", r.bound_violations},
           {"max_violation", r.max_violation},
           {"fallbacks", r.fallbacks},
-          {"fallbacks_by_reason", r.fallbacks_by_reason},
+          {"fallbacks_by_reason", FallbacksJson(r.fallbacks_by_reason)},
           {"prediction_failures", r.prediction_failures},
           {"tau_bar_exceeded", r.tau_bar_exceeded},
           {"total_state_cost", r.total_state_cost()},

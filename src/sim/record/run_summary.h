@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "control/qp/qp_problem.h"
 #include "scenario/scenario.h"
 #include "sim/record/metrics.h"
 
@@ -37,21 +38,23 @@ struct RunSummary {
   std::vector<VehicleMetrics> vehicles;
   std::vector<BaseStation> base_stations;  // where the scenario puts them, for renderers
   std::vector<CollisionEvent> collisions;
-  int speed_clamps{};          // commands that would have taken a speed below zero
-  int fallbacks{};             // DMPC vehicle-steps that needed the soft re-solve or the previous plan
-  int bound_violations{};      // follower-steps outside the relative-state box
+  int speed_clamps{};      // commands that would have taken a speed below zero
+  int fallbacks{};         // DMPC vehicle-steps that needed the soft re-solve or the previous plan
+  int bound_violations{};  // follower-steps outside the relative-state box
   double max_violation{};
-  int prediction_failures{};   // follower-steps holding older information than counted on
+  int prediction_failures{};  // follower-steps holding older information than counted on
   // Per flow ("from->to"): follower-steps whose newest information from its
   // predecessor was older than the flow's guarantee (tau_bar, or the pinned
   // delay): the paper's assumption d <= tau_bar broken (docs/method.md 1.6).
   std::map<std::string, int> tau_bar_exceeded;
   // Stage-1 fallbacks by the QP status that caused them: "infeasible"
   // (the hard box), "iteration_limit" (a capped solve), "numerical_error".
-  std::map<std::string, int> fallbacks_by_reason{{"infeasible", 0}, {"iteration_limit", 0}, {"numerical_error", 0}};
-  std::vector<double> dmpc_ms;         // per follower per step, both stages
-  std::vector<double> leader_dmpc_ms;  // per leader per step (its QP and the closed-form stage 2)
-  std::vector<double> rpnc_ms;  // per step
+  std::map<control::QpStatus, int> fallbacks_by_reason{{control::QpStatus::kInfeasible, 0},
+                                                       {control::QpStatus::kIterationLimit, 0},
+                                                       {control::QpStatus::kNumericalError, 0}};
+  std::vector<double> dmpc_ms;                    // per follower per step, both stages
+  std::vector<double> leader_dmpc_ms;             // per leader per step (its QP and the closed-form stage 2)
+  std::vector<double> rpnc_ms;                    // per step
   std::optional<nlohmann::ordered_json> network;  // NetworkSummary, where a network ran
   bool completed{false};
   std::string failure;  // why the run stopped early, when it did

@@ -12,11 +12,32 @@ CsvWriter::Row& AddOptional(CsvWriter::Row& row, double value) {
 }  // namespace
 
 StepsCsv::StepsCsv(const std::filesystem::path& path)
-    : writer_(path, {"k", "time_s", "sumo_time_s", "vehicle", "platoon", "method", "position_m", "speed_mps",
-                     "accel_mps2", "length_m", "gap_m", "gap_error_m", "reference_error_m", "reference_accel_mps2", "x_m",
-                     "y_m", "angle_deg", "lane", "lane_position_m", "info_age_used_steps", "predicted_age_head_steps",
+    : writer_(path, {"k",
+                     "time_s",
+                     "sumo_time_s",
+                     "vehicle",
+                     "platoon",
+                     "method",
+                     "position_m",
+                     "speed_mps",
+                     "accel_mps2",
+                     "length_m",
+                     "gap_m",
+                     "gap_error_m",
+                     "reference_error_m",
+                     "reference_accel_mps2",
+                     "x_m",
+                     "y_m",
+                     "angle_deg",
+                     "lane",
+                     "lane_position_m",
+                     "info_age_used_steps",
+                     "predicted_age_head_steps",
                      "tau_out_steps",
-                     "promise_half_width_mps2", "stage1_status", "stage2_status", "prediction_failed",
+                     "promise_half_width_mps2",
+                     "stage1_status",
+                     "stage2_status",
+                     "prediction_failed",
                      "desired_gap_m"}) {}
 
 void StepsCsv::Write(const StepRecord& r) {

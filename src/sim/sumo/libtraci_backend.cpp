@@ -40,8 +40,8 @@ std::unique_ptr<SumoBackend> MakeTraciBackend(int port, const std::string& host)
     while (!PortIsListening(port)) {
       if (std::chrono::steady_clock::now() > deadline) {
         throw SumoUnavailable("no SUMO server at " + host + ":" + std::to_string(port) +
-                             " (nothing listens there; start sumo or sumo-gui with the options of "
-                             "`tandem sumo-args` first)");
+                              " (nothing listens there; start sumo or sumo-gui with the options of "
+                              "`tandem sumo-args` first)");
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }

@@ -78,7 +78,6 @@ class ApiBackend : public SumoBackend {
   double DeltaT() override { return api::Simulation::getDeltaT(); }
   std::string Version() override { return api::Simulation::getVersion().second; }
 
-
   void Close() override {
     if (!open_) return;
     open_ = false;

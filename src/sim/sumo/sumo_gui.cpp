@@ -62,8 +62,9 @@ SumoGuiProcess::SumoGuiProcess(const std::vector<std::string>& sumo_arguments) {
   const char* display = std::getenv("DISPLAY");
   const char* wayland = std::getenv("WAYLAND_DISPLAY");
   if ((!display || !*display) && (!wayland || !*wayland)) {
-    throw InputError("--gui needs a display, and DISPLAY is not set; on a machine without one, run it under "
-                     "Xvfb: xvfb-run -a tandem run --gui ...");
+    throw InputError(
+        "--gui needs a display, and DISPLAY is not set; on a machine without one, run it under "
+        "Xvfb: xvfb-run -a tandem run --gui ...");
   }
   if (!OnPath(kGuiBinary)) {
     throw InputError(std::string("--gui needs ") + kGuiBinary + " on the PATH (Debian package sumo)");
@@ -71,7 +72,8 @@ SumoGuiProcess::SumoGuiProcess(const std::vector<std::string>& sumo_arguments) {
   port_ = FreeLocalPort();
   std::vector<std::string> args = {kGuiBinary};
   args.insert(args.end(), sumo_arguments.begin(), sumo_arguments.end());
-  args.insert(args.end(), {"--remote-port", std::to_string(port_), "--start", "true", "--quit-on-end", "true", "--window-size", "1280,720"});
+  args.insert(args.end(), {"--remote-port", std::to_string(port_), "--start", "true", "--quit-on-end", "true",
+                           "--window-size", "1280,720"});
   pid_ = fork();
   if (pid_ < 0) throw RuntimeFailure("cannot start sumo-gui (fork failed)");
   if (pid_ == 0) ExecGui(args);

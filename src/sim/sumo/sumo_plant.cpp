@@ -18,15 +18,15 @@ void InsertVehicles(SumoSession& session, const Scenario& scenario, const std::v
     const std::string type_id = SumoTypeId(*m.spec);
     session.AddVehicleType(
         {type_id, m.spec->length_m, m.spec->vtype.empty() ? std::string("DEFAULT_VEHTYPE") : m.spec->vtype});
-    session.AddVehicle({m.spec->id, route_id, type_id, m.platoon->lane, m.spec->initial_position_m,
-                        m.spec->initial_speed_mps});
+    session.AddVehicle(
+        {m.spec->id, route_id, type_id, m.platoon->lane, m.spec->initial_position_m, m.spec->initial_speed_mps});
   }
   session.Step();  // SUMO inserts the vehicles during this step
   for (const Member& m : members) {
     if (!session.HasVehicle(m.spec->id)) {
       throw InputError("SUMO did not insert vehicle '" + m.spec->id + "' at " +
-                       FormatDouble(m.spec->initial_position_m) + " m on lane " +
-                       std::to_string(m.platoon->lane) + " of edge '" + scenario.RouteOf(*m.platoon).front() +
+                       FormatDouble(m.spec->initial_position_m) + " m on lane " + std::to_string(m.platoon->lane) +
+                       " of edge '" + scenario.RouteOf(*m.platoon).front() +
                        "'; check that the position fits on the first edge and the lane exists (see sumo.log)");
     }
   }
@@ -74,8 +74,7 @@ SumoOptions SumoOptionsFor(const Scenario& scenario, const SumoPlantOptions& opt
 SumoPlant::SumoPlant(const Scenario& scenario, const std::vector<Member>& members, const SumoPlantOptions& options)
     : scenario_(scenario),
       members_(members),
-      gui_(options.gui ? std::make_unique<SumoGuiProcess>(SumoArguments(SumoOptionsFor(scenario, options)))
-                       : nullptr),
+      gui_(options.gui ? std::make_unique<SumoGuiProcess>(SumoArguments(SumoOptionsFor(scenario, options))) : nullptr),
       session_(SumoOptionsFor(scenario, gui_ ? WithPort(options, gui_->port()) : options)),
       lags_(members.size(), ActuatorLag(scenario.vehicle.actuator_lag_s, scenario.step_length_s)) {
   WriteSumoConfig(options.out_dir, scenario, members, SumoOptionsFor(scenario, options));
@@ -85,7 +84,6 @@ SumoPlant::SumoPlant(const Scenario& scenario, const std::vector<Member>& member
     screenshot_ = options.screenshot;
   }
 }
-
 
 std::vector<VehicleObservation> SumoPlant::Observe() {
   std::vector<VehicleObservation> observed;
@@ -103,9 +101,8 @@ std::vector<Contact> SumoPlant::Contacts() const {
   // Only the platoons' contacts count: background traffic is the user's.
   std::vector<Contact> contacts;
   for (const SumoCollision& c : session_.Collisions()) {
-    const bool ours = std::any_of(members_.begin(), members_.end(), [&](const Member& m) {
-      return m.spec->id == c.collider || m.spec->id == c.victim;
-    });
+    const bool ours = std::any_of(members_.begin(), members_.end(),
+                                  [&](const Member& m) { return m.spec->id == c.collider || m.spec->id == c.victim; });
     if (ours) contacts.push_back({c.collider, c.victim, c.lane_id});
   }
   return contacts;
