@@ -13,7 +13,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   openmpi-bin libopenmpi-dev libsqlite3-dev sqlite3
   ffmpeg xvfb
-  clang-format
+  clang-format python3
 )
 
 missing=()

@@ -78,3 +78,7 @@ find_program(CLANG_FORMAT clang-format REQUIRED)
 add_test(NAME Format.TreeFollowsClangFormat
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(Format.TreeFollowsClangFormat PROPERTIES LABELS unit ENVIRONMENT "CLANG_FORMAT=${CLANG_FORMAT}")
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME Format.NoFileOver500LinesNoFunctionOver80
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/format/check_sizes.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(Format.NoFileOver500LinesNoFunctionOver80 PROPERTIES LABELS unit)

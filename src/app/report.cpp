@@ -74,7 +74,8 @@ void PrintComparison(std::ostream& out, const Scenario& scenario, const std::vec
     }
   }
   for (const sim::RunSummary& r : results) {
-    if (r.method != "ploeg" && r.method != "ploeg-ideal") continue;
+    const auto method = control::ParseMethod(r.method);
+    if (!method || control::SpecOf(*method).controller != control::Controller::kPloeg) continue;
     out << std::setprecision(2) << r.method << " tracks its own time-headway gap ("
         << FormatDouble(scenario.ploeg.standstill_m) << " m + " << FormatDouble(scenario.ploeg.headway_s)
         << " s x speed); at the scenario's " << FormatDouble(scenario.control.desired_gap_m) << " m gap its total is "

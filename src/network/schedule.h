@@ -21,7 +21,7 @@ using RepetitionTable = std::vector<std::vector<int>>;
 // A packet as one solve sees it: a real packet, or one that a periodic flow
 // will send within the horizon (docs/method.md 1.5, known future traffic).
 struct PlanPacket {
-  int record{-1};  // packet id, or -1 for a future packet
+  std::optional<int> record;  // packet id; none for a future packet
   int flow{};
   int sent_step{};
   int node{};                        // where it is (or will be) available

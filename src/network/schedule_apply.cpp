@@ -27,8 +27,8 @@ Solution ReadSolution(RpncState& state, const std::vector<PlanPacket>& plan, con
     if (result.x[static_cast<std::size_t>(column)] <= 0.5) continue;
     s.relaxed[static_cast<std::size_t>(i)] = true;
     ++state.counters.consistency_relaxations;
-    const int record = plan[static_cast<std::size_t>(i)].record;
-    if (record >= 0) ++state.packet(record).relaxations;
+    if (const std::optional<int>& record = plan[static_cast<std::size_t>(i)].record)
+      ++state.packet(*record).relaxations;
   }
   return s;
 }
@@ -49,15 +49,15 @@ void UpdatePromises(RpncState& state, const RpncConfig& config, int k, const std
     const PlanPacket& p = plan[i];
     auto& future = state.planned_future[static_cast<std::size_t>(p.flow)];
     if (!s.planned_arrival[i]) {
-      if (p.record < 0 && p.promise) future.push_back({p.sent_step, *p.promise + k});
+      if (!p.record && p.promise) future.push_back({p.sent_step, *p.promise + k});
       continue;
     }
     const int arrival = k + *s.planned_arrival[i];
-    if (p.record < 0) {
+    if (!p.record) {
       future.push_back({p.sent_step, arrival});
       continue;
     }
-    PacketRecord& record = state.packet(p.record);
+    PacketRecord& record = state.packet(*p.record);
     if (!record.predicted_arrival_step) record.predicted_arrival_step = arrival;
     const bool may_move = !record.promise_active || !record.current_promise_step ||
                           arrival <= *record.current_promise_step || s.relaxed[i];
@@ -76,8 +76,10 @@ void ApplySchedule(RpncState& state, const RpncConfig& config, int k, const std:
   for (const HopVariable* h : solution.chosen) {
     if (h->start != 0) continue;
     const PlanPacket& p = plan[static_cast<std::size_t>(h->plan_packet)];
-    state.hops.push_back({p.record, h->link, k, h->reps, 0, std::nullopt, false});
-    state.in_flight.push_back({p.record, static_cast<int>(state.hops.size()) - 1, h->link, k, h->reps, 0, false});
+    // A hop that starts now is a real packet's: future packets are not sent yet.
+    state.hops.push_back({p.record.value(), h->link, k, h->reps, 0, std::nullopt, false});
+    state.in_flight.push_back(
+        {p.record.value(), static_cast<int>(state.hops.size()) - 1, h->link, k, h->reps, 0, false});
   }
 }
 

@@ -16,7 +16,8 @@ struct CatalogueEntry {
   double objective;
 };
 
-std::vector<CatalogueEntry> Catalogue() {
+// Problems on bounds, equalities and a coupled Hessian.
+std::vector<CatalogueEntry> SmallProblems() {
   return {
       {"bounded_separable",
        [] {
@@ -61,6 +62,12 @@ std::vector<CatalogueEntry> Catalogue() {
        },
        {0.25, 0.25},
        -0.3125},
+  };
+}
+
+// A linear program, entries that add up, and a tracking problem.
+std::vector<CatalogueEntry> LargerProblems() {
+  return {
       {"linear_program",
        [] {
          // -x - y s.t. x + 2y <= 4, 3x + y <= 6, x, y >= 0.
@@ -113,6 +120,12 @@ std::vector<CatalogueEntry> Catalogue() {
        {1.0, 1.0, 1.0},
        3.0 * (1.0 - 4.0)},
   };
+}
+
+std::vector<CatalogueEntry> Catalogue() {
+  std::vector<CatalogueEntry> all = SmallProblems();
+  for (CatalogueEntry& entry : LargerProblems()) all.push_back(std::move(entry));
+  return all;
 }
 
 class QpBackend : public ::testing::TestWithParam<std::string> {};

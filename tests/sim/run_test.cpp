@@ -29,8 +29,11 @@ namespace {
 
 Scenario Quickstart() { return LoadScenario(testing::SourceDir() / "scenarios/quickstart.yaml"); }
 
+// The oracle CACC: runs that test the plant, not a controller, need a
+// platoon that keeps its gaps on every shipped road.
 RunOptions OptionsFor(const std::filesystem::path& out) {
   RunOptions options;
+  options.method = control::Method::kCaccOracle;
   options.out_dir = out;
   options.show_progress = false;
   return options;
