@@ -21,11 +21,6 @@ namespace {
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr std::size_t kMaxPanels = 4;
 
-void Save(const cv::Mat& canvas, const std::filesystem::path& file) {
-  std::filesystem::create_directories(file.parent_path());
-  if (!cv::imwrite(file.string(), canvas)) throw RuntimeFailure("cannot write " + file.string());
-}
-
 // The grid paths: report.csv's columns between `variant` and `method`.
 std::vector<std::string> GridPaths(const TableFile& report) {
   std::vector<std::string> paths;
@@ -219,7 +214,7 @@ std::filesystem::path DrawRatioFigure(const TableFile& report, const std::filesy
   std::string name = swept;
   std::replace(name.begin(), name.end(), '.', '_');
   const std::filesystem::path file = dir / ("ratio_vs_" + name + ".png");
-  Save(canvas, file);
+  SavePng(canvas, file);
   return file;
 }
 
@@ -310,7 +305,7 @@ std::filesystem::path DrawBoxFigure(const TableFile& runs, const std::filesystem
     DrawPanel(canvas, panel);
   }
   const std::filesystem::path file = dir / "boxes.png";
-  Save(canvas, file);
+  SavePng(canvas, file);
   return file;
 }
 

@@ -1,5 +1,10 @@
 #include "render/chart.h"
 
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/atomic_file.h"
+#include "core/errors.h"
+
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -78,6 +83,13 @@ double NiceStep(double range, int count) {
     if (raw <= m * power) return m * power;
   }
   return 10.0 * power;
+}
+
+void SavePng(const cv::Mat& canvas, const std::filesystem::path& file) {
+  std::filesystem::create_directories(file.parent_path());
+  std::vector<unsigned char> png;
+  if (!cv::imencode(".png", canvas, png)) throw RuntimeFailure("cannot encode " + file.string() + " as PNG");
+  WriteFileAtomically(file, std::string(png.begin(), png.end()));
 }
 
 cv::Mat NewCanvas(int width, int height) { return cv::Mat(height, width, CV_8UC3, kWhite); }

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <filesystem>
+
 #include <opencv2/core.hpp>
 
 #include <optional>
@@ -45,6 +47,9 @@ constexpr int kCanvasWidth = 1600;
 constexpr int kCanvasHeight = 900;
 
 cv::Mat NewCanvas(int width = kCanvasWidth, int height = kCanvasHeight);
+// Writes the canvas as a PNG, whole or not at all: an interrupted render
+// never leaves a truncated figure in place of an earlier one.
+void SavePng(const cv::Mat& canvas, const std::filesystem::path& file);
 void DrawHeading(cv::Mat& canvas, const std::string& text);
 // Draws the panel and returns its plot area (inside the axes).
 cv::Rect DrawPanel(cv::Mat& canvas, const Panel& panel);

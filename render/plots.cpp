@@ -15,11 +15,6 @@
 namespace tandem::render {
 namespace {
 
-void Save(const cv::Mat& canvas, const std::filesystem::path& file) {
-  std::filesystem::create_directories(file.parent_path());
-  if (!cv::imwrite(file.string(), canvas)) throw RuntimeFailure("cannot write " + file.string());
-}
-
 std::string Format(double value, int decimals) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
@@ -63,7 +58,7 @@ void PlotFigure3(const std::vector<RunData>& runs, const std::filesystem::path& 
     panels[static_cast<std::size_t>(p)].y_label = p < 2 ? "acceleration [m/s^2]" : "distance [m]";
     DrawPanel(canvas, panels[static_cast<std::size_t>(p)]);
   }
-  Save(canvas, file);
+  SavePng(canvas, file);
 }
 
 bool PlotSchedule(const RunData& run, const std::filesystem::path& file) {
@@ -129,7 +124,7 @@ bool PlotSchedule(const RunData& run, const std::filesystem::path& file) {
   }
   PutText(canvas, "filled: attempts made, outline: reservation, x: failed attempt; colour: packet",
           {plot.x, area.y + 28}, 0.55, {60, 60, 60});
-  Save(canvas, file);
+  SavePng(canvas, file);
   return true;
 }
 
@@ -190,7 +185,7 @@ void PlotTable(const std::vector<RunData>& runs, const std::map<std::string, std
       "term";
   PutText(canvas, caption + (paper.empty() ? "." : "; grey: the paper's Table 1."), {left, bottom + 40}, 0.6,
           {60, 60, 60});
-  Save(canvas, file);
+  SavePng(canvas, file);
 }
 
 }  // namespace tandem::render

@@ -119,8 +119,7 @@ bool PlotString(const std::vector<RunData>& runs, const std::filesystem::path& f
   ratio.series.push_back({"1: neither", cv::Scalar(150, 150, 150), {2.0, last_position}, {1.0, 1.0}, false, false, 1});
   DrawPanel(canvas, peak);
   DrawPanel(canvas, ratio);
-  std::filesystem::create_directories(file.parent_path());
-  if (!cv::imwrite(file.string(), canvas)) throw RuntimeFailure("cannot write " + file.string());
+  SavePng(canvas, file);
   return true;
 }
 

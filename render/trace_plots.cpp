@@ -16,11 +16,6 @@ namespace {
 const cv::Scalar kDesiredGapColor(150, 150, 150);
 const cv::Scalar kCollisionColor(40, 40, 220);
 
-void Save(const cv::Mat& canvas, const std::filesystem::path& file) {
-  std::filesystem::create_directories(file.parent_path());
-  if (!cv::imwrite(file.string(), canvas)) throw RuntimeFailure("cannot write " + file.string());
-}
-
 std::string Seconds(double s) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.0f", s);
@@ -104,7 +99,7 @@ void PlotSpeedAndGap(const RunData& run, const std::filesystem::path& file) {
     gap.series = all.gap;
     DrawPanel(canvas, speed);
     DrawPanel(canvas, gap);
-    Save(canvas, file);
+    SavePng(canvas, file);
     return;
   }
   // The whole run as each bucket's mean with its range shaded; below, a
@@ -124,7 +119,7 @@ void PlotSpeedAndGap(const RunData& run, const std::filesystem::path& file) {
   for (const Series& s : all.gap) gap_zoom.series.push_back(InWindow(s, window, run.step_length_s));
   DrawPanel(canvas, speed_zoom);
   DrawPanel(canvas, gap_zoom);
-  Save(canvas, file);
+  SavePng(canvas, file);
 }
 
 bool PlotDelays(const RunData& run, const std::filesystem::path& file) {
@@ -173,7 +168,7 @@ bool PlotDelays(const RunData& run, const std::filesystem::path& file) {
     age.series.push_back(windowed ? InWindow(series, window, run.step_length_s) : series);
   }
   DrawPanel(canvas, age);
-  Save(canvas, file);
+  SavePng(canvas, file);
   return true;
 }
 

@@ -231,12 +231,16 @@ std::string RenderVideo(const RunData& run, const std::filesystem::path& file,
   std::filesystem::create_directories(file.parent_path());
   // H.264 ('avc1', through OpenCV's FFmpeg backend and libx264) plays in
   // browsers; MPEG-4 Part 2 ('mp4v') is the fallback where it is missing.
+  // Encoded beside its place and renamed once whole: an interrupted render
+  // leaves the earlier video as it was (FFmpeg picks the container by the
+  // name's ending, hence .partial.mp4).
+  const std::filesystem::path partial = file.parent_path() / (file.stem().string() + ".partial.mp4");
   std::string codec = "h264";
-  cv::VideoWriter writer(file.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), kVideoFps,
+  cv::VideoWriter writer(partial.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'), kVideoFps,
                          {kWidth, kHeight});
   if (!writer.isOpened()) {
     codec = "mpeg4";
-    writer.open(file.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), kVideoFps,
+    writer.open(partial.string(), cv::CAP_FFMPEG, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), kVideoFps,
                 {kWidth, kHeight});
   }
   if (!writer.isOpened()) throw RuntimeFailure("OpenCV cannot write " + file.string() + " (no FFmpeg MP4 encoder?)");
@@ -249,6 +253,9 @@ std::string RenderVideo(const RunData& run, const std::filesystem::path& file,
     if (progress) progress(k + 1, frames);
   }
   writer.release();
+  std::error_code error;
+  std::filesystem::rename(partial, file, error);
+  if (error) throw RuntimeFailure("cannot write " + file.string() + ": " + error.message());
   return codec;
 }
 

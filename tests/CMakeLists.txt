@@ -45,6 +45,7 @@ add_executable(tandem_integration_tests
   sim/method_table_test.cpp
   app/cli_test.cpp
   app/reliability_test.cpp
+  app/user_files_test.cpp
   app/fuzz_test.cpp
   app/user_world_test.cpp
   campaign/campaign_test.cpp)

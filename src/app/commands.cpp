@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "app/report.h"
+#include "core/atomic_file.h"
 #include "core/errors.h"
 #include "render/render.h"
 #include "scenario/scenario_loader.h"
@@ -15,6 +16,7 @@
 #include "sim/process/child_process.h"
 #include "sim/process/interrupt.h"
 #include "sim/process/progress.h"
+#include "sim/process/run_folder.h"
 #include "sim/run.h"
 #include "sim/sumo/sumo_plant.h"
 #include "sim/sumo/sumo_session.h"
@@ -59,6 +61,10 @@ void RenderAndReport(const std::filesystem::path& dir, bool quiet) {
   const render::RenderResult result =
       quiet ? render::RenderFolder(dir) : render::RenderFolder(dir, render::RenderProgress(progress));
   bar.reset();
+  // The figures are the folder's outputs too: the next command removes them with the rest.
+  std::vector<std::filesystem::path> written = result.plots;
+  written.insert(written.end(), result.videos.begin(), result.videos.end());
+  sim::RecordWrittenFiles(dir, written);
   for (const std::string& warning : result.warnings) std::cerr << "tandem: warning: " << warning << '\n';
   if (quiet) return;
   std::cout << "rendered " << result.plots.size() << " plots to " << (dir / "plots").string() << " and "
@@ -116,8 +122,10 @@ int RunCommand(const RunFlags& flags) {
         } catch (const SumoUnavailable&) {
           throw;
         } catch (const RuntimeFailure& failure) {
-          throw RuntimeFailure(std::string(failure.what()) + "\nthe outputs written so far are in " +
-                               options.out_dir.string() + " (summary.json says completed: false)");
+          const bool has_summary = std::filesystem::exists(options.out_dir / "summary.json");
+          throw RuntimeFailure(
+              std::string(failure.what()) + "\nthe outputs written so far are in " + options.out_dir.string() +
+              (has_summary ? " (summary.json says completed: false)" : " (no summary.json: it could not be written)"));
         }
         if (!flags.quiet) PrintRunReport(std::cout, summary, options.out_dir);
         if (!flags.no_render) RenderAndReport(options.out_dir, flags.quiet);
@@ -238,9 +246,10 @@ int InitCommand(const InitFlags& flags) {
   }
   StarterOptions options{net, out, flags.vehicles, flags.name.empty() ? stem : flags.name};
   const std::string yaml = StarterScenarioYaml(options);
-  {
-    std::ofstream file(out, std::ios::binary | std::ios::trunc);
-    if (!file || !(file << yaml)) throw InputError(out.string() + ": cannot write the scenario");
+  try {
+    WriteFileAtomically(out, yaml);
+  } catch (const RuntimeFailure& failure) {
+    throw InputError(std::string(failure.what()) + "; expected a file tandem init can write");
   }
   // What init writes must load: a failure here is Tandem's bug, said as such.
   try {

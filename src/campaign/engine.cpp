@@ -16,15 +16,18 @@
 #include "core/errors.h"
 #include "sim/process/interrupt.h"
 #include "sim/process/progress.h"
+#include "sim/process/run_folder.h"
 
 namespace tandem::campaign {
 namespace {
 
 // One campaign per folder at a time: a second one would interleave rows.
+constexpr const char* kCampaignLockFile = ".tandem-campaign.lock";
+
 class FolderLock {
  public:
   explicit FolderLock(const std::filesystem::path& out_dir) {
-    const std::filesystem::path file = out_dir / ".tandem-campaign.lock";
+    const std::filesystem::path file = out_dir / kCampaignLockFile;
     fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (fd_ < 0) throw InputError(file.string() + ": cannot create the campaign's lock file");
     if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
@@ -40,10 +43,15 @@ class FolderLock {
   int fd_{-1};
 };
 
-void PrepareFolder(const CampaignOptions& options) {
+void PrepareFolder(const Campaign& campaign, const CampaignOptions& options) {
   const std::filesystem::path db = DatabaseFile(options.out_dir);
   std::filesystem::create_directories(options.out_dir);
   if (options.force) {
+    // It deletes its own names only, and never in a folder that is not its to take.
+    if (const auto why = sim::ForceRefusal(options.out_dir, {campaign.file, campaign.scenario_file})) {
+      throw InputError(options.out_dir.string() + ": refused even with --force, since " + *why +
+                       "; expected a folder for the campaign");
+    }
     for (const char* name : {"campaign.sqlite", "campaign.sqlite-wal", "campaign.sqlite-shm", "report.csv"}) {
       std::filesystem::remove(options.out_dir / name);
     }
@@ -53,6 +61,19 @@ void PrepareFolder(const CampaignOptions& options) {
   if (std::filesystem::exists(db) && !options.resume) {
     throw InputError(options.out_dir.string() + ": holds a campaign already (campaign.sqlite); expected --resume " +
                      "to continue it, --force to start again, or another --out");
+  }
+  if (!std::filesystem::exists(db)) {
+    // A folder without a campaign: it must be empty, or the campaign would write over the user's files.
+    std::vector<std::string> foreign;
+    for (const auto& entry : std::filesystem::directory_iterator(options.out_dir)) {
+      const std::string name = entry.path().filename().string();
+      if (name != kCampaignLockFile) foreign.push_back(name);
+    }
+    if (!foreign.empty()) {
+      throw InputError(options.out_dir.string() + ": the folder holds files that no tandem campaign wrote (" +
+                       foreign.front() + (foreign.size() > 1 ? ", ..." : "") +
+                       "); expected an empty folder, a campaign to --resume, or --force");
+    }
   }
 }
 
@@ -110,7 +131,7 @@ CampaignTally RunCampaign(const Campaign& campaign, const CampaignOptions& optio
   const auto start = std::chrono::steady_clock::now();
   std::filesystem::create_directories(options.out_dir);
   const FolderLock lock(options.out_dir);
-  PrepareFolder(options);
+  PrepareFolder(campaign, options);
   const std::vector<Variant> variants = ExpandVariants(campaign);
   const std::vector<RunSpec> runs = ExpandRuns(campaign, variants);
   ResultsDb db(DatabaseFile(options.out_dir));

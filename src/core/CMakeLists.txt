@@ -7,6 +7,7 @@ add_custom_target(tandem_version_file
   COMMENT "Tandem version from git describe")
 
 add_library(tandem_core
+  atomic_file.cpp
   csv_writer.cpp
   number_format.cpp
   stats.cpp

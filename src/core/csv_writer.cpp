@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/number_format.h"
 
@@ -20,24 +21,27 @@ std::string EscapeCell(std::string_view text) {
   return quoted;
 }
 
-void WriteLine(std::ofstream& out, const std::vector<std::string>& cells) {
+// A row that does not reach the file (a full disk) stops the run: an
+// output that silently lacks rows would lie.
+void WriteLine(std::ofstream& out, const std::vector<std::string>& cells, const std::filesystem::path& path) {
   for (std::size_t i = 0; i < cells.size(); ++i) {
     if (i > 0) out << ',';
     out << cells[i];
   }
   out << '\n';
   out.flush();
+  if (!out) throw RuntimeFailure("cannot write " + path.string() + ": " + LastSystemError());
 }
 
 }  // namespace
 
 CsvWriter::CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns)
     : path_(path), columns_(std::move(columns)), out_(path, std::ios::binary | std::ios::trunc) {
-  if (!out_) throw RuntimeFailure("cannot write " + path.string());
+  if (!out_) throw RuntimeFailure("cannot write " + path.string() + ": " + LastSystemError());
   std::vector<std::string> header;
   header.reserve(columns_.size());
   for (const auto& column : columns_) header.push_back(EscapeCell(column));
-  WriteLine(out_, header);
+  WriteLine(out_, header, path_);
 }
 
 CsvWriter::Row& CsvWriter::Row::Add(double value) {
@@ -66,7 +70,7 @@ void CsvWriter::Write(const Row& row) {
     throw std::logic_error("CSV row for " + path_.string() + ": expected " + std::to_string(columns_.size()) +
                            " cells, got " + std::to_string(row.cells_.size()));
   }
-  WriteLine(out_, row.cells_);
+  WriteLine(out_, row.cells_, path_);
   if (!out_) throw RuntimeFailure("write failed: " + path_.string());
 }
 

@@ -9,11 +9,12 @@
 #include "sim/platoon/cruise.h"
 #include "sim/process/run_folder.h"
 #include "sim/record/recorder.h"
+#include "sim/run.h"
 
 namespace tandem::sim {
 
 RunSummary RunNetworkOnly(const Scenario& scenario, const NetworkRunOptions& options) {
-  const RunFolder folder(options.out_dir, options.force);
+  const RunFolder folder(options.out_dir, RunFolderOptions{options.force, {}, ProtectedPaths(scenario)});
   const std::vector<Member> members = PlatoonMembers(scenario);
   const NetworkSetup setup = BuildNetworkSetup(scenario);
   RpncCell cell(scenario, setup, members);

@@ -54,6 +54,12 @@ std::unique_ptr<Plant> MakePlant(const Scenario& scenario, const std::vector<Mem
 
 }  // namespace
 
+std::vector<std::filesystem::path> ProtectedPaths(const Scenario& scenario) {
+  std::error_code error;
+  const std::filesystem::path executable = std::filesystem::read_symlink("/proc/self/exe", error);
+  return {scenario.source_file, scenario.sumo.network_file, error ? std::filesystem::path() : executable};
+}
+
 SpacingPolicy SpacingOf(const Scenario& scenario, control::Method method) {
   switch (control::SpecOf(method).controller) {
     case control::Controller::kPloeg: return {scenario.ploeg.standstill_m, scenario.ploeg.headway_s};
@@ -67,9 +73,11 @@ std::string PlantKindName(PlantKind plant) { return plant == PlantKind::kModel ?
 
 RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   // A TraCI server writes its own fcd.xml and sumo.log into the folder.
-  const std::vector<std::string> keep =
-      options.traci_port ? std::vector<std::string>{"fcd.xml", "sumo.log"} : std::vector<std::string>{};
-  const RunFolder folder(options.out_dir, options.force, keep);
+  RunFolderOptions folder_options;
+  folder_options.force = options.force;
+  if (options.traci_port) folder_options.keep = {"fcd.xml", "sumo.log"};
+  folder_options.protected_paths = ProtectedPaths(scenario);
+  const RunFolder folder(options.out_dir, folder_options);
   const std::vector<Member> members = PlatoonMembers(scenario);
   const std::unique_ptr<Controllers> controllers = MakeControllers(scenario, members, options);
   const std::unique_ptr<Network> network = MakeNetwork(control::SpecOf(options.method).network, scenario, members);

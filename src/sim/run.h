@@ -39,6 +39,10 @@ struct RunOptions {
   std::function<std::unique_ptr<control::QpSolver>()> qp_solver_factory;
 };
 
+// What a run into a folder never touches, even with --force: the folders
+// that hold the scenario, its network and the executable (RunFolderOptions).
+std::vector<std::filesystem::path> ProtectedPaths(const Scenario& scenario);
+
 // The gap a method's followers track (Ploeg's: time headway).
 SpacingPolicy SpacingOf(const Scenario& scenario, control::Method method);
 

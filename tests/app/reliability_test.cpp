@@ -145,7 +145,7 @@ TEST(Reliability, RunFoldersNeverMix) {
   const auto forced = testing::RunCommand(kTandem + " run " + Shipped("paper.yaml") +
                                           " --force --quiet --no-render --out " + foreign.string());
   EXPECT_EQ(forced.exit_code, 0) << forced.output;
-  EXPECT_FALSE(std::filesystem::exists(foreign / "thesis.tex"));
+  EXPECT_EQ(testing::ReadFile(foreign / "thesis.tex"), "mine") << "--force writes beside a user's file, never over it";
 }
 
 // Finding 6: bad --out and a folder as the scenario are input errors.

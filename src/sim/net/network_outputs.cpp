@@ -3,6 +3,7 @@
 #include <fstream>
 #include <map>
 
+#include "core/atomic_file.h"
 #include "core/csv_writer.h"
 #include "core/errors.h"
 #include "core/stats.h"
@@ -15,9 +16,7 @@ const char* KindName(network::NodeKind kind) {
 }
 
 void WriteJson(const std::filesystem::path& path, const nlohmann::ordered_json& json) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw RuntimeFailure("cannot write " + path.string());
-  out << json.dump(2) << '\n';
+  WriteFileAtomically(path, json.dump(2) + "\n");
 }
 
 CsvWriter::Row& AddOptional(CsvWriter::Row& row, const std::optional<int>& value) {

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/version.h"
 #include "scenario/scenario_writer.h"
@@ -16,10 +17,7 @@
 namespace tandem::sim {
 namespace {
 
-void WriteText(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if (!out || !(out << text)) throw RuntimeFailure("cannot write " + file.string());
-}
+void WriteText(const std::filesystem::path& file, const std::string& text) { WriteFileAtomically(file, text); }
 
 std::string UtcNow() {
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());

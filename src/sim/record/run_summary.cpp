@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "control/method.h"
+#include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/stats.h"
 #include "sim/record/step_files.h"
@@ -89,9 +90,7 @@ double RunSummary::total_state_cost() const { return Sum(vehicles, &VehicleMetri
 double RunSummary::total_cost_scenario_gap() const { return Sum(vehicles, &VehicleMetrics::cost_scenario_gap); }
 
 void WriteJsonFile(const std::filesystem::path& path, const Json& json) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw RuntimeFailure("cannot write " + path.string());
-  out << json.dump(2) << '\n';
+  WriteFileAtomically(path, json.dump(2) + "\n");
 }
 
 void WriteSummaryJson(const std::filesystem::path& path, const RunSummary& s) {

@@ -2,7 +2,9 @@
 
 #include <fstream>
 #include <set>
+#include <sstream>
 
+#include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/number_format.h"
 #include "sim/sumo/sumo_plant.h"
@@ -24,14 +26,8 @@ std::string Escaped(const std::string& text) {
   return out;
 }
 
-std::ofstream Open(const std::filesystem::path& file) {
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  if (!out) throw RuntimeFailure("cannot write " + file.string());
-  return out;
-}
-
 void WriteVehicles(const std::filesystem::path& file, const Scenario& scenario, const std::vector<Member>& members) {
-  std::ofstream out = Open(file);
+  std::ostringstream out;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<!-- The platoons of scenario '" << Escaped(scenario.name) << "' as Tandem inserts them. -->\n<routes>\n";
   for (const Member& m : members) {
@@ -57,6 +53,7 @@ void WriteVehicles(const std::filesystem::path& file, const Scenario& scenario, 
         << "\"/>\n";
   }
   out << "</routes>\n";
+  WriteFileAtomically(file, out.str());
 }
 
 }  // namespace
@@ -72,7 +69,7 @@ void WriteSumoConfig(const std::filesystem::path& dir, const Scenario& scenario,
   world.quiet = false;
   world.route_files.insert(world.route_files.begin(), "vehicles.rou.xml");
   const std::vector<std::string> args = SumoArguments(world);
-  std::ofstream out = Open(dir / "run.sumocfg");
+  std::ostringstream out;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<!-- The SUMO side of a Tandem run of '" << Escaped(scenario.name)
       << "'; open with sumo-gui -c run.sumocfg. -->\n<configuration>\n";
@@ -83,6 +80,7 @@ void WriteSumoConfig(const std::filesystem::path& dir, const Scenario& scenario,
     out << "  <" << Escaped(args[i].substr(2)) << " value=\"" << Escaped(has_value ? args[i + 1] : "true") << "\"/>\n";
   }
   out << "  <end value=\"" << FormatDouble((scenario.steps + 1) * scenario.step_length_s) << "\"/>\n</configuration>\n";
+  WriteFileAtomically(dir / "run.sumocfg", out.str());
 }
 
 }  // namespace tandem::sim
