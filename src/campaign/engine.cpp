@@ -136,6 +136,14 @@ CampaignTally RunCampaign(const Campaign& campaign, const CampaignOptions& optio
   const std::vector<RunSpec> runs = ExpandRuns(campaign, variants);
   ResultsDb db(DatabaseFile(options.out_dir));
   const CampaignTables tables = PrepareTables(db, campaign, variants, runs);
+  if (options.resume) {
+    const std::vector<std::string> again = ForgetRunsFailedFromOutside(db);
+    if (!again.empty()) {
+      std::cerr << "tandem: resume: running " << again.size() << " run" << (again.size() == 1 ? "" : "s")
+                << " again that failed for a reason outside the run (" << again.front()
+                << (again.size() > 1 ? ", ..." : "") << ")\n";
+    }
+  }
   const std::set<std::string> recorded = RecordedRunIds(db);
 
   CampaignTally tally;

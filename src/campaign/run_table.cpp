@@ -120,6 +120,28 @@ CampaignTables PrepareTables(ResultsDb& db, const Campaign& campaign, const std:
   return tables;
 }
 
+std::vector<std::string> ForgetRunsFailedFromOutside(ResultsDb& db) {
+  // Reasons that say nothing of the run itself: a lock left by a process
+  // that was killed, a file missing for a moment, an executable being rebuilt.
+  static const char* const kOutside[] = {"another tandem run is writing into this folder",
+                                         "cannot start the tandem executable", "No such file or directory"};
+  std::vector<std::string> forgotten;
+  for (const Row& row : db.Query("SELECT run_id, reason FROM runs WHERE status != 'ok'")) {
+    const std::string reason = std::holds_alternative<std::string>(row[1]) ? std::get<std::string>(row[1]) : "";
+    for (const char* outside : kOutside) {
+      if (reason.find(outside) == std::string::npos) continue;
+      forgotten.push_back(std::get<std::string>(row[0]));
+      break;
+    }
+  }
+  for (const std::string& id : forgotten) {
+    std::string quoted;
+    for (char c : id) quoted.append(c == '\'' ? 2 : 1, c);
+    db.Execute("DELETE FROM runs WHERE run_id = '" + quoted + "'");
+  }
+  return forgotten;
+}
+
 std::set<std::string> RecordedRunIds(ResultsDb& db) {
   std::set<std::string> ids;
   for (const Row& row : db.Query("SELECT run_id FROM runs")) ids.insert(std::get<std::string>(row.front()));

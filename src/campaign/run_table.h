@@ -26,6 +26,10 @@ CampaignTables PrepareTables(ResultsDb& db, const Campaign& campaign, const std:
                              const std::vector<RunSpec>& runs);
 
 std::set<std::string> RecordedRunIds(ResultsDb& db);
+// Removes the rows of runs that failed for a reason outside the run (a lock
+// of a killed process, a missing file) so that --resume runs them again;
+// returns their ids.
+std::vector<std::string> ForgetRunsFailedFromOutside(ResultsDb& db);
 
 // The run's row, in `tables.run_columns` order. `run_dir` is relative to
 // the campaign folder, so rows do not depend on where it lies.

@@ -2,6 +2,8 @@
 // SQLite database. Campaigns here are tiny (few runs, few steps).
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -95,6 +97,19 @@ TEST(Campaign, OneAndTwoWorkersAndTwoMpiRanksGiveTheSameRows) {
   EXPECT_TRUE(std::filesystem::exists(dir / "one/runs/v00-s0001-predicted/summary.json"));
 }
 
+// Processes whose command line names `text` (the campaign's folder).
+int ProcessesNaming(const std::string& text) {
+  int found = 0;
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream in(entry.path() / "cmdline");
+    std::string cmdline((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (cmdline.find(text) != std::string::npos) ++found;
+  }
+  return found;
+}
+
 int CountRows(const std::filesystem::path& db_file) {
   if (!std::filesystem::exists(db_file)) return 0;
   try {
@@ -132,6 +147,12 @@ TEST(Campaign, AKilledCampaignResumesToTheSameRowsWithoutDuplicates) {
   const int before = CountRows(out / "campaign.sqlite");
   ASSERT_GE(before, 3);
   ASSERT_LT(before, 8) << "the campaign finished before it was killed: nothing to resume";
+  // No orphans: the runs and their simulation processes die with the campaign.
+  const auto orphans_gone = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (ProcessesNaming(out.string()) > 0 && std::chrono::steady_clock::now() < orphans_gone) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_EQ(ProcessesNaming(out.string()), 0) << "a process of the killed campaign lives on";
 
   const auto again = RunCommand(kTandem + " campaign " + file.string() + " --jobs 1 --out " + out.string());
   EXPECT_EQ(again.exit_code, 2) << "a folder with a campaign needs --resume or --force: " << again.output;
@@ -143,6 +164,8 @@ TEST(Campaign, AKilledCampaignResumesToTheSameRowsWithoutDuplicates) {
   const auto done = RunCommand(kTandem + " campaign " + file.string() + " --resume --quiet --out " + out.string());
   ASSERT_EQ(done.exit_code, 0) << done.output;
   EXPECT_EQ(CountRows(out / "campaign.sqlite"), 8);
+  campaign::ResultsDb db(out / "campaign.sqlite");
+  EXPECT_EQ(std::get<std::int64_t>(db.Query("SELECT COUNT(*) FROM runs WHERE status != 'ok'").front().front()), 0);
 }
 
 TEST(Campaign, AFailingVariantIsRecordedAndTheOthersComplete) {

@@ -1,5 +1,7 @@
 #include "sim/process/child_process.h"
 
+#include <sys/prctl.h>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -32,6 +34,7 @@ ChildOutcome RunInChild(const std::function<int()>& body) {
   sigaddset(&interrupts, SIGINT);
   sigaddset(&interrupts, SIGTERM);
   sigprocmask(SIG_BLOCK, &interrupts, &previous);
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
     sigprocmask(SIG_SETMASK, &previous, nullptr);
@@ -41,6 +44,10 @@ ChildOutcome RunInChild(const std::function<int()>& body) {
   sigdelset(&previous, SIGINT);
   sigdelset(&previous, SIGTERM);
   if (pid == 0) {
+    // No orphans: the simulation dies with the command that started it, and
+    // with it the run folder's lock (docs/reliability.md).
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(128 + SIGKILL);
     InstallInterruptHandlers();
     sigprocmask(SIG_SETMASK, &previous, nullptr);
     HoldInterrupts();
