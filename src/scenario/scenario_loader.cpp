@@ -16,6 +16,10 @@
 namespace tandem {
 namespace {
 
+// A horizon beyond which the controllers' QPs (H^2 entries per vehicle) and
+// R-PNC's MILP outgrow a workstation (docs/reliability.md).
+constexpr int kMostHorizonSteps = 50;
+
 using scenario_detail::MapReader;
 using scenario_detail::RouteFacts;
 
@@ -146,7 +150,9 @@ ControlConfig ReadControl(std::optional<MapReader> maybe_reader) {
   if (!maybe_reader) return control;
   MapReader& reader = *maybe_reader;
   control.horizon_steps = reader.Integer("horizon_steps", control.horizon_steps);
-  reader.Check(control.horizon_steps >= 1, "horizon_steps", "a horizon >= 1 step");
+  // The QPs grow with H^2 per vehicle: 500 steps took 3.7 GB before it failed.
+  reader.Check(control.horizon_steps >= 1 && control.horizon_steps <= kMostHorizonSteps, "horizon_steps",
+               "a horizon of 1 to " + std::to_string(kMostHorizonSteps) + " steps");
   control.desired_gap_m = reader.Number("desired_gap_m", control.desired_gap_m);
   reader.Check(control.desired_gap_m >= 0.0, "desired_gap_m", "a gap >= 0");
   control.time_headway_s = reader.Number("time_headway_s", control.time_headway_s);
@@ -276,7 +282,8 @@ NetworkConfig ReadNetwork(std::optional<MapReader> maybe_reader, const Scenario&
   network.tau_bar_steps = reader.Integer("tau_bar_steps", network.tau_bar_steps);
   reader.Check(network.tau_bar_steps >= 1, "tau_bar_steps", "a delay bound >= 1 step");
   network.horizon_steps = reader.Integer("horizon_steps", network.horizon_steps);
-  reader.Check(network.horizon_steps >= 1, "horizon_steps", "a horizon >= 1 step");
+  reader.Check(network.horizon_steps >= 1 && network.horizon_steps <= kMostHorizonSteps, "horizon_steps",
+               "a horizon of 1 to " + std::to_string(kMostHorizonSteps) + " steps");
   network.v2v_links = reader.Boolean("v2v_links", network.v2v_links);
 
   std::set<std::string> node_ids = vehicle_ids;

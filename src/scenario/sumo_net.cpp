@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -104,8 +105,9 @@ double PositiveNumber(const XmlTags& xml, const Tag& tag, const std::string& att
   double value = 0.0;
   const std::string& text = found->second;
   const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (result.ec != std::errc() || result.ptr != text.data() + text.size() || !(value > 0.0)) {
-    xml.Fail(tag.line, "lane '" + id + "' has " + attribute + " '" + text + "'; expected a number > 0");
+  // SUMO aborts on an infinite length: finite, too.
+  if (result.ec != std::errc() || result.ptr != text.data() + text.size() || !(value > 0.0) || !std::isfinite(value)) {
+    xml.Fail(tag.line, "lane '" + id + "' has " + attribute + " '" + text + "'; expected a finite number > 0");
   }
   return value;
 }
@@ -119,8 +121,9 @@ bool Lists(const std::string& classes, const std::string& wanted) {
   return false;
 }
 
-// "x1,y1 x2,y2 ...": a malformed shape leaves the lane without one (the
-// shape is only drawn and used by tandem init, never checked).
+// "x1,y1 x2,y2 ...": a malformed or non-finite shape leaves the lane without
+// one (the shape is only drawn and used by tandem init, never checked), so
+// that no NaN coordinate reaches an output.
 std::vector<std::pair<double, double>> Shape(const std::string& text) {
   std::vector<std::pair<double, double>> points;
   std::istringstream words(text);
@@ -130,7 +133,7 @@ std::vector<std::pair<double, double>> Shape(const std::string& text) {
     double x = 0.0, y = 0.0;
     const auto rx = std::from_chars(word.data(), word.data() + comma, x);
     const auto ry = std::from_chars(word.data() + comma + 1, word.data() + word.size(), y);
-    if (rx.ec != std::errc() || ry.ec != std::errc()) return {};
+    if (rx.ec != std::errc() || ry.ec != std::errc() || !std::isfinite(x) || !std::isfinite(y)) return {};
     points.emplace_back(x, y);
   }
   return points;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -12,18 +14,44 @@
 namespace tandem::scenario_detail {
 namespace {
 
+// A value as a message shows it: control characters escaped (a newline or
+// an ESC never reaches the terminal raw), and at most 60 characters.
+std::string Printable(const std::string& text) {
+  constexpr std::size_t kShown = 60;
+  std::string shown;
+  for (std::size_t i = 0; i < text.size() && i < kShown; ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x20 || c == 0x7f) {
+      char code[8];
+      std::snprintf(code, sizeof code, "\\x%02x", c);
+      shown += code;
+    } else {
+      shown += text[i];
+    }
+  }
+  if (text.size() > kShown) shown.append("... (").append(std::to_string(text.size())).append(" characters)");
+  return shown;
+}
+
 std::string ShowValue(const YAML::Node& node) {
-  if (!node.IsDefined() || node.IsNull()) return "(nothing)";
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (!node.IsDefined()) return "(nothing)";
+  if (node.IsNull()) return "null";
+  if (node.IsScalar()) return "'" + Printable(node.Scalar()) + "'";
   if (node.IsSequence()) return "a list";
   return "a mapping";
 }
+
+// Numbers in a scenario are finite and at most this in magnitude: an
+// infinite weight or bound, or one near the largest double, turns the
+// controllers' arithmetic into inf and NaN.
+constexpr double kLargestNumber = 1e12;
 
 std::optional<double> ParseDouble(const std::string& text) {
   double value = 0.0;
   const char* end = text.data() + text.size();
   const auto result = std::from_chars(text.data(), end, value);
   if (result.ec != std::errc() || result.ptr != end) return std::nullopt;
+  if (!std::isfinite(value) || std::abs(value) > kLargestNumber) return std::nullopt;
   return value;
 }
 
@@ -93,17 +121,24 @@ void MapReader::Check(bool ok, const std::string& key, const std::string& expect
   if (!ok) Fail(key, expected);
 }
 
+void MapReader::RejectNull(const std::string& key, const std::string& expected) const {
+  const YAML::Node child = node_[key];
+  if (child.IsDefined() && child.IsNull()) Fail(key, expected + " (leave the key out for its default)");
+}
+
 double MapReader::Number(const std::string& key, std::optional<double> fallback) {
   read_keys_.insert(key);
+  RejectNull(key, "a number");
   if (!Has(key) && fallback) return *fallback;
   const YAML::Node child = Required(key);
   const auto value = child.IsScalar() ? ParseDouble(child.Scalar()) : std::nullopt;
-  if (!value) Fail(key, "a number");
+  if (!value) Fail(key, "a finite number, at most 1e12 in magnitude");
   return *value;
 }
 
 int MapReader::Integer(const std::string& key, std::optional<int> fallback) {
   read_keys_.insert(key);
+  RejectNull(key, "a whole number");
   if (!Has(key) && fallback) return *fallback;
   const YAML::Node child = Required(key);
   const auto value = child.IsScalar() ? ParseInteger(child.Scalar()) : std::nullopt;
@@ -113,6 +148,7 @@ int MapReader::Integer(const std::string& key, std::optional<int> fallback) {
 
 bool MapReader::Boolean(const std::string& key, std::optional<bool> fallback) {
   read_keys_.insert(key);
+  RejectNull(key, "true or false");
   if (!Has(key) && fallback) return *fallback;
   const YAML::Node child = Required(key);
   if (child.IsScalar() && child.Scalar() == "true") return true;
@@ -233,10 +269,20 @@ namespace {
 // yaml-cpp keeps a mapping's duplicate keys and answers lookups with the
 // first: a second `seed:` would be ignored without a word. Every mapping,
 // however deep, may name a key once.
-void RejectDuplicateKeys(const YAML::Node& node, const std::string& path, const std::string& file) {
+// A file that expands to more nodes than this (through aliases: a few
+// kilobytes of `&a [*b, *b, ...]` expand exponentially) is refused before
+// anything walks it for long.
+constexpr std::size_t kMostYamlNodes = 200000;
+
+void RejectDuplicateKeys(const YAML::Node& node, const std::string& path, const std::string& file,
+                         std::size_t& visited) {
+  if (++visited > kMostYamlNodes) {
+    throw InputError(file + ": the file expands to more than " + std::to_string(kMostYamlNodes) +
+                     " YAML nodes (through aliases, most likely); expected a file of ordinary size");
+  }
   if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i)
-      RejectDuplicateKeys(node[i], path + "[" + std::to_string(i) + "]", file);
+      RejectDuplicateKeys(node[i], path + "[" + std::to_string(i) + "]", file, visited);
     return;
   }
   if (!node.IsMap()) return;
@@ -250,7 +296,7 @@ void RejectDuplicateKeys(const YAML::Node& node, const std::string& path, const 
                        "' is given again; expected each key once (first given on line " + std::to_string(it->second) +
                        ")");
     }
-    RejectDuplicateKeys(entry.second, field, file);
+    RejectDuplicateKeys(entry.second, field, file, visited);
   }
 }
 
@@ -276,7 +322,8 @@ YAML::Node LoadYamlTree(const std::string& file, const std::string& kind) {
     throw InputError(file + ":" + std::to_string(LineOf(documents[1])) + ": a second YAML document ('---'); expected " +
                      "one " + kind + " per file");
   }
-  RejectDuplicateKeys(documents.front(), "", file);
+  std::size_t visited = 0;
+  RejectDuplicateKeys(documents.front(), "", file, visited);
   return documents.front();
 }
 
@@ -425,9 +472,10 @@ namespace tandem {
 ScenarioOverride ParseSetFlag(const std::string& text) {
   const std::size_t equals = text.find('=');
   if (equals == std::string::npos || equals == 0) {
-    throw InputError("--set " + text + ": expected PATH=VALUE, e.g. --set control.weights.input=0.1");
+    throw InputError("--set " + scenario_detail::Printable(text) +
+                     ": expected PATH=VALUE, e.g. --set control.weights.input=0.1");
   }
-  return {text.substr(0, equals), text.substr(equals + 1), "--set " + text};
+  return {text.substr(0, equals), text.substr(equals + 1), "--set " + scenario_detail::Printable(text)};
 }
 
 }  // namespace tandem

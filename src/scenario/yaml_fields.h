@@ -67,6 +67,9 @@ class MapReader {
 
  private:
   YAML::Node Required(const std::string& key) const;
+  // A key given as null (`key:`, `~`, `--set key=null`) is refused where a
+  // value is expected: it would silently stand for the default.
+  void RejectNull(const std::string& key, const std::string& expected) const;
   [[noreturn]] void FailAt(int line, const std::string& field, const std::string& value,
                            const std::string& expected) const;
 

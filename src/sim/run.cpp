@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <fstream>
 #include <memory>
+#include <new>
 #include <stdexcept>
 
 #include "core/errors.h"
@@ -96,6 +97,11 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   } catch (const RuntimeFailure& failure) {
     recorder.Finish(*network, failure.what());
     throw;
+  } catch (const std::bad_alloc&) {
+    // The summary says so, with what the rows hold (docs/reliability.md).
+    const std::string failure = "out of memory (std::bad_alloc); the scenario needs more than this machine has";
+    recorder.Finish(*network, failure);
+    throw RuntimeFailure(failure);
   }
   return recorder.Finish(*network, "");
 }

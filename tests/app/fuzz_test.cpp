@@ -6,6 +6,8 @@
 // that validates runs 3 steps without exit 1.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -109,6 +111,72 @@ TEST_P(Fuzz, MutantsLoadOrFailAsInputErrorsAndValidOnesRun) {
   EXPECT_EQ(checked, kExecutableChecksPerScenario +
                          (kMutantsPerScenario % (kMutantsPerScenario / kExecutableChecksPerScenario) ? 1 : 0));
   std::filesystem::remove_all(dir);
+}
+
+// Hostile --set values on every number, flag and name of paper.yaml: each
+// loads or is an input error; never a non-finite, null or absurd number,
+// and no control character reaches a message raw.
+TEST(FuzzSet, HostileValuesAreInputErrorsWithPrintableMessages) {
+  const std::vector<std::string> fields = {"control.weights.input",
+                                           "control.input_bounds.max_mps2",
+                                           "control.horizon_steps",
+                                           "network.phi",
+                                           "network.horizon_steps",
+                                           "steps",
+                                           "step_length_s",
+                                           "control.disturbance_feedback",
+                                           "name",
+                                           "platoons[0].vehicles[1].length_m"};
+  const std::vector<std::string> values = {"inf",        ".inf", "-.inf",       "nan",    ".nan",  "1e308",
+                                           "-1e308",     "1e13", "null",        "~",      "",      "500",
+                                           "2147483648", "a\nb", "\x1b[31mred", "[1, 2]", "{a: 1}"};
+  const auto paper = testing::SourceDir() / "scenarios" / "paper.yaml";
+  int refused = 0;
+  for (const std::string& field : fields) {
+    for (const std::string& value : values) {
+      ScenarioLoadOptions options;
+      options.overrides.push_back(ParseSetFlag(field + "=" + value));  // as the command line makes it
+      try {
+        const Scenario scenario = LoadScenario(paper, options);
+        EXPECT_TRUE(std::isfinite(scenario.control.weights.input) && std::isfinite(scenario.network.phi))
+            << field << "=" << value;
+        EXPECT_LE(scenario.control.horizon_steps, 50) << field << "=" << value;
+      } catch (const InputError& error) {
+        ++refused;
+        const std::string message = error.what();
+        EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+        EXPECT_EQ(message.find('\x1b'), std::string::npos) << message;
+      } catch (const std::exception& error) {
+        ADD_FAILURE() << field << "=" << value << ": not an input error: " << error.what();
+      }
+    }
+  }
+  EXPECT_GT(refused, static_cast<int>(fields.size()));
+  for (const char* value : {"inf", "null", "1e308", "nan"}) {
+    const auto result =
+        testing::RunCommand(kTandem + " validate " + paper.string() + " --set control.weights.input=" + value);
+    EXPECT_EQ(result.exit_code, 2) << value << ": " << result.output;
+  }
+}
+
+// A YAML alias bomb (a few kilobytes that expand to 10^10 nodes) is refused
+// at once, not walked for minutes.
+TEST(FuzzSet, AnAliasBombIsRefusedQuickly) {
+  const auto dir = testing::FreshDir("fuzz_alias");
+  std::ostringstream text;
+  text << "a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int i = 1; i < 10; ++i) {
+    text << "a" << i << ": &a" << i << " [";
+    for (int j = 0; j < 10; ++j) text << (j ? ", " : "") << "*a" << i - 1;
+    text << "]\n";
+  }
+  std::ofstream(dir / "bomb.yaml") << text.str();
+  const auto start = std::chrono::steady_clock::now();
+  const auto result = testing::RunCommand(kTandem + " validate " + (dir / "bomb.yaml").string());
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("YAML nodes"), std::string::npos) << result.output;
+  EXPECT_LT(seconds, 30.0) << "the bound holds long before the expansion would end";
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, Fuzz, ::testing::ValuesIn(testing::ShippedScenarioFiles()),
