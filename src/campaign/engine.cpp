@@ -135,7 +135,11 @@ CampaignTally RunCampaign(const Campaign& campaign, const CampaignOptions& optio
   const std::vector<Variant> variants = ExpandVariants(campaign);
   const std::vector<RunSpec> runs = ExpandRuns(campaign, variants);
   ResultsDb db(DatabaseFile(options.out_dir));
-  const CampaignTables tables = PrepareTables(db, campaign, variants, runs);
+  // Runs read these files as they start: one changed mid-campaign stops it
+  // before any result of the changed files is recorded (docs/reliability.md).
+  const std::vector<std::filesystem::path> input_files = InputFiles(campaign, variants);
+  const std::string inputs = InputsFingerprint(input_files);
+  const CampaignTables tables = PrepareTables(db, campaign, variants, runs, inputs);
   if (options.resume) {
     const std::vector<std::string> again = ForgetRunsFailedFromOutside(db);
     if (!again.empty()) {
@@ -169,6 +173,22 @@ CampaignTally RunCampaign(const Campaign& campaign, const CampaignOptions& optio
                                                          LogFile(options.out_dir, run))});
   };
   std::size_t finished = 0;
+  bool inputs_changed = false;
+  auto check_inputs = [&] {
+    if (inputs_changed || InputsFingerprint(input_files) == inputs) return !inputs_changed;
+    inputs_changed = true;
+    tally.not_run += static_cast<int>(pending.size());
+    pending.clear();
+    for (Local& run : local) run.process->Signal(SIGTERM);
+    return false;
+  };
+  auto record = [&](int index, const RunOutcome& outcome) {
+    if (check_inputs()) {
+      recorder.Record(index, outcome);
+    } else {
+      ++tally.not_run;
+    }
+  };
   while (!pending.empty() || !local.empty() || (pool && pool->Busy() > 0)) {
     if (!tally.interrupted_by) {
       if (const auto signal = sim::PendingInterrupt()) {
@@ -178,18 +198,18 @@ CampaignTally RunCampaign(const Campaign& campaign, const CampaignOptions& optio
         for (Local& run : local) run.process->Signal(SIGTERM);
       }
     }
-    while (static_cast<int>(local.size()) < options.jobs && !pending.empty()) {
+    while (static_cast<int>(local.size()) < options.jobs && !pending.empty() && check_inputs()) {
       start_run(pending.front());
       pending.pop_front();
     }
     bool progressed = false;
     if (pool) {
       for (const auto& [index, outcome] : pool->Pump()) {
-        recorder.Record(index, outcome);
+        record(index, outcome);
         ++finished;
         progressed = true;
       }
-      while (!pending.empty()) {
+      while (!pending.empty() && check_inputs()) {
         const auto worker = pool->TakeIdle();
         if (!worker) break;
         pool->Assign(*worker, pending.front());
@@ -198,7 +218,7 @@ CampaignTally RunCampaign(const Campaign& campaign, const CampaignOptions& optio
     }
     for (auto it = local.begin(); it != local.end();) {
       if (auto outcome = it->process->Poll()) {
-        recorder.Record(it->index, *outcome);
+        record(it->index, *outcome);
         ++finished;
         progressed = true;
         it = local.erase(it);
@@ -213,6 +233,12 @@ CampaignTally RunCampaign(const Campaign& campaign, const CampaignOptions& optio
   progress.Update(static_cast<long>(to_run));
   tally.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (const std::string& failure : recorder.failures()) std::cerr << "tandem: campaign run " << failure << '\n';
+  if (inputs_changed) {
+    throw InputError("the campaign's scenario, network or another input file changed while it ran; it stopped, and " +
+                     std::to_string(tally.not_run) + " runs were not recorded (the rows before the change are in " +
+                     DatabaseFile(options.out_dir).string() +
+                     "); restore the files to --resume, or start again with --force");
+  }
   return tally;
 }
 

@@ -67,22 +67,45 @@ std::vector<Column> RunColumns(const Campaign& campaign, const std::vector<std::
 
 }  // namespace
 
-std::string Fingerprint(const Campaign& campaign, const std::vector<RunSpec>& runs) {
-  std::string text = FileText(campaign.file) + "\n--\n" + FileText(campaign.scenario_file) + "\n--\n";
+std::vector<std::filesystem::path> InputFiles(const Campaign& campaign, const std::vector<Variant>& variants) {
+  std::vector<std::filesystem::path> files = {campaign.scenario_file};
+  auto add = [&](const std::filesystem::path& file) {
+    if (!file.empty() && std::find(files.begin(), files.end(), file) == files.end()) files.push_back(file);
+  };
+  for (const Variant& variant : variants) {
+    ScenarioLoadOptions options = LoadOptionsOf(campaign, variant);
+    options.check_sumo_network = false;  // the files are what matters here, not their checks
+    const Scenario scenario = LoadScenario(campaign.scenario_file, options);
+    add(scenario.sumo.network_file);
+    for (const auto& file : scenario.sumo.additional_files) add(file);
+    for (const auto& file : scenario.sumo.route_files) add(file);
+  }
+  return files;
+}
+
+std::string InputsFingerprint(const std::vector<std::filesystem::path>& files) {
+  std::string text;
+  for (const auto& file : files) text += file.string() + "\n" + FileText(file) + "\n--\n";
+  return Hash(text);
+}
+
+std::string Fingerprint(const Campaign& campaign, const std::string& inputs, const std::vector<RunSpec>& runs) {
+  std::string text = FileText(campaign.file) + "\n--\n" + inputs + "\n--\n";
   for (const RunSpec& run : runs) text += run.run_id + "\n";
   return Hash(text);
 }
 
 CampaignTables PrepareTables(ResultsDb& db, const Campaign& campaign, const std::vector<Variant>& variants,
-                             const std::vector<RunSpec>& runs) {
+                             const std::vector<RunSpec>& runs, const std::string& inputs) {
   CampaignTables tables;
-  const std::string fingerprint = Fingerprint(campaign, runs);
+  const std::string fingerprint = Fingerprint(campaign, inputs, runs);
   if (db.HasTable("campaign")) {
     const auto stored = db.Query("SELECT value FROM campaign WHERE key='fingerprint'");
     if (stored.empty() || std::get<std::string>(stored.front().front()) != fingerprint) {
       throw InputError(
-          "the campaign folder holds another campaign, or this one's campaign or scenario file "
-          "changed since it started; expected the same files (use a new --out, or --force to start again)");
+          "the campaign folder holds another campaign, or this one's campaign file, scenario, network or "
+          "other input file changed since it started; expected the same files (use a new --out, or --force to "
+          "start again)");
     }
     tables.run_columns = db.ColumnNames("runs");
     for (const std::string& column : tables.run_columns) {

@@ -16,14 +16,20 @@ struct CampaignTables {
   std::vector<std::string> vehicle_ids;  // the scenario's, for the cost_<id> columns
 };
 
-// A fingerprint of what the campaign runs: the campaign file, the scenario
-// file and the expanded run list. A resumed campaign must match it.
-std::string Fingerprint(const Campaign& campaign, const std::vector<RunSpec>& runs);
+// The files a campaign's runs read: the scenario, and the SUMO network,
+// additional and route files of every variant.
+std::vector<std::filesystem::path> InputFiles(const Campaign& campaign, const std::vector<Variant>& variants);
+// A hash of those files' names and texts: checked before each run starts
+// and as each ends, so that a file changed mid-campaign cannot mix results.
+std::string InputsFingerprint(const std::vector<std::filesystem::path>& files);
+// A fingerprint of what the campaign runs: the campaign file, its inputs and
+// the run list. --resume refuses a folder whose fingerprint differs.
+std::string Fingerprint(const Campaign& campaign, const std::string& inputs, const std::vector<RunSpec>& runs);
 
 // Creates the tables of a new database, or checks that an existing one
 // belongs to this campaign (InputError otherwise).
 CampaignTables PrepareTables(ResultsDb& db, const Campaign& campaign, const std::vector<Variant>& variants,
-                             const std::vector<RunSpec>& runs);
+                             const std::vector<RunSpec>& runs, const std::string& inputs);
 
 std::set<std::string> RecordedRunIds(ResultsDb& db);
 // Removes the rows of runs that failed for a reason outside the run (a lock

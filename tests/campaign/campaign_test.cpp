@@ -168,6 +168,63 @@ TEST(Campaign, AKilledCampaignResumesToTheSameRowsWithoutDuplicates) {
   EXPECT_EQ(std::get<std::int64_t>(db.Query("SELECT COUNT(*) FROM runs WHERE status != 'ok'").front().front()), 0);
 }
 
+// A scenario edited while its campaign runs: the campaign stops, records no
+// row of the edited file, exits 2 saying so; --resume refuses the changed
+// file, and with the file restored it completes to the reference rows.
+TEST(Campaign, AScenarioEditedMidCampaignMixesNoRows) {
+  const auto dir = FreshDir("campaign_edited");
+  std::string scenario = testing::ReadFile(SourceDir() / "scenarios/paper.yaml");
+  scenario.replace(scenario.find("../sumo_networks"), 16, (SourceDir() / "sumo_networks").string());
+  std::ofstream(dir / "paper.yaml") << scenario;
+  std::string text = TinyCampaign();
+  text.replace(text.find((SourceDir() / "scenarios/paper.yaml").string()),
+               (SourceDir() / "scenarios/paper.yaml").string().size(), (dir / "paper.yaml").string());
+  const auto file = WriteCampaign(dir, text);
+  const auto reference =
+      RunCommand(kTandem + " campaign " + file.string() + " --quiet --jobs 1 --out " + (dir / "reference").string());
+  ASSERT_EQ(reference.exit_code, 0) << reference.output;
+  const std::vector<std::string> reference_rows = StableRows(dir / "reference");
+
+  const auto out = dir / "edited";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string log = (dir / "edited.log").string();
+    ::execl("/bin/sh", "sh", "-c",
+            ("exec " + kTandem + " campaign " + file.string() + " --quiet --jobs 1 --out " + out.string() + " > " +
+             log + " 2>&1")
+                .c_str(),
+            static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (CountRows(out / "campaign.sqlite") < 2 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::string edited = scenario;
+  edited.replace(edited.find("{step: 10, accel_mps2: 1.5"), 26, "{step: 10, accel_mps2: 2.5");  // other costs
+  std::ofstream(dir / "paper.yaml") << edited;
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  const std::string log = testing::ReadFile(dir / "edited.log");
+  ASSERT_TRUE(WIFEXITED(status));
+  const int rows = CountRows(out / "campaign.sqlite");
+  if (rows < 8) {
+    EXPECT_EQ(WEXITSTATUS(status), 2) << log;
+    EXPECT_NE(log.find("changed while it ran"), std::string::npos) << log;
+  }
+  for (const std::string& row : StableRows(out)) {
+    EXPECT_NE(std::find(reference_rows.begin(), reference_rows.end(), row), reference_rows.end())
+        << "a row of the edited scenario: " << row;
+  }
+  const auto refused = RunCommand(kTandem + " campaign " + file.string() + " --resume --quiet --out " + out.string());
+  EXPECT_EQ(refused.exit_code, rows < 8 ? 2 : 0) << refused.output;
+  std::ofstream(dir / "paper.yaml") << scenario;
+  const auto resumed = RunCommand(kTandem + " campaign " + file.string() + " --resume --quiet --out " + out.string());
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_EQ(StableRows(out), reference_rows);
+}
+
 TEST(Campaign, AFailingVariantIsRecordedAndTheOthersComplete) {
   const auto dir = FreshDir("campaign_failing");
   // A network SUMO cannot load, past the checks that network_check: false skips.
