@@ -249,7 +249,7 @@ int InitCommand(const InitFlags& flags) {
   try {
     WriteFileAtomically(out, yaml);
   } catch (const RuntimeFailure& failure) {
-    throw InputError(std::string(failure.what()) + "; expected a file tandem init can write");
+    throw InputError(out.string() + ": cannot write the scenario (" + failure.what() + ")");
   }
   // What init writes must load: a failure here is Tandem's bug, said as such.
   try {

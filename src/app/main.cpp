@@ -47,7 +47,8 @@ void AddThreadsOption(CLI::App& command, RunFlags& flags) {
 
 void AddOutputFlags(CLI::App& command, RunFlags& flags) {
   command.add_flag("--force", flags.force,
-                   "Replace whatever the output folder holds (an earlier run is always replaced)");
+                   "Write into a folder that holds files no tandem command wrote, keeping them (an earlier run's "
+                   "own files are always replaced; never /, $HOME, a repository root or a folder above this one)");
   command.add_flag("--quiet", flags.quiet, "Print nothing but errors; no progress bar");
 }
 

@@ -127,6 +127,127 @@ std::filesystem::path LogFile(const std::filesystem::path& out_dir, const RunSpe
   return out_dir / "logs" / (run.run_id + ".log");
 }
 
+namespace {
+
+// What --resume runs again, said once (run_table.h ForgetRunsFailedFromOutside).
+void ForgetOutsideFailures(ResultsDb& db) {
+  const std::vector<std::string> again = ForgetRunsFailedFromOutside(db);
+  if (again.empty()) return;
+  std::cerr << "tandem: resume: running " << again.size() << " run" << (again.size() == 1 ? "" : "s")
+            << " again that failed for a reason outside the run (" << again.front() << (again.size() > 1 ? ", ..." : "")
+            << ")\n";
+}
+
+// Hands the pending runs to local processes and MPI workers, and records
+// each as it ends; stops handing out at an interrupt or a changed input file.
+class Dispatcher {
+ public:
+  Dispatcher(const Campaign& campaign, const CampaignOptions& options, const std::vector<Variant>& variants,
+             const std::vector<RunSpec>& runs, std::vector<std::filesystem::path> input_files, Recorder& recorder,
+             CampaignTally& tally, WorkerPool* pool)
+      : campaign_(campaign),
+        options_(options),
+        variants_(variants),
+        runs_(runs),
+        input_files_(std::move(input_files)),
+        inputs_(InputsFingerprint(input_files_)),
+        recorder_(recorder),
+        tally_(tally),
+        pool_(pool),
+        executable_(SelfExecutable()) {}
+
+  void Add(int index) { pending_.push_back(index); }
+  std::size_t pending() const { return pending_.size(); }
+  bool inputs_changed() const { return inputs_changed_; }
+  bool Busy() const { return !pending_.empty() || !local_.empty() || (pool_ && pool_->Busy() > 0); }
+
+  // One round: start what may start, record what ended; how many ended.
+  std::size_t Step() {
+    if (!tally_.interrupted_by) {
+      if (const auto signal = sim::PendingInterrupt()) {
+        tally_.interrupted_by = *signal;
+        StopHandingOut();
+      }
+    }
+    while (static_cast<int>(local_.size()) < options_.jobs && !pending_.empty() && InputsUnchanged()) {
+      Start(pending_.front());
+      pending_.pop_front();
+    }
+    std::size_t ended = 0;
+    if (pool_) {
+      for (const auto& [index, outcome] : pool_->Pump()) {
+        Record(index, outcome);
+        ++ended;
+      }
+      while (!pending_.empty() && InputsUnchanged()) {
+        const auto worker = pool_->TakeIdle();
+        if (!worker) break;
+        pool_->Assign(*worker, pending_.front());
+        pending_.pop_front();
+      }
+    }
+    for (auto it = local_.begin(); it != local_.end();) {
+      if (auto outcome = it->process->Poll()) {
+        Record(it->index, *outcome);
+        ++ended;
+        it = local_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    return ended;
+  }
+
+ private:
+  void Start(int index) {
+    const RunSpec& run = runs_[static_cast<std::size_t>(index)];
+    const auto args =
+        RunArguments(campaign_, variants_[static_cast<std::size_t>(run.variant)], run, RunDir(options_.out_dir, run));
+    local_.push_back({index, std::make_unique<RunProcess>(executable_, args, RunDir(options_.out_dir, run),
+                                                          LogFile(options_.out_dir, run))});
+  }
+
+  void StopHandingOut() {
+    tally_.not_run += static_cast<int>(pending_.size());
+    pending_.clear();
+    for (Local& run : local_) run.process->Signal(SIGTERM);
+  }
+
+  // Runs read the input files as they start: checked before each starts and
+  // as each ends, a change stops the campaign before any row of it is kept.
+  bool InputsUnchanged() {
+    if (!inputs_changed_ && InputsFingerprint(input_files_) != inputs_) {
+      inputs_changed_ = true;
+      StopHandingOut();
+    }
+    return !inputs_changed_;
+  }
+
+  void Record(int index, const RunOutcome& outcome) {
+    if (InputsUnchanged()) {
+      recorder_.Record(index, outcome);
+    } else {
+      ++tally_.not_run;
+    }
+  }
+
+  const Campaign& campaign_;
+  const CampaignOptions& options_;
+  const std::vector<Variant>& variants_;
+  const std::vector<RunSpec>& runs_;
+  std::vector<std::filesystem::path> input_files_;
+  std::string inputs_;
+  Recorder& recorder_;
+  CampaignTally& tally_;
+  WorkerPool* pool_;
+  std::filesystem::path executable_;
+  std::deque<int> pending_;
+  std::vector<Local> local_;
+  bool inputs_changed_{false};
+};
+
+}  // namespace
+
 CampaignTally RunCampaign(const Campaign& campaign, const CampaignOptions& options, WorkerPool* pool) {
   const auto start = std::chrono::steady_clock::now();
   std::filesystem::create_directories(options.out_dir);
@@ -135,105 +256,36 @@ CampaignTally RunCampaign(const Campaign& campaign, const CampaignOptions& optio
   const std::vector<Variant> variants = ExpandVariants(campaign);
   const std::vector<RunSpec> runs = ExpandRuns(campaign, variants);
   ResultsDb db(DatabaseFile(options.out_dir));
-  // Runs read these files as they start: one changed mid-campaign stops it
-  // before any result of the changed files is recorded (docs/reliability.md).
-  const std::vector<std::filesystem::path> input_files = InputFiles(campaign, variants);
-  const std::string inputs = InputsFingerprint(input_files);
-  const CampaignTables tables = PrepareTables(db, campaign, variants, runs, inputs);
-  if (options.resume) {
-    const std::vector<std::string> again = ForgetRunsFailedFromOutside(db);
-    if (!again.empty()) {
-      std::cerr << "tandem: resume: running " << again.size() << " run" << (again.size() == 1 ? "" : "s")
-                << " again that failed for a reason outside the run (" << again.front()
-                << (again.size() > 1 ? ", ..." : "") << ")\n";
-    }
-  }
+  std::vector<std::filesystem::path> input_files = InputFiles(campaign, variants);
+  const CampaignTables tables = PrepareTables(db, campaign, variants, runs, InputsFingerprint(input_files));
+  if (options.resume) ForgetOutsideFailures(db);
   const std::set<std::string> recorded = RecordedRunIds(db);
 
   CampaignTally tally;
   tally.total = static_cast<int>(runs.size());
-  std::deque<int> pending;
+  Recorder recorder(db, tables, variants, runs, tally);
+  Dispatcher dispatcher(campaign, options, variants, runs, std::move(input_files), recorder, tally, pool);
   for (std::size_t i = 0; i < runs.size(); ++i) {
     if (recorded.count(runs[i].run_id)) {
       ++tally.recorded_before;
     } else {
-      pending.push_back(static_cast<int>(i));
+      dispatcher.Add(static_cast<int>(i));
     }
   }
-  Recorder recorder(db, tables, variants, runs, tally);
-  const std::filesystem::path executable = SelfExecutable();
-  std::vector<Local> local;
-  sim::ProgressBar progress("campaign " + campaign.name, static_cast<long>(pending.size()), options.show_progress);
-  const std::size_t to_run = pending.size();
-  auto start_run = [&](int index) {
-    const RunSpec& run = runs[static_cast<std::size_t>(index)];
-    const auto args =
-        RunArguments(campaign, variants[static_cast<std::size_t>(run.variant)], run, RunDir(options.out_dir, run));
-    local.push_back({index, std::make_unique<RunProcess>(executable, args, RunDir(options.out_dir, run),
-                                                         LogFile(options.out_dir, run))});
-  };
+  const std::size_t to_run = dispatcher.pending();
+  sim::ProgressBar progress("campaign " + campaign.name, static_cast<long>(to_run), options.show_progress);
   std::size_t finished = 0;
-  bool inputs_changed = false;
-  auto check_inputs = [&] {
-    if (inputs_changed || InputsFingerprint(input_files) == inputs) return !inputs_changed;
-    inputs_changed = true;
-    tally.not_run += static_cast<int>(pending.size());
-    pending.clear();
-    for (Local& run : local) run.process->Signal(SIGTERM);
-    return false;
-  };
-  auto record = [&](int index, const RunOutcome& outcome) {
-    if (check_inputs()) {
-      recorder.Record(index, outcome);
-    } else {
-      ++tally.not_run;
-    }
-  };
-  while (!pending.empty() || !local.empty() || (pool && pool->Busy() > 0)) {
-    if (!tally.interrupted_by) {
-      if (const auto signal = sim::PendingInterrupt()) {
-        tally.interrupted_by = *signal;
-        tally.not_run += static_cast<int>(pending.size());
-        pending.clear();
-        for (Local& run : local) run.process->Signal(SIGTERM);
-      }
-    }
-    while (static_cast<int>(local.size()) < options.jobs && !pending.empty() && check_inputs()) {
-      start_run(pending.front());
-      pending.pop_front();
-    }
-    bool progressed = false;
-    if (pool) {
-      for (const auto& [index, outcome] : pool->Pump()) {
-        record(index, outcome);
-        ++finished;
-        progressed = true;
-      }
-      while (!pending.empty() && check_inputs()) {
-        const auto worker = pool->TakeIdle();
-        if (!worker) break;
-        pool->Assign(*worker, pending.front());
-        pending.pop_front();
-      }
-    }
-    for (auto it = local.begin(); it != local.end();) {
-      if (auto outcome = it->process->Poll()) {
-        record(it->index, *outcome);
-        ++finished;
-        progressed = true;
-        it = local.erase(it);
-      } else {
-        ++it;
-      }
-    }
-    if (progressed) progress.Update(static_cast<long>(finished));
-    if (!progressed) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  while (dispatcher.Busy()) {
+    const std::size_t ended = dispatcher.Step();
+    finished += ended;
+    if (ended > 0) progress.Update(static_cast<long>(finished));
+    if (ended == 0) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   if (pool) pool->StopAll();
   progress.Update(static_cast<long>(to_run));
   tally.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (const std::string& failure : recorder.failures()) std::cerr << "tandem: campaign run " << failure << '\n';
-  if (inputs_changed) {
+  if (dispatcher.inputs_changed()) {
     throw InputError("the campaign's scenario, network or another input file changed while it ran; it stopped, and " +
                      std::to_string(tally.not_run) + " runs were not recorded (the rows before the change are in " +
                      DatabaseFile(options.out_dir).string() +

@@ -106,8 +106,11 @@ double PositiveNumber(const XmlTags& xml, const Tag& tag, const std::string& att
   const std::string& text = found->second;
   const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
   // SUMO aborts on an infinite length: finite, too.
-  if (result.ec != std::errc() || result.ptr != text.data() + text.size() || !(value > 0.0) || !std::isfinite(value)) {
-    xml.Fail(tag.line, "lane '" + id + "' has " + attribute + " '" + text + "'; expected a finite number > 0");
+  if (result.ec != std::errc() || result.ptr != text.data() + text.size() || !(value > 0.0)) {
+    xml.Fail(tag.line, "lane '" + id + "' has " + attribute + " '" + text + "'; expected a number > 0");
+  }
+  if (!std::isfinite(value)) {
+    xml.Fail(tag.line, "lane '" + id + "' has " + attribute + " '" + text + "'; expected a finite number");
   }
   return value;
 }

@@ -51,7 +51,6 @@ std::optional<double> ParseDouble(const std::string& text) {
   const char* end = text.data() + text.size();
   const auto result = std::from_chars(text.data(), end, value);
   if (result.ec != std::errc() || result.ptr != end) return std::nullopt;
-  if (!std::isfinite(value) || std::abs(value) > kLargestNumber) return std::nullopt;
   return value;
 }
 
@@ -132,7 +131,9 @@ double MapReader::Number(const std::string& key, std::optional<double> fallback)
   if (!Has(key) && fallback) return *fallback;
   const YAML::Node child = Required(key);
   const auto value = child.IsScalar() ? ParseDouble(child.Scalar()) : std::nullopt;
-  if (!value) Fail(key, "a finite number, at most 1e12 in magnitude");
+  if (!value) Fail(key, "a number");
+  if (!std::isfinite(*value) || std::abs(*value) > kLargestNumber)
+    Fail(key, "a finite number, at most 1e12 in magnitude");
   return *value;
 }
 
