@@ -46,6 +46,7 @@ add_executable(tandem_integration_tests
   app/cli_test.cpp
   app/reliability_test.cpp
   app/user_files_test.cpp
+  app/waits_test.cpp
   app/fuzz_test.cpp
   app/user_world_test.cpp
   campaign/campaign_test.cpp)

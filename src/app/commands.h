@@ -23,6 +23,7 @@ struct RunFlags {
   std::optional<std::uint64_t> seed;
   std::optional<int> traci_port;
   std::string traci_host{"localhost"};
+  double traci_timeout_s{60.0};
   bool no_render{false};
   bool quiet{false};
   bool force{false};

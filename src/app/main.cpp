@@ -111,6 +111,10 @@ void AddRunCommand(CLI::App& app, Commands& c) {
                   "(its options: tandem sumo-args)")
       ->check(CLI::Range(1, 65535));
   run->add_option("--traci-host", c.run.traci_host, "Host of the TraCI server")->capture_default_str();
+  run->add_option("--traci-timeout", c.run.traci_timeout_s,
+                  "Seconds a TraCI call may wait for the server (connecting included) before the run ends")
+      ->capture_default_str()
+      ->check(CLI::Range(0.5, 86400.0));
   run->add_flag("--gui", c.run.gui, "Start sumo-gui (with --start) and run in it over TraCI")->excludes("--traci");
   run->add_option("--screenshot", c.run.gui_screenshot, "With --gui: save sumo-gui's view half-way through, as a PNG")
       ->needs("--gui");

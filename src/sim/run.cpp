@@ -47,6 +47,7 @@ std::unique_ptr<Plant> MakePlant(const Scenario& scenario, const std::vector<Mem
   sumo.out_dir = options.out_dir;
   sumo.traci_port = options.traci_port;
   sumo.traci_host = options.traci_host;
+  sumo.traci_timeout_s = options.traci_timeout_s;
   sumo.quiet = !options.show_progress;
   sumo.gui = options.gui;
   sumo.screenshot = options.gui_screenshot;

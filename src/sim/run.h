@@ -24,7 +24,8 @@ struct RunOptions {
   std::filesystem::path out_dir;
   std::optional<int> traci_port;  // SUMO only
   std::string traci_host{"localhost"};
-  bool show_progress{true};  // false (--quiet) also keeps SUMO's warnings off the console
+  double traci_timeout_s{60.0};  // the longest wait for a TraCI reply (SumoOptions)
+  bool show_progress{true};      // false (--quiet) also keeps SUMO's warnings off the console
   control::QpBackend qp_backend{control::QpBackend::kDense};
   bool force{false};  // replace whatever out_dir holds (docs/reliability.md)
   // Start sumo-gui (with --start) and connect to it over TraCI, instead of

@@ -161,10 +161,10 @@ TEST(UserFiles, ASummaryThatCannotBeWrittenIsAbsentAndTheMessageSaysSo) {
 // as it was, byte for byte.
 TEST(UserFiles, SigintDuringRenderKeepsTheEarlierVideo) {
   const auto dir = testing::FreshDir("user_files_render");
-  ASSERT_EQ(
-      testing::RunCommand(kTandem + " run " + Shipped("ring.yaml") + " --plant model --quiet --out " + dir.string())
-          .exit_code,
-      0);
+  ASSERT_EQ(testing::RunCommand(kTandem + " run " + Shipped("ring.yaml") +
+                                " --plant model --max-steps 800 --quiet --out " + dir.string())
+                .exit_code,
+            0);
   const auto video = dir / "video" / "ring_predicted.mp4";
   ASSERT_TRUE(std::filesystem::exists(video));
   const std::string before = testing::ReadFile(video);

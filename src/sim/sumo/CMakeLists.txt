@@ -6,7 +6,8 @@ add_library(tandem_sim_sumo
   sumo_config.cpp
   sumo_gui.cpp
   sumo_plant.cpp
-  sumo_session.cpp)
+  sumo_session.cpp
+  traci_watchdog.cpp)
 tandem_expose_headers(tandem_sim_sumo)
 target_link_libraries(tandem_sim_sumo
   PUBLIC tandem_sim_parts tandem_sim_process

@@ -21,6 +21,7 @@ struct SumoPlantOptions {
   std::filesystem::path out_dir;  // fcd.xml and sumo.log go here
   std::optional<int> traci_port;
   std::string traci_host{"localhost"};
+  double traci_timeout_s{60.0};
   bool quiet{false};
   // Start a sumo-gui and connect to it over TraCI (tandem run --gui); its
   // view follows the first leader, and is saved to `screenshot` half-way.

@@ -6,19 +6,43 @@
 
 #include "core/errors.h"
 #include "core/number_format.h"
+#include "sim/process/interrupt.h"
 #include "sim/sumo/sumo_backend.h"
+#include "sim/sumo/traci_watchdog.h"
 
 namespace tandem::sim {
 namespace {
 
-// Runs one call into SUMO and rethrows any failure with context.
+// Why a TraCI call failed after the watchdog cut its connection.
+[[noreturn]] void ThrowCut(const TraciWatchdog& watchdog, const std::string& what) {
+  if (const std::optional<int> signal = watchdog.interrupt()) {
+    throw Interrupted(*signal,
+                      "interrupted by " + SignalName(*signal) + " while " + what + " waited for the TraCI server");
+  }
+  throw RuntimeFailure("the TraCI server did not answer within " + FormatDouble(watchdog.reply_timeout_s()) +
+                       " s while " + what + " (--traci-timeout sets the wait)");
+}
+
+// Runs one call into SUMO and rethrows any failure with context; over TraCI
+// under the watchdog, so that no call waits without an end.
 template <typename Call>
-auto Guarded(const std::string& what, Call&& call) -> decltype(call()) {
+auto Guarded(TraciWatchdog* watchdog, const std::string& what, Call&& call) -> decltype(call()) {
+  struct Armed {
+    TraciWatchdog* watchdog;
+    explicit Armed(TraciWatchdog* w) : watchdog(w) {
+      if (watchdog) watchdog->Arm();
+    }
+    ~Armed() {
+      if (watchdog) watchdog->Disarm();
+    }
+  } armed(watchdog);
   try {
     return call();
   } catch (const RuntimeFailure&) {
+    if (watchdog && watchdog->fired()) ThrowCut(*watchdog, what);
     throw;
   } catch (const std::exception& error) {
+    if (watchdog && watchdog->fired()) ThrowCut(*watchdog, what);
     throw RuntimeFailure("SUMO failed while " + what + ": " + error.what());
   }
 }
@@ -100,66 +124,75 @@ std::vector<std::string> SumoArguments(const SumoOptions& options) {
 
 SumoSession::SumoSession(const SumoOptions& options) : options_(options) {
   if (options.traci_port) {
-    backend_ = Guarded("connecting with TraCI to " + options.traci_host + ":" + std::to_string(*options.traci_port),
+    watchdog_ = std::make_unique<TraciWatchdog>(*options.traci_port, options.traci_timeout_s);
+    backend_ = Guarded(watchdog_.get(),
+                       "connecting with TraCI to " + options.traci_host + ":" + std::to_string(*options.traci_port),
                        [&] { return MakeTraciBackend(*options.traci_port, options.traci_host); });
     // A server started by hand must use the scenario's step and the ballistic update.
-    const double delta_t = Guarded("reading the step length", [&] { return backend_->DeltaT(); });
+    const double delta_t = Guarded(watchdog_.get(), "reading the step length", [&] { return backend_->DeltaT(); });
     if (std::abs(delta_t - options.step_length_s) > 1e-9) {
       throw InputError("the SUMO server on port " + std::to_string(*options.traci_port) + " steps " +
                        FormatDouble(delta_t) + " s, but the scenario's step_length_s is " +
                        FormatDouble(options.step_length_s) + " s; start it with the options of 'tandem sumo-args'");
     }
-    const std::string ballistic = Guarded("reading options", [&] { return backend_->Option("step-method.ballistic"); });
+    const std::string ballistic =
+        Guarded(watchdog_.get(), "reading options", [&] { return backend_->Option("step-method.ballistic"); });
     if (ballistic != "true" && ballistic != "1") {
       throw InputError("the SUMO server on port " + std::to_string(*options.traci_port) +
                        " does not use --step-method.ballistic true; start it with the options of 'tandem sumo-args'");
     }
   } else {
-    backend_ =
-        Guarded("loading " + options.network_file.string(), [&] { return MakeLibsumoBackend(SumoArguments(options)); });
+    backend_ = Guarded(watchdog_.get(), "loading " + options.network_file.string(),
+                       [&] { return MakeLibsumoBackend(SumoArguments(options)); });
   }
 }
 
 SumoSession::~SumoSession() {
-  if (backend_) backend_->Close();
+  try {
+    if (backend_) backend_->Close();
+  } catch (...) {
+    // A connection that is gone already (the server died, the watchdog cut it).
+  }
 }
 
 void SumoSession::AddRoute(const std::string& route_id, const std::vector<std::string>& edges) {
-  Guarded("adding route '" + route_id + "'", [&] { backend_->AddRoute(route_id, edges); });
+  Guarded(watchdog_.get(), "adding route '" + route_id + "'", [&] { backend_->AddRoute(route_id, edges); });
 }
 
 void SumoSession::AddVehicleType(const SumoVehicleType& type) {
-  Guarded("adding vehicle type '" + type.id + "'", [&] { backend_->AddVehicleType(type); });
+  Guarded(watchdog_.get(), "adding vehicle type '" + type.id + "'", [&] { backend_->AddVehicleType(type); });
 }
 
 void SumoSession::SetParameter(const std::string& vehicle_id, const std::string& key, const std::string& value) {
-  Guarded("setting " + key + " of vehicle '" + vehicle_id + "'",
+  Guarded(watchdog_.get(), "setting " + key + " of vehicle '" + vehicle_id + "'",
           [&] { backend_->SetParameter(vehicle_id, key, value); });
 }
 
 void SumoSession::AddVehicle(const SumoVehicleSpawn& spawn) {
   Guarded(
+      watchdog_.get(),
       "adding vehicle '" + spawn.id + "' at " + FormatDouble(spawn.position_m) + " m on route '" + spawn.route_id + "'",
       [&] { backend_->AddVehicle(spawn); });
 }
 
 void SumoSession::Step() {
-  Guarded("stepping at t = " + FormatDouble(time_s()) + " s", [&] { backend_->Step(); });
+  Guarded(watchdog_.get(), "stepping at t = " + FormatDouble(time_s()) + " s", [&] { backend_->Step(); });
 }
 
 double SumoSession::time_s() const {
-  return Guarded("reading the time", [&] { return backend_->Time(); });
+  return Guarded(watchdog_.get(), "reading the time", [&] { return backend_->Time(); });
 }
 
 double SumoSession::state_time_s() const { return time_s() - options_.step_length_s; }
 
 bool SumoSession::HasVehicle(const std::string& vehicle_id) const {
-  const auto ids = Guarded("listing vehicles", [&] { return backend_->VehicleIds(); });
+  const auto ids = Guarded(watchdog_.get(), "listing vehicles", [&] { return backend_->VehicleIds(); });
   return std::find(ids.begin(), ids.end(), vehicle_id) != ids.end();
 }
 
 SumoVehicleReading SumoSession::ReadVehicle(const std::string& vehicle_id) const {
-  return Guarded("reading vehicle '" + vehicle_id + "'", [&] { return backend_->ReadVehicle(vehicle_id); });
+  return Guarded(watchdog_.get(), "reading vehicle '" + vehicle_id + "'",
+                 [&] { return backend_->ReadVehicle(vehicle_id); });
 }
 
 double SumoSession::CommandAcceleration(const std::string& vehicle_id, double current_speed_mps, double accel_mps2) {
@@ -168,12 +201,13 @@ double SumoSession::CommandAcceleration(const std::string& vehicle_id, double cu
   const double commanded_speed_mps = current_speed_mps + options_.step_length_s * accel_mps2;
   const bool clamped = commanded_speed_mps < 0.0;
   const double next_speed_mps = clamped ? 0.0 : commanded_speed_mps;
-  Guarded("commanding vehicle '" + vehicle_id + "'", [&] { backend_->SetSpeed(vehicle_id, next_speed_mps); });
+  Guarded(watchdog_.get(), "commanding vehicle '" + vehicle_id + "'",
+          [&] { backend_->SetSpeed(vehicle_id, next_speed_mps); });
   return clamped ? -current_speed_mps / options_.step_length_s : accel_mps2;
 }
 
 void SumoSession::ExtendLoopRoute(const std::string& vehicle_id, const std::vector<std::string>& lap) {
-  Guarded("extending the route of vehicle '" + vehicle_id + "'", [&] {
+  Guarded(watchdog_.get(), "extending the route of vehicle '" + vehicle_id + "'", [&] {
     // SUMO keeps the edges already driven at the front of the route, so what
     // is left ahead is route.size() - index; add a lap when less than one is.
     const auto index = static_cast<std::size_t>(backend_->RouteIndex(vehicle_id));
@@ -192,21 +226,22 @@ void SumoSession::ExtendLoopRoute(const std::string& vehicle_id, const std::vect
 }
 
 std::vector<SumoCollision> SumoSession::Collisions() const {
-  return Guarded("reading collisions", [&] { return backend_->Collisions(); });
+  return Guarded(watchdog_.get(), "reading collisions", [&] { return backend_->Collisions(); });
 }
 
 void SumoSession::GuiTrack(const std::string& vehicle_id) {
-  Guarded("tracking vehicle '" + vehicle_id + "' in sumo-gui", [&] { backend_->GuiTrack(vehicle_id); });
+  Guarded(watchdog_.get(), "tracking vehicle '" + vehicle_id + "' in sumo-gui",
+          [&] { backend_->GuiTrack(vehicle_id); });
 }
 
 void SumoSession::GuiScreenshot(const std::filesystem::path& file) {
-  Guarded("taking a screenshot of sumo-gui", [&] { backend_->GuiScreenshot(file.string()); });
+  Guarded(watchdog_.get(), "taking a screenshot of sumo-gui", [&] { backend_->GuiScreenshot(file.string()); });
 }
 
 std::string SumoSession::backend_name() const { return options_.traci_port ? "traci" : "libsumo"; }
 
 std::string SumoSession::sumo_version() const {
-  return Guarded("reading the version", [&] { return backend_->Version(); });
+  return Guarded(watchdog_.get(), "reading the version", [&] { return backend_->Version(); });
 }
 
 }  // namespace tandem::sim
