@@ -45,6 +45,7 @@ TEST(UserFiles, AFolderWithAUsersFilesIsRefusedOrKept) {
   EXPECT_EQ(testing::ReadFile(dir / "thesis.tex"), "chapter 1");
   EXPECT_EQ(testing::ReadFile(dir / "src" / "main.c"), "int main;");
   EXPECT_EQ(testing::ReadFile(dir / "summary.json"), "{}");
+  EXPECT_FALSE(std::filesystem::exists(dir / ".tandem.lock")) << "a refused folder is left as it was found";
 
   const auto forced = RunTandem("paper.yaml", dir, "--max-steps 5 --force");
   EXPECT_EQ(forced.exit_code, 0) << forced.output;

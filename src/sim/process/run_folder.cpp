@@ -244,6 +244,7 @@ RunFolder::RunFolder(const fs::path& dir, const RunFolderOptions& options)
     }
   }
   Create(dir);
+  const bool had_lock_file = fs::exists(dir / kLockFile);
   lock_fd_ = Lock(dir);
   try {
     Contents contents;
@@ -260,6 +261,8 @@ RunFolder::RunFolder(const fs::path& dir, const RunFolderOptions& options)
     writing.kept = kept_;
     WriteManifest(dir, writing);
   } catch (...) {
+    // A refused folder is left as it was found: without a lock file of ours.
+    if (!had_lock_file) ::unlink((dir / kLockFile).c_str());
     ::close(lock_fd_);
     throw;
   }
