@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -307,6 +309,15 @@ YAML::Node LoadYamlTree(const std::string& file, const std::string& kind) {
   std::error_code error_code;
   if (std::filesystem::exists(file, error_code) && !std::filesystem::is_regular_file(file, error_code)) {
     throw InputError(file + ": the " + kind + " is not a regular file; expected a YAML file");
+  }
+  {
+    // yaml-cpp reads a file whose lines end in CR alone as one long line.
+    std::ifstream in(file, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (text.find('\r') != std::string::npos && text.find('\n') == std::string::npos) {
+      throw InputError(file + ": the lines of the " + kind +
+                       " file end in CR alone (an old Mac format); expected LF or CRLF line ends");
+    }
   }
   std::vector<YAML::Node> documents;
   try {

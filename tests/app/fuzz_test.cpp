@@ -179,6 +179,19 @@ TEST(FuzzSet, AnAliasBombIsRefusedQuickly) {
   EXPECT_LT(seconds, 30.0) << "the bound holds long before the expansion would end";
 }
 
+// A file whose lines end in CR alone says so, not "syntax error" or "empty".
+TEST(FuzzSet, CrOnlyLineEndsAreNamed) {
+  const auto dir = testing::FreshDir("fuzz_cr");
+  std::string text = testing::ReadFile(testing::SourceDir() / "scenarios" / "paper.yaml");
+  for (char& c : text) {
+    if (c == '\n') c = '\r';
+  }
+  std::ofstream(dir / "cr.yaml", std::ios::binary) << text;
+  const auto result = testing::RunCommand(kTandem + " validate " + (dir / "cr.yaml").string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  EXPECT_NE(result.output.find("end in CR alone"), std::string::npos) << result.output;
+}
+
 INSTANTIATE_TEST_SUITE_P(Scenarios, Fuzz, ::testing::ValuesIn(testing::ShippedScenarioFiles()),
                          [](const ::testing::TestParamInfo<std::string>& param_info) {
                            return param_info.param.substr(0, param_info.param.find('.'));
