@@ -129,6 +129,7 @@ bool WriteSummaryAfterCrash(const Scenario& scenario, const RunOptions& options,
   summary.failure = "the simulation process died by " + SignalName(signal) + " " + when +
                     " (an abort inside SUMO, most likely; see sumo.log); costs were not computed";
   WriteSummaryJson(summary_file, summary);
+  RecordAfterCrash(options.out_dir);
   return true;
 }
 

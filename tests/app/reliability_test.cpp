@@ -88,6 +88,10 @@ TEST(Reliability, AnAbortInsideSumoStillLeavesASummary) {
   const auto summary = Summary(out);
   EXPECT_FALSE(summary.at("completed").get<bool>());
   EXPECT_NE(summary.at("failure").get<std::string>().find("SIGABRT"), std::string::npos);
+  // The crashed run's files are listed as Tandem's: the next run replaces them without --force.
+  const auto next = testing::RunCommand(kTandem + " run " + Shipped("paper.yaml") +
+                                        " --plant model --max-steps 3 --quiet --no-render --out " + out.string());
+  EXPECT_EQ(next.exit_code, 0) << next.output;
 }
 
 // Finding 2: SIGINT and SIGTERM finish the step, close SUMO and write the

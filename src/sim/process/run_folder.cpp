@@ -283,6 +283,21 @@ RunFolder::~RunFolder() {
   if (lock_fd_ >= 0) ::close(lock_fd_);
 }
 
+void RecordAfterCrash(const fs::path& dir) {
+  const std::optional<Manifest> manifest = ReadManifest(dir);
+  if (!manifest || manifest->finished) return;
+  std::error_code error;
+  const fs::file_time_type started = fs::last_write_time(dir / kRunMarker, error);
+  if (error) return;
+  const std::set<std::string> kept(manifest->kept.begin(), manifest->kept.end());
+  Manifest finished = Written(dir, {}, kept, started, Manifest{});
+  finished.finished = true;
+  for (const std::string& path : manifest->kept) {
+    if (finished.files.count(path) == 0) finished.kept.push_back(path);
+  }
+  WriteManifest(dir, finished);
+}
+
 void RecordWrittenFiles(const fs::path& dir, const std::vector<fs::path>& files) {
   std::optional<Manifest> manifest = ReadManifest(dir);
   if (!manifest || !manifest->finished) return;

@@ -61,6 +61,12 @@ std::optional<std::string> ForceRefusal(const std::filesystem::path& dir,
 // command removes them too. Does nothing where `dir` has no marker.
 void RecordWrittenFiles(const std::filesystem::path& dir, const std::vector<std::filesystem::path>& files);
 
+// After the command's process died (an abort inside SUMO) while `dir` was
+// its folder: lists what it wrote (every file that is not a kept one, or
+// that was written since the marker), so that the next command removes them
+// like a finished command's. Does nothing where the marker is finished.
+void RecordAfterCrash(const std::filesystem::path& dir);
+
 // The name of the marker file that says "a Tandem command wrote this folder".
 constexpr const char* kRunMarker = ".tandem-run";
 
