@@ -1,6 +1,7 @@
 # sim/ in rooms (docs/architecture.md), each a library with its own include
 # root, so that the build enforces who may include whom:
-#   parts    <- process, net, platoon, sumo, record <- sim (the loop and the wiring)
+#   parts <- net, platoon, sumo, record <- sim (the loop and the wiring);
+#   process (core only) <- platoon, sumo
 # parts: the interfaces the loop is made of (Plant, Controllers, Network, Member);
 # process: child processes, signals, run folders, threads (core only).
 add_subdirectory(parts)

@@ -15,7 +15,7 @@ set(TANDEM_PROBES
   "tandem_sim         app/report.h                   forbidden"
   "tandem_sim         campaign/engine.h              forbidden"
   "tandem_render      campaign/report.h              forbidden"
-  # sim/'s rooms (docs/architecture.md): parts <- process, net, platoon,
+  # sim/'s rooms (docs/architecture.md): parts <- net, platoon,
   # sumo, record <- the loop. The recorder knows the network only by its
   # interface, the controllers never see R-PNC, SUMO stays in sim/sumo.
   "tandem_sim_parts   sim/record/recorder.h          forbidden"
