@@ -181,6 +181,7 @@ int CompareCommand(const CompareFlags& flags) {
       run.out_dir = options.out_dir / control::MethodName(method);
       sim::WriteSummaryAfterCrash(scenario, run, signal);
     }
+    sim::RecordAfterCrash(options.out_dir);  // the compare folder's own marker, after its runs'
   };
   return Isolated(
       [&] {

@@ -109,7 +109,10 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
 
 bool WriteSummaryAfterCrash(const Scenario& scenario, const RunOptions& options, int signal) {
   const std::filesystem::path summary_file = options.out_dir / "summary.json";
-  if (!std::filesystem::exists(options.out_dir / "steps.csv") || std::filesystem::exists(summary_file)) return false;
+  if (!std::filesystem::exists(options.out_dir / "steps.csv") || std::filesystem::exists(summary_file)) {
+    RecordAfterCrash(options.out_dir);  // what it wrote is Tandem's all the same
+    return false;
+  }
   std::ifstream steps(options.out_dir / "steps.csv");
   long lines = 0;
   for (std::string line; std::getline(steps, line);) ++lines;
