@@ -143,14 +143,14 @@ void ForgetOutsideFailures(ResultsDb& db) {
 class Dispatcher {
  public:
   Dispatcher(const Campaign& campaign, const CampaignOptions& options, const std::vector<Variant>& variants,
-             const std::vector<RunSpec>& runs, std::vector<std::filesystem::path> input_files, Recorder& recorder,
-             CampaignTally& tally, WorkerPool* pool)
+             const std::vector<RunSpec>& runs, std::vector<std::filesystem::path> input_files, std::string inputs,
+             Recorder& recorder, CampaignTally& tally, WorkerPool* pool)
       : campaign_(campaign),
         options_(options),
         variants_(variants),
         runs_(runs),
         input_files_(std::move(input_files)),
-        inputs_(InputsFingerprint(input_files_)),
+        inputs_(std::move(inputs)),
         recorder_(recorder),
         tally_(tally),
         pool_(pool),
@@ -215,12 +215,28 @@ class Dispatcher {
 
   // Runs read the input files as they start: checked before each starts and
   // as each ends, a change stops the campaign before any row of it is kept.
+  // The files are read again only when one's size or time moved, since with
+  // MPI the check runs every round while runs wait for a worker.
   bool InputsUnchanged() {
-    if (!inputs_changed_ && InputsFingerprint(input_files_) != inputs_) {
+    if (!inputs_changed_ && StampsMoved() && InputsFingerprint(input_files_) != inputs_) {
       inputs_changed_ = true;
       StopHandingOut();
     }
     return !inputs_changed_;
+  }
+
+  // Taken before the files are read, so that a change while they are read
+  // moves the stamps again. None at first: the first check reads the files.
+  bool StampsMoved() {
+    std::vector<std::pair<std::uintmax_t, std::filesystem::file_time_type>> now;
+    for (const auto& file : input_files_) {
+      std::error_code error;
+      const std::uintmax_t size = std::filesystem::file_size(file, error);
+      now.emplace_back(error ? 0 : size, std::filesystem::last_write_time(file, error));
+    }
+    const bool moved = now != stamps_;
+    stamps_ = std::move(now);
+    return moved;
   }
 
   void Record(int index, const RunOutcome& outcome) {
@@ -243,6 +259,7 @@ class Dispatcher {
   std::filesystem::path executable_;
   std::deque<int> pending_;
   std::vector<Local> local_;
+  std::vector<std::pair<std::uintmax_t, std::filesystem::file_time_type>> stamps_;
   bool inputs_changed_{false};
 };
 
@@ -257,14 +274,16 @@ CampaignTally RunCampaign(const Campaign& campaign, const CampaignOptions& optio
   const std::vector<RunSpec> runs = ExpandRuns(campaign, variants);
   ResultsDb db(DatabaseFile(options.out_dir));
   std::vector<std::filesystem::path> input_files = InputFiles(campaign, variants);
-  const CampaignTables tables = PrepareTables(db, campaign, variants, runs, InputsFingerprint(input_files));
+  std::string inputs = InputsFingerprint(input_files);
+  const CampaignTables tables = PrepareTables(db, campaign, variants, runs, inputs);
   if (options.resume) ForgetOutsideFailures(db);
   const std::set<std::string> recorded = RecordedRunIds(db);
 
   CampaignTally tally;
   tally.total = static_cast<int>(runs.size());
   Recorder recorder(db, tables, variants, runs, tally);
-  Dispatcher dispatcher(campaign, options, variants, runs, std::move(input_files), recorder, tally, pool);
+  Dispatcher dispatcher(campaign, options, variants, runs, std::move(input_files), std::move(inputs), recorder, tally,
+                        pool);
   for (std::size_t i = 0; i < runs.size(); ++i) {
     if (recorded.count(runs[i].run_id)) {
       ++tally.recorded_before;

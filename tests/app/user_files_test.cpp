@@ -27,6 +27,14 @@ testing::CommandResult RunTandem(const std::string& scenario, const std::filesys
                              " " + flags);
 }
 
+// `tandem run` under a file size limit of `blocks` (RLIMIT_FSIZE, with
+// SIGXFSZ ignored so that a write past it fails with EFBIG instead of
+// killing): a full disk that every machine can make.
+testing::CommandResult RunWithFileLimit(int blocks, const std::string& scenario, const std::filesystem::path& out) {
+  return testing::RunCommand("trap '' XFSZ; ulimit -f " + std::to_string(blocks) + "; exec " + kTandem + " run " +
+                             Shipped(scenario) + " --plant model --quiet --no-render --out " + out.string());
+}
+
 void Write(const std::filesystem::path& file, const std::string& text) {
   std::filesystem::create_directories(file.parent_path());
   std::ofstream(file) << text;
@@ -121,15 +129,11 @@ TEST(UserFiles, ForceRefusesFoldersThatAreNotTandemsToTake) {
   EXPECT_EQ(testing::ReadFile(root / "home" / "Documents" / "a.txt"), "x");
 }
 
-// A full disk, made by a file size limit (RLIMIT_FSIZE, with SIGXFSZ
-// ignored so that the write fails with EFBIG instead of killing): the run
-// stops with exit 1 and one message that names the file and the cause, and
+// A full disk (RunWithFileLimit): the run stops with exit 1 and one message that names the file and the cause, and
 // summary.json is whole and says completed: false.
 TEST(UserFiles, AFullDiskStopsTheRunAndSaysWhichFileAndWhy) {
   const auto dir = testing::FreshDir("user_files_full");
-  const auto result =
-      testing::RunCommand("trap '' XFSZ; ulimit -f 40; exec " + kTandem + " run " + Shipped("ring.yaml") +
-                          " --plant model --quiet --no-render --out " + dir.string());
+  const auto result = RunWithFileLimit(40, "ring.yaml", dir);
   EXPECT_EQ(result.exit_code, 1) << result.output;
   EXPECT_NE(result.output.find("cannot write " + (dir / "steps.csv").string() + ": File too large"), std::string::npos)
       << result.output;
@@ -143,9 +147,7 @@ TEST(UserFiles, AFullDiskStopsTheRunAndSaysWhichFileAndWhy) {
 // message says so instead of pointing to one.
 TEST(UserFiles, ASummaryThatCannotBeWrittenIsAbsentAndTheMessageSaysSo) {
   const auto dir = testing::FreshDir("user_files_no_summary");
-  const auto result =
-      testing::RunCommand("trap '' XFSZ; ulimit -f 2; exec " + kTandem + " run " + Shipped("paper.yaml") +
-                          " --plant model --quiet --no-render --out " + dir.string());
+  const auto result = RunWithFileLimit(2, "paper.yaml", dir);
   EXPECT_EQ(result.exit_code, 1) << result.output;
   EXPECT_NE(result.output.find("File too large"), std::string::npos) << result.output;
   if (!std::filesystem::exists(dir / "summary.json")) {

@@ -268,15 +268,24 @@ RunFolder::RunFolder(const fs::path& dir, const RunFolderOptions& options)
   }
 }
 
+namespace {
+
+// The marker of a command that is done: what it wrote, and what it kept
+// and did not replace.
+void WriteFinished(const fs::path& dir, const std::vector<std::string>& kept, fs::file_time_type started) {
+  Manifest finished = Written(dir, {}, std::set<std::string>(kept.begin(), kept.end()), started, Manifest{});
+  finished.finished = true;
+  for (const std::string& path : kept) {
+    if (finished.files.count(path) == 0) finished.kept.push_back(path);
+  }
+  WriteManifest(dir, finished);
+}
+
+}  // namespace
+
 RunFolder::~RunFolder() {
   try {
-    const std::set<std::string> kept(kept_.begin(), kept_.end());
-    Manifest finished = Written(dir_, {}, kept, started_, Manifest{});
-    finished.finished = true;
-    for (const std::string& path : kept_) {
-      if (finished.files.count(path) == 0) finished.kept.push_back(path);
-    }
-    WriteManifest(dir_, finished);
+    WriteFinished(dir_, kept_, started_);
   } catch (...) {
     // The marker stays "writing": the next command keeps what this one left.
   }
@@ -289,13 +298,7 @@ void RecordAfterCrash(const fs::path& dir) {
   std::error_code error;
   const fs::file_time_type started = fs::last_write_time(dir / kRunMarker, error);
   if (error) return;
-  const std::set<std::string> kept(manifest->kept.begin(), manifest->kept.end());
-  Manifest finished = Written(dir, {}, kept, started, Manifest{});
-  finished.finished = true;
-  for (const std::string& path : manifest->kept) {
-    if (finished.files.count(path) == 0) finished.kept.push_back(path);
-  }
-  WriteManifest(dir, finished);
+  WriteFinished(dir, manifest->kept, started);
 }
 
 void RecordWrittenFiles(const fs::path& dir, const std::vector<fs::path>& files) {

@@ -38,7 +38,6 @@ struct RunFolderOptions {
 class RunFolder {
  public:
   RunFolder(const std::filesystem::path& dir, const RunFolderOptions& options);
-  RunFolder(const std::filesystem::path& dir, bool force) : RunFolder(dir, RunFolderOptions{force, {}, {}}) {}
   ~RunFolder();
   RunFolder(const RunFolder&) = delete;
   RunFolder& operator=(const RunFolder&) = delete;
