@@ -84,6 +84,7 @@ sim::RunOptions RunOptionsOf(const RunFlags& flags, const Scenario& scenario) {
   options.traci_port = flags.traci_port;
   options.traci_host = flags.traci_host;
   options.traci_timeout_s = flags.traci_timeout_s;
+  options.traci_connect_timeout_s = flags.traci_connect_timeout_s;
   options.show_progress = !flags.quiet;
   options.force = flags.force;
   options.gui = flags.gui;

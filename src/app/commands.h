@@ -24,6 +24,7 @@ struct RunFlags {
   std::optional<int> traci_port;
   std::string traci_host{"localhost"};
   double traci_timeout_s{60.0};
+  double traci_connect_timeout_s{10.0};
   bool no_render{false};
   bool quiet{false};
   bool force{false};

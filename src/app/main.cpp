@@ -112,9 +112,13 @@ void AddRunCommand(CLI::App& app, Commands& c) {
       ->check(CLI::Range(1, 65535));
   run->add_option("--traci-host", c.run.traci_host, "Host of the TraCI server")->capture_default_str();
   run->add_option("--traci-timeout", c.run.traci_timeout_s,
-                  "Seconds a TraCI call may wait for the server (connecting included) before the run ends")
+                  "Seconds a TraCI call may wait for the server's reply before the run ends")
       ->capture_default_str()
       ->check(CLI::Range(0.5, 86400.0));
+  run->add_option("--traci-connect-timeout", c.run.traci_connect_timeout_s,
+                  "Seconds to keep trying to connect to the TraCI server (one that is still starting up refuses)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 86400.0));
   run->add_flag("--gui", c.run.gui, "Start sumo-gui (with --start) and run in it over TraCI")->excludes("--traci");
   run->add_option("--screenshot", c.run.gui_screenshot, "With --gui: save sumo-gui's view half-way through, as a PNG")
       ->needs("--gui");

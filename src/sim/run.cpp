@@ -48,6 +48,7 @@ std::unique_ptr<Plant> MakePlant(const Scenario& scenario, const std::vector<Mem
   sumo.traci_port = options.traci_port;
   sumo.traci_host = options.traci_host;
   sumo.traci_timeout_s = options.traci_timeout_s;
+  sumo.traci_connect_timeout_s = options.traci_connect_timeout_s;
   sumo.quiet = !options.show_progress;
   sumo.gui = options.gui;
   sumo.screenshot = options.gui_screenshot;

@@ -24,8 +24,9 @@ struct RunOptions {
   std::filesystem::path out_dir;
   std::optional<int> traci_port;  // SUMO only
   std::string traci_host{"localhost"};
-  double traci_timeout_s{60.0};  // the longest wait for a TraCI reply (SumoOptions)
-  bool show_progress{true};      // false (--quiet) also keeps SUMO's warnings off the console
+  double traci_timeout_s{60.0};          // the longest wait for a TraCI reply (SumoOptions)
+  double traci_connect_timeout_s{10.0};  // the longest Tandem tries to connect
+  bool show_progress{true};              // false (--quiet) also keeps SUMO's warnings off the console
   control::QpBackend qp_backend{control::QpBackend::kDense};
   bool force{false};  // replace whatever out_dir holds (docs/reliability.md)
   // Start sumo-gui (with --start) and connect to it over TraCI, instead of

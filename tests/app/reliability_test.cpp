@@ -194,15 +194,20 @@ TEST(Reliability, MemoryDoesNotGrowWithTheStepsPlanned) {
   EXPECT_LT(peak_kb, 400 * 1024) << "peak resident memory, kB";
 }
 
-// Finding 10: nothing listening on the TraCI port is one clear line.
+// Finding 10: nothing listening on the TraCI port is one clear line, on
+// this machine and at another address (127.0.0.2 is loopback too, and not
+// "localhost": the path a remote host takes).
 TEST(Reliability, ATraciPortWithNoServerIsOneLine) {
-  const auto out = testing::FreshDir("rel_traci");
-  const auto result = testing::RunCommand(kTandem + " run " + Shipped("paper.yaml") +
-                                          " --traci 1 --quiet --no-render --out " + out.string());
-  EXPECT_EQ(result.exit_code, 1) << result.output;
-  EXPECT_NE(result.output.find("no SUMO server at localhost:1"), std::string::npos) << result.output;
-  EXPECT_EQ(result.output.find("Retrying"), std::string::npos) << result.output;
-  EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 1) << "one line: " << result.output;
+  for (const std::string host : {"localhost", "127.0.0.2"}) {
+    const auto out = testing::FreshDir("rel_traci");
+    const auto result =
+        testing::RunCommand(kTandem + " run " + Shipped("paper.yaml") + " --traci 1 --traci-host " + host +
+                            " --traci-connect-timeout 1 --quiet --no-render --out " + out.string());
+    EXPECT_EQ(result.exit_code, 1) << result.output;
+    EXPECT_NE(result.output.find("no SUMO server at " + host + ":1"), std::string::npos) << result.output;
+    EXPECT_EQ(result.output.find("Retrying"), std::string::npos) << result.output;
+    EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 1) << "one line: " << result.output;
+  }
 }
 
 }  // namespace

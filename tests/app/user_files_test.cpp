@@ -88,6 +88,26 @@ TEST(UserFiles, AnEarlierRunIsRemovedByItsListOnly) {
   EXPECT_NE(marker.find("file steps.csv"), std::string::npos) << marker;
 }
 
+// A TraCI server writes fcd.xml into the run folder itself, before Tandem
+// connects: the cleaning keeps an fcd.xml written since the earlier run
+// finished, and removes the earlier run's own (a server that writes none
+// must not leave it looking like this run's). No server listens on port 1.
+TEST(UserFiles, ATraciRunKeepsOnlyAnFcdWrittenSinceTheEarlierRun) {
+  const auto dir = testing::FreshDir("user_files_traci_fcd");
+  const std::string traci = "--traci 1 --traci-connect-timeout 0.2";
+  ASSERT_EQ(RunTandem("paper.yaml", dir, "--max-steps 4").exit_code, 0);
+  ASSERT_TRUE(std::filesystem::exists(dir / "fcd.xml"));
+  EXPECT_EQ(RunTandem("paper.yaml", dir, traci).exit_code, 1);
+  EXPECT_FALSE(std::filesystem::exists(dir / "fcd.xml")) << "the earlier run's fcd.xml went";
+
+  ASSERT_EQ(RunTandem("paper.yaml", dir, "--max-steps 4").exit_code, 0);
+  Write(dir / "fcd.xml", "<fcd-export/>\n");  // a server that has just started
+  std::filesystem::last_write_time(dir / "fcd.xml",
+                                   std::filesystem::file_time_type::clock::now() + std::chrono::seconds(2));
+  EXPECT_EQ(RunTandem("paper.yaml", dir, traci).exit_code, 1);
+  EXPECT_EQ(testing::ReadFile(dir / "fcd.xml"), "<fcd-export/>\n") << "the server's fcd.xml stays";
+}
+
 // --force never writes into /, $HOME, a repository root, the current folder
 // or the folders above it, or a folder that holds the scenario; it says so
 // before it creates anything there.

@@ -1,10 +1,12 @@
 // No wait without an end (docs/reliability.md): a TraCI peer that accepts
 // the connection and never answers ends the run within --traci-timeout,
-// and SIGTERM ends it sooner, each with a summary. The peer is a socket of
-// this test on the loopback address.
+// and SIGTERM ends it sooner, each with a summary; a peer that announces an
+// absurd message length is refused before anything allocates it. The peer
+// is a socket of this test on the loopback address.
 #include <gtest/gtest.h>
 #include <netinet/in.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -22,10 +24,11 @@ namespace {
 const std::string kTandem = TANDEM_EXECUTABLE;
 
 // Listens on a free loopback port, accepts, and says nothing until it is
-// destroyed.
+// destroyed; or, given an answer, reads what the client sends first and
+// writes that answer.
 class SilentPeer {
  public:
-  SilentPeer() {
+  explicit SilentPeer(std::string answer = "") {
     listener_ = ::socket(AF_INET, SOCK_STREAM, 0);
     sockaddr_in address{};
     address.sin_family = AF_INET;
@@ -35,10 +38,14 @@ class SilentPeer {
                     ::listen(listener_, 4) == 0 &&
                     ::getsockname(listener_, reinterpret_cast<sockaddr*>(&address), &length) == 0;
     port_ = ok ? ntohs(address.sin_port) : 0;
-    thread_ = std::thread([this] {
+    thread_ = std::thread([this, answer] {
       while (!stop_) {
         const int client = ::accept(listener_, nullptr, nullptr);
-        if (client >= 0) clients_.push_back(client);
+        if (client < 0) continue;
+        clients_.push_back(client);
+        if (answer.empty()) continue;
+        char request[256];
+        if (::recv(client, request, sizeof request, 0) > 0) ::send(client, answer.data(), answer.size(), MSG_NOSIGNAL);
       }
     });
   }
@@ -101,6 +108,24 @@ TEST(Waits, SigtermEndsARunBlockedOnASilentPeer) {
   EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM) << log;
   EXPECT_LT(seconds, 10.0) << log;
   EXPECT_NE(log.find("waited for the TraCI server"), std::string::npos) << log;
+  EXPECT_FALSE(nlohmann::json::parse(testing::ReadFile(out / "summary.json")).at("completed").get<bool>());
+}
+
+// libtraci would allocate what the 4-byte length says (2 GB here) and wait
+// for it; Tandem's relay refuses the length before libtraci sees it.
+TEST(Waits, ATraciPeerAnnouncingAnAbsurdLengthIsRefusedAtOnce) {
+  SilentPeer peer(std::string("\x7f\xff\xff\xff", 4) + std::string(64, 'x'));
+  ASSERT_GT(peer.port(), 0);
+  const auto out = testing::FreshDir("waits_absurd");
+  const auto start = std::chrono::steady_clock::now();
+  const auto result = testing::RunCommand(kTandem + " " + RunArguments(peer.port(), out, "600"));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(result.exit_code, 1) << result.output;
+  EXPECT_NE(result.output.find("sent a message of 2147483647 bytes"), std::string::npos) << result.output;
+  EXPECT_LT(seconds, 30.0);
+  rusage children{};
+  ::getrusage(RUSAGE_CHILDREN, &children);
+  EXPECT_LT(children.ru_maxrss, 1024L * 1024) << "peak resident memory of a child, kB";
   EXPECT_FALSE(nlohmann::json::parse(testing::ReadFile(out / "summary.json")).at("completed").get<bool>());
 }
 

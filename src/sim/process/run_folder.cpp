@@ -32,6 +32,7 @@ struct Manifest {
   std::set<std::string> files;    // relative paths of the files it wrote
   std::set<std::string> runs;     // sub-folders with a marker of their own, "name/"
   std::vector<std::string> kept;  // what was there and is not Tandem's
+  fs::file_time_type written;     // when the marker was last written
 };
 
 // Nothing where there is no marker; an unfinished one for a marker of an
@@ -40,6 +41,8 @@ std::optional<Manifest> ReadManifest(const fs::path& dir) {
   std::ifstream in(dir / kRunMarker);
   if (!in) return std::nullopt;
   Manifest manifest;
+  std::error_code error;
+  manifest.written = fs::last_write_time(dir / kRunMarker, error);
   std::string line;
   if (!std::getline(in, line) || line != kManifestHeader) return manifest;
   while (std::getline(in, line)) {
@@ -98,7 +101,15 @@ void Collect(const fs::path& root, const fs::path& sub, const std::optional<Mani
   for (const auto& entry : fs::directory_iterator(root / sub, error)) {
     const std::string name = entry.path().filename().string();
     const fs::path relative = sub / name;
-    if (sub.empty() && std::find(keep.begin(), keep.end(), name) != keep.end()) continue;
+    // A kept entry (a TraCI server's fcd.xml) is the earlier run's, and goes,
+    // when that run listed it and nothing has written it since.
+    if (sub.empty() && std::find(keep.begin(), keep.end(), name) != keep.end()) {
+      std::error_code time_error;
+      const bool earlier_runs = manifest && manifest->files.count(name) > 0 &&
+                                entry.last_write_time(time_error) <= manifest->written && !time_error;
+      if (earlier_runs) contents.owned_files.push_back(relative);
+      continue;
+    }
     if (sub.empty() && (name == kLockFile || name == kRunMarker)) {
       if (manifest) contents.owned_files.push_back(relative);
       continue;

@@ -7,6 +7,7 @@ add_library(tandem_sim_sumo
   sumo_gui.cpp
   sumo_plant.cpp
   sumo_session.cpp
+  traci_relay.cpp
   traci_watchdog.cpp)
 tandem_expose_headers(tandem_sim_sumo)
 target_link_libraries(tandem_sim_sumo

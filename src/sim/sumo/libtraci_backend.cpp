@@ -1,14 +1,9 @@
 #include <libsumo/libtraci.h>
 
-#include <chrono>
 #include <csignal>
-#include <cstdio>
 #include <string>
-#include <thread>
 
-#include "core/errors.h"
 #include "core/number_format.h"
-#include "sim/process/local_port.h"
 #include "sim/sumo/sumo_backend.h"
 #include "sim/sumo/sumo_backend_impl.inc"
 
@@ -25,29 +20,13 @@ class TraciBackend final : public ApiBackend {
   void GuiScreenshot(const std::string& file) override { api::GUI::screenshot(DEFAULT_VIEW, file); }
 };
 
-bool IsLocalHost(const std::string& host) { return host == "localhost" || host.rfind("127.", 0) == 0 || host == "::1"; }
-
 }  // namespace
 
-std::unique_ptr<SumoBackend> MakeTraciBackend(int port, const std::string& host) {
+std::unique_ptr<SumoBackend> MakeTraciBackend(int relay_port) {
   // A server that dies mid-run closes the socket; writing to it must fail
   // with an error that we report, not kill Tandem with SIGPIPE.
   std::signal(SIGPIPE, SIG_IGN);
-  if (IsLocalHost(host)) {
-    // A server still starting up gets a few seconds to listen; nothing
-    // there is one clear error, not libtraci's retries.
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-    while (!PortIsListening(port)) {
-      if (std::chrono::steady_clock::now() > deadline) {
-        throw SumoUnavailable("no SUMO server at " + host + ":" + std::to_string(port) +
-                              " (nothing listens there; start sumo or sumo-gui with the options of "
-                              "`tandem sumo-args` first)");
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-  }
-  constexpr int kConnectRetries = 20;  // a remote server still starting up: about ten seconds
-  libtraci::Simulation::init(port, kConnectRetries, host);
+  libtraci::Simulation::init(relay_port, 0, "127.0.0.1");
   return std::make_unique<TraciBackend>();
 }
 

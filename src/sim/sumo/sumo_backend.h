@@ -39,6 +39,8 @@ class SumoBackend {
 
 // Both throw the backend library's own exceptions; SumoSession translates.
 std::unique_ptr<SumoBackend> MakeLibsumoBackend(const std::vector<std::string>& arguments);
-std::unique_ptr<SumoBackend> MakeTraciBackend(int port, const std::string& host);
+// Over TraCI to a relay on 127.0.0.1 (traci_relay.h), which is listening
+// already: one attempt, no retries.
+std::unique_ptr<SumoBackend> MakeTraciBackend(int relay_port);
 
 }  // namespace tandem::sim

@@ -62,6 +62,7 @@ SumoOptions SumoOptionsFor(const Scenario& scenario, const SumoPlantOptions& opt
   sumo.traci_port = options.traci_port;
   sumo.traci_host = options.traci_host;
   sumo.traci_timeout_s = options.traci_timeout_s;
+  sumo.traci_connect_timeout_s = options.traci_connect_timeout_s;
   sumo.quiet = options.quiet;
   sumo.seed = scenario.seed;
   sumo.additional_files = scenario.sumo.additional_files;

@@ -22,6 +22,7 @@ struct SumoPlantOptions {
   std::optional<int> traci_port;
   std::string traci_host{"localhost"};
   double traci_timeout_s{60.0};
+  double traci_connect_timeout_s{10.0};
   bool quiet{false};
   // Start a sumo-gui and connect to it over TraCI (tandem run --gui); its
   // view follows the first leader, and is saved to `screenshot` half-way.

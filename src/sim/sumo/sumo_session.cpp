@@ -8,25 +8,44 @@
 #include "core/number_format.h"
 #include "sim/process/interrupt.h"
 #include "sim/sumo/sumo_backend.h"
+#include "sim/sumo/traci_relay.h"
 #include "sim/sumo/traci_watchdog.h"
 
 namespace tandem::sim {
+
+// Over TraCI: the relay that carries the connection and checks the server's
+// messages, and the watchdog that cuts it when a call waits too long.
+struct TraciLink {
+  TraciLink(const SumoOptions& options)
+      : relay(options.traci_host, *options.traci_port, options.traci_connect_timeout_s),
+        watchdog([this] { relay.Cut(); }, options.traci_timeout_s) {}
+  TraciRelay relay;
+  TraciWatchdog watchdog;
+};
+
 namespace {
 
-// Why a TraCI call failed after the watchdog cut its connection.
-[[noreturn]] void ThrowCut(const TraciWatchdog& watchdog, const std::string& what) {
-  if (const std::optional<int> signal = watchdog.interrupt()) {
+// Why a TraCI call failed after the relay or the watchdog cut its connection.
+[[noreturn]] void ThrowCut(const TraciLink& link, const std::string& what) {
+  if (const std::optional<std::uint32_t> length = link.relay.refused_length()) {
+    throw RuntimeFailure("the TraCI server sent a message of " + std::to_string(*length) + " bytes while " + what +
+                         " (Tandem accepts 4 to " + std::to_string(kMaxTraciMessageBytes) +
+                         "): it is not a SUMO server, or its stream is corrupt");
+  }
+  if (const std::optional<int> signal = link.watchdog.interrupt()) {
     throw Interrupted(*signal,
                       "interrupted by " + SignalName(*signal) + " while " + what + " waited for the TraCI server");
   }
-  throw RuntimeFailure("the TraCI server did not answer within " + FormatDouble(watchdog.reply_timeout_s()) +
+  throw RuntimeFailure("the TraCI server did not answer within " + FormatDouble(link.watchdog.reply_timeout_s()) +
                        " s while " + what + " (--traci-timeout sets the wait)");
 }
+
+bool WasCut(const TraciLink* link) { return link && (link->watchdog.fired() || link->relay.refused_length()); }
 
 // Runs one call into SUMO and rethrows any failure with context; over TraCI
 // under the watchdog, so that no call waits without an end.
 template <typename Call>
-auto Guarded(TraciWatchdog* watchdog, const std::string& what, Call&& call) -> decltype(call()) {
+auto Guarded(TraciLink* link, const std::string& what, Call&& call) -> decltype(call()) {
   struct Armed {
     TraciWatchdog* watchdog;
     explicit Armed(TraciWatchdog* w) : watchdog(w) {
@@ -35,14 +54,14 @@ auto Guarded(TraciWatchdog* watchdog, const std::string& what, Call&& call) -> d
     ~Armed() {
       if (watchdog) watchdog->Disarm();
     }
-  } armed(watchdog);
+  } armed(link ? &link->watchdog : nullptr);
   try {
     return call();
   } catch (const RuntimeFailure&) {
-    if (watchdog && watchdog->fired()) ThrowCut(*watchdog, what);
+    if (WasCut(link)) ThrowCut(*link, what);
     throw;
   } catch (const std::exception& error) {
-    if (watchdog && watchdog->fired()) ThrowCut(*watchdog, what);
+    if (WasCut(link)) ThrowCut(*link, what);
     throw RuntimeFailure("SUMO failed while " + what + ": " + error.what());
   }
 }
@@ -124,25 +143,25 @@ std::vector<std::string> SumoArguments(const SumoOptions& options) {
 
 SumoSession::SumoSession(const SumoOptions& options) : options_(options) {
   if (options.traci_port) {
-    watchdog_ = std::make_unique<TraciWatchdog>(*options.traci_port, options.traci_timeout_s);
-    backend_ = Guarded(watchdog_.get(),
+    traci_ = std::make_unique<TraciLink>(options);
+    backend_ = Guarded(traci_.get(),
                        "connecting with TraCI to " + options.traci_host + ":" + std::to_string(*options.traci_port),
-                       [&] { return MakeTraciBackend(*options.traci_port, options.traci_host); });
+                       [&] { return MakeTraciBackend(traci_->relay.local_port()); });
     // A server started by hand must use the scenario's step and the ballistic update.
-    const double delta_t = Guarded(watchdog_.get(), "reading the step length", [&] { return backend_->DeltaT(); });
+    const double delta_t = Guarded(traci_.get(), "reading the step length", [&] { return backend_->DeltaT(); });
     if (std::abs(delta_t - options.step_length_s) > 1e-9) {
       throw InputError("the SUMO server on port " + std::to_string(*options.traci_port) + " steps " +
                        FormatDouble(delta_t) + " s, but the scenario's step_length_s is " +
                        FormatDouble(options.step_length_s) + " s; start it with the options of 'tandem sumo-args'");
     }
     const std::string ballistic =
-        Guarded(watchdog_.get(), "reading options", [&] { return backend_->Option("step-method.ballistic"); });
+        Guarded(traci_.get(), "reading options", [&] { return backend_->Option("step-method.ballistic"); });
     if (ballistic != "true" && ballistic != "1") {
       throw InputError("the SUMO server on port " + std::to_string(*options.traci_port) +
                        " does not use --step-method.ballistic true; start it with the options of 'tandem sumo-args'");
     }
   } else {
-    backend_ = Guarded(watchdog_.get(), "loading " + options.network_file.string(),
+    backend_ = Guarded(traci_.get(), "loading " + options.network_file.string(),
                        [&] { return MakeLibsumoBackend(SumoArguments(options)); });
   }
 }
@@ -156,42 +175,42 @@ SumoSession::~SumoSession() {
 }
 
 void SumoSession::AddRoute(const std::string& route_id, const std::vector<std::string>& edges) {
-  Guarded(watchdog_.get(), "adding route '" + route_id + "'", [&] { backend_->AddRoute(route_id, edges); });
+  Guarded(traci_.get(), "adding route '" + route_id + "'", [&] { backend_->AddRoute(route_id, edges); });
 }
 
 void SumoSession::AddVehicleType(const SumoVehicleType& type) {
-  Guarded(watchdog_.get(), "adding vehicle type '" + type.id + "'", [&] { backend_->AddVehicleType(type); });
+  Guarded(traci_.get(), "adding vehicle type '" + type.id + "'", [&] { backend_->AddVehicleType(type); });
 }
 
 void SumoSession::SetParameter(const std::string& vehicle_id, const std::string& key, const std::string& value) {
-  Guarded(watchdog_.get(), "setting " + key + " of vehicle '" + vehicle_id + "'",
+  Guarded(traci_.get(), "setting " + key + " of vehicle '" + vehicle_id + "'",
           [&] { backend_->SetParameter(vehicle_id, key, value); });
 }
 
 void SumoSession::AddVehicle(const SumoVehicleSpawn& spawn) {
   Guarded(
-      watchdog_.get(),
+      traci_.get(),
       "adding vehicle '" + spawn.id + "' at " + FormatDouble(spawn.position_m) + " m on route '" + spawn.route_id + "'",
       [&] { backend_->AddVehicle(spawn); });
 }
 
 void SumoSession::Step() {
-  Guarded(watchdog_.get(), "stepping at t = " + FormatDouble(time_s()) + " s", [&] { backend_->Step(); });
+  Guarded(traci_.get(), "stepping at t = " + FormatDouble(time_s()) + " s", [&] { backend_->Step(); });
 }
 
 double SumoSession::time_s() const {
-  return Guarded(watchdog_.get(), "reading the time", [&] { return backend_->Time(); });
+  return Guarded(traci_.get(), "reading the time", [&] { return backend_->Time(); });
 }
 
 double SumoSession::state_time_s() const { return time_s() - options_.step_length_s; }
 
 bool SumoSession::HasVehicle(const std::string& vehicle_id) const {
-  const auto ids = Guarded(watchdog_.get(), "listing vehicles", [&] { return backend_->VehicleIds(); });
+  const auto ids = Guarded(traci_.get(), "listing vehicles", [&] { return backend_->VehicleIds(); });
   return std::find(ids.begin(), ids.end(), vehicle_id) != ids.end();
 }
 
 SumoVehicleReading SumoSession::ReadVehicle(const std::string& vehicle_id) const {
-  return Guarded(watchdog_.get(), "reading vehicle '" + vehicle_id + "'",
+  return Guarded(traci_.get(), "reading vehicle '" + vehicle_id + "'",
                  [&] { return backend_->ReadVehicle(vehicle_id); });
 }
 
@@ -201,13 +220,13 @@ double SumoSession::CommandAcceleration(const std::string& vehicle_id, double cu
   const double commanded_speed_mps = current_speed_mps + options_.step_length_s * accel_mps2;
   const bool clamped = commanded_speed_mps < 0.0;
   const double next_speed_mps = clamped ? 0.0 : commanded_speed_mps;
-  Guarded(watchdog_.get(), "commanding vehicle '" + vehicle_id + "'",
+  Guarded(traci_.get(), "commanding vehicle '" + vehicle_id + "'",
           [&] { backend_->SetSpeed(vehicle_id, next_speed_mps); });
   return clamped ? -current_speed_mps / options_.step_length_s : accel_mps2;
 }
 
 void SumoSession::ExtendLoopRoute(const std::string& vehicle_id, const std::vector<std::string>& lap) {
-  Guarded(watchdog_.get(), "extending the route of vehicle '" + vehicle_id + "'", [&] {
+  Guarded(traci_.get(), "extending the route of vehicle '" + vehicle_id + "'", [&] {
     // SUMO keeps the edges already driven at the front of the route, so what
     // is left ahead is route.size() - index; add a lap when less than one is.
     const auto index = static_cast<std::size_t>(backend_->RouteIndex(vehicle_id));
@@ -226,22 +245,21 @@ void SumoSession::ExtendLoopRoute(const std::string& vehicle_id, const std::vect
 }
 
 std::vector<SumoCollision> SumoSession::Collisions() const {
-  return Guarded(watchdog_.get(), "reading collisions", [&] { return backend_->Collisions(); });
+  return Guarded(traci_.get(), "reading collisions", [&] { return backend_->Collisions(); });
 }
 
 void SumoSession::GuiTrack(const std::string& vehicle_id) {
-  Guarded(watchdog_.get(), "tracking vehicle '" + vehicle_id + "' in sumo-gui",
-          [&] { backend_->GuiTrack(vehicle_id); });
+  Guarded(traci_.get(), "tracking vehicle '" + vehicle_id + "' in sumo-gui", [&] { backend_->GuiTrack(vehicle_id); });
 }
 
 void SumoSession::GuiScreenshot(const std::filesystem::path& file) {
-  Guarded(watchdog_.get(), "taking a screenshot of sumo-gui", [&] { backend_->GuiScreenshot(file.string()); });
+  Guarded(traci_.get(), "taking a screenshot of sumo-gui", [&] { backend_->GuiScreenshot(file.string()); });
 }
 
 std::string SumoSession::backend_name() const { return options_.traci_port ? "traci" : "libsumo"; }
 
 std::string SumoSession::sumo_version() const {
-  return Guarded(watchdog_.get(), "reading the version", [&] { return backend_->Version(); });
+  return Guarded(traci_.get(), "reading the version", [&] { return backend_->Version(); });
 }
 
 }  // namespace tandem::sim

@@ -18,9 +18,11 @@ struct SumoOptions {
   std::optional<int> traci_port;                    // connect with libtraci instead of libsumo
   bool quiet{false};                                // no SUMO warnings on the console (collisions are counted anyway)
   std::string traci_host{"localhost"};
-  // The longest a TraCI call may wait for the server's reply (connecting
-  // included) before the run ends with a failure that says so.
+  // The longest a TraCI call may wait for the server's reply, and the
+  // longest Tandem tries to connect, before the run ends with a failure that
+  // says so.
   double traci_timeout_s{60.0};
+  double traci_connect_timeout_s{10.0};
   std::vector<std::filesystem::path> additional_files;  // SUMO's --additional-files (vehicle types, ...)
   std::vector<std::filesystem::path> route_files;       // SUMO's --route-files (background traffic)
   std::optional<std::filesystem::path> tripinfo_output;
@@ -70,7 +72,7 @@ struct SumoCollision {
 };
 
 class SumoBackend;
-class TraciWatchdog;
+struct TraciLink;
 
 // The only code in Tandem that touches the libsumo and libtraci APIs.
 // libsumo's API is static, so at most one session may be open at a time; the
@@ -122,8 +124,9 @@ class SumoSession {
 
  private:
   SumoOptions options_;
-  // Over TraCI only: ends any call that waits too long or hides an interrupt.
-  std::unique_ptr<TraciWatchdog> watchdog_;
+  // Over TraCI only: checks the server's messages, and ends any call that
+  // waits too long or hides an interrupt.
+  std::unique_ptr<TraciLink> traci_;
   std::unique_ptr<SumoBackend> backend_;
   std::map<std::string, std::size_t> loop_route_lengths_;  // per vehicle, for ExtendLoopRoute
 };

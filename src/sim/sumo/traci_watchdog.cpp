@@ -1,11 +1,6 @@
 #include "sim/sumo/traci_watchdog.h"
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-
-#include <filesystem>
-#include <string>
+#include <utility>
 
 #include "sim/process/interrupt.h"
 
@@ -15,19 +10,10 @@ namespace {
 constexpr auto kPoll = std::chrono::milliseconds(100);
 constexpr auto kInterruptGrace = std::chrono::milliseconds(500);
 
-int PeerPort(int fd) {
-  sockaddr_storage peer{};
-  socklen_t length = sizeof peer;
-  if (::getpeername(fd, reinterpret_cast<sockaddr*>(&peer), &length) != 0) return -1;
-  if (peer.ss_family == AF_INET) return ntohs(reinterpret_cast<const sockaddr_in*>(&peer)->sin_port);
-  if (peer.ss_family == AF_INET6) return ntohs(reinterpret_cast<const sockaddr_in6*>(&peer)->sin6_port);
-  return -1;
-}
-
 }  // namespace
 
-TraciWatchdog::TraciWatchdog(int port, double reply_timeout_s)
-    : port_(port), reply_timeout_s_(reply_timeout_s), thread_([this] { Watch(); }) {}
+TraciWatchdog::TraciWatchdog(std::function<void()> cut, double reply_timeout_s)
+    : cut_(std::move(cut)), reply_timeout_s_(reply_timeout_s), thread_([this] { Watch(); }) {}
 
 TraciWatchdog::~TraciWatchdog() {
   {
@@ -66,15 +52,7 @@ void TraciWatchdog::Watch() {
     if (!signal && !timed_out) continue;
     interrupt_ = signal;
     fired_ = true;
-    CutConnection();
-  }
-}
-
-void TraciWatchdog::CutConnection() const {
-  std::error_code error;
-  for (const auto& entry : std::filesystem::directory_iterator("/proc/self/fd", error)) {
-    const int fd = std::stoi(entry.path().filename().string());
-    if (PeerPort(fd) == port_) ::shutdown(fd, SHUT_RDWR);
+    cut_();
   }
 }
 

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -11,13 +12,13 @@ namespace tandem::sim {
 
 // No wait without an end (docs/reliability.md): libtraci blocks in a receive
 // for as long as its server is silent, with SIGINT and SIGTERM held. While a
-// TraCI call is under way this watchdog cuts the connection (shutdown of the
-// sockets to the server's port), so that the call fails at once, when the
-// call has waited longer than the reply timeout, or when SIGINT or SIGTERM
-// has been pending for half a second. The session then says why.
+// TraCI call is under way this watchdog cuts the connection (`cut`, the
+// relay's: traci_relay.h), so that the call fails at once, when the call has
+// waited longer than the reply timeout, or when SIGINT or SIGTERM has been
+// pending for half a second. The session then says why.
 class TraciWatchdog {
  public:
-  TraciWatchdog(int port, double reply_timeout_s);
+  TraciWatchdog(std::function<void()> cut, double reply_timeout_s);
   ~TraciWatchdog();
   TraciWatchdog(const TraciWatchdog&) = delete;
   TraciWatchdog& operator=(const TraciWatchdog&) = delete;
@@ -31,9 +32,8 @@ class TraciWatchdog {
 
  private:
   void Watch();
-  void CutConnection() const;
 
-  int port_;
+  std::function<void()> cut_;
   double reply_timeout_s_;
   mutable std::mutex mutex_;
   std::condition_variable wake_;
