@@ -130,8 +130,9 @@ int RunCommand(const RunFlags& flags) {
               (has_summary ? " (summary.json says completed: false)" : " (no summary.json: it could not be written)"));
         }
         if (!flags.quiet) PrintRunReport(std::cout, summary, options.out_dir);
+        PrintHealthWarnings(std::cerr, summary, "");
         if (!flags.no_render) RenderAndReport(options.out_dir, flags.quiet);
-        return kExitOk;
+        return flags.strict && !summary.health.clean() ? kExitUnhealthy : kExitOk;
       },
       [&](int signal) { sim::WriteSummaryAfterCrash(scenario, options, signal); });
 }
@@ -193,8 +194,13 @@ int CompareCommand(const CompareFlags& flags) {
         }
         const auto results = sim::RunComparison(scenario, options);
         if (!flags.run.quiet) PrintComparison(std::cout, scenario, results, options.out_dir, flags.run.plant);
+        bool clean = true;
+        for (const sim::RunSummary& result : results) {
+          PrintHealthWarnings(std::cerr, result, result.method + ": ");
+          clean = clean && result.health.clean();
+        }
         if (!flags.run.no_render) RenderAndReport(options.out_dir, flags.run.quiet);
-        return kExitOk;
+        return flags.run.strict && !clean ? kExitUnhealthy : kExitOk;
       },
       after_crash);
 }

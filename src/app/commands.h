@@ -9,12 +9,14 @@
 // The tandem subcommands, behind the command line's parsing (main.cpp).
 // Exit codes mean one thing each (docs/reliability.md): 0 success; 1 a
 // failure no input check could foresee (a SUMO crash, a lost connection);
-// 2 bad input or usage; 128 + the signal for SIGINT (130) and SIGTERM (143).
+// 2 bad input or usage; 3 under --strict, a run whose health block is not
+// clean; 128 + the signal for SIGINT (130) and SIGTERM (143).
 namespace tandem::app {
 
 constexpr int kExitOk = 0;
 constexpr int kExitRuntime = 1;
 constexpr int kExitInput = 2;
+constexpr int kExitUnhealthy = 3;
 
 struct RunFlags {
   std::string scenario_file;
@@ -28,6 +30,7 @@ struct RunFlags {
   bool no_render{false};
   bool quiet{false};
   bool force{false};
+  bool strict{false};  // exit 3 when a run's health block is not clean
   bool no_network_check{false};
   std::optional<int> max_steps;  // run only the first N steps of the scenario
   std::string plant{"sumo"};

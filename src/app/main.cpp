@@ -49,7 +49,10 @@ void AddOutputFlags(CLI::App& command, RunFlags& flags) {
   command.add_flag("--force", flags.force,
                    "Write into a folder that holds files no tandem command wrote, keeping them (an earlier run's "
                    "own files are always replaced; never /, $HOME, a repository root or a folder above this one)");
-  command.add_flag("--quiet", flags.quiet, "Print nothing but errors; no progress bar");
+  command.add_flag("--quiet", flags.quiet, "Print nothing but errors and health warnings; no progress bar");
+  command.add_flag("--strict", flags.strict,
+                   "Exit with code 3 when a run's health is not clean (collisions, emergency brakes, SUMO "
+                   "interventions, teleports, speed clamps, a stalled leader: summary.json's health block)");
 }
 
 // Every subcommand's flags, filled in by CLI11.

@@ -30,13 +30,17 @@ void PrintRunReport(std::ostream& out, const sim::RunSummary& summary, const std
     out << '\n';
   }
   out << std::left << std::setw(12) << "total" << std::right << std::setw(12) << total << '\n';
-  out << "collisions: " << summary.collisions.size() << ", speed clamps: " << summary.speed_clamps
+  out << "collisions: " << summary.collisions.size() << ", speed clamps: " << summary.health.speed_clamps
       << ", real-time factor: " << std::setprecision(1) << summary.real_time_factor << "x\n";
   out << "outputs: " << out_dir.string()
       << "/{steps.csv, timing.csv, summary.json, provenance.json, scenario.resolved.yaml"
       << (summary.plant == "model" ? "" : ", fcd.xml, sumo.log, run.sumocfg")
       << (summary.network ? ", packets.csv, hops.csv, rpnc_timing.csv" : "") << "}\n";
   out.unsetf(std::ios::floatfield);
+}
+
+void PrintHealthWarnings(std::ostream& out, const sim::RunSummary& summary, const std::string& prefix) {
+  for (const std::string& line : summary.health.Warnings()) out << "tandem: warning: " << prefix << line << "\n";
 }
 
 void PrintComparison(std::ostream& out, const Scenario& scenario, const std::vector<sim::RunSummary>& results,

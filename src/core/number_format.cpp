@@ -15,4 +15,14 @@ std::string FormatDouble(double value) {
   return std::string(buffer.data(), result.ptr);
 }
 
+std::string FormatFixed(double value, int decimals) {
+  if (!std::isfinite(value)) return FormatDouble(value);
+  std::array<char, 352> buffer{};  // the longest fixed-point double, with room for the decimals
+  const auto result =
+      std::to_chars(buffer.data(), buffer.data() + buffer.size(), value, std::chars_format::fixed, decimals);
+  std::string text(buffer.data(), result.ptr);
+  if (text.find_first_not_of("-0.") == std::string::npos && text.front() == '-') text.erase(0, 1);  // "-0.0"
+  return text;
+}
+
 }  // namespace tandem

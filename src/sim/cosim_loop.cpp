@@ -32,6 +32,11 @@ void RunLoop(LoopParts parts, int steps, const std::string& progress_label, bool
     parts.recorder.Record(k, state_time_s, observed, commands, applied, parts.network.plan_ms());
     parts.plant.Advance();
     progress.Update(k + 1);
+    if (!parts.recorder.NoteEvents(k + 1, parts.plant.TakeEvents())) {
+      // A member's route ended: the run ends with it, complete.
+      parts.recorder.NoteContacts(k + 1, parts.plant.Contacts());
+      return;
+    }
     if (const auto signal = PendingInterrupt()) {
       throw Interrupted(*signal, "interrupted by " + SignalName(*signal) + " after step " + std::to_string(k));
     }

@@ -23,6 +23,7 @@ class ModelPlant : public Plant {
   double state_time_s() const override;
   std::vector<VehicleObservation> Observe() override;
   std::vector<Contact> Contacts() const override;
+  PlantEvents TakeEvents() override { return {}; }
   double Command(std::size_t vehicle, double speed_mps, double accel_mps2) override;
   void Advance() override;
 

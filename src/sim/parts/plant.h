@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tandem::sim {
@@ -26,6 +27,16 @@ struct Contact {
   std::string lane;
 };
 
+// What the plant did to the members beyond their commands, since the last
+// time it was asked: the run's health (docs/outputs.md "health").
+struct PlantEvents {
+  std::vector<std::string> emergency_braking;  // SUMO braked harder than the vehicle may (a lane end, a red light)
+  std::vector<std::string> teleported;         // SUMO moved it away (a jam, a blocked lane)
+  std::vector<std::string> left;               // no longer in the simulation (its route ended, or SUMO removed it)
+  // SUMO drove it at another speed than commanded, by this much (m/s).
+  std::vector<std::pair<std::string, double>> overridden;
+};
+
 // The vehicles' world: SUMO, or the exact vehicle model. The loop reads it,
 // commands accelerations for one step, and advances it.
 class Plant {
@@ -41,6 +52,8 @@ class Plant {
   virtual std::vector<VehicleObservation> Observe() = 0;
   // The contacts in the current state.
   virtual std::vector<Contact> Contacts() const = 0;
+  // What happened since the last call (the exact model: nothing ever).
+  virtual PlantEvents TakeEvents() = 0;
   // Commands member `vehicle` to accelerate at accel_mps2 over the next
   // step; returns what the plant will apply: the command through the
   // actuator lag of the scenario (none by default), and less where the

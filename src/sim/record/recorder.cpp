@@ -21,7 +21,8 @@ Recorder::Recorder(const Scenario& scenario, const std::vector<Member>& members,
       metrics_(scenario.platoons, scenario.control.weights, scenario.step_length_s),
       scenario_gap_metrics_(scenario.platoons, scenario.control.weights, scenario.step_length_s),
       steps_csv_(out_dir / "steps.csv"),
-      timing_csv_(out_dir / "timing.csv") {
+      timing_csv_(out_dir / "timing.csv"),
+      still_steps_(members.size(), 0) {
   summary_.scenario = scenario.name;
   summary_.scenario_file = scenario.source_file;
   summary_.method = std::move(method);
@@ -51,10 +52,29 @@ void Recorder::NoteContacts(int k, const std::vector<Contact>& contacts) {
   for (const Contact& c : contacts) {
     const auto pair = std::minmax(c.collider, c.victim);
     now.insert({pair.first, pair.second});
-    if (touching_.count({pair.first, pair.second}) == 0)
-      summary_.collisions.push_back({k, c.collider, c.victim, c.lane});
+    if (touching_.count({pair.first, pair.second}) > 0) continue;
+    summary_.collisions.push_back({k, c.collider, c.victim, c.lane});
+    const auto is_member = [&](const std::string& id) {
+      return std::any_of(members_.begin(), members_.end(), [&](const Member& m) { return m.spec->id == id; });
+    };
+    ++(is_member(c.collider) && is_member(c.victim) ? summary_.health.platoon_collisions
+                                                    : summary_.health.background_collisions);
   }
   touching_ = std::move(now);
+}
+
+bool Recorder::NoteEvents(int k, const PlantEvents& events) {
+  RunHealth& health = summary_.health;
+  health.emergency_brakes += static_cast<int>(events.emergency_braking.size());
+  health.teleports += static_cast<int>(events.teleported.size());
+  for (const auto& [vehicle, deviation_mps] : events.overridden) {
+    ++health.sumo_interventions;
+    health.max_intervention_mps = std::max(health.max_intervention_mps, deviation_mps);
+  }
+  if (events.left.empty()) return true;
+  health.route_end_vehicle = events.left.front();
+  health.route_end_step = k;
+  return false;
 }
 
 void Recorder::Record(int k, double state_time_s, const std::vector<VehicleObservation>& observed,
@@ -71,8 +91,20 @@ void Recorder::Record(int k, double state_time_s, const std::vector<VehicleObser
     NoteTauBar(i, commands[i].newest_age);
     if (commands[i].dmpc) NoteDmpc(k, i, *commands[i].dmpc, row);
     steps_csv_.Write(row);
+    if (members_[i].is_leader()) NoteStill(i, observed[i].speed_mps);
   }
   summary_.steps_done = k + 1;
+}
+
+void Recorder::NoteStill(std::size_t i, double speed_mps) {
+  int& steps = still_steps_[i];
+  steps = speed_mps < kStallSpeedMps ? steps + 1 : 0;
+  const double seconds = steps * scenario_.step_length_s;
+  // A stall counts once, when it has lasted kStallSeconds.
+  if (steps > 0 && (steps - 1) * scenario_.step_length_s <= kStallSeconds && seconds > kStallSeconds) {
+    ++summary_.health.leader_stalls;
+  }
+  summary_.health.longest_stall_s = std::max(summary_.health.longest_stall_s, seconds);
 }
 
 StepRecord Recorder::RowOf(int k, double state_time_s, std::size_t i, const std::vector<VehicleObservation>& observed,

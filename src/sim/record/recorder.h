@@ -48,7 +48,10 @@ class Recorder {
   void Record(int k, double state_time_s, const std::vector<VehicleObservation>& observed,
               const std::vector<VehicleCommand>& commands, const std::vector<double>& applied,
               std::optional<double> rpnc_ms);
-  void NoteSpeedClamp() { ++summary_.speed_clamps; }
+  void NoteSpeedClamp() { ++summary_.health.speed_clamps; }
+  // What the plant did since the last step (arrived at step k); false when
+  // a member has left the simulation: the run ends there.
+  bool NoteEvents(int k, const PlantEvents& events);
   // Writes the network's files (where it keeps any) and summary.json;
   // `failure` is empty for a run that completed.
   const RunSummary& Finish(const Network& network, const std::string& failure);
@@ -58,6 +61,7 @@ class Recorder {
                    double applied);
   void NoteDmpc(int k, std::size_t i, const DmpcTrace& trace, StepRecord& row);
   void NoteTauBar(std::size_t i, const std::optional<int>& age);
+  void NoteStill(std::size_t i, double speed_mps);
 
   const Scenario& scenario_;
   const std::vector<Member>& members_;
@@ -73,6 +77,7 @@ class Recorder {
   std::set<std::pair<std::string, std::string>> touching_;
   std::vector<int*> breach_counters_;  // per member: its flow's tau_bar_exceeded entry (std::map keeps it in place)
   std::vector<int> breach_guarantees_;
+  std::vector<int> still_steps_;  // per member: steps in a row below kStallSpeedMps (leaders only)
 };
 
 }  // namespace tandem::sim

@@ -116,7 +116,7 @@ void WriteSummaryJson(const std::filesystem::path& path, const RunSummary& s) {
       {"total_state_cost", Number(s.total_state_cost())},
       {"collisions", s.collisions.size()},
       {"collision_events", CollisionsJson(s.collisions)},
-      {"speed_clamps", s.speed_clamps},
+      {"speed_clamps", s.health.speed_clamps},
       {"fallbacks", s.fallbacks},
       {"fallbacks_by_reason", FallbacksJson(s.fallbacks_by_reason)},
       {"bound_violations", s.bound_violations},
@@ -125,6 +125,7 @@ void WriteSummaryJson(const std::filesystem::path& path, const RunSummary& s) {
       {"tau_bar_exceeded", s.tau_bar_exceeded},
       {"wall_s", s.wall_s},
       {"real_time_factor", Number(s.real_time_factor)},
+      {"health", HealthJson(s.health)},
   };
   // The same keys with and without a network: null where none ran.
   for (const char* part : {"packets", "schedule", "solve_ms"}) {

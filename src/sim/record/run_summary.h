@@ -12,6 +12,7 @@
 #include "control/qp/qp_problem.h"
 #include "scenario/scenario.h"
 #include "sim/record/metrics.h"
+#include "sim/record/run_health.h"
 
 namespace tandem::sim {
 
@@ -38,7 +39,7 @@ struct RunSummary {
   std::vector<VehicleMetrics> vehicles;
   std::vector<BaseStation> base_stations;  // where the scenario puts them, for renderers
   std::vector<CollisionEvent> collisions;
-  int speed_clamps{};      // commands that would have taken a speed below zero
+  RunHealth health;        // collisions by kind, SUMO's interventions, stalls, the route's end
   int fallbacks{};         // DMPC vehicle-steps that needed the soft re-solve or the previous plan
   int bound_violations{};  // follower-steps outside the relative-state box
   double max_violation{};

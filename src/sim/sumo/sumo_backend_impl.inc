@@ -74,6 +74,11 @@ class ApiBackend : public SumoBackend {
     return collisions;
   }
 
+  SumoStepEvents StepEvents() override {
+    return {api::Simulation::getEmergencyStoppingVehiclesIDList(), api::Simulation::getStartingTeleportIDList(),
+            api::Simulation::getArrivedIDList()};
+  }
+
   std::string Option(const std::string& name) override { return api::Simulation::getOption(name); }
   double DeltaT() override { return api::Simulation::getDeltaT(); }
   std::string Version() override { return api::Simulation::getVersion().second; }

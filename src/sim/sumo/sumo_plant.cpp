@@ -1,7 +1,10 @@
 #include "sim/sumo/sumo_plant.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <set>
+#include <utility>
 
 #include "core/errors.h"
 #include "core/number_format.h"
@@ -78,7 +81,8 @@ SumoPlant::SumoPlant(const Scenario& scenario, const std::vector<Member>& member
       members_(members),
       gui_(options.gui ? std::make_unique<SumoGuiProcess>(SumoArguments(SumoOptionsFor(scenario, options))) : nullptr),
       session_(SumoOptionsFor(scenario, gui_ ? WithPort(options, gui_->port()) : options)),
-      lags_(members.size(), ActuatorLag(scenario.vehicle.actuator_lag_s, scenario.step_length_s)) {
+      lags_(members.size(), ActuatorLag(scenario.vehicle.actuator_lag_s, scenario.step_length_s)),
+      commanded_speeds_(members.size(), std::numeric_limits<double>::quiet_NaN()) {
   WriteSumoConfig(options.out_dir, scenario, members, SumoOptionsFor(scenario, options));
   InsertVehicles(session_, scenario, members);
   if (gui_ && !members.empty()) {
@@ -93,6 +97,9 @@ std::vector<VehicleObservation> SumoPlant::Observe() {
   for (std::size_t i = 0; i < members_.size(); ++i) {
     const Member& m = members_[i];
     const SumoVehicleReading r = session_.ReadVehicle(m.spec->id);
+    // SUMO's safety layer, or its end-of-lane stop, drove otherwise.
+    const double deviation = std::abs(r.speed_mps - commanded_speeds_[i]);
+    if (deviation > kInterventionToleranceMps) events_.overridden.emplace_back(m.spec->id, deviation);
     observed.push_back({m.spec->initial_position_m + r.odometer_m, r.speed_mps, lags_[i].applied_mps2(), r.x_m, r.y_m,
                         r.angle_deg, r.lane_id, r.lane_position_m});
   }
@@ -110,10 +117,27 @@ std::vector<Contact> SumoPlant::Contacts() const {
   return contacts;
 }
 
+PlantEvents SumoPlant::TakeEvents() { return std::exchange(events_, {}); }
+
+void SumoPlant::NoteStepEvents() {
+  const SumoStepEvents step = session_.StepEvents();
+  auto members_among = [&](const std::vector<std::string>& ids, std::vector<std::string>& into) {
+    for (const std::string& id : ids) {
+      if (std::any_of(members_.begin(), members_.end(), [&](const Member& m) { return m.spec->id == id; })) {
+        into.push_back(id);
+      }
+    }
+  };
+  members_among(step.emergency_stopping, events_.emergency_braking);
+  members_among(step.starting_teleport, events_.teleported);
+  members_among(step.arrived, events_.left);
+}
+
 double SumoPlant::Command(std::size_t vehicle, double speed_mps, double accel_mps2) {
   ActuatorLag& lag = lags_[vehicle];
   const double applied = session_.CommandAcceleration(members_[vehicle].spec->id, speed_mps, lag.Apply(accel_mps2));
   lag.Correct(applied);
+  commanded_speeds_[vehicle] = speed_mps + scenario_.step_length_s * applied;
   return applied;
 }
 
@@ -123,6 +147,7 @@ void SumoPlant::Advance() {
     session_.GuiScreenshot(*screenshot_);
   }
   session_.Step();
+  NoteStepEvents();
   if (!scenario_.sumo.loop) return;
   for (const Member& m : members_) session_.ExtendLoopRoute(m.spec->id, scenario_.sumo.route_edges);
 }

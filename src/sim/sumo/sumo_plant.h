@@ -30,6 +30,10 @@ struct SumoPlantOptions {
   std::optional<std::filesystem::path> screenshot;
 };
 
+// A member whose speed after a step differs from its command by more than
+// this was driven by SUMO (far above SUMO's own rounding).
+constexpr double kInterventionToleranceMps = 1e-4;
+
 // SUMO as the plant (docs/method.md 3): it owns the SumoSession, inserts the
 // platoons on the scenario's route, and reads positions as the initial
 // position plus SUMO's odometer. Contacts are SUMO's own collision events.
@@ -43,15 +47,20 @@ class SumoPlant : public Plant {
   double state_time_s() const override { return session_.state_time_s(); }
   std::vector<VehicleObservation> Observe() override;
   std::vector<Contact> Contacts() const override;
+  PlantEvents TakeEvents() override;
   double Command(std::size_t vehicle, double speed_mps, double accel_mps2) override;
   void Advance() override;
 
  private:
+  void NoteStepEvents();
+
   const Scenario& scenario_;
   const std::vector<Member>& members_;
   std::unique_ptr<SumoGuiProcess> gui_;  // before session_: it outlives the connection to it
   SumoSession session_;
   std::vector<ActuatorLag> lags_;
+  std::vector<double> commanded_speeds_;  // per member, for the next step; NaN before the first command
+  PlantEvents events_;                    // since TakeEvents
   std::optional<std::filesystem::path> screenshot_;
   int steps_advanced_{0};
 };

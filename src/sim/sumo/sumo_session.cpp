@@ -248,6 +248,10 @@ std::vector<SumoCollision> SumoSession::Collisions() const {
   return Guarded(traci_.get(), "reading collisions", [&] { return backend_->Collisions(); });
 }
 
+SumoStepEvents SumoSession::StepEvents() const {
+  return Guarded(traci_.get(), "reading the step's events", [&] { return backend_->StepEvents(); });
+}
+
 void SumoSession::GuiTrack(const std::string& vehicle_id) {
   Guarded(traci_.get(), "tracking vehicle '" + vehicle_id + "' in sumo-gui", [&] { backend_->GuiTrack(vehicle_id); });
 }

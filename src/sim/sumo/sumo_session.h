@@ -71,6 +71,13 @@ struct SumoCollision {
   double lane_position_m{};
 };
 
+// Vehicles SUMO acted on in the last step, beyond its commands.
+struct SumoStepEvents {
+  std::vector<std::string> emergency_stopping;
+  std::vector<std::string> starting_teleport;
+  std::vector<std::string> arrived;
+};
+
 class SumoBackend;
 struct TraciLink;
 
@@ -104,6 +111,7 @@ class SumoSession {
   // it would take the speed below zero.
   double CommandAcceleration(const std::string& vehicle_id, double current_speed_mps, double accel_mps2);
   std::vector<SumoCollision> Collisions() const;  // those SUMO detected in the last step
+  SumoStepEvents StepEvents() const;              // the vehicles' events of the last step
   // Sets a vehicle's parameter, e.g. "carFollowModel.ccpsa" of SUMO's CC model.
   void SetParameter(const std::string& vehicle_id, const std::string& key, const std::string& value);
 
