@@ -347,11 +347,10 @@ NetworkConfig ReadNetwork(std::optional<MapReader> maybe_reader, const Scenario&
   return network;
 }
 
-// Platoons that share a lane must not overlap, and the route must be long
-// enough for the run at the route's top speed limit (a loop always is).
-// Platoons on the same lane of the same first edge must not overlap, and
-// each one's run must fit on its route.
-void CheckPlatoonsFit(MapReader& root, const Scenario& scenario, const std::vector<RouteFacts>& routes) {
+// Platoons on the same lane of the same first edge must not overlap. A run
+// longer than its route is fine: it ends, completed, where the first
+// member's route ends (summary.json's health.route_end_step).
+void CheckPlatoonsApart(MapReader& root, const Scenario& scenario) {
   for (std::size_t a = 0; a < scenario.platoons.size(); ++a) {
     for (std::size_t b = a + 1; b < scenario.platoons.size(); ++b) {
       const Platoon& p = scenario.platoons[a];
@@ -367,18 +366,6 @@ void CheckPlatoonsFit(MapReader& root, const Scenario& scenario, const std::vect
         }
       }
     }
-  }
-  if (scenario.sumo.loop) return;
-  for (std::size_t i = 0; i < scenario.platoons.size() && i < routes.size(); ++i) {
-    const RouteFacts& route = routes[i];
-    if (!std::isfinite(route.length_m)) continue;
-    const Platoon& p = scenario.platoons[i];
-    const double needed_m =
-        p.vehicles.front().initial_position_m + route.top_speed_limit_mps * scenario.steps * scenario.step_length_s;
-    root.Check(needed_m <= route.length_m, "steps",
-               "a run that fits on the route: at its top speed limit (" + FormatDouble(route.top_speed_limit_mps) +
-                   " m/s) the leader of '" + p.id + "' would need " + FormatDouble(needed_m) + " m, and its route is " +
-                   FormatDouble(route.length_m) + " m long (fewer steps, a longer route, or sumo.loop on a ring)");
   }
 }
 
@@ -441,11 +428,10 @@ Scenario LoadScenario(const std::filesystem::path& file, const ScenarioLoadOptio
         !scenario.sumo.loop || net->Connects(route.back(), route.front()), "loop",
         "false, or a route whose last edge '" + route.back() + "' leads back to its first '" + route.front() + "'");
   }
-  std::vector<RouteFacts> routes;
   auto facts_of = [&](MapReader& reader, const std::vector<std::string>& edges) {
-    if (!net) return routes.emplace_back();
+    if (!net) return RouteFacts{};
     scenario_detail::CheckRoute(reader, "route", edges, *net, scenario.sumo.network_file);
-    return routes.emplace_back(scenario_detail::FactsOf(edges, *net));
+    return scenario_detail::FactsOf(edges, *net);
   };
 
   // Control first: platoon defaults use its desired gap.
@@ -454,7 +440,7 @@ Scenario LoadScenario(const std::filesystem::path& file, const ScenarioLoadOptio
   for (MapReader platoon_reader : root.ChildList("platoons", true)) {
     scenario.platoons.push_back(ReadPlatoon(platoon_reader, scenario.control, vehicle_ids, scenario.sumo, facts_of));
   }
-  CheckPlatoonsFit(root, scenario, routes);
+  CheckPlatoonsApart(root, scenario);
   std::set<std::string> leaders;
   for (MapReader reference_reader : root.ChildList("references", false)) {
     scenario.references.push_back(ReadReference(reference_reader, scenario, vehicle_ids));

@@ -19,7 +19,7 @@ namespace {
 constexpr double kVehicleLengthM = 5.0;
 constexpr double kGapM = 10.0;
 constexpr double kStepS = 0.3;
-constexpr int kMaxSteps = 400;
+constexpr int kMaxSteps = 3000;
 constexpr int kMinSteps = 40;
 constexpr std::size_t kMaxStartEdges = 200;  // shortest-path searches on a large network
 constexpr double kStationOffsetM = 50.0;
@@ -159,11 +159,16 @@ std::string StarterScenarioYaml(const StarterOptions& options) {
   }
   const double first_edge_m = net.edges.at(route.edges.front()).length_m();
   const double leader_position_m = std::floor(std::min(first_edge_m - 0.5, platoon_length_m + 10.0));
-  // Cruise below every limit on the route; the run fits at the top limit, as the scenario check requires.
+  // Cruise below every limit on the route. The run lasts until the leader,
+  // slower by 3 m/s after the reference's braking, has driven the route to
+  // its end (the run ends there: summary.json's health.route_end_step).
   const double cruise_mps = std::max(1.0, std::floor(0.8 * MinSpeedLimit(net, route)));
+  const double slowest_mps = std::max(1.0, cruise_mps - 3.0);
   const int steps = std::min(
-      kMaxSteps, static_cast<int>((route.length_m - leader_position_m) / (TopSpeedLimit(net, route) * kStepS)));
-  if (steps < kMinSteps) {
+      kMaxSteps, static_cast<int>(std::ceil(1.1 * (route.length_m - leader_position_m) / (slowest_mps * kStepS))));
+  const int steps_at_the_limit =
+      static_cast<int>((route.length_m - leader_position_m) / (TopSpeedLimit(net, route) * kStepS));
+  if (steps_at_the_limit < kMinSteps) {
     throw InputError(options.network_file.string() + ": the longest drivable route is " +
                      FormatDouble(std::round(route.length_m)) + " m, too short for a run of " +
                      std::to_string(kMinSteps) + " steps at its speed limit");

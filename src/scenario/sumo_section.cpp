@@ -133,7 +133,6 @@ RouteFacts FactsOf(const std::vector<std::string>& route, const SumoNet& net) {
     const SumoEdge& edge = net.edges.at(id);
     facts.lanes = std::min(facts.lanes, static_cast<int>(edge.lanes.size()));
     facts.length_m += edge.length_m();
-    facts.top_speed_limit_mps = std::max(facts.top_speed_limit_mps, edge.speed_limit_mps());
   }
   for (const SumoLane& lane : first.lanes) facts.first_lane_speed_limits_mps.push_back(lane.speed_limit_mps);
   return facts;

@@ -33,7 +33,6 @@ struct RouteFacts {
   std::string first_edge;
   double first_edge_length_m{std::numeric_limits<double>::infinity()};
   double length_m{std::numeric_limits<double>::infinity()};  // the whole route, one pass
-  double top_speed_limit_mps{0.0};                           // the highest limit along the route
   int lanes{std::numeric_limits<int>::max()};                // lanes that every edge of the route has
   std::vector<double> first_lane_speed_limits_mps;           // by lane index, on the first edge
   double SpeedLimit(int lane) const {

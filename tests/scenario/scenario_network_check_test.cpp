@@ -104,10 +104,6 @@ TEST_F(NetworkCheck, ALeaderBeyondTheNetwork) {
               ":14: field 'platoons[0].vehicles[0].position_m'", "the length of the route's first edge 'hw'");
 }
 
-TEST_F(NetworkCheck, ARoadTooShortForTheRun) {
-  ExpectError(Replace(Valid(), "steps: 50", "steps: 5000"), ":3: field 'steps'", "its route is 20000 m long");
-}
-
 TEST_F(NetworkCheck, ALoopRouteOnAnOpenRoad) {
   ExpectError(Replace(Valid(), "  route: [hw]\n", "  route: [hw]\n  loop: true\n"), ":8: field 'sumo.loop'",
               "leads back to its first");

@@ -16,4 +16,7 @@ fi
 cd "$work"
 bash -euo pipefail -x tutorial.sh
 grep -q '"completed": true' out/town/summary.json
+# The full-length run of the town drives its route to the end, cleanly.
+grep -q '"clean": true' out/town/summary.json
+grep -q '"route_end_vehicle": "v1"' out/town/summary.json
 echo "run_tutorial: every block of $tutorial ran"
