@@ -49,6 +49,7 @@ add_executable(tandem_integration_tests
   app/waits_test.cpp
   app/fuzz_test.cpp
   app/user_world_test.cpp
+  app/health_test.cpp
   campaign/campaign_test.cpp)
 target_link_libraries(tandem_integration_tests PRIVATE
   tandem_core tandem_scenario tandem_sim tandem_campaign tandem_warnings GTest::gtest_main nlohmann_json::nlohmann_json Threads::Threads)

@@ -1,0 +1,112 @@
+// Runs that say when they went wrong (docs/outputs.md "health"): the health
+// block of summary.json, a warning line per kind of trouble (under --quiet
+// too), --strict's exit code 3, and a platoon that takes the lanes its route
+// needs and drives it to its end. The tandem executable, as a user runs it.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "test_support.h"
+
+namespace tandem {
+namespace {
+
+const std::string kTandem = TANDEM_EXECUTABLE;
+
+std::string Shipped(const std::string& name) { return (testing::SourceDir() / "scenarios" / name).string(); }
+
+nlohmann::json Health(const std::filesystem::path& out) {
+  return nlohmann::json::parse(testing::ReadFile(out / "summary.json")).at("health");
+}
+
+// paper.yaml's leader brakes at 1.5 m/s^2 from step 10 and never stops
+// braking: it stands still from about step 66 to the end (step 110).
+const std::string kStallingLeader =
+    " --set steps=110 --set references[0].steps[0].accel_mps2=-1.5 --set references[0].steps[1].step=105";
+
+TEST(Health, AStalledLeaderWarnsAndStrictExitsThree) {
+  const auto out = testing::FreshDir("health_stall");
+  const auto strict = testing::RunCommand(kTandem + " run " + Shipped("paper.yaml") + kStallingLeader +
+                                          " --quiet --no-render --strict --out " + out.string());
+  EXPECT_EQ(strict.exit_code, 3) << strict.output;
+  EXPECT_NE(strict.output.find("tandem: warning: a leader stood still for longer than 10 s (1 stall"),
+            std::string::npos)
+      << strict.output;
+  EXPECT_NE(strict.output.find("would have taken a speed below zero"), std::string::npos) << strict.output;
+  const nlohmann::json health = Health(out);
+  EXPECT_FALSE(health.at("clean").get<bool>());
+  EXPECT_EQ(health.at("leader_stalls").get<int>(), 1);
+  EXPECT_GT(health.at("longest_stall_s").get<double>(), 10.0);
+  EXPECT_GT(health.at("speed_clamps").get<int>(), 0);
+  EXPECT_EQ(health.at("platoon_collisions").get<int>(), 0);
+
+  const auto lenient = testing::RunCommand(kTandem + " run " + Shipped("paper.yaml") + kStallingLeader +
+                                           " --quiet --no-render --out " + out.string());
+  EXPECT_EQ(lenient.exit_code, 0) << lenient.output;
+  EXPECT_NE(lenient.output.find("tandem: warning: a leader stood still"), std::string::npos) << lenient.output;
+}
+
+TEST(Health, ACleanRunSaysSoAndStrictExitsZero) {
+  const auto out = testing::FreshDir("health_clean");
+  const auto run = testing::RunCommand(kTandem + " run " + Shipped("paper.yaml") +
+                                       " --quiet --no-render --strict --out " + out.string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(run.output.find("warning"), std::string::npos) << run.output;
+  const nlohmann::json health = Health(out);
+  EXPECT_TRUE(health.at("clean").get<bool>());
+  for (const char* count : {"platoon_collisions", "background_collisions", "emergency_brakes", "sumo_interventions",
+                            "teleports", "speed_clamps", "leader_stalls"}) {
+    EXPECT_EQ(health.at(count).get<int>(), 0) << count;
+  }
+  EXPECT_TRUE(health.at("route_end_step").is_null()) << "paper.yaml's road is longer than its run";
+}
+
+// The tutorial's town: two lanes, and left turns that only lane 1 leads to.
+// Held on lane 0, the leader stopped at a lane end and its followers ran
+// into it; now each member changes where its route needs it, leader first.
+TEST(Health, APlatoonTakesTheLanesItsRouteNeedsInOrderAndDrivesItToTheEnd) {
+  const auto dir = testing::FreshDir("health_town");
+  const auto net = dir / "town.net.xml";
+  ASSERT_EQ(testing::RunCommand((std::filesystem::path(SUMO_BINARY).parent_path() / "netgenerate").string() +
+                                " --grid --grid.number 4 --grid.length 250 --default.lanenumber 2 -o " + net.string())
+                .exit_code,
+            0);
+  const auto scenario = dir / "town.yaml";
+  ASSERT_EQ(testing::RunCommand(kTandem + " init --net " + net.string() + " --vehicles 4 --out " + scenario.string())
+                .exit_code,
+            0);
+  const auto out = dir / "out";
+  const auto run = testing::RunCommand(kTandem + " run " + scenario.string() + " --quiet --no-render --strict --out " +
+                                       out.string());
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json health = Health(out);
+  EXPECT_TRUE(health.at("clean").get<bool>()) << health.dump();
+  EXPECT_EQ(health.at("route_end_vehicle"), "v1") << "the leader reached the end of its route";
+
+  // steps.csv: the step at which each vehicle first drives on lane index 1.
+  std::istringstream steps(testing::ReadFile(out / "steps.csv"));
+  std::string line;
+  std::getline(steps, line);
+  std::vector<std::string> header;
+  for (std::istringstream cells(line); std::getline(cells, line, ',');) header.push_back(line);
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t k_at = column("k"), vehicle_at = column("vehicle"), lane_at = column("lane");
+  std::map<std::string, int> first_on_lane_1;
+  while (std::getline(steps, line)) {
+    std::vector<std::string> cells;
+    for (std::istringstream row(line); std::getline(row, line, ',');) cells.push_back(line);
+    if (cells.size() <= lane_at || !cells[lane_at].ends_with("_1")) continue;
+    first_on_lane_1.emplace(cells[vehicle_at], std::stoi(cells[k_at]));
+  }
+  ASSERT_EQ(first_on_lane_1.size(), 4u) << "every member changed to lane 1";
+  EXPECT_LT(first_on_lane_1.at("v1"), first_on_lane_1.at("v2"));
+  EXPECT_LT(first_on_lane_1.at("v2"), first_on_lane_1.at("v3"));
+  EXPECT_LT(first_on_lane_1.at("v3"), first_on_lane_1.at("v4"));
+}
+
+}  // namespace
+}  // namespace tandem
