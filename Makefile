@@ -22,7 +22,7 @@ build: configure
 
 # The paper's scenario under every method, on SUMO, with the paper's table.
 demo: build
-	@$(BUILD_DIR)/tandem compare scenarios/paper.yaml --out out/paper
+	@$(BUILD_DIR)/tandem compare scenarios/paper.yaml
 
 test: build
 	@ctest --test-dir $(BUILD_DIR) -j$(JOBS) --output-on-failure

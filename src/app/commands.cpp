@@ -24,8 +24,13 @@
 namespace tandem::app {
 namespace {
 
-std::filesystem::path OutDir(const RunFlags& flags, const Scenario& scenario) {
-  return flags.out_dir.empty() ? std::filesystem::path("out") / scenario.name : std::filesystem::path(flags.out_dir);
+// --out, or the command's own default under out/<scenario name>/: every
+// command a folder of its own (docs/outputs.md), so that none replaces
+// another's outputs: `run` <method>/, `compare` compare/ (compare-model/
+// on the model plant, sweep/ for --sweep-weights), `network` network/.
+std::filesystem::path OutDir(const RunFlags& flags, const Scenario& scenario, const std::string& folder) {
+  return flags.out_dir.empty() ? std::filesystem::path("out") / scenario.name / folder
+                               : std::filesystem::path(flags.out_dir);
 }
 
 ScenarioLoadOptions LoadOptions(bool no_network_check, const std::vector<std::string>& sets) {
@@ -78,7 +83,7 @@ sim::PlantKind PlantOf(const std::string& name) {
 sim::RunOptions RunOptionsOf(const RunFlags& flags, const Scenario& scenario) {
   sim::RunOptions options;
   options.method = *control::ParseMethod(flags.method);  // CLI11 checked the name
-  options.out_dir = OutDir(flags, scenario);
+  options.out_dir = OutDir(flags, scenario, flags.method);
   options.plant = PlantOf(flags.plant);
   options.qp_backend = *control::ParseQpBackend(flags.qp_backend);  // CLI11 checked the name
   options.traci_port = flags.traci_port;
@@ -140,7 +145,7 @@ int RunCommand(const RunFlags& flags) {
 int NetworkCommand(const RunFlags& flags) {
   const Scenario scenario = LoadWithOverrides(flags);
   sim::NetworkRunOptions options;
-  options.out_dir = flags.out_dir.empty() ? OutDir(flags, scenario) / "network" : std::filesystem::path(flags.out_dir);
+  options.out_dir = OutDir(flags, scenario, "network");
   options.show_progress = !flags.quiet;
   options.force = flags.force;
   return Isolated(
@@ -162,9 +167,10 @@ int CompareCommand(const CompareFlags& flags) {
   const Scenario scenario = LoadWithOverrides(flags.run);
   sim::CompareOptions options;
   options.plant = PlantOf(flags.run.plant);
-  options.out_dir = std::filesystem::path("out") / scenario.name;
-  if (flags.run.plant == "model") options.out_dir /= "compare-model";
-  if (!flags.run.out_dir.empty()) options.out_dir = flags.run.out_dir;
+  options.out_dir = OutDir(flags.run, scenario,
+                           flags.sweep                  ? "sweep"
+                           : flags.run.plant == "model" ? "compare-model"
+                                                        : "compare");
   options.qp_backend = *control::ParseQpBackend(flags.run.qp_backend);  // CLI11 checked the name
   options.show_progress = !flags.run.quiet;
   options.traci_port = flags.run.traci_port;
@@ -231,7 +237,7 @@ std::string ShellWord(const std::string& word) {
 int SumoArgsCommand(const RunFlags& flags, int port) {
   const Scenario scenario = LoadWithOverrides(flags);
   sim::SumoPlantOptions plant;
-  plant.out_dir = std::filesystem::absolute(OutDir(flags, scenario));
+  plant.out_dir = std::filesystem::absolute(OutDir(flags, scenario, flags.method));
   // The server writes fcd.xml and sumo.log there before tandem connects.
   std::error_code error;
   std::filesystem::create_directories(plant.out_dir, error);

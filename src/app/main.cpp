@@ -27,7 +27,9 @@ void AddSetOption(CLI::App& command, std::vector<std::string>& sets) {
 
 void AddRunFlags(CLI::App& command, RunFlags& flags) {
   command.add_option("SCENARIO", flags.scenario_file, "Scenario file (YAML, see docs/scenario.md)")->required();
-  command.add_option("--out", flags.out_dir, "Output folder (default: out/<scenario name>)");
+  command.add_option("--out", flags.out_dir,
+                     "Output folder (default: out/<scenario name>/ and the command's own folder: <method>/ for "
+                     "run and sumo-args, compare/, network/)");
   command.add_option("--seed", flags.seed, "Seed, overriding the scenario's");
   command.add_option("--max-steps", flags.max_steps, "Run only the first N steps of the scenario")
       ->check(CLI::PositiveNumber);
@@ -170,6 +172,10 @@ void AddOtherCommands(CLI::App& app, Commands& c) {
   c.sumo_command =
       app.add_subcommand("sumo-args", "Print the sumo command line that a TraCI server for this scenario needs");
   AddRunFlags(*c.sumo_command, c.sumo);
+  c.sumo_command
+      ->add_option("--method", c.sumo.method, "The method the run will use: names the default folder, as for run")
+      ->check(CLI::IsMember(tandem::control::MethodNames()))
+      ->capture_default_str();
   c.sumo_command->add_option("--port", c.sumo_port, "Remote port")->capture_default_str()->check(CLI::Range(1, 65535));
 }
 

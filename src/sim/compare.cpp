@@ -10,7 +10,7 @@ std::vector<PaperRow> PaperTable() {
 }
 
 std::vector<RunSummary> RunComparison(const Scenario& scenario, const CompareOptions& options) {
-  const RunFolder folder(options.out_dir, RunFolderOptions{options.force, {}, ProtectedPaths(scenario)});
+  const RunFolder folder(options.out_dir, RunFolderOptions{options.force, {}, ProtectedPaths(scenario), "compare"});
   std::vector<RunSummary> results;
   nlohmann::ordered_json methods = nlohmann::ordered_json::object();
   for (control::Method method : options.methods) {
@@ -45,7 +45,7 @@ std::vector<RunSummary> RunComparison(const Scenario& scenario, const CompareOpt
 }
 
 std::vector<SweepCell> RunWeightSweep(const Scenario& scenario, const CompareOptions& options) {
-  const RunFolder folder(options.out_dir, RunFolderOptions{options.force, {}, ProtectedPaths(scenario)});
+  const RunFolder folder(options.out_dir, RunFolderOptions{options.force, {}, ProtectedPaths(scenario), "sweep"});
   std::vector<SweepCell> cells;
   nlohmann::ordered_json table = nlohmann::ordered_json::array();
   for (double r : {0.01, 0.1, 1.0}) {

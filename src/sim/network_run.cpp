@@ -14,7 +14,7 @@
 namespace tandem::sim {
 
 RunSummary RunNetworkOnly(const Scenario& scenario, const NetworkRunOptions& options) {
-  const RunFolder folder(options.out_dir, RunFolderOptions{options.force, {}, ProtectedPaths(scenario)});
+  const RunFolder folder(options.out_dir, RunFolderOptions{options.force, {}, ProtectedPaths(scenario), "network"});
   const std::vector<Member> members = PlatoonMembers(scenario);
   const NetworkSetup setup = BuildNetworkSetup(scenario);
   RpncCell cell(scenario, setup, members);

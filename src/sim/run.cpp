@@ -80,6 +80,7 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   folder_options.force = options.force;
   if (options.traci_port) folder_options.keep = {"fcd.xml", "sumo.log"};
   folder_options.protected_paths = ProtectedPaths(scenario);
+  folder_options.command = "run";
   const RunFolder folder(options.out_dir, folder_options);
   const std::vector<Member> members = PlatoonMembers(scenario);
   const std::unique_ptr<Controllers> controllers = MakeControllers(scenario, members, options);

@@ -108,6 +108,38 @@ TEST(UserFiles, ATraciRunKeepsOnlyAnFcdWrittenSinceTheEarlierRun) {
   EXPECT_EQ(testing::ReadFile(dir / "fcd.xml"), "<fcd-export/>\n") << "the server's fcd.xml stays";
 }
 
+// Each command has a default folder of its own under out/<name>/, and no
+// command replaces a folder another command wrote without --force: a
+// network run, a compare and a run side by side, then a run into the
+// compare's folder. Run from a fresh folder, as a user would.
+TEST(UserFiles, TwoCommandsNeverShareOrReplaceAFolder) {
+  const auto dir = testing::FreshDir("user_files_two_commands");
+  const std::string in_dir = "cd " + dir.string() + " && " + kTandem;
+  const std::string scenario = Shipped("quickstart.yaml");
+  ASSERT_EQ(testing::RunCommand(in_dir + " network " + scenario + " --quiet").exit_code, 0);
+  ASSERT_EQ(testing::RunCommand(in_dir + " compare " + scenario + " --methods predicted,latest --quiet --no-render")
+                .exit_code,
+            0);
+  const auto run = testing::RunCommand(in_dir + " run " + scenario + " --quiet --no-render");
+  EXPECT_EQ(run.exit_code, 0) << run.output;
+  const auto out = dir / "out" / "quickstart";
+  for (const char* folder : {"network", "compare", "predicted"}) {
+    EXPECT_TRUE(std::filesystem::exists(out / folder / "summary.json") ||
+                std::filesystem::exists(out / folder / "comparison.json"))
+        << folder;
+  }
+  EXPECT_NE(testing::ReadFile(out / "compare" / ".tandem-run").find("command compare"), std::string::npos);
+
+  const auto into_compare = RunTandem("quickstart.yaml", out / "compare", "");
+  EXPECT_EQ(into_compare.exit_code, 2) << into_compare.output;
+  EXPECT_NE(into_compare.output.find("holds the outputs of `tandem compare`"), std::string::npos)
+      << into_compare.output;
+  EXPECT_TRUE(std::filesystem::exists(out / "compare" / "comparison.json")) << "nothing removed";
+  const auto forced = RunTandem("quickstart.yaml", out / "compare", "--force");
+  EXPECT_EQ(forced.exit_code, 0) << forced.output;
+  EXPECT_FALSE(std::filesystem::exists(out / "compare" / "comparison.json")) << "--force replaces them";
+}
+
 // --force never writes into /, $HOME, a repository root, the current folder
 // or the folders above it, or a folder that holds the scenario; it says so
 // before it creates anything there.

@@ -15,8 +15,8 @@ if [[ ! -s "$work/tutorial.sh" ]]; then
 fi
 cd "$work"
 bash -euo pipefail -x tutorial.sh
-grep -q '"completed": true' out/town/summary.json
+grep -q '"completed": true' out/town/predicted/summary.json
 # The full-length run of the town drives its route to the end, cleanly.
-grep -q '"clean": true' out/town/summary.json
-grep -q '"route_end_vehicle": "v1"' out/town/summary.json
+grep -q '"clean": true' out/town/predicted/summary.json
+grep -q '"route_end_vehicle": "v1"' out/town/predicted/summary.json
 echo "run_tutorial: every block of $tutorial ran"

@@ -29,6 +29,7 @@ constexpr std::size_t kNamedInAnError = 5;
 // wrote: whatever it left is nobody's for sure.
 struct Manifest {
   bool finished{false};
+  std::string command;            // "run", "compare", ...: empty in an older marker
   std::set<std::string> files;    // relative paths of the files it wrote
   std::set<std::string> runs;     // sub-folders with a marker of their own, "name/"
   std::vector<std::string> kept;  // what was there and is not Tandem's
@@ -50,6 +51,7 @@ std::optional<Manifest> ReadManifest(const fs::path& dir) {
     if (space == std::string::npos) continue;
     const std::string kind = line.substr(0, space), path = line.substr(space + 1);
     if (kind == "state") manifest.finished = path == "finished";
+    if (kind == "command") manifest.command = path;
     if (kind == "file") manifest.files.insert(path);
     if (kind == "run") manifest.runs.insert(path);
     if (kind == "kept") manifest.kept.push_back(path);
@@ -67,6 +69,7 @@ void WriteManifest(const fs::path& dir, const Manifest& manifest) {
   out << kManifestHeader << "\n# Written by tandem: the files it wrote into this folder. The next tandem command\n"
       << "# into the folder removes exactly these; anything else is left alone.\n"
       << "state " << (manifest.finished ? "finished" : "writing") << "\n";
+  if (!manifest.command.empty()) out << "command " << manifest.command << "\n";
   for (const std::string& path : manifest.kept) out << "kept " << path << "\n";
   for (const std::string& path : manifest.runs) out << "run " << path << "\n";
   for (const std::string& path : manifest.files) out << "file " << path << "\n";
@@ -258,8 +261,18 @@ RunFolder::RunFolder(const fs::path& dir, const RunFolderOptions& options)
   const bool had_lock_file = fs::exists(dir / kLockFile);
   lock_fd_ = Lock(dir);
   try {
+    const std::optional<Manifest> earlier = ReadManifest(dir);
+    // A folder written by another command is not replaced by accident
+    // (`tandem run` into a compare's folder).
+    const bool other_command = earlier && earlier->finished && !earlier->command.empty() && !options.command.empty() &&
+                               earlier->command != options.command;
+    if (other_command && !options.force) {
+      throw InputError("--out " + dir.string() + ": holds the outputs of `tandem " + earlier->command +
+                       "`; expected a folder of `tandem " + options.command +
+                       "`'s own: choose another --out, or add --force to replace them");
+    }
     Contents contents;
-    Collect(dir, {}, ReadManifest(dir), options.keep, contents);
+    Collect(dir, {}, earlier, options.keep, contents);
     if (!contents.foreign.empty() && !options.force) {
       throw InputError("--out " + dir.string() + ": the folder holds files that no finished tandem command wrote (" +
                        Listed(contents.foreign) +
@@ -269,6 +282,7 @@ RunFolder::RunFolder(const fs::path& dir, const RunFolderOptions& options)
     Remove(dir, contents);
     kept_ = contents.foreign;
     Manifest writing;
+    writing.command = command_ = options.command;
     writing.kept = kept_;
     WriteManifest(dir, writing);
   } catch (...) {
@@ -283,9 +297,11 @@ namespace {
 
 // The marker of a command that is done: what it wrote, and what it kept
 // and did not replace.
-void WriteFinished(const fs::path& dir, const std::vector<std::string>& kept, fs::file_time_type started) {
+void WriteFinished(const fs::path& dir, const std::vector<std::string>& kept, fs::file_time_type started,
+                   const std::string& command) {
   Manifest finished = Written(dir, {}, std::set<std::string>(kept.begin(), kept.end()), started, Manifest{});
   finished.finished = true;
+  finished.command = command;
   for (const std::string& path : kept) {
     if (finished.files.count(path) == 0) finished.kept.push_back(path);
   }
@@ -296,7 +312,7 @@ void WriteFinished(const fs::path& dir, const std::vector<std::string>& kept, fs
 
 RunFolder::~RunFolder() {
   try {
-    WriteFinished(dir_, kept_, started_);
+    WriteFinished(dir_, kept_, started_, command_);
   } catch (...) {
     // The marker stays "writing": the next command keeps what this one left.
   }
@@ -309,7 +325,7 @@ void RecordAfterCrash(const fs::path& dir) {
   std::error_code error;
   const fs::file_time_type started = fs::last_write_time(dir / kRunMarker, error);
   if (error) return;
-  WriteFinished(dir, manifest->kept, started);
+  WriteFinished(dir, manifest->kept, started, manifest->command);
 }
 
 void RecordWrittenFiles(const fs::path& dir, const std::vector<fs::path>& files) {

@@ -21,6 +21,9 @@ struct RunFolderOptions {
   // $HOME, a repository root and the current folder with its parents are
   // always protected.
   std::vector<std::filesystem::path> protected_paths;
+  // The command that writes ("run", "compare", "sweep", "network"): a
+  // folder another command wrote is refused without `force`.
+  std::string command;
 };
 
 // An output folder, held for one command (docs/reliability.md "Run folders"):
@@ -45,7 +48,8 @@ class RunFolder {
  private:
   std::filesystem::path dir_;
   int lock_fd_{-1};
-  std::vector<std::string> kept_;            // relative paths of what was there and is not Tandem's
+  std::vector<std::string> kept_;  // relative paths of what was there and is not Tandem's
+  std::string command_;
   std::filesystem::file_time_type started_;  // a kept file written since was replaced by this command
 };
 
