@@ -152,6 +152,20 @@ TEST(UserWorld, PlatoonsOnTheirOwnRoutesAmongBackgroundTraffic) {
   EXPECT_EQ(testing::RunCommand(std::string(SUMO_BINARY) + " -c " + (out / "run.sumocfg").string()).exit_code, 0);
 }
 
+// SUMO's load errors do not name their file: Tandem's message names the
+// route file beside the network, on one line.
+TEST(UserWorld, AnErrorInAUsersRouteFileNamesTheRouteFile) {
+  const auto dir = testing::FreshDir("world_bad_route");
+  const auto routes = dir / "mine.rou.xml";
+  std::ofstream(routes) << "<routes>\n  <vehicle id=\"x\" depart=\"0\"><route edges=\"NOPE\"/></vehicle>\n</routes>\n";
+  const auto run = testing::RunCommand(kTandem + " run " + Shipped("quickstart.yaml") + " --set 'sumo.route_files=[" +
+                                       routes.string() + "]' --quiet --no-render --out " + (dir / "out").string());
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_NE(run.output.find("with the route file " + routes.string() + ": The edge 'NOPE'"), std::string::npos)
+      << run.output;
+  EXPECT_EQ(run.output.find("known.\n"), std::string::npos) << "SUMO's two lines are one: " << run.output;
+}
+
 TEST(UserWorld, TheGuiRunsUnderXvfbAndTheSumocfgOpensInSumoGui) {
   if (!OnPath("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (Debian package xvfb): the --gui test needs it";
   const auto dir = testing::FreshDir("world_gui");

@@ -40,6 +40,28 @@ namespace {
                        " s while " + what + " (--traci-timeout sets the wait)");
 }
 
+// SUMO's load errors do not say which file they come from: the message
+// names every file SUMO was given, by kind.
+std::string WhatIsLoaded(const SumoOptions& options) {
+  std::string what = "loading the network " + options.network_file.string();
+  auto add = [&](const char* kind, const std::vector<std::filesystem::path>& files) {
+    if (files.empty()) return;
+    what.append(what.find(" with ") == std::string::npos ? " with " : " and ").append(kind);
+    for (std::size_t i = 0; i < files.size(); ++i) what.append(i ? ", " : " ").append(files[i].string());
+  };
+  add(options.route_files.size() == 1 ? "the route file" : "the route files", options.route_files);
+  add(options.additional_files.size() == 1 ? "the additional file" : "the additional files", options.additional_files);
+  return what;
+}
+
+// SUMO's messages come in lines; the console gets one.
+std::string OneLine(std::string text) {
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  while (text.find("  ") != std::string::npos) text.erase(text.find("  "), 1);
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
 bool WasCut(const TraciLink* link) { return link && (link->watchdog.fired() || link->relay.refused_length()); }
 
 // Runs one call into SUMO and rethrows any failure with context; over TraCI
@@ -62,7 +84,7 @@ auto Guarded(TraciLink* link, const std::string& what, Call&& call) -> decltype(
     throw;
   } catch (const std::exception& error) {
     if (WasCut(link)) ThrowCut(*link, what);
-    throw RuntimeFailure("SUMO failed while " + what + ": " + error.what());
+    throw RuntimeFailure("SUMO failed while " + what + ": " + OneLine(error.what()));
   }
 }
 
@@ -161,8 +183,7 @@ SumoSession::SumoSession(const SumoOptions& options) : options_(options) {
                        " does not use --step-method.ballistic true; start it with the options of 'tandem sumo-args'");
     }
   } else {
-    backend_ = Guarded(traci_.get(), "loading " + options.network_file.string(),
-                       [&] { return MakeLibsumoBackend(SumoArguments(options)); });
+    backend_ = Guarded(traci_.get(), WhatIsLoaded(options), [&] { return MakeLibsumoBackend(SumoArguments(options)); });
   }
 }
 
