@@ -1,4 +1,5 @@
 #include "render/chart.h"
+#include "core/palette.h"
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -170,13 +171,8 @@ cv::Rect PlotArea(const cv::Rect& area) {
 }
 
 cv::Scalar PaletteColor(std::size_t index) {
-  // Okabe-Ito: blue, vermillion, bluish green, orange, reddish purple, sky
-  // blue, yellow, black; then grey, wine, olive and indigo from Tol's muted
-  // scheme, so that `compare`'s nine methods get nine colours (BGR).
-  static const cv::Scalar kColors[] = {{178, 114, 0},   {0, 94, 213},   {115, 158, 0},  {0, 159, 230},
-                                       {167, 121, 204}, {233, 180, 86}, {66, 228, 240}, {40, 40, 40},
-                                       {136, 136, 136}, {85, 34, 136},  {51, 153, 153}, {136, 34, 51}};
-  return kColors[index % (sizeof kColors / sizeof kColors[0])];
+  const Rgb rgb = PaletteRgb(index);  // core/palette.h; OpenCV's order is BGR
+  return {static_cast<double>(rgb.b), static_cast<double>(rgb.g), static_cast<double>(rgb.r)};
 }
 
 namespace {

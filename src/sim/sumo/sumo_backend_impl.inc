@@ -35,6 +35,7 @@ class ApiBackend : public SumoBackend {
     api::Vehicle::add(spawn.id, spawn.route_id, spawn.type_id, "now", std::to_string(spawn.lane),
                       FormatDouble(spawn.position_m), FormatDouble(spawn.speed_mps));
     if (spawn.commanded) api::Vehicle::setSpeedMode(spawn.id, 0);
+    api::Vehicle::setColor(spawn.id, libsumo::TraCIColor(spawn.colour.r, spawn.colour.g, spawn.colour.b, 255));
     // Strategic lane changes only (the lanes its route needs), never for
     // speed or to keep right: the platoon drives the lanes its route needs.
     api::Vehicle::setLaneChangeMode(spawn.id, 0b01);

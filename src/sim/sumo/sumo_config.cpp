@@ -26,6 +26,10 @@ std::string Escaped(const std::string& text) {
   return out;
 }
 
+std::string ColourText(Rgb colour) {
+  return std::to_string(colour.r) + "," + std::to_string(colour.g) + "," + std::to_string(colour.b);
+}
+
 void WriteVehicles(const std::filesystem::path& file, const Scenario& scenario, const std::vector<Member>& members) {
   std::ostringstream out;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -50,7 +54,7 @@ void WriteVehicles(const std::filesystem::path& file, const Scenario& scenario, 
     out << "  <vehicle id=\"" << Escaped(m.spec->id) << "\" type=\"" << Escaped(type) << "\" route=\""
         << Escaped(SumoRouteId(*m.platoon)) << "\" depart=\"0\" departLane=\"" << m.platoon->lane << "\" departPos=\""
         << FormatDouble(m.spec->initial_position_m) << "\" departSpeed=\"" << FormatDouble(m.spec->initial_speed_mps)
-        << "\"/>\n";
+        << "\" color=\"" << ColourText(PlatoonColour(scenario, *m.platoon)) << "\"/>\n";
   }
   out << "</routes>\n";
   WriteFileAtomically(file, out.str());

@@ -21,8 +21,8 @@ void InsertVehicles(SumoSession& session, const Scenario& scenario, const std::v
     const std::string type_id = SumoTypeId(*m.spec);
     session.AddVehicleType(
         {type_id, m.spec->length_m, m.spec->vtype.empty() ? std::string("DEFAULT_VEHTYPE") : m.spec->vtype});
-    session.AddVehicle(
-        {m.spec->id, route_id, type_id, m.platoon->lane, m.spec->initial_position_m, m.spec->initial_speed_mps});
+    session.AddVehicle({m.spec->id, route_id, type_id, m.platoon->lane, m.spec->initial_position_m,
+                        m.spec->initial_speed_mps, true, PlatoonColour(scenario, *m.platoon)});
   }
   session.Step();  // SUMO inserts the vehicles during this step
   for (const Member& m : members) {
@@ -42,6 +42,10 @@ SumoPlantOptions WithPort(SumoPlantOptions options, int port) {
 }
 
 }  // namespace
+
+Rgb PlatoonColour(const Scenario& scenario, const Platoon& platoon) {
+  return PaletteRgb(static_cast<std::size_t>(&platoon - scenario.platoons.data()));
+}
 
 std::string SumoRouteId(const Platoon& platoon) {
   return platoon.route_edges.empty() ? "tandem_route" : "tandem_route_" + platoon.id;

@@ -67,7 +67,9 @@ class SumoPlant : public Plant {
 
 SumoOptions SumoOptionsFor(const Scenario& scenario, const SumoPlantOptions& options);
 
-// The names and routes the plant gives SUMO, shared with the run's .sumocfg.
+// The names, colours and routes the plant gives SUMO, shared with the run's
+// .sumocfg: a platoon's colour is the palette's entry at its index.
+Rgb PlatoonColour(const Scenario& scenario, const Platoon& platoon);
 std::string SumoRouteId(const Platoon& platoon);
 std::string SumoTypeId(const VehicleSpec& vehicle);
 std::vector<std::string> SumoRouteEdges(const Scenario& scenario, const Platoon& platoon);

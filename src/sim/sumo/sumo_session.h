@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "core/palette.h"
+
 namespace tandem::sim {
 
 struct SumoOptions {
@@ -52,6 +54,7 @@ struct SumoVehicleSpawn {
   // Tandem commands its speed every step (speed mode 0). False leaves the
   // vehicle to its type's car-following model (the peer tests' CC model).
   bool commanded{true};
+  Rgb colour;  // its platoon's (core/palette.h), in SUMO and sumo-gui
 };
 
 struct SumoVehicleReading {
