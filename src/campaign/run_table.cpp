@@ -45,7 +45,17 @@ const std::vector<Column> kHead = {{"run_id", "TEXT"}, {"variant", "TEXT"}, {"se
 const std::vector<Column> kResult = {{"status", "TEXT"},          {"reason", "TEXT"},        {"exit_code", "INTEGER"},
                                      {"completed", "INTEGER"},    {"steps_done", "INTEGER"}, {"total_cost", "REAL"},
                                      {"state_cost_total", "REAL"}};
+// The health block's counts (docs/outputs.md "health"), one column each.
+constexpr const char* kHealthCounts[] = {"background_collisions", "emergency_brakes", "sumo_interventions", "teleports",
+                                         "speed_clamps",          "leader_stalls"};
 const std::vector<Column> kTail = {{"collisions", "INTEGER"},
+                                   {"health_clean", "INTEGER"},
+                                   {"background_collisions", "INTEGER"},
+                                   {"emergency_brakes", "INTEGER"},
+                                   {"sumo_interventions", "INTEGER"},
+                                   {"teleports", "INTEGER"},
+                                   {"speed_clamps", "INTEGER"},
+                                   {"leader_stalls", "INTEGER"},
                                    {"fallbacks", "INTEGER"},
                                    {"bound_violations", "INTEGER"},
                                    {"prediction_failures", "INTEGER"},
@@ -203,6 +213,11 @@ Row RunRow(const CampaignTables& tables, const Variant& variant, const RunSpec& 
   }
   for (const char* key : {"collisions", "fallbacks", "bound_violations", "prediction_failures"})
     cells[key] = NumberOf(summary, key);
+  if (summary.contains("health") && summary.at("health").is_object()) {
+    const auto& health = summary.at("health");
+    if (health.contains("clean")) cells["health_clean"] = static_cast<std::int64_t>(health.at("clean").get<bool>());
+    for (const char* key : kHealthCounts) cells[key] = NumberOf(health, key);
+  }
   if (summary.contains("tau_bar_exceeded")) {
     std::int64_t breaches = 0;
     for (const auto& [flow, count] : summary.at("tau_bar_exceeded").items()) breaches += count.get<std::int64_t>();

@@ -166,6 +166,10 @@ TEST(Campaign, AKilledCampaignResumesToTheSameRowsWithoutDuplicates) {
   EXPECT_EQ(CountRows(out / "campaign.sqlite"), 8);
   campaign::ResultsDb db(out / "campaign.sqlite");
   EXPECT_EQ(std::get<std::int64_t>(db.Query("SELECT COUNT(*) FROM runs WHERE status != 'ok'").front().front()), 0);
+  // Each row holds its run's health block: the paper's runs are clean.
+  EXPECT_EQ(std::get<std::int64_t>(
+                db.Query("SELECT COUNT(*) FROM runs WHERE health_clean = 1 AND emergency_brakes = 0").front().front()),
+            8);
 }
 
 // A scenario edited while its campaign runs: the campaign stops, records no
