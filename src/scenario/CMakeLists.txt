@@ -4,6 +4,7 @@ add_library(tandem_scenario
   scenario_writer.cpp
   starter_scenario.cpp
   sumo_section.cpp
+  xml_tags.cpp
   yaml_fields.cpp)
 tandem_expose_headers(tandem_scenario)
 target_link_libraries(tandem_scenario

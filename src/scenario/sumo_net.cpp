@@ -8,97 +8,12 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "scenario/xml_tags.h"
 
 namespace tandem {
 namespace {
 
-// One start tag: its name, attributes, whether it closes itself, and line.
-struct Tag {
-  std::string name;
-  std::map<std::string, std::string> attributes;
-  bool self_closing{false};
-  bool end{false};
-  int line{};
-};
-
-// A reader of exactly what .net.xml files hold: tags with quoted
-// attributes, comments, processing instructions and text, which it skips.
-class XmlTags {
- public:
-  XmlTags(std::string text, std::string file) : text_(std::move(text)), file_(std::move(file)) {}
-
-  std::optional<Tag> Next() {
-    while (true) {
-      const std::size_t open = text_.find('<', pos_);
-      if (open == std::string::npos) return std::nullopt;
-      line_ += static_cast<int>(
-          std::count(text_.begin() + static_cast<long>(pos_), text_.begin() + static_cast<long>(open), '\n'));
-      pos_ = open;
-      if (Skip("<!--", "-->") || Skip("<?", "?>") || Skip("<!", ">")) continue;
-      return ReadTag();
-    }
-  }
-
-  [[noreturn]] void Fail(int line, const std::string& what) const {
-    throw InputError(file_ + ":" + std::to_string(line) + ": " + what);
-  }
-
- private:
-  bool Skip(const std::string& start, const std::string& stop) {
-    if (text_.compare(pos_, start.size(), start) != 0) return false;
-    const std::size_t close = text_.find(stop, pos_ + start.size());
-    if (close == std::string::npos) Fail(line_, "unterminated '" + start + "'; expected '" + stop + "'");
-    line_ += static_cast<int>(
-        std::count(text_.begin() + static_cast<long>(pos_), text_.begin() + static_cast<long>(close), '\n'));
-    pos_ = close + stop.size();
-    return true;
-  }
-
-  Tag ReadTag() {
-    Tag tag;
-    tag.line = line_;
-    std::size_t i = pos_ + 1;
-    if (i < text_.size() && text_[i] == '/') {
-      tag.end = true;
-      ++i;
-    }
-    const std::size_t name_end = text_.find_first_of(" \t\r\n/>", i);
-    if (name_end == std::string::npos || name_end == i) Fail(line_, "malformed XML tag");
-    tag.name = text_.substr(i, name_end - i);
-    i = name_end;
-    while (true) {
-      i = text_.find_first_not_of(" \t\r\n", i);
-      if (i == std::string::npos) Fail(tag.line, "unterminated tag <" + tag.name + ">");
-      if (text_[i] == '>') break;
-      if (text_.compare(i, 2, "/>") == 0) {
-        tag.self_closing = true;
-        ++i;
-        break;
-      }
-      const std::size_t equals = text_.find('=', i);
-      if (equals == std::string::npos || equals + 1 >= text_.size())
-        Fail(tag.line, "malformed attribute in <" + tag.name + ">");
-      const char quote = text_[equals + 1];
-      const std::size_t close = quote == '"' || quote == '\'' ? text_.find(quote, equals + 2) : std::string::npos;
-      if (close == std::string::npos) Fail(tag.line, "unquoted or unterminated attribute in <" + tag.name + ">");
-      std::string key = text_.substr(i, equals - i);
-      key.erase(std::remove_if(key.begin(), key.end(), [](char c) { return c == ' ' || c == '\t'; }), key.end());
-      tag.attributes[key] = text_.substr(equals + 2, close - equals - 2);
-      i = close + 1;
-    }
-    line_ += static_cast<int>(
-        std::count(text_.begin() + static_cast<long>(pos_), text_.begin() + static_cast<long>(i), '\n'));
-    pos_ = i + 1;
-    return tag;
-  }
-
-  std::string text_;
-  std::string file_;
-  std::size_t pos_{0};
-  int line_{1};
-};
-
-double PositiveNumber(const XmlTags& xml, const Tag& tag, const std::string& attribute) {
+double PositiveNumber(const XmlTags& xml, const XmlTag& tag, const std::string& attribute) {
   const auto found = tag.attributes.find(attribute);
   const std::string id = tag.attributes.count("id") ? tag.attributes.at("id") : "?";
   if (found == tag.attributes.end()) xml.Fail(tag.line, "lane '" + id + "' has no '" + attribute + "'");
@@ -156,13 +71,13 @@ SumoNet ReadSumoNet(const std::filesystem::path& file) {
   std::stringstream buffer;
   buffer << in.rdbuf();
   XmlTags xml(buffer.str(), file.string());
-  const std::optional<Tag> root = xml.Next();
+  const std::optional<XmlTag> root = xml.Next();
   constexpr const char* kExpected = "expected <net>, a SUMO network as netconvert writes it (not a node or edge file)";
   if (!root) xml.Fail(1, std::string("no XML element; ") + kExpected);
   if (root->name != "net") xml.Fail(root->line, "the root element is <" + root->name + ">; " + kExpected);
   SumoNet net;
   SumoEdge* edge = nullptr;
-  while (const std::optional<Tag> tag = xml.Next()) {
+  while (const std::optional<XmlTag> tag = xml.Next()) {
     if (tag->end) {
       if (tag->name == "edge") edge = nullptr;
       continue;
