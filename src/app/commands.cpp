@@ -251,7 +251,10 @@ int SumoArgsCommand(const RunFlags& flags, int port) {
 }
 
 int InitCommand(const InitFlags& flags) {
-  const std::filesystem::path net = flags.network_file;
+  if (flags.network_file.empty() == flags.sumocfg_file.empty()) {
+    throw InputError("init: expected --net FILE.net.xml or --sumocfg FILE.sumocfg");
+  }
+  const std::filesystem::path net = flags.network_file.empty() ? flags.sumocfg_file : flags.network_file;
   std::string stem = net.filename().string();
   if (const auto dot = stem.find('.'); dot != std::string::npos) stem.resize(dot);
   const std::filesystem::path out =
@@ -259,7 +262,8 @@ int InitCommand(const InitFlags& flags) {
   if (std::filesystem::exists(out) && !flags.force) {
     throw InputError(out.string() + " exists; choose another --out or add --force");
   }
-  StarterOptions options{net, out, flags.vehicles, flags.name.empty() ? stem : flags.name};
+  StarterOptions options{flags.network_file, flags.sumocfg_file, out, flags.vehicles,
+                         flags.name.empty() ? stem : flags.name};
   const std::string yaml = StarterScenarioYaml(options);
   try {
     WriteFileAtomically(out, yaml);

@@ -44,6 +44,7 @@ struct RunFlags {
 
 struct InitFlags {
   std::string network_file;
+  std::string sumocfg_file;  // instead of network_file: a user's SUMO configuration
   int vehicles{3};
   std::string out_file;
   std::string name;

@@ -182,7 +182,11 @@ void AddOtherCommands(CLI::App& app, Commands& c) {
 void AddInitCommand(CLI::App& app, Commands& c) {
   CLI::App* init = c.init_command =
       app.add_subcommand("init", "Write a starter scenario for your own SUMO network (see docs/tutorial.md)");
-  init->add_option("--net", c.init.network_file, "A SUMO network (.net.xml)")->required();
+  CLI::Option* net = init->add_option("--net", c.init.network_file, "A SUMO network (.net.xml)");
+  // One of the two (InitCommand says so when neither is given).
+  init->add_option("--sumocfg", c.init.sumocfg_file,
+                   "A SUMO configuration (.sumocfg) instead: its network, route files, begin and step length")
+      ->excludes(net);
   init->add_option("--vehicles", c.init.vehicles, "Vehicles in the platoon")
       ->capture_default_str()
       ->check(CLI::Range(2, 200));

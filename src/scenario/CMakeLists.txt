@@ -3,6 +3,7 @@ add_library(tandem_scenario
   sumo_net.cpp
   scenario_writer.cpp
   starter_scenario.cpp
+  sumo_config_file.cpp
   sumo_section.cpp
   xml_tags.cpp
   yaml_fields.cpp)

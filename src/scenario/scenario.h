@@ -19,6 +19,10 @@ struct SumoOutputs {
 };
 
 struct SumoSetup {
+  // A user's SUMO configuration (sumo.config), where the scenario names one:
+  // the network, route and additional files, begin time and step length
+  // come from it (docs/scenario.md). Absolute.
+  std::optional<std::filesystem::path> config_file;
   std::filesystem::path network_file;    // absolute, resolved against the scenario's folder
   std::vector<std::string> route_edges;  // the edges a platoon drives, in order, unless it has its own route
   bool loop{false};                      // route_edges form a cycle, driven for as long as the run lasts
@@ -30,6 +34,7 @@ struct SumoSetup {
   // Tandem controls are refused by the loader (docs/scenario.md).
   std::vector<std::string> extra_args;
   SumoOutputs outputs;
+  double begin_s{0.0};  // SUMO's time at the run's first step (sumo.begin_s, or the configuration's begin)
 };
 
 struct VehicleSpec {

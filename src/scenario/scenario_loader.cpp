@@ -9,6 +9,7 @@
 
 #include "core/errors.h"
 #include "core/number_format.h"
+#include "scenario/sumo_config_file.h"
 #include "scenario/sumo_net.h"
 #include "scenario/sumo_section.h"
 #include "scenario/yaml_fields.h"
@@ -398,6 +399,12 @@ void CheckNetworkServesThePlatoons(MapReader& root, const Scenario& scenario) {
 }  // namespace
 
 Scenario LoadScenario(const std::filesystem::path& file, const ScenarioLoadOptions& options) {
+  if (LooksLikeSumoConfig(file)) {
+    throw InputError(file.string() +
+                     ": a SUMO configuration, not a Tandem scenario; expected a scenario (YAML, "
+                     "docs/scenario.md). `tandem init --sumocfg " +
+                     file.filename().string() + "` writes one that uses it (sumo.config)");
+  }
   MapReader root = scenario_detail::OpenYamlFile(file.string(), options.overrides);
   Scenario scenario;
   scenario.source_file = file;
@@ -408,17 +415,29 @@ Scenario LoadScenario(const std::filesystem::path& file, const ScenarioLoadOptio
   scenario.seed = static_cast<std::uint64_t>(seed);
   scenario.steps = root.Integer("steps");
   root.Check(scenario.steps >= 1, "steps", "a number of steps >= 1");
-  scenario.step_length_s = root.Number("step_length_s");
+  const std::filesystem::path scenario_dir = std::filesystem::absolute(file).parent_path();
+  auto sumo = root.Child("sumo");
+  if (!sumo) root.Fail("sumo", "a mapping with 'network' and 'route'");
+  std::optional<double> config_step_length_s;
+  scenario.sumo = scenario_detail::ReadSumo(*sumo, scenario_dir, config_step_length_s);
+  // A user's SUMO configuration may give the step; the scenario may repeat it.
+  scenario.step_length_s = root.Number("step_length_s", config_step_length_s);
+  if (config_step_length_s) {
+    root.Check(std::abs(scenario.step_length_s - *config_step_length_s) < 1e-9, "step_length_s",
+               "the step-length of " + scenario.sumo.config_file->filename().string() + " (" +
+                   FormatDouble(*config_step_length_s) + " s), or no step_length_s");
+  }
   // SUMO counts time in whole milliseconds.
   const double milliseconds = scenario.step_length_s * 1000.0;
   root.Check(scenario.step_length_s >= 0.001 && scenario.step_length_s <= 10.0 &&
                  std::abs(milliseconds - std::round(milliseconds)) < 1e-6,
              "step_length_s", "a whole number of milliseconds from 0.001 s (SUMO's resolution) to 10 s");
-
-  const std::filesystem::path scenario_dir = std::filesystem::absolute(file).parent_path();
-  auto sumo = root.Child("sumo");
-  if (!sumo) root.Fail("sumo", "a mapping with 'network' and 'route'");
-  scenario.sumo = scenario_detail::ReadSumo(*sumo, scenario_dir);
+  // SUMO inserts the platoons at the first step; between steps it would wait for the next one.
+  const double begin_steps = scenario.sumo.begin_s / scenario.step_length_s;
+  sumo->Check(std::abs(begin_steps - std::round(begin_steps)) < 1e-6, "begin_s",
+              "a whole number of steps of " + FormatDouble(scenario.step_length_s) + " s (got " +
+                  FormatDouble(scenario.sumo.begin_s) + " s" +
+                  (scenario.sumo.config_file ? ", from " + scenario.sumo.config_file->filename().string() : "") + ")");
   std::optional<SumoNet> net;
   if (options.check_sumo_network) {
     net = ReadSumoNet(scenario.sumo.network_file);

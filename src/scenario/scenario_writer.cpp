@@ -38,6 +38,8 @@ void PutSumo(YAML::Emitter& out, const SumoSetup& sumo) {
   if (!sumo.additional_files.empty()) PutList(out, "additional_files", sumo.additional_files, path);
   if (!sumo.route_files.empty()) PutList(out, "route_files", sumo.route_files, path);
   if (!sumo.extra_args.empty()) PutList(out, "extra_args", sumo.extra_args, same);
+  // sumo.config is resolved into the keys above; a begin time other than 0 is kept.
+  if (sumo.begin_s != 0.0) Put(out, "begin_s", sumo.begin_s);
   out << YAML::Key << "outputs" << YAML::Value << YAML::BeginMap;
   Put(out, "tripinfo", sumo.outputs.tripinfo);
   Put(out, "emission", sumo.outputs.emission);

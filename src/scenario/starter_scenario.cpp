@@ -5,12 +5,14 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <queue>
 #include <sstream>
 
 #include "core/errors.h"
 #include "core/number_format.h"
 #include "scenario/scenario.h"
+#include "scenario/sumo_config_file.h"
 #include "scenario/sumo_net.h"
 
 namespace tandem {
@@ -145,10 +147,21 @@ std::string Round(double value, double unit) { return FormatDouble(std::floor(va
 
 }  // namespace
 
-std::string StarterScenarioYaml(const StarterOptions& options) {
-  if (options.vehicles < 2 || options.vehicles > 200) {
-    throw InputError("--vehicles " + std::to_string(options.vehicles) + ": expected a platoon of 2 to 200 vehicles");
+std::string StarterScenarioYaml(const StarterOptions& given) {
+  if (given.vehicles < 2 || given.vehicles > 200) {
+    throw InputError("--vehicles " + std::to_string(given.vehicles) + ": expected a platoon of 2 to 200 vehicles");
   }
+  StarterOptions options = given;
+  std::optional<double> config_step_s;
+  if (!options.config_file.empty()) {
+    const SumoConfigFile config = ReadSumoConfigFile(options.config_file);
+    if (!config.network_file) {
+      throw InputError(options.config_file.string() + ": names no net-file; expected a configuration with a network");
+    }
+    options.network_file = *config.network_file;
+    config_step_s = config.step_length_s;
+  }
+  const double step_s = config_step_s.value_or(kStepS);
   const SumoNet net = ReadSumoNet(options.network_file);
   const double platoon_length_m = options.vehicles * kVehicleLengthM + (options.vehicles - 1) * kGapM + 1.0;
   const Route route = LongestRoute(net, platoon_length_m);
@@ -165,9 +178,9 @@ std::string StarterScenarioYaml(const StarterOptions& options) {
   const double cruise_mps = std::max(1.0, std::floor(0.8 * MinSpeedLimit(net, route)));
   const double slowest_mps = std::max(1.0, cruise_mps - 3.0);
   const int steps = std::min(
-      kMaxSteps, static_cast<int>(std::ceil(1.1 * (route.length_m - leader_position_m) / (slowest_mps * kStepS))));
+      kMaxSteps, static_cast<int>(std::ceil(1.1 * (route.length_m - leader_position_m) / (slowest_mps * step_s))));
   const int steps_at_the_limit =
-      static_cast<int>((route.length_m - leader_position_m) / (TopSpeedLimit(net, route) * kStepS));
+      static_cast<int>((route.length_m - leader_position_m) / (TopSpeedLimit(net, route) * step_s));
   if (steps_at_the_limit < kMinSteps) {
     throw InputError(options.network_file.string() + ": the longest drivable route is " +
                      FormatDouble(std::round(route.length_m)) + " m, too short for a run of " +
@@ -182,8 +195,15 @@ std::string StarterScenarioYaml(const StarterOptions& options) {
       << "name: " << name << "\n"
       << "description: A platoon of " << options.vehicles << " on the longest drivable route of "
       << options.network_file.filename().string() << " (" << FormatDouble(std::round(route.length_m)) << " m).\n"
-      << "seed: 1\nsteps: " << steps << "\nstep_length_s: " << FormatDouble(kStepS) << "\n\n"
-      << "sumo:\n  network: " << Relative(options.network_file, options.scenario_file.parent_path()) << "\n  route: [";
+      << "seed: 1\nsteps: " << steps << "\n"
+      << (config_step_s ? "# step_length_s: the step-length of " + options.config_file.filename().string()
+                        : "step_length_s: " + FormatDouble(step_s))
+      << "\n\nsumo:\n"
+      << (options.config_file.empty()
+              ? "  network: " + Relative(options.network_file, options.scenario_file.parent_path())
+              : "  # The network, route files and begin time of your SUMO configuration.\n  config: " +
+                    Relative(options.config_file, options.scenario_file.parent_path()))
+      << "\n  route: [";
   for (std::size_t i = 0; i < route.edges.size(); ++i) out << (i ? ", " : "") << '"' << route.edges[i] << '"';
   out << "]\n\nplatoons:\n  - id: platoon\n    lane: 0\n    leader_position_m: " << FormatDouble(leader_position_m)
       << "\n    cruise_speed_mps: " << FormatDouble(cruise_mps) << "\n    vehicles:\n";

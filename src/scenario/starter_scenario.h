@@ -6,7 +6,10 @@
 namespace tandem {
 
 struct StarterOptions {
-  std::filesystem::path network_file;   // a SUMO .net.xml
+  std::filesystem::path network_file;  // a SUMO .net.xml (or empty, with config_file)
+  // A user's .sumocfg instead: its network, route files, begin and step
+  // length, through sumo.config.
+  std::filesystem::path config_file;
   std::filesystem::path scenario_file;  // where the scenario will be written (paths are relative to it)
   int vehicles{3};
   std::string name;  // default: the network file's stem

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "scenario/sumo_config_file.h"
+
 namespace tandem::scenario_detail {
 namespace {
 
@@ -63,8 +65,8 @@ const std::vector<ControlledOption>& ControlledSumoOptions() {
       {"r", "use sumo.route_files"},
       {"step-length", "the step is the scenario's step_length_s"},
       {"step-method.ballistic", "the ballistic update is the vehicle model of docs/method.md 3"},
-      {"begin", "a run starts at 0"},
-      {"b", "a run starts at 0"},
+      {"begin", "use sumo.begin_s"},
+      {"b", "use sumo.begin_s"},
       {"end", "the run lasts the scenario's steps"},
       {"e", "the run lasts the scenario's steps"},
       {"seed", "the seed is the scenario's (or --seed)"},
@@ -87,19 +89,36 @@ const std::vector<ControlledOption>& ControlledSumoOptions() {
   return options;
 }
 
-SumoSetup ReadSumo(MapReader reader, const std::filesystem::path& scenario_dir) {
+SumoSetup ReadSumo(MapReader reader, const std::filesystem::path& scenario_dir,
+                   std::optional<double>& config_step_length_s) {
   SumoSetup sumo;
-  const std::string network = reader.Text("network");
-  sumo.network_file = Resolve(scenario_dir, network);
+  SumoConfigFile config;
+  if (reader.Has("config")) {
+    sumo.config_file = Resolve(scenario_dir, reader.Text("config"));
+    std::error_code error;
+    reader.Check(std::filesystem::is_regular_file(*sumo.config_file, error) && !error, "config",
+                 "an existing SUMO configuration file (looked for " + sumo.config_file->string() + ")");
+    config = ReadSumoConfigFile(*sumo.config_file);
+    reader.Check(config.network_file.has_value() != reader.Has("network"), "network",
+                 config.network_file ? "no network beside sumo.config, whose net-file names one"
+                                     : "a network: " + sumo.config_file->filename().string() + " names no net-file");
+    config_step_length_s = config.step_length_s;
+  }
+  sumo.network_file = config.network_file ? *config.network_file : Resolve(scenario_dir, reader.Text("network"));
   std::error_code error;
   const bool is_file = std::filesystem::is_regular_file(sumo.network_file, error) && !error;
-  reader.Check(is_file, "network",
+  reader.Check(is_file, config.network_file ? "config" : "network",
                "an existing SUMO network file (looked for " + sumo.network_file.string() +
                    (error ? ": " + error.message() : std::string()) + ")");
   sumo.route_edges = reader.TextList("route");
   sumo.loop = reader.Boolean("loop", false);
-  sumo.additional_files = ReadFiles(reader, "additional_files", scenario_dir);
-  sumo.route_files = ReadFiles(reader, "route_files", scenario_dir);
+  // The configuration's files first, then the scenario's own.
+  sumo.additional_files = config.additional_files;
+  sumo.route_files = config.route_files;
+  for (auto& file : ReadFiles(reader, "additional_files", scenario_dir)) sumo.additional_files.push_back(file);
+  for (auto& file : ReadFiles(reader, "route_files", scenario_dir)) sumo.route_files.push_back(file);
+  sumo.begin_s = reader.Number("begin_s", config.begin_s.value_or(0.0));
+  reader.Check(sumo.begin_s >= 0.0, "begin_s", "a time >= 0 s");
   sumo.extra_args = ReadExtraArgs(reader);
   if (auto outputs = reader.Child("outputs")) {
     sumo.outputs.tripinfo = outputs->Boolean("tripinfo", false);

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,7 +14,10 @@
 // network. Internal to the scenario loader.
 namespace tandem::scenario_detail {
 
-SumoSetup ReadSumo(MapReader reader, const std::filesystem::path& scenario_dir);
+// `config_step_length_s`: the step-length of sumo.config's file, where it
+// names one, for the loader to check against step_length_s.
+SumoSetup ReadSumo(MapReader reader, const std::filesystem::path& scenario_dir,
+                   std::optional<double>& config_step_length_s);
 
 // The SUMO options that Tandem sets itself (sumo.extra_args may not), with the reason.
 struct ControlledOption {

@@ -166,6 +166,46 @@ TEST(UserWorld, AnErrorInAUsersRouteFileNamesTheRouteFile) {
   EXPECT_EQ(run.output.find("known.\n"), std::string::npos) << "SUMO's two lines are one: " << run.output;
 }
 
+// A SUMO user's own configuration, as sumo --save-configuration writes it:
+// tandem init --sumocfg takes it, and the run has its network, its
+// background traffic, its begin time and its step length.
+TEST(UserWorld, ASumocfgFromSaveConfigurationRunsThroughSumoConfig) {
+  const auto dir = testing::FreshDir("world_sumocfg");
+  const auto net = Grid(dir);
+  std::ofstream(dir / "flow.rou.xml")
+      << "<routes>\n  <flow id=\"bg\" begin=\"0\" end=\"60\" period=\"4\" from=\"B0B1\" to=\"B1B2\"/>\n</routes>\n";
+  const auto config = dir / "my.sumocfg";
+  ASSERT_EQ(testing::RunCommand("cd " + dir.string() + " && " + std::string(SUMO_BINARY) +
+                                " -n grid.net.xml -r flow.rou.xml --step-length 0.3 --begin 3 --save-configuration " +
+                                config.string())
+                .exit_code,
+            0);
+  const auto scenario = dir / "mine.yaml";
+  const auto init =
+      testing::RunCommand(kTandem + " init --sumocfg " + config.string() + " --vehicles 3 --out " + scenario.string());
+  ASSERT_EQ(init.exit_code, 0) << init.output;
+  EXPECT_NE(testing::ReadFile(scenario).find("config: my.sumocfg"), std::string::npos);
+  const auto out = dir / "out";
+  const auto run = testing::RunCommand(kTandem + " run " + scenario.string() +
+                                       " --max-steps 60 --quiet --no-render --out " + out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const std::string fcd = testing::ReadFile(out / "fcd.xml");
+  EXPECT_NE(fcd.find("<timestep time=\"3.00"), std::string::npos) << "the configuration's begin";
+  EXPECT_NE(fcd.find("<timestep time=\"3.30"), std::string::npos) << "and its step length";
+  EXPECT_NE(fcd.find("id=\"bg.0\""), std::string::npos) << "and its route file's traffic";
+  const std::string resolved = testing::ReadFile(out / "scenario.resolved.yaml");
+  EXPECT_NE(resolved.find("begin_s: 3"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("flow.rou.xml"), std::string::npos) << resolved;
+
+  const auto mismatch = testing::RunCommand(kTandem + " validate " + scenario.string() + " --set step_length_s=0.5");
+  EXPECT_EQ(mismatch.exit_code, 2) << mismatch.output;
+  EXPECT_NE(mismatch.output.find("the step-length of my.sumocfg (0.3 s)"), std::string::npos) << mismatch.output;
+  const auto as_scenario = testing::RunCommand(kTandem + " run " + config.string());
+  EXPECT_EQ(as_scenario.exit_code, 2) << as_scenario.output;
+  EXPECT_NE(as_scenario.output.find("a SUMO configuration, not a Tandem scenario"), std::string::npos)
+      << as_scenario.output;
+}
+
 TEST(UserWorld, TheGuiRunsUnderXvfbAndTheSumocfgOpensInSumoGui) {
   if (!OnPath("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (Debian package xvfb): the --gui test needs it";
   const auto dir = testing::FreshDir("world_gui");

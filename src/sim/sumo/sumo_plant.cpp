@@ -72,6 +72,7 @@ SumoOptions SumoOptionsFor(const Scenario& scenario, const SumoPlantOptions& opt
   sumo.traci_connect_timeout_s = options.traci_connect_timeout_s;
   sumo.quiet = options.quiet;
   sumo.seed = scenario.seed;
+  sumo.begin_s = scenario.sumo.begin_s;
   sumo.additional_files = scenario.sumo.additional_files;
   sumo.route_files = scenario.sumo.route_files;
   if (scenario.sumo.outputs.tripinfo) sumo.tripinfo_output = options.out_dir / "tripinfo.xml";

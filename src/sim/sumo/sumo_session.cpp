@@ -103,7 +103,7 @@ std::vector<std::string> SumoArguments(const SumoOptions& options) {
       "--step-method.ballistic",
       "true",
       "--begin",
-      "0",
+      FormatDouble(options.begin_s),
       // Collisions are reported and counted, never resolved by teleporting or
       // removing the vehicles; only real overlap counts (no min-gap margin).
       "--collision.action",

@@ -30,6 +30,7 @@ struct SumoOptions {
   std::optional<std::filesystem::path> tripinfo_output;
   std::optional<std::filesystem::path> emission_output;  // also equips every vehicle with an emissions device
   std::vector<std::string> extra_args;                   // passed as they are, last
+  double begin_s{0.0};                                   // SUMO's time at the first step
   std::uint64_t seed{0};  // SUMO's own RNG (Tandem's runs draw nothing from it: no driver imperfection)
 };
 
