@@ -48,9 +48,13 @@ Platoon ReadPlatoon(MapReader reader, const ControlConfig& control, std::set<std
   }
   const RouteFacts route = facts_of(reader, platoon.route_edges.empty() ? sumo.route_edges : platoon.route_edges);
   platoon.lane = reader.Integer("lane", 0);
-  reader.Check(platoon.lane >= 0 && platoon.lane < route.lanes, "lane",
-               "a lane index from 0 to " + std::to_string(route.lanes - 1) + " (every edge of the route has " +
-                   std::to_string(route.lanes) + " lanes)");
+  // The start lane only: on the way, SUMO's lane changes take the lanes the
+  // route needs (docs/method.md 3).
+  const std::string first_edge_lanes =
+      route.first_edge_lanes == 1 ? "1 lane" : std::to_string(route.first_edge_lanes) + " lanes";
+  reader.Check(platoon.lane >= 0 && platoon.lane < route.first_edge_lanes, "lane",
+               "a lane index from 0 to " + std::to_string(route.first_edge_lanes - 1) + " (the route's first edge '" +
+                   route.first_edge + "' has " + first_edge_lanes + ")");
   const double speed_limit_mps = route.SpeedLimit(platoon.lane);
   const double leader_position_m = reader.Number("leader_position_m", kDefaultLeaderPositionM);
   const double cruise_speed_mps = reader.Number("cruise_speed_mps", kDefaultCruiseSpeedMps);

@@ -147,12 +147,7 @@ RouteFacts FactsOf(const std::vector<std::string>& route, const SumoNet& net) {
   facts.first_edge = route.front();
   const SumoEdge& first = net.edges.at(facts.first_edge);
   facts.first_edge_length_m = first.length_m();
-  facts.length_m = 0.0;
-  for (const std::string& id : route) {
-    const SumoEdge& edge = net.edges.at(id);
-    facts.lanes = std::min(facts.lanes, static_cast<int>(edge.lanes.size()));
-    facts.length_m += edge.length_m();
-  }
+  facts.first_edge_lanes = static_cast<int>(first.lanes.size());
   for (const SumoLane& lane : first.lanes) facts.first_lane_speed_limits_mps.push_back(lane.speed_limit_mps);
   return facts;
 }

@@ -36,9 +36,8 @@ void CheckRoute(MapReader& reader, const std::string& field, const std::vector<s
 struct RouteFacts {
   std::string first_edge;
   double first_edge_length_m{std::numeric_limits<double>::infinity()};
-  double length_m{std::numeric_limits<double>::infinity()};  // the whole route, one pass
-  int lanes{std::numeric_limits<int>::max()};                // lanes that every edge of the route has
-  std::vector<double> first_lane_speed_limits_mps;           // by lane index, on the first edge
+  int first_edge_lanes{std::numeric_limits<int>::max()};  // where the platoon starts
+  std::vector<double> first_lane_speed_limits_mps;        // by lane index, on the first edge
   double SpeedLimit(int lane) const {
     return lane < static_cast<int>(first_lane_speed_limits_mps.size())
                ? first_lane_speed_limits_mps[static_cast<std::size_t>(lane)]
