@@ -19,6 +19,8 @@ include(cmake/TandemLayering.cmake)
 
 add_subdirectory(src)
 add_subdirectory(render)
+# The shipped scenarios keep their paths to the networks (../sumo_networks).
+install(DIRECTORY scenarios sumo_networks DESTINATION share/tandem)
 
 if(TANDEM_BUILD_TESTS)
   enable_testing()

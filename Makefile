@@ -4,8 +4,9 @@ MAKEFLAGS += --no-print-directory
 BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
+PREFIX ?= /usr/local
 
-.PHONY: all deps configure build demo test bench format clean
+.PHONY: all deps configure build build-tandem demo test bench install format clean
 
 all: build
 
@@ -20,9 +21,19 @@ configure: deps $(BUILD_DIR)/CMakeCache.txt
 build: configure
 	@cmake --build $(BUILD_DIR) -j$(JOBS)
 
+# Only the executable: what the demo and install need (no tests, no benchmarks).
+build-tandem: configure
+	@cmake --build $(BUILD_DIR) --target tandem -j$(JOBS)
+
 # The paper's scenario under every method, on SUMO, with the paper's table.
-demo: build
+demo: build-tandem
 	@$(BUILD_DIR)/tandem compare scenarios/paper.yaml
+
+# tandem into PREFIX/bin (on the PATH), the scenarios and networks into
+# PREFIX/share/tandem; `make install PREFIX=$$HOME/.local` needs no root.
+install: build-tandem
+	@cmake --install $(BUILD_DIR) --prefix $(PREFIX) > /dev/null
+	@echo "installed $(PREFIX)/bin/tandem and $(PREFIX)/share/tandem/{scenarios,sumo_networks}"
 
 test: build
 	@ctest --test-dir $(BUILD_DIR) -j$(JOBS) --output-on-failure

@@ -8,3 +8,4 @@ add_executable(tandem main.cpp)
 target_link_libraries(tandem PRIVATE tandem_app tandem_scenario tandem_warnings CLI11::CLI11)
 # The executable is build/tandem.
 set_target_properties(tandem PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+install(TARGETS tandem RUNTIME DESTINATION bin)
