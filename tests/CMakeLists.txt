@@ -16,6 +16,7 @@ add_executable(tandem_unit_tests
   control/qp_solver_test.cpp
   control/qp_catalogue_test.cpp
   control/dmpc_test.cpp
+  control/traffic_cap_test.cpp
   control/delay_policy_test.cpp
   network/reliability_test.cpp
   network/rpnc_test.cpp

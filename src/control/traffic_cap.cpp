@@ -1,0 +1,40 @@
+#include "control/traffic_cap.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tandem::control {
+
+std::optional<std::vector<double>> CapReferenceInputs(double speed_mps, const std::vector<double>& reference_inputs,
+                                                      const StopAhead& stop, const TrafficCapParams& params) {
+  const double t = params.step_s;
+  // A stop line is braked for comfortably; a vehicle ahead that brakes at
+  // its limit is answered at the leader's own.
+  const double b = stop.vehicle ? -params.input_min_mps2 : params.comfortable_decel_mps2;
+  // Room to come to rest: up to the obstacle's own stopping point, less
+  // what a last step that must end at rest drives beyond v^2 / 2b (at most
+  // b t^2 / 8, when the speed is below b t).
+  const double room_m = stop.distance_m + stop.speed_mps * stop.speed_mps / (2.0 * params.obstacle_decel_mps2) -
+                        params.standstill_gap_m - b * t * t / 8.0;
+  std::vector<double> capped = reference_inputs;
+  bool binding = false;
+  double s = 0.0, v = std::max(0.0, speed_mps);
+  for (double& u : capped) {
+    // The largest speed v' after this step from which braking at b still
+    // stops in the room left: v'^2 / 2b <= room - s - t (v + v') / 2.
+    const double room_after = room_m - s - v * t / 2.0;
+    const double v_allowed =
+        room_after > 0.0 ? -b * t / 2.0 + std::sqrt(b * b * t * t / 4.0 + 2.0 * b * room_after) : 0.0;
+    const double u_allowed = std::max({(v_allowed - v) / t, params.input_min_mps2, -v / t});
+    if (u_allowed < u) {
+      u = u_allowed;
+      binding = true;
+    }
+    s += v * t + u * t * t / 2.0;
+    v = std::max(0.0, v + u * t);
+  }
+  if (!binding) return std::nullopt;
+  return capped;
+}
+
+}  // namespace tandem::control
