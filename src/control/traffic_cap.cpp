@@ -37,4 +37,28 @@ std::optional<std::vector<double>> CapReferenceInputs(double speed_mps, const st
   return capped;
 }
 
+std::optional<std::vector<double>> FollowVehicleInputs(double speed_mps, const std::vector<double>& reference_inputs,
+                                                       const StopAhead& vehicle, const TrafficCapParams& params,
+                                                       double max_accel_mps2, double time_gap_s) {
+  const double t = params.step_s;
+  const double a = max_accel_mps2, b = params.comfortable_decel_mps2;
+  std::vector<double> capped = reference_inputs;
+  bool binding = false;
+  double gap = vehicle.distance_m, v = std::max(0.0, speed_mps);
+  for (double& u : capped) {
+    const double desired = params.standstill_gap_m +
+                           std::max(0.0, v * time_gap_s + v * (v - vehicle.speed_mps) / (2.0 * std::sqrt(a * b)));
+    const double ratio = desired / std::max(gap, 0.1);
+    const double u_allowed = std::max({a * (1.0 - ratio * ratio), params.input_min_mps2, -v / t});
+    if (u_allowed < u) {
+      u = u_allowed;
+      binding = true;
+    }
+    gap += (vehicle.speed_mps - v) * t - u * t * t / 2.0;
+    v = std::max(0.0, v + u * t);
+  }
+  if (!binding) return std::nullopt;
+  return capped;
+}
+
 }  // namespace tandem::control

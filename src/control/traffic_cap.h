@@ -31,4 +31,15 @@ struct TrafficCapParams {
 std::optional<std::vector<double>> CapReferenceInputs(double speed_mps, const std::vector<double>& reference_inputs,
                                                       const StopAhead& stop, const TrafficCapParams& params);
 
+// Behind a vehicle ahead that keeps its speed: the reference inputs lowered
+// to what the Intelligent Driver Model's interaction term allows,
+// a_max (1 - (s* / s)^2) with s* = s0 + v T + v (v - v_o) / (2 sqrt(a_max b)),
+// b the comfortable braking and T `time_gap_s`, over the horizon. Far
+// behind it allows a_max, so the reference is left as it is; close, it
+// brakes smoothly and settles at s* behind the vehicle's speed. Nothing
+// where nothing is lowered.
+std::optional<std::vector<double>> FollowVehicleInputs(double speed_mps, const std::vector<double>& reference_inputs,
+                                                       const StopAhead& vehicle, const TrafficCapParams& params,
+                                                       double max_accel_mps2, double time_gap_s);
+
 }  // namespace tandem::control

@@ -20,7 +20,7 @@ std::vector<VehicleObservation> ModelPlant::Observe() {
   for (std::size_t i = 0; i < states_.size(); ++i) {
     const VehicleState& s = states_[i];
     observed.push_back(
-        {s.position_m, s.speed_mps, lags_[i].applied_mps2(), s.position_m, 0.0, 90.0, "model", s.position_m});
+        {s.position_m, s.speed_mps, lags_[i].applied_mps2(), s.position_m, 0.0, 90.0, "model", s.position_m, {}});
   }
   return observed;
 }

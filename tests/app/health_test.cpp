@@ -4,6 +4,8 @@
 // needs and drives it to its end. The tandem executable, as a user runs it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -16,6 +18,26 @@ namespace {
 const std::string kTandem = TANDEM_EXECUTABLE;
 
 std::string Shipped(const std::string& name) { return (testing::SourceDir() / "scenarios" / name).string(); }
+
+// steps.csv's speed_mps of `vehicle`, step by step.
+std::vector<double> Speeds(const std::filesystem::path& out, const std::string& vehicle) {
+  std::istringstream steps(testing::ReadFile(out / "steps.csv"));
+  std::string line;
+  std::getline(steps, line);
+  std::vector<std::string> header;
+  for (std::istringstream cells(line); std::getline(cells, line, ',');) header.push_back(line);
+  const auto at = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const std::size_t vehicle_at = at("vehicle"), speed_at = at("speed_mps");
+  std::vector<double> speeds;
+  while (std::getline(steps, line)) {
+    std::vector<std::string> cells;
+    for (std::istringstream row(line); std::getline(row, line, ',');) cells.push_back(line);
+    if (cells.size() > speed_at && cells[vehicle_at] == vehicle) speeds.push_back(std::stod(cells[speed_at]));
+  }
+  return speeds;
+}
 
 nlohmann::json Health(const std::filesystem::path& out) {
   return nlohmann::json::parse(testing::ReadFile(out / "summary.json")).at("health");
@@ -106,6 +128,65 @@ TEST(Health, APlatoonTakesTheLanesItsRouteNeedsInOrderAndDrivesItToTheEnd) {
   EXPECT_LT(first_on_lane_1.at("v1"), first_on_lane_1.at("v2"));
   EXPECT_LT(first_on_lane_1.at("v2"), first_on_lane_1.at("v3"));
   EXPECT_LT(first_on_lane_1.at("v3"), first_on_lane_1.at("v4"));
+}
+
+// The issue's own case: a 2 m/s truck ahead on the platoon's lane. Before,
+// speed mode 0 drove all three platoon vehicles into it; now the leader's
+// reference gives way to it (docs/method.md 2.8) and nothing collides.
+TEST(Health, ALeaderGivesWayToASlowVehicleAhead) {
+  const auto dir = testing::FreshDir("health_truck");
+  const auto routes = dir / "truck.rou.xml";
+  std::ofstream(routes) << "<routes>\n  <vType id=\"truck\" maxSpeed=\"2\" length=\"12\"/>\n"
+                        << "  <vehicle id=\"truck\" type=\"truck\" depart=\"0\" departPos=\"330\" departLane=\"0\" "
+                        << "departSpeed=\"2\"><route edges=\"hw\"/></vehicle>\n</routes>\n";
+  const auto out = dir / "out";
+  const auto run =
+      testing::RunCommand(kTandem + " run " + Shipped("paper.yaml") + " --set 'sumo.route_files=[" + routes.string() +
+                          "]' --set steps=150 --quiet --no-render --out " + out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json health = Health(out);
+  EXPECT_EQ(health.at("background_collisions").get<int>(), 0) << health.dump();
+  EXPECT_EQ(health.at("platoon_collisions").get<int>(), 0) << health.dump();
+  EXPECT_EQ(health.at("emergency_brakes").get<int>(), 0) << health.dump();
+  EXPECT_GT(health.at("traffic_capped_steps").get<int>(), 0);
+  // The leader ends behind the truck near its speed, not at 25 m/s.
+  const std::vector<double> speeds = Speeds(out, "cps1");
+  ASSERT_EQ(speeds.size(), 150u);
+  EXPECT_LT(*std::max_element(speeds.end() - 30, speeds.end()), 6.0);
+}
+
+// A grid whose junctions all have traffic lights: the leader stops at red
+// lights, and the platoon drives on when they turn green.
+TEST(Health, APlatoonStopsAtRedLights) {
+  const auto dir = testing::FreshDir("health_lights");
+  const auto net = dir / "lights.net.xml";
+  ASSERT_EQ(testing::RunCommand((std::filesystem::path(SUMO_BINARY).parent_path() / "netgenerate").string() +
+                                " --grid --grid.number 4 --grid.length 250 --default.lanenumber 2 "
+                                "--default-junction-type traffic_light -o " +
+                                net.string())
+                .exit_code,
+            0);
+  const auto scenario = dir / "lights.yaml";
+  ASSERT_EQ(testing::RunCommand(kTandem + " init --net " + net.string() + " --vehicles 4 --out " + scenario.string())
+                .exit_code,
+            0);
+  const auto out = dir / "out";
+  const auto run =
+      testing::RunCommand(kTandem + " run " + scenario.string() + " --quiet --no-render --out " + out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json health = Health(out);
+  EXPECT_EQ(health.at("platoon_collisions").get<int>(), 0) << health.dump();
+  EXPECT_EQ(health.at("emergency_brakes").get<int>(), 0) << health.dump();
+  EXPECT_EQ(health.at("leader_stalls").get<int>(), 0) << "waiting at a red light is not a stall: " << health.dump();
+  EXPECT_GT(health.at("traffic_capped_steps").get<int>(), 0);
+  // The leader came to rest (at a red light) and drove on.
+  bool stopped = false, moved_after = false;
+  for (double speed : Speeds(out, "v1")) {
+    stopped = stopped || speed < 0.05;
+    moved_after = moved_after || (stopped && speed > 5.0);
+  }
+  EXPECT_TRUE(stopped);
+  EXPECT_TRUE(moved_after);
 }
 
 }  // namespace

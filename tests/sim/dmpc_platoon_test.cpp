@@ -76,7 +76,7 @@ TEST(DmpcPlatoon, AFollowerUsesWhatItsPacketsCarried) {
   std::vector<VehicleObservation> observed;
   for (const Member& m : members) {
     observed.push_back({m.spec->initial_position_m, m.spec->initial_speed_mps, 0.0, m.spec->initial_position_m, 0.0,
-                        90.0, "model", m.spec->initial_position_m});
+                        90.0, "model", m.spec->initial_position_m, {}});
   }
   std::optional<int> first_arrival;
   int differing = 0;

@@ -18,6 +18,7 @@ struct DmpcTrace {
   int predicted_age_head{};       // d_{k+1} it planned with
   int tau_out_steps{};            // predicted delay of its own message
   bool prediction_failed{false};  // it held older information than the method counts on
+  bool traffic_capped{false};     // a leader whose reference traffic lowered (docs/method.md 2.8)
 };
 
 // One vehicle's command at one step.
@@ -26,6 +27,7 @@ struct VehicleCommand {
   std::optional<DmpcTrace> dmpc;     // the DMPC methods only
   std::optional<int> info_age_used;  // a follower's: k minus the sending step of what it used
   std::optional<int> newest_age;     // a follower's: k minus the sending step of the newest it holds
+  bool traffic_capped{false};        // a leader whose reference traffic lowered (docs/method.md 2.8)
 };
 
 // Every platoon member's controller, run in platoon order each step. They

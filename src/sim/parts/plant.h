@@ -1,10 +1,20 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace tandem::sim {
+
+// Where a leader may have to stop: the rear of the vehicle ahead on its
+// route, or the stop line of a red or yellow light (docs/method.md 2.8).
+struct SeenAhead {
+  enum class Kind { kVehicle, kRedLight, kYellowLight };
+  Kind kind{Kind::kVehicle};
+  double distance_m{};  // from the front bumper
+  double speed_mps{};   // 0 for a stop line
+};
 
 // What the loop reads of one vehicle at the start of a step.
 struct VehicleObservation {
@@ -16,6 +26,7 @@ struct VehicleObservation {
   double angle_deg{};
   std::string lane;
   double lane_position_m{};
+  std::vector<SeenAhead> ahead;  // leaders on SUMO: the vehicle ahead and the next light that is not green
 };
 
 // Two vehicles in contact at a step: "a collision". Each plant says what

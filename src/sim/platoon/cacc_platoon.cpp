@@ -28,7 +28,8 @@ CaccPlatoon::CaccPlatoon(const Scenario& scenario, const std::vector<Member>& me
       members_(members),
       method_(control::SpecOf(method)),
       mail_(members, InitialBeacons(members, scenario.step_length_s)),
-      last_command_(members.size(), 0.0) {}
+      last_command_(members.size(), 0.0),
+      traffic_(scenario, members) {}
 
 CaccPlatoon::Beacon CaccPlatoon::BeaconOf(const Message& message, std::size_t sender,
                                           const std::vector<VehicleObservation>& observed) const {
@@ -100,7 +101,10 @@ std::vector<VehicleCommand> CaccPlatoon::Decide(int k, const std::vector<Vehicle
     const Member& m = members_[i];
     std::optional<tandem::LeaderBeacon> relayed;
     if (m.is_leader()) {
-      commands[i].input_mps2 = std::clamp(m.reference.InputAt(k), bounds.min_mps2, bounds.max_mps2);
+      // The scenario's reference input, or what traffic allows (docs/method.md 2.8).
+      const LeaderTarget target = traffic_.At(k, i, observed[i], {m.reference.InputAt(k)});
+      commands[i].input_mps2 = std::clamp(target.inputs.front(), bounds.min_mps2, bounds.max_mps2);
+      commands[i].traffic_capped = target.capped;
       relayed = tandem::LeaderBeacon{k, observed[i].speed_mps, commands[i].input_mps2};
     } else {
       const Beacon predecessor = PredecessorBeacon(i, observed);

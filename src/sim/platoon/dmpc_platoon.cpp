@@ -55,7 +55,8 @@ DmpcPlatoon::DmpcPlatoon(const Scenario& scenario, const std::vector<Member>& me
       method_(control::SpecOf(method)),
       params_(DmpcParamsOf(scenario)),
       solver_(std::move(solver)),
-      mail_(members, InitialKnowledge(members, params_.horizon_steps, scenario.step_length_s)) {
+      mail_(members, InitialKnowledge(members, params_.horizon_steps, scenario.step_length_s)),
+      traffic_(scenario, members) {
   for (const Member& m : members) {
     if (m.is_leader()) {
       policies_.emplace_back();
@@ -114,7 +115,8 @@ std::vector<VehicleCommand> DmpcPlatoon::Decide(int k, const std::vector<Vehicle
       age = trace.info_age_used;
       newest = trace.newest_age;
     }
-    commands[i] = {trace.decision.input_mps2, std::move(trace), age, newest};
+    const bool capped = trace.traffic_capped;
+    commands[i] = {trace.decision.input_mps2, std::move(trace), age, newest, capped};
   }
   return commands;
 }
@@ -135,16 +137,20 @@ control::OwnInputs DmpcPlatoon::OwnOf(int k, std::size_t i, const VehicleObserva
 }
 
 DmpcTrace DmpcPlatoon::DecideLeader(int k, std::size_t i, const VehicleObservation& observed, int tau_out) {
-  const Member& m = members_[i];
-  const VehicleState reference = m.reference.StateAt(k);
+  // The scenario's reference, or where traffic holds the leader back, the
+  // one traffic allows (docs/method.md 2.8).
+  std::vector<double> known;
+  for (int l = 0; l < params_.horizon_steps; ++l) known.push_back(members_[i].reference.KnownInputAt(k, l));
+  LeaderTarget target = traffic_.At(k, i, observed, std::move(known));
   control::LeaderInputs in;
   static_cast<control::OwnInputs&>(in) = OwnOf(k, i, observed, tau_out);
-  in.reference_position_m = reference.position_m;
-  in.reference_speed_mps = reference.speed_mps;
-  for (int l = 0; l < params_.horizon_steps; ++l) in.reference_inputs.push_back(m.reference.KnownInputAt(k, l));
+  in.reference_position_m = target.position_m;
+  in.reference_speed_mps = target.speed_mps;
+  in.reference_inputs = std::move(target.inputs);
   DmpcTrace trace;
   trace.tau_out_steps = tau_out;
   trace.decision = control::SolveLeader(params_, in, *solver_);
+  trace.traffic_capped = target.capped;
   return trace;
 }
 

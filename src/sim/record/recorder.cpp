@@ -91,7 +91,9 @@ void Recorder::Record(int k, double state_time_s, const std::vector<VehicleObser
     NoteTauBar(i, commands[i].newest_age);
     if (commands[i].dmpc) NoteDmpc(k, i, *commands[i].dmpc, row);
     steps_csv_.Write(row);
-    if (members_[i].is_leader()) NoteStill(i, observed[i].speed_mps);
+    // Waiting at a red light or behind a standing vehicle is not a stall.
+    if (members_[i].is_leader()) NoteStill(i, commands[i].traffic_capped ? kStallSpeedMps : observed[i].speed_mps);
+    if (commands[i].traffic_capped) ++summary_.health.traffic_capped_steps;
   }
   summary_.steps_done = k + 1;
 }

@@ -59,6 +59,7 @@ nlohmann::ordered_json HealthJson(const RunHealth& h) {
           {"speed_clamps", h.speed_clamps},
           {"leader_stalls", h.leader_stalls},
           {"longest_stall_s", h.longest_stall_s},
+          {"traffic_capped_steps", h.traffic_capped_steps},
           {"route_end_vehicle", h.route_end_vehicle ? Json(*h.route_end_vehicle) : Json()},
           {"route_end_step", h.route_end_step ? Json(*h.route_end_step) : Json()}};
 }

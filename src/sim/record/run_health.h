@@ -23,8 +23,11 @@ struct RunHealth {
   double max_intervention_mps{};
   int teleports{};
   int speed_clamps{};   // commands that would have taken a speed below zero
-  int leader_stalls{};  // a leader below kStallSpeedMps for longer than kStallSeconds
+  int leader_stalls{};  // a leader below kStallSpeedMps for longer than kStallSeconds, no traffic holding it
   double longest_stall_s{};
+  // Leader-steps whose reference traffic lowered (a red light, a vehicle
+  // ahead: docs/method.md 2.8). Not trouble: how much traffic held it back.
+  int traffic_capped_steps{};
   // The first member that left the simulation, and when: its route ended
   // (the run ends there, completed), or SUMO removed it.
   std::optional<std::string> route_end_vehicle;

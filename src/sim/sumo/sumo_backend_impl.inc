@@ -82,6 +82,22 @@ class ApiBackend : public SumoBackend {
             api::Simulation::getArrivedIDList()};
   }
 
+  SumoAhead Ahead(const std::string& id, double look_ahead_m) override {
+    SumoAhead ahead;
+    const auto [leader, gap] = api::Vehicle::getLeader(id, look_ahead_m);
+    if (!leader.empty()) {
+      ahead.vehicle_id = leader;
+      ahead.vehicle_gap_m = gap;
+      ahead.vehicle_speed_mps = api::Vehicle::getSpeed(leader);
+    }
+    const std::vector<libsumo::TraCINextTLSData> lights = api::Vehicle::getNextTLS(id);
+    if (!lights.empty()) {
+      ahead.light_distance_m = lights.front().dist;
+      ahead.light_state = lights.front().state;
+    }
+    return ahead;
+  }
+
   std::string Option(const std::string& name) override { return api::Simulation::getOption(name); }
   double DeltaT() override { return api::Simulation::getDeltaT(); }
   std::string Version() override { return api::Simulation::getVersion().second; }

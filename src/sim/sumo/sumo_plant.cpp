@@ -35,6 +35,24 @@ void InsertVehicles(SumoSession& session, const Scenario& scenario, const std::v
   }
 }
 
+// What a leader sees ahead, as the controllers take it (docs/method.md 2.8).
+std::vector<SeenAhead> SeenAheadOf(const SumoAhead& ahead) {
+  std::vector<SeenAhead> seen;
+  if (!ahead.vehicle_id.empty()) {
+    seen.push_back({SeenAhead::Kind::kVehicle, std::max(0.0, ahead.vehicle_gap_m), ahead.vehicle_speed_mps});
+  }
+  if (ahead.light_distance_m) {
+    // SUMO's states: r red, u red-yellow, y yellow; G, g, s, o, O let it pass.
+    const char state = ahead.light_state;
+    if (state == 'r' || state == 'R' || state == 'u') {
+      seen.push_back({SeenAhead::Kind::kRedLight, *ahead.light_distance_m, 0.0});
+    } else if (state == 'y' || state == 'Y') {
+      seen.push_back({SeenAhead::Kind::kYellowLight, *ahead.light_distance_m, 0.0});
+    }
+  }
+  return seen;
+}
+
 SumoPlantOptions WithPort(SumoPlantOptions options, int port) {
   options.traci_port = port;
   options.traci_host = "localhost";
@@ -105,8 +123,16 @@ std::vector<VehicleObservation> SumoPlant::Observe() {
     // SUMO's safety layer, or its end-of-lane stop, drove otherwise.
     const double deviation = std::abs(r.speed_mps - commanded_speeds_[i]);
     if (deviation > kInterventionToleranceMps) events_.overridden.emplace_back(m.spec->id, deviation);
-    observed.push_back({m.spec->initial_position_m + r.odometer_m, r.speed_mps, lags_[i].applied_mps2(), r.x_m, r.y_m,
-                        r.angle_deg, r.lane_id, r.lane_position_m});
+    observed.push_back({m.spec->initial_position_m + r.odometer_m,
+                        r.speed_mps,
+                        lags_[i].applied_mps2(),
+                        r.x_m,
+                        r.y_m,
+                        r.angle_deg,
+                        r.lane_id,
+                        r.lane_position_m,
+                        {}});
+    if (m.is_leader()) observed.back().ahead = SeenAheadOf(session_.Ahead(m.spec->id, kLookAheadM));
   }
   return observed;
 }

@@ -33,6 +33,9 @@ struct SumoPlantOptions {
 // A member whose speed after a step differs from its command by more than
 // this was driven by SUMO (far above SUMO's own rounding).
 constexpr double kInterventionToleranceMps = 1e-4;
+// How far ahead a leader looks for a vehicle to stop behind (a red light is
+// seen at any distance): more than braking from 30 m/s at 2 m/s^2 needs.
+constexpr double kLookAheadM = 300.0;
 
 // SUMO as the plant (docs/method.md 3): it owns the SumoSession, inserts the
 // platoons on the scenario's route, and reads positions as the initial

@@ -269,6 +269,11 @@ std::vector<SumoCollision> SumoSession::Collisions() const {
   return Guarded(traci_.get(), "reading collisions", [&] { return backend_->Collisions(); });
 }
 
+SumoAhead SumoSession::Ahead(const std::string& vehicle_id, double look_ahead_m) const {
+  return Guarded(traci_.get(), "looking ahead of vehicle '" + vehicle_id + "'",
+                 [&] { return backend_->Ahead(vehicle_id, look_ahead_m); });
+}
+
 SumoStepEvents SumoSession::StepEvents() const {
   return Guarded(traci_.get(), "reading the step's events", [&] { return backend_->StepEvents(); });
 }

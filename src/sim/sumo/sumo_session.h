@@ -75,6 +75,16 @@ struct SumoCollision {
   double lane_position_m{};
 };
 
+// What lies ahead of a vehicle on its route: the vehicle ahead on its lanes
+// within the look-ahead (none: empty id), and the next traffic light.
+struct SumoAhead {
+  std::string vehicle_id;
+  double vehicle_gap_m{};  // its rear bumper from our front bumper
+  double vehicle_speed_mps{};
+  std::optional<double> light_distance_m;  // the next light's stop line
+  char light_state{'G'};                   // SUMO's letter: r, y, G, g, u, o, O, s
+};
+
 // Vehicles SUMO acted on in the last step, beyond its commands.
 struct SumoStepEvents {
   std::vector<std::string> emergency_stopping;
@@ -116,6 +126,7 @@ class SumoSession {
   double CommandAcceleration(const std::string& vehicle_id, double current_speed_mps, double accel_mps2);
   std::vector<SumoCollision> Collisions() const;  // those SUMO detected in the last step
   SumoStepEvents StepEvents() const;              // the vehicles' events of the last step
+  SumoAhead Ahead(const std::string& vehicle_id, double look_ahead_m) const;
   // Sets a vehicle's parameter, e.g. "carFollowModel.ccpsa" of SUMO's CC model.
   void SetParameter(const std::string& vehicle_id, const std::string& key, const std::string& value);
 

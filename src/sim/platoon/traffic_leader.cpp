@@ -1,0 +1,93 @@
+#include "sim/platoon/traffic_leader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace tandem::sim {
+namespace {
+
+// Back at its reference's speed within this, a leader stops catching up.
+constexpr double kCaughtUpMps = 0.1;
+// Short of a stop line at rest.
+constexpr double kStopLineGapM = 1.0;
+// Behind a vehicle that is not in its platoon, a leader keeps this time gap
+// beyond the platoon's own standstill gap.
+constexpr double kTimeGapS = 1.0;
+// A leader catching up closes the room to what is ahead in about this time.
+constexpr double kClosingTimeS = 2.0;
+// The braking a leader plans for a red light (a vehicle ahead is answered
+// at the leader's input bound).
+constexpr double kComfortableDecelMps2 = 2.0;
+
+}  // namespace
+
+TrafficLeader::TrafficLeader(const Scenario& scenario, const std::vector<Member>& members)
+    : members_(members),
+      vehicle_gap_m_(scenario.control.desired_gap_m),
+      offset_m_(members.size(), 0.0),
+      catching_up_(members.size(), 0) {
+  params_.step_s = scenario.step_length_s;
+  params_.comfortable_decel_mps2 = kComfortableDecelMps2;
+  params_.obstacle_decel_mps2 = -scenario.control.input_bounds.min_mps2;
+  params_.input_min_mps2 = scenario.control.input_bounds.min_mps2;
+  max_accel_mps2_ = scenario.control.input_bounds.max_mps2;
+}
+
+LeaderTarget TrafficLeader::At(int k, std::size_t i, const VehicleObservation& observed,
+                               std::vector<double> reference_inputs) {
+  const VehicleState reference = members_[i].reference.StateAt(k);
+  LeaderTarget target{reference.position_m - offset_m_[i], reference.speed_mps, std::move(reference_inputs), false};
+  std::optional<std::vector<double>> capped;
+  double speed_cap_mps = std::numeric_limits<double>::infinity();
+  for (const SeenAhead& stop : observed.ahead) {
+    const bool vehicle = stop.kind == SeenAhead::Kind::kVehicle;
+    // A yellow light is stopped for where comfortable braking can; closer,
+    // the leader drives on (as SUMO's drivers do).
+    const double comfortable_m = observed.speed_mps * observed.speed_mps / (2.0 * kComfortableDecelMps2);
+    if (stop.kind == SeenAhead::Kind::kYellowLight && stop.distance_m < comfortable_m + kStopLineGapM) continue;
+    control::TrafficCapParams params = params_;
+    params.standstill_gap_m = vehicle ? vehicle_gap_m_ : kStopLineGapM;
+    // What a leader catching up aims at, rather than its reference's speed:
+    // behind a vehicle, the speed at which the driver model's desired gap
+    // s0 + v T is the gap it has; before a stop line, what closes the slack
+    // between the room left and its comfortable stopping distance in
+    // kClosingTimeS. So it settles behind a slower vehicle, and creeps to
+    // the line, instead of braking and starting again.
+    if (vehicle) {
+      speed_cap_mps = std::min(speed_cap_mps, std::max(0.0, stop.distance_m - params.standstill_gap_m) / kTimeGapS);
+    } else {
+      const double slack_m = stop.distance_m - params.standstill_gap_m -
+                             observed.speed_mps * observed.speed_mps / (2.0 * kComfortableDecelMps2);
+      speed_cap_mps = std::min(speed_cap_mps, std::max(0.0, slack_m) / kClosingTimeS);
+    }
+    // Each stop lowers what the one before left: behind a vehicle, first
+    // the driver model's comfortable following, then the hard condition
+    // that it can stop if the vehicle brakes at its limit.
+    const control::StopAhead ahead{stop.distance_m, stop.speed_mps, vehicle};
+    if (vehicle) {
+      if (auto lower = control::FollowVehicleInputs(observed.speed_mps, capped ? *capped : target.inputs, ahead, params,
+                                                    max_accel_mps2_, kTimeGapS)) {
+        capped = std::move(lower);
+      }
+    }
+    if (auto lower = control::CapReferenceInputs(observed.speed_mps, capped ? *capped : target.inputs, ahead, params)) {
+      capped = std::move(lower);
+    }
+  }
+  if (!capped && !catching_up_[i]) return target;
+  // Anchored on the leader: no position error to make up for.
+  offset_m_[i] = reference.position_m - observed.position_m;
+  target.position_m = observed.position_m;
+  if (capped) {
+    target.speed_mps = observed.speed_mps;
+    target.inputs = *capped;
+    target.capped = true;
+  } else {
+    target.speed_mps = std::min(target.speed_mps, speed_cap_mps);
+  }
+  catching_up_[i] = observed.speed_mps < reference.speed_mps - kCaughtUpMps;
+  return target;
+}
+
+}  // namespace tandem::sim

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <vector>
+
+#include "control/traffic_cap.h"
+#include "scenario/scenario.h"
+#include "sim/parts/plant.h"
+#include "sim/parts/platoon_members.h"
+
+namespace tandem::sim {
+
+// The reference a leader tracks at step k, position and speed now and the
+// inputs over its horizon.
+struct LeaderTarget {
+  double position_m{};
+  double speed_mps{};
+  std::vector<double> inputs;
+  bool capped{false};  // traffic lowered the inputs at this step
+};
+
+// A leader among SUMO's traffic (docs/method.md 2.8, Tandem's extension).
+// Where the plant sees a place to stop ahead (a red light, a vehicle ahead),
+// the scenario's reference inputs are lowered so that the leader can stop
+// before it (control/traffic_cap.h), and the reference is re-anchored on
+// the leader: it tracks its reference's speed profile from where traffic
+// let it be, instead of racing to the position the reference had planned.
+// The anchor holds until the leader is back at its reference's speed; from
+// then on the reference runs that far behind the scenario's. Where nothing
+// is ahead, the scenario's reference is returned untouched.
+class TrafficLeader {
+ public:
+  TrafficLeader(const Scenario& scenario, const std::vector<Member>& members);
+  // Member i (a leader) at step k, whose reference inputs from k on are
+  // `reference_inputs` (as its controller knows them).
+  LeaderTarget At(int k, std::size_t i, const VehicleObservation& observed, std::vector<double> reference_inputs);
+
+ private:
+  const std::vector<Member>& members_;
+  control::TrafficCapParams params_;
+  double vehicle_gap_m_;           // at rest behind a vehicle ahead: the platoon's own gap
+  double max_accel_mps2_{};        // the driver model's a_max: the leader's input bound
+  std::vector<double> offset_m_;   // per member: how far its reference runs behind the scenario's
+  std::vector<char> catching_up_;  // per member: anchored, and below its reference's speed
+};
+
+}  // namespace tandem::sim
