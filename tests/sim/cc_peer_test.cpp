@@ -72,8 +72,14 @@ Trajectories RunOnSumosCcModel(const Scenario& scenario, control::Method method,
   for (const Member& m : members) {
     const std::string type = "peer_" + m.spec->id;
     session.AddVehicleType({type, m.spec->length_m, m.is_leader() ? "DEFAULT_VEHTYPE" : "tandem_cc_base"});
-    session.AddVehicle({m.spec->id, "peer_route", type, m.platoon->lane, m.spec->initial_position_m,
-                        m.spec->initial_speed_mps, m.is_leader(), {}});
+    session.AddVehicle({m.spec->id,
+                        "peer_route",
+                        type,
+                        m.platoon->lane,
+                        m.spec->initial_position_m,
+                        m.spec->initial_speed_mps,
+                        m.is_leader(),
+                        {}});
   }
   session.Step();
   for (const Member& m : members) {

@@ -75,8 +75,15 @@ TEST(DmpcPlatoon, AFollowerUsesWhatItsPacketsCarried) {
   DmpcPlatoon misled(scenario, members, control::Method::kPredicted, control::QpBackend::kClp);
   std::vector<VehicleObservation> observed;
   for (const Member& m : members) {
-    observed.push_back({m.spec->initial_position_m, m.spec->initial_speed_mps, 0.0, m.spec->initial_position_m, 0.0,
-                        90.0, "model", m.spec->initial_position_m, {}});
+    observed.push_back({m.spec->initial_position_m,
+                        m.spec->initial_speed_mps,
+                        0.0,
+                        m.spec->initial_position_m,
+                        0.0,
+                        90.0,
+                        "model",
+                        m.spec->initial_position_m,
+                        {}});
   }
   std::optional<int> first_arrival;
   int differing = 0;

@@ -98,6 +98,11 @@ class ApiBackend : public SumoBackend {
     return ahead;
   }
 
+  SumoVehicleAhead VehicleAhead(const std::string& id, double look_ahead_m) override {
+    const auto [leader, gap] = api::Vehicle::getLeader(id, look_ahead_m);
+    return {leader, gap};
+  }
+
   std::string Option(const std::string& name) override { return api::Simulation::getOption(name); }
   double DeltaT() override { return api::Simulation::getDeltaT(); }
   std::string Version() override { return api::Simulation::getVersion().second; }

@@ -105,7 +105,8 @@ SumoPlant::SumoPlant(const Scenario& scenario, const std::vector<Member>& member
       gui_(options.gui ? std::make_unique<SumoGuiProcess>(SumoArguments(SumoOptionsFor(scenario, options))) : nullptr),
       session_(SumoOptionsFor(scenario, gui_ ? WithPort(options, gui_->port()) : options)),
       lags_(members.size(), ActuatorLag(scenario.vehicle.actuator_lag_s, scenario.step_length_s)),
-      commanded_speeds_(members.size(), std::numeric_limits<double>::quiet_NaN()) {
+      commanded_speeds_(members.size(), std::numeric_limits<double>::quiet_NaN()),
+      drift_m_(members.size(), 0.0) {
   WriteSumoConfig(options.out_dir, scenario, members, SumoOptionsFor(scenario, options));
   InsertVehicles(session_, scenario, members);
   if (gui_ && !members.empty()) {
@@ -123,7 +124,8 @@ std::vector<VehicleObservation> SumoPlant::Observe() {
     // SUMO's safety layer, or its end-of-lane stop, drove otherwise.
     const double deviation = std::abs(r.speed_mps - commanded_speeds_[i]);
     if (deviation > kInterventionToleranceMps) events_.overridden.emplace_back(m.spec->id, deviation);
-    observed.push_back({m.spec->initial_position_m + r.odometer_m,
+    if (m.predecessor) MeasureGap(i, r.odometer_m, observed[*m.predecessor]);
+    observed.push_back({m.spec->initial_position_m + r.odometer_m + drift_m_[i],
                         r.speed_mps,
                         lags_[i].applied_mps2(),
                         r.x_m,
@@ -146,6 +148,16 @@ std::vector<Contact> SumoPlant::Contacts() const {
     if (ours) contacts.push_back({c.collider, c.victim, c.lane_id});
   }
   return contacts;
+}
+
+void SumoPlant::MeasureGap(std::size_t i, double odometer_m, const VehicleObservation& predecessor) {
+  const Member& m = members_[i];
+  const Member& pred = members_[*m.predecessor];
+  const SumoVehicleAhead ahead = session_.VehicleAhead(m.spec->id, kGapLookAheadM);
+  if (ahead.id != pred.spec->id) return;  // another lane, or inside a junction: nothing measured this step
+  const double odometer_gap_m =
+      predecessor.position_m - pred.spec->length_m - (m.spec->initial_position_m + odometer_m + drift_m_[i]);
+  if (std::abs(odometer_gap_m - ahead.gap_m) > kGapDriftM) drift_m_[i] += odometer_gap_m - ahead.gap_m;
 }
 
 PlantEvents SumoPlant::TakeEvents() { return std::exchange(events_, {}); }

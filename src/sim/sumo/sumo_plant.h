@@ -33,6 +33,12 @@ struct SumoPlantOptions {
 // A member whose speed after a step differs from its command by more than
 // this was driven by SUMO (far above SUMO's own rounding).
 constexpr double kInterventionToleranceMps = 1e-4;
+// A follower's position is corrected where its odometer gap to its
+// predecessor differs from the gap SUMO measures by more than kGapDriftM:
+// through a junction, members on different internal lanes drive different
+// lengths. On one lane the two agree to rounding, and nothing changes.
+constexpr double kGapDriftM = 0.01;
+constexpr double kGapLookAheadM = 150.0;
 // How far ahead a leader looks for a vehicle to stop behind (a red light is
 // seen at any distance): more than braking from 30 m/s at 2 m/s^2 needs.
 constexpr double kLookAheadM = 300.0;
@@ -56,6 +62,7 @@ class SumoPlant : public Plant {
 
  private:
   void NoteStepEvents();
+  void MeasureGap(std::size_t i, double odometer_m, const VehicleObservation& predecessor);
 
   const Scenario& scenario_;
   const std::vector<Member>& members_;
@@ -63,7 +70,11 @@ class SumoPlant : public Plant {
   SumoSession session_;
   std::vector<ActuatorLag> lags_;
   std::vector<double> commanded_speeds_;  // per member, for the next step; NaN before the first command
-  PlantEvents events_;                    // since TakeEvents
+  // Per member: what its position along the route (initial position plus
+  // odometer) is corrected by, so that its gap to its predecessor is the
+  // one SUMO measures (a radar's).
+  std::vector<double> drift_m_;
+  PlantEvents events_;  // since TakeEvents
   std::optional<std::filesystem::path> screenshot_;
   int steps_advanced_{0};
 };

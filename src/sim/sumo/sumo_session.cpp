@@ -274,6 +274,11 @@ SumoAhead SumoSession::Ahead(const std::string& vehicle_id, double look_ahead_m)
                  [&] { return backend_->Ahead(vehicle_id, look_ahead_m); });
 }
 
+SumoVehicleAhead SumoSession::VehicleAhead(const std::string& vehicle_id, double look_ahead_m) const {
+  return Guarded(traci_.get(), "measuring the gap of vehicle '" + vehicle_id + "'",
+                 [&] { return backend_->VehicleAhead(vehicle_id, look_ahead_m); });
+}
+
 SumoStepEvents SumoSession::StepEvents() const {
   return Guarded(traci_.get(), "reading the step's events", [&] { return backend_->StepEvents(); });
 }

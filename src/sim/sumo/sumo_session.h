@@ -75,6 +75,12 @@ struct SumoCollision {
   double lane_position_m{};
 };
 
+// The vehicle ahead on a vehicle's lanes, within a look-ahead (none: empty id).
+struct SumoVehicleAhead {
+  std::string id;
+  double gap_m{};  // its rear bumper from our front bumper
+};
+
 // What lies ahead of a vehicle on its route: the vehicle ahead on its lanes
 // within the look-ahead (none: empty id), and the next traffic light.
 struct SumoAhead {
@@ -127,6 +133,7 @@ class SumoSession {
   std::vector<SumoCollision> Collisions() const;  // those SUMO detected in the last step
   SumoStepEvents StepEvents() const;              // the vehicles' events of the last step
   SumoAhead Ahead(const std::string& vehicle_id, double look_ahead_m) const;
+  SumoVehicleAhead VehicleAhead(const std::string& vehicle_id, double look_ahead_m) const;
   // Sets a vehicle's parameter, e.g. "carFollowModel.ccpsa" of SUMO's CC model.
   void SetParameter(const std::string& vehicle_id, const std::string& key, const std::string& value);
 
