@@ -84,6 +84,8 @@ LeaderTarget TrafficLeader::At(int k, std::size_t i, const VehicleObservation& o
     target.inputs = *capped;
     target.capped = true;
   } else {
+    // Held back all the same (at rest before a red light, behind a standing vehicle).
+    target.capped = speed_cap_mps < target.speed_mps;
     target.speed_mps = std::min(target.speed_mps, speed_cap_mps);
   }
   catching_up_[i] = observed.speed_mps < reference.speed_mps - kCaughtUpMps;

@@ -15,7 +15,7 @@ struct LeaderTarget {
   double position_m{};
   double speed_mps{};
   std::vector<double> inputs;
-  bool capped{false};  // traffic lowered the inputs at this step
+  bool capped{false};  // traffic held the leader back at this step: its inputs or its speed lowered
 };
 
 // A leader among SUMO's traffic (docs/method.md 2.8, Tandem's extension).

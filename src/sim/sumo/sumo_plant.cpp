@@ -124,7 +124,8 @@ std::vector<VehicleObservation> SumoPlant::Observe() {
     // SUMO's safety layer, or its end-of-lane stop, drove otherwise.
     const double deviation = std::abs(r.speed_mps - commanded_speeds_[i]);
     if (deviation > kInterventionToleranceMps) events_.overridden.emplace_back(m.spec->id, deviation);
-    if (m.predecessor) MeasureGap(i, r.odometer_m, observed[*m.predecessor]);
+    // Members come in platoon order: the predecessor's observation is made.
+    if (m.predecessor && *m.predecessor < observed.size()) MeasureGap(i, r.odometer_m, observed[*m.predecessor]);
     observed.push_back({m.spec->initial_position_m + r.odometer_m + drift_m_[i],
                         r.speed_mps,
                         lags_[i].applied_mps2(),

@@ -16,7 +16,7 @@ namespace tandem::sim {
 // Over TraCI: the relay that carries the connection and checks the server's
 // messages, and the watchdog that cuts it when a call waits too long.
 struct TraciLink {
-  TraciLink(const SumoOptions& options)
+  explicit TraciLink(const SumoOptions& options)
       : relay(options.traci_host, *options.traci_port, options.traci_connect_timeout_s),
         watchdog([this] { relay.Cut(); }, options.traci_timeout_s) {}
   TraciRelay relay;
