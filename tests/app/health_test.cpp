@@ -155,6 +155,41 @@ TEST(Health, ALeaderGivesWayToASlowVehicleAhead) {
   EXPECT_LT(*std::max_element(speeds.end() - 30, speeds.end()), 6.0);
 }
 
+// A vehicle of the user's traffic that appears between the leader and the
+// first follower of paper.yaml (2.5 m ahead of it, 2 m/s slower) and
+// leaves the road at 900 m. Without the follower's radar fallback it ran
+// into it; now no collision, the cut-in is counted, and the follower
+// rejoins its predecessor at the desired gap once the vehicle has gone.
+TEST(Health, AFollowerStaysSafeBehindAVehicleThatCutsInAndRejoinsAfter) {
+  const auto dir = testing::FreshDir("health_cut_in");
+  const auto routes = dir / "cut_in.rou.xml";
+  std::ofstream(routes) << "<routes>\n  <vType id=\"pushy\" length=\"3\" minGap=\"0.5\" tau=\"0.05\" decel=\"6\" "
+                        << "accel=\"2\" maxSpeed=\"23\" sigma=\"0\" lcKeepRight=\"0\" lcSpeedGain=\"0\"/>\n"
+                        << "  <vehicle id=\"intruder\" type=\"pushy\" "
+                        << "depart=\"5\" departPos=\"318\" departLane=\"0\" departSpeed=\"23\" arrivalPos=\"900\" "
+                        << "insertionChecks=\"none\"><route edges=\"hw\"/></vehicle>\n</routes>\n";
+  const auto out = dir / "out";
+  const auto run = testing::RunCommand(
+      kTandem + " run " + Shipped("paper.yaml") + " --set 'sumo.route_files=[" + routes.string() +
+      "]' --set steps=250 --set references[0].steps[0].accel_mps2=0 " + "--quiet --no-render --out " + out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json health = Health(out);
+  EXPECT_EQ(health.at("background_collisions").get<int>(), 0) << health.dump();
+  EXPECT_EQ(health.at("platoon_collisions").get<int>(), 0) << health.dump();
+  EXPECT_EQ(health.at("cut_ins").get<int>(), 1) << health.dump();
+  EXPECT_GT(health.at("cut_in_steps").get<int>(), 50) << health.dump();
+  // cps2 at the end: back behind cps1 at the desired gap of 10 m.
+  std::istringstream steps(testing::ReadFile(out / "steps.csv"));
+  std::string line, last;
+  while (std::getline(steps, line)) {
+    if (line.find(",cps2,") != std::string::npos) last = line;
+  }
+  std::vector<std::string> cells;
+  for (std::istringstream row(last); std::getline(row, line, ',');) cells.push_back(line);
+  ASSERT_GT(cells.size(), 10u);
+  EXPECT_NEAR(std::stod(cells[10]), 10.0, 0.5) << "gap_m of cps2's last row: " << last;
+}
+
 // A grid whose junctions all have traffic lights: the leader stops at red
 // lights, and the platoon drives on when they turn green.
 TEST(Health, APlatoonStopsAtRedLights) {

@@ -26,7 +26,9 @@ struct VehicleObservation {
   double angle_deg{};
   std::string lane;
   double lane_position_m{};
-  std::vector<SeenAhead> ahead;  // leaders on SUMO: the vehicle ahead and the next light that is not green
+  // On SUMO: a leader's vehicle ahead and next light that is not green; a
+  // follower's vehicle between it and its predecessor (a cut-in).
+  std::vector<SeenAhead> ahead;
 };
 
 // Two vehicles in contact at a step: "a collision". Each plant says what

@@ -106,6 +106,12 @@ std::vector<VehicleCommand> DmpcPlatoon::Decide(int k, const std::vector<Vehicle
     const Member& m = members_[i];
     if (!pool_) traces[i] = DecideOne(k, i, observed, predictions);
     DmpcTrace& trace = traces[i];
+    // A vehicle cut in ahead of a follower: its radar's fallback, and the
+    // plan it sends says so (docs/method.md 2.8).
+    if (auto lowered = traffic_.CutInInputs(observed[i], trace.decision.plan)) {
+      trace.decision.plan = std::move(*lowered);
+      trace.decision.input_mps2 = trace.decision.plan.front();
+    }
     mail_.Sent(
         i, {k, observed[i].position_m, observed[i].speed_mps, trace.decision.plan, trace.decision.box, std::nullopt});
     // A same-step link delivers it before the follower decides (zero-delay).

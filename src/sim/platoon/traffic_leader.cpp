@@ -14,6 +14,10 @@ constexpr double kStopLineGapM = 1.0;
 // Behind a vehicle that is not in its platoon, a leader keeps this time gap
 // beyond the platoon's own standstill gap.
 constexpr double kTimeGapS = 1.0;
+// Behind a vehicle that cut in, a follower settles at this standstill gap
+// and time gap: the room it has is short.
+constexpr double kCutInGapM = 2.0;
+constexpr double kCutInTimeGapS = 0.5;
 // A leader catching up closes the room to what is ahead in about this time.
 constexpr double kClosingTimeS = 2.0;
 // The braking a leader plans for a red light (a vehicle ahead is answered
@@ -90,6 +94,21 @@ LeaderTarget TrafficLeader::At(int k, std::size_t i, const VehicleObservation& o
   }
   catching_up_[i] = observed.speed_mps < reference.speed_mps - kCaughtUpMps;
   return target;
+}
+
+std::optional<std::vector<double>> TrafficLeader::CutInInputs(const VehicleObservation& observed,
+                                                              const std::vector<double>& planned_inputs) const {
+  if (observed.ahead.empty() || planned_inputs.empty()) return std::nullopt;
+  const SeenAhead& intruder = observed.ahead.front();
+  control::TrafficCapParams params = params_;
+  params.standstill_gap_m = kCutInGapM;
+  const control::StopAhead ahead{intruder.distance_m, intruder.speed_mps, true};
+  std::optional<std::vector<double>> capped =
+      control::FollowVehicleInputs(observed.speed_mps, planned_inputs, ahead, params, max_accel_mps2_, kCutInTimeGapS);
+  if (auto lower = control::CapReferenceInputs(observed.speed_mps, capped ? *capped : planned_inputs, ahead, params)) {
+    capped = std::move(lower);
+  }
+  return capped;
 }
 
 }  // namespace tandem::sim

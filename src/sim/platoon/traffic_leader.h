@@ -33,6 +33,13 @@ class TrafficLeader {
   // Member i (a leader) at step k, whose reference inputs from k on are
   // `reference_inputs` (as its controller knows them).
   LeaderTarget At(int k, std::size_t i, const VehicleObservation& observed, std::vector<double> reference_inputs);
+  // A follower that a vehicle cut in ahead of (observed.ahead, its radar):
+  // its planned inputs lowered as a leader's are behind a vehicle, with a
+  // short standstill gap and time gap (it opens the gap to the intruder),
+  // so that it stays safe for as long as the intruder is there. Nothing
+  // when nothing cut in, or the plan already keeps the distance.
+  std::optional<std::vector<double>> CutInInputs(const VehicleObservation& observed,
+                                                 const std::vector<double>& planned_inputs) const;
 
  private:
   const std::vector<Member>& members_;

@@ -22,7 +22,8 @@ Recorder::Recorder(const Scenario& scenario, const std::vector<Member>& members,
       scenario_gap_metrics_(scenario.platoons, scenario.control.weights, scenario.step_length_s),
       steps_csv_(out_dir / "steps.csv"),
       timing_csv_(out_dir / "timing.csv"),
-      still_steps_(members.size(), 0) {
+      still_steps_(members.size(), 0),
+      cut_in_(members.size(), 0) {
   summary_.scenario = scenario.name;
   summary_.scenario_file = scenario.source_file;
   summary_.method = std::move(method);
@@ -94,8 +95,16 @@ void Recorder::Record(int k, double state_time_s, const std::vector<VehicleObser
     // Waiting at a red light or behind a standing vehicle is not a stall.
     if (members_[i].is_leader()) NoteStill(i, commands[i].traffic_capped ? kStallSpeedMps : observed[i].speed_mps);
     if (commands[i].traffic_capped) ++summary_.health.traffic_capped_steps;
+    NoteCutIn(i, observed[i]);
   }
   summary_.steps_done = k + 1;
+}
+
+void Recorder::NoteCutIn(std::size_t i, const VehicleObservation& observed) {
+  const bool cut_in = !members_[i].is_leader() && !observed.ahead.empty();
+  if (cut_in) ++summary_.health.cut_in_steps;
+  if (cut_in && !cut_in_[i]) ++summary_.health.cut_ins;
+  cut_in_[i] = cut_in;
 }
 
 void Recorder::NoteStill(std::size_t i, double speed_mps) {

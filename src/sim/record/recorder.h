@@ -62,6 +62,7 @@ class Recorder {
   void NoteDmpc(int k, std::size_t i, const DmpcTrace& trace, StepRecord& row);
   void NoteTauBar(std::size_t i, const std::optional<int>& age);
   void NoteStill(std::size_t i, double speed_mps);
+  void NoteCutIn(std::size_t i, const VehicleObservation& observed);
 
   const Scenario& scenario_;
   const std::vector<Member>& members_;
@@ -78,6 +79,7 @@ class Recorder {
   std::vector<int*> breach_counters_;  // per member: its flow's tau_bar_exceeded entry (std::map keeps it in place)
   std::vector<int> breach_guarantees_;
   std::vector<int> still_steps_;  // per member: steps in a row below kStallSpeedMps (leaders only)
+  std::vector<char> cut_in_;      // per member: a vehicle between it and its predecessor at the last step
 };
 
 }  // namespace tandem::sim

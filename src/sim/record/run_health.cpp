@@ -60,6 +60,8 @@ nlohmann::ordered_json HealthJson(const RunHealth& h) {
           {"leader_stalls", h.leader_stalls},
           {"longest_stall_s", h.longest_stall_s},
           {"traffic_capped_steps", h.traffic_capped_steps},
+          {"cut_ins", h.cut_ins},
+          {"cut_in_steps", h.cut_in_steps},
           {"route_end_vehicle", h.route_end_vehicle ? Json(*h.route_end_vehicle) : Json()},
           {"route_end_step", h.route_end_step ? Json(*h.route_end_step) : Json()}};
 }

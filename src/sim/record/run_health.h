@@ -28,6 +28,10 @@ struct RunHealth {
   // Leader-steps whose reference traffic lowered (a red light, a vehicle
   // ahead: docs/method.md 2.8). Not trouble: how much traffic held it back.
   int traffic_capped_steps{};
+  // Vehicles of the user's traffic that cut in between two members, and the
+  // follower-steps they were there (the follower's radar fallback ran).
+  int cut_ins{};
+  int cut_in_steps{};
   // The first member that left the simulation, and when: its route ended
   // (the run ends there, completed), or SUMO removed it.
   std::optional<std::string> route_end_vehicle;

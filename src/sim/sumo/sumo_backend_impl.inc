@@ -98,6 +98,8 @@ class ApiBackend : public SumoBackend {
     return ahead;
   }
 
+  double Speed(const std::string& id) override { return api::Vehicle::getSpeed(id); }
+
   SumoVehicleAhead VehicleAhead(const std::string& id, double look_ahead_m) override {
     const auto [leader, gap] = api::Vehicle::getLeader(id, look_ahead_m);
     return {leader, gap};

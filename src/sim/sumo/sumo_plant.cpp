@@ -125,16 +125,12 @@ std::vector<VehicleObservation> SumoPlant::Observe() {
     const double deviation = std::abs(r.speed_mps - commanded_speeds_[i]);
     if (deviation > kInterventionToleranceMps) events_.overridden.emplace_back(m.spec->id, deviation);
     // Members come in platoon order: the predecessor's observation is made.
-    if (m.predecessor && *m.predecessor < observed.size()) MeasureGap(i, r.odometer_m, observed[*m.predecessor]);
-    observed.push_back({m.spec->initial_position_m + r.odometer_m + drift_m_[i],
-                        r.speed_mps,
-                        lags_[i].applied_mps2(),
-                        r.x_m,
-                        r.y_m,
-                        r.angle_deg,
-                        r.lane_id,
-                        r.lane_position_m,
-                        {}});
+    std::vector<SeenAhead> cut_in;
+    if (m.predecessor && *m.predecessor < observed.size()) {
+      cut_in = MeasureGap(i, r.odometer_m, observed[*m.predecessor]);
+    }
+    observed.push_back({m.spec->initial_position_m + r.odometer_m + drift_m_[i], r.speed_mps, lags_[i].applied_mps2(),
+                        r.x_m, r.y_m, r.angle_deg, r.lane_id, r.lane_position_m, std::move(cut_in)});
     if (m.is_leader()) observed.back().ahead = SeenAheadOf(session_.Ahead(m.spec->id, kLookAheadM));
   }
   return observed;
@@ -151,14 +147,22 @@ std::vector<Contact> SumoPlant::Contacts() const {
   return contacts;
 }
 
-void SumoPlant::MeasureGap(std::size_t i, double odometer_m, const VehicleObservation& predecessor) {
+std::vector<SeenAhead> SumoPlant::MeasureGap(std::size_t i, double odometer_m, const VehicleObservation& predecessor) {
   const Member& m = members_[i];
   const Member& pred = members_[*m.predecessor];
   const SumoVehicleAhead ahead = session_.VehicleAhead(m.spec->id, kGapLookAheadM);
-  if (ahead.id != pred.spec->id) return;  // another lane, or inside a junction: nothing measured this step
   const double odometer_gap_m =
       predecessor.position_m - pred.spec->length_m - (m.spec->initial_position_m + odometer_m + drift_m_[i]);
-  if (std::abs(odometer_gap_m - ahead.gap_m) > kGapDriftM) drift_m_[i] += odometer_gap_m - ahead.gap_m;
+  if (ahead.id == pred.spec->id) {
+    if (std::abs(odometer_gap_m - ahead.gap_m) > kGapDriftM) drift_m_[i] += odometer_gap_m - ahead.gap_m;
+    return {};
+  }
+  // Another vehicle between it and its predecessor: a cut-in, as its radar
+  // sees it (docs/method.md 2.8). Elsewhere (another lane, inside a
+  // junction) nothing is measured this step.
+  const bool between = !ahead.id.empty() && ahead.gap_m < odometer_gap_m;
+  if (!between) return {};
+  return {{SeenAhead::Kind::kVehicle, std::max(0.0, ahead.gap_m), session_.Speed(ahead.id)}};
 }
 
 PlantEvents SumoPlant::TakeEvents() { return std::exchange(events_, {}); }

@@ -62,7 +62,9 @@ class SumoPlant : public Plant {
 
  private:
   void NoteStepEvents();
-  void MeasureGap(std::size_t i, double odometer_m, const VehicleObservation& predecessor);
+  // Corrects member i's position to the gap SUMO measures to its
+  // predecessor; returns a vehicle that cut in between them, if any.
+  std::vector<SeenAhead> MeasureGap(std::size_t i, double odometer_m, const VehicleObservation& predecessor);
 
   const Scenario& scenario_;
   const std::vector<Member>& members_;

@@ -279,6 +279,11 @@ SumoVehicleAhead SumoSession::VehicleAhead(const std::string& vehicle_id, double
                  [&] { return backend_->VehicleAhead(vehicle_id, look_ahead_m); });
 }
 
+double SumoSession::Speed(const std::string& vehicle_id) const {
+  return Guarded(traci_.get(), "reading the speed of vehicle '" + vehicle_id + "'",
+                 [&] { return backend_->Speed(vehicle_id); });
+}
+
 SumoStepEvents SumoSession::StepEvents() const {
   return Guarded(traci_.get(), "reading the step's events", [&] { return backend_->StepEvents(); });
 }

@@ -134,6 +134,7 @@ class SumoSession {
   SumoStepEvents StepEvents() const;              // the vehicles' events of the last step
   SumoAhead Ahead(const std::string& vehicle_id, double look_ahead_m) const;
   SumoVehicleAhead VehicleAhead(const std::string& vehicle_id, double look_ahead_m) const;
+  double Speed(const std::string& vehicle_id) const;  // any vehicle's, also the user's traffic
   // Sets a vehicle's parameter, e.g. "carFollowModel.ccpsa" of SUMO's CC model.
   void SetParameter(const std::string& vehicle_id, const std::string& key, const std::string& value);
 
