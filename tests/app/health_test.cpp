@@ -178,12 +178,18 @@ TEST(Health, AFollowerStaysSafeBehindAVehicleThatCutsInAndRejoinsAfter) {
   EXPECT_EQ(health.at("platoon_collisions").get<int>(), 0) << health.dump();
   EXPECT_EQ(health.at("cut_ins").get<int>(), 1) << health.dump();
   EXPECT_GT(health.at("cut_in_steps").get<int>(), 50) << health.dump();
-  // cps2 at the end: back behind cps1 at the desired gap of 10 m.
+  // cps2 at the end: back behind cps1 at the desired gap of 10 m; while the
+  // intruder was there, steps.csv's cut_in_gap_m (the last column) held
+  // the radar's gap to it.
   std::istringstream steps(testing::ReadFile(out / "steps.csv"));
   std::string line, last;
+  int radar_rows = 0;
   while (std::getline(steps, line)) {
-    if (line.find(",cps2,") != std::string::npos) last = line;
+    if (line.find(",cps2,") == std::string::npos) continue;
+    last = line;
+    if (line.back() != ',') ++radar_rows;
   }
+  EXPECT_EQ(radar_rows, health.at("cut_in_steps").get<int>());
   std::vector<std::string> cells;
   for (std::istringstream row(last); std::getline(row, line, ',');) cells.push_back(line);
   ASSERT_GT(cells.size(), 10u);

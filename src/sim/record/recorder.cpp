@@ -88,6 +88,7 @@ void Recorder::Record(int k, double state_time_s, const std::vector<VehicleObser
   }
   for (std::size_t i = 0; i < members_.size(); ++i) {
     StepRecord row = RowOf(k, state_time_s, i, observed, applied[i]);
+    if (!members_[i].is_leader() && !observed[i].ahead.empty()) row.cut_in_gap_m = observed[i].ahead.front().distance_m;
     row.info_age_used = commands[i].info_age_used;
     NoteTauBar(i, commands[i].newest_age);
     if (commands[i].dmpc) NoteDmpc(k, i, *commands[i].dmpc, row);

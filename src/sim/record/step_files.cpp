@@ -38,7 +38,8 @@ StepsCsv::StepsCsv(const std::filesystem::path& path)
                      "stage1_status",
                      "stage2_status",
                      "prediction_failed",
-                     "desired_gap_m"}) {}
+                     "desired_gap_m",
+                     "cut_in_gap_m"}) {}
 
 void StepsCsv::Write(const StepRecord& r) {
   CsvWriter::Row row;
@@ -57,6 +58,7 @@ void StepsCsv::Write(const StepRecord& r) {
   r.stage2_status.empty() ? row.AddEmpty() : row.Add(r.stage2_status);
   r.prediction_failed ? row.Add(*r.prediction_failed) : row.AddEmpty();
   AddOptional(row, r.desired_gap_m);
+  AddOptional(row, r.cut_in_gap_m);
   writer_.Write(row);
 }
 

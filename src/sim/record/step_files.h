@@ -43,6 +43,8 @@ struct StepRecord {
   std::string stage2_status;
   std::optional<int> prediction_failed;  // 1: it held older information than it had counted on
   double desired_gap_m{std::numeric_limits<double>::quiet_NaN()};  // followers: the gap its controller tracks
+  // followers: the radar's gap to a vehicle that cut in ahead of it (docs/method.md 2.8)
+  double cut_in_gap_m{std::numeric_limits<double>::quiet_NaN()};
 };
 
 class StepsCsv {
