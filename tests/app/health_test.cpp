@@ -196,6 +196,23 @@ TEST(Health, AFollowerStaysSafeBehindAVehicleThatCutsInAndRejoinsAfter) {
   EXPECT_NEAR(std::stod(cells[10]), 10.0, 0.5) << "gap_m of cps2's last row: " << last;
 }
 
+// The shipped mixed_traffic.yaml under every DMPC method: no collision of
+// any kind (compare --strict exits 0 only for clean runs), the leader held
+// behind the truck, and the cut-in counted once in every run.
+TEST(Health, MixedTrafficIsCleanUnderEveryDmpcMethod) {
+  const auto out = testing::FreshDir("health_mixed");
+  const auto compare = testing::RunCommand(
+      kTandem + " compare " + Shipped("mixed_traffic.yaml") +
+      " --methods predicted,worst-case,latest,zero-delay --strict --quiet --no-render --out " + out.string());
+  ASSERT_EQ(compare.exit_code, 0) << compare.output;
+  for (const char* method : {"predicted", "worst-case", "latest", "zero-delay"}) {
+    const nlohmann::json health = Health(out / method);
+    EXPECT_TRUE(health.at("clean").get<bool>()) << method << ": " << health.dump();
+    EXPECT_EQ(health.at("cut_ins").get<int>(), 1) << method;
+    EXPECT_GT(health.at("traffic_capped_steps").get<int>(), 100) << method << ": the truck holds the leader back";
+  }
+}
+
 // A grid whose junctions all have traffic lights: the leader stops at red
 // lights, and the platoon drives on when they turn green.
 TEST(Health, APlatoonStopsAtRedLights) {

@@ -113,7 +113,7 @@ std::vector<VehicleCommand> CaccPlatoon::Decide(int k, const std::vector<Vehicle
       commands[i].input_mps2 =
           std::clamp(FollowerCommand(i, observed, predecessor, leader), bounds.min_mps2, bounds.max_mps2);
       // A vehicle cut in ahead: its radar's fallback (docs/method.md 2.8).
-      if (auto lowered = traffic_.CutInInputs(observed[i], {commands[i].input_mps2})) {
+      if (auto lowered = traffic_.RadarInputs(i, observed, {commands[i].input_mps2})) {
         commands[i].input_mps2 = lowered->front();
       }
       commands[i].info_age_used = k - predecessor.sent_step;

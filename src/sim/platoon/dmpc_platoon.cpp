@@ -108,7 +108,9 @@ std::vector<VehicleCommand> DmpcPlatoon::Decide(int k, const std::vector<Vehicle
     DmpcTrace& trace = traces[i];
     // A vehicle cut in ahead of a follower: its radar's fallback, and the
     // plan it sends says so (docs/method.md 2.8).
-    if (auto lowered = traffic_.CutInInputs(observed[i], trace.decision.plan)) {
+    std::optional<std::vector<double>> lowered;
+    if (!m.is_leader()) lowered = traffic_.RadarInputs(i, observed, trace.decision.plan);
+    if (lowered) {
       trace.decision.plan = std::move(*lowered);
       trace.decision.input_mps2 = trace.decision.plan.front();
     }

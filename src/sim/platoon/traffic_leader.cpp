@@ -30,7 +30,9 @@ TrafficLeader::TrafficLeader(const Scenario& scenario, const std::vector<Member>
     : members_(members),
       vehicle_gap_m_(scenario.control.desired_gap_m),
       offset_m_(members.size(), 0.0),
-      catching_up_(members.size(), 0) {
+      catching_up_(members.size(), 0),
+      radar_(members.size(), 0),
+      bounds_(scenario.control.relative_state_bounds) {
   params_.step_s = scenario.step_length_s;
   params_.comfortable_decel_mps2 = kComfortableDecelMps2;
   params_.obstacle_decel_mps2 = -scenario.control.input_bounds.min_mps2;
@@ -96,17 +98,33 @@ LeaderTarget TrafficLeader::At(int k, std::size_t i, const VehicleObservation& o
   return target;
 }
 
-std::optional<std::vector<double>> TrafficLeader::CutInInputs(const VehicleObservation& observed,
-                                                              const std::vector<double>& planned_inputs) const {
-  if (observed.ahead.empty() || planned_inputs.empty()) return std::nullopt;
-  const SeenAhead& intruder = observed.ahead.front();
+std::optional<std::vector<double>> TrafficLeader::RadarInputs(std::size_t i,
+                                                              const std::vector<VehicleObservation>& observed,
+                                                              const std::vector<double>& planned_inputs) {
+  const Member& m = members_[i];
+  const VehicleObservation& own = observed[i];
+  const std::size_t pred = *m.predecessor;
+  const double gap_m = observed[pred].position_m - members_[pred].spec->length_m - own.position_m;
+  const bool cut_in = !own.ahead.empty();
+  const bool settled = std::abs(gap_m - vehicle_gap_m_) <= bounds_.position_m / 2.0 &&
+                       std::abs(observed[pred].speed_mps - own.speed_mps) <= bounds_.speed_mps / 2.0;
+  radar_[i] = cut_in || radar_[pred] || (radar_[i] && !settled);
+  if (!radar_[i] || planned_inputs.empty()) return std::nullopt;
   control::TrafficCapParams params = params_;
-  params.standstill_gap_m = kCutInGapM;
-  const control::StopAhead ahead{intruder.distance_m, intruder.speed_mps, true};
-  std::optional<std::vector<double>> capped =
-      control::FollowVehicleInputs(observed.speed_mps, planned_inputs, ahead, params, max_accel_mps2_, kCutInTimeGapS);
-  if (auto lower = control::CapReferenceInputs(observed.speed_mps, capped ? *capped : planned_inputs, ahead, params)) {
-    capped = std::move(lower);
+  std::optional<std::vector<double>> capped;
+  if (cut_in) {
+    const SeenAhead& intruder = own.ahead.front();
+    params.standstill_gap_m = kCutInGapM;
+    const control::StopAhead ahead{intruder.distance_m, intruder.speed_mps, true};
+    capped =
+        control::FollowVehicleInputs(own.speed_mps, planned_inputs, ahead, params, max_accel_mps2_, kCutInTimeGapS);
+    if (auto lower = control::CapReferenceInputs(own.speed_mps, capped ? *capped : planned_inputs, ahead, params)) {
+      capped = std::move(lower);
+    }
+  } else {
+    params.standstill_gap_m = vehicle_gap_m_;
+    capped = control::FollowVehicleInputs(own.speed_mps, planned_inputs, {gap_m, observed[pred].speed_mps, true},
+                                          params, max_accel_mps2_, 0.0);
   }
   return capped;
 }

@@ -33,13 +33,17 @@ class TrafficLeader {
   // Member i (a leader) at step k, whose reference inputs from k on are
   // `reference_inputs` (as its controller knows them).
   LeaderTarget At(int k, std::size_t i, const VehicleObservation& observed, std::vector<double> reference_inputs);
-  // A follower that a vehicle cut in ahead of (observed.ahead, its radar):
-  // its planned inputs lowered as a leader's are behind a vehicle, with a
-  // short standstill gap and time gap (it opens the gap to the intruder),
-  // so that it stays safe for as long as the intruder is there. Nothing
-  // when nothing cut in, or the plan already keeps the distance.
-  std::optional<std::vector<double>> CutInInputs(const VehicleObservation& observed,
-                                                 const std::vector<double>& planned_inputs) const;
+  // A follower's radar mode (docs/method.md 2.8), called for the followers
+  // in platoon order each step. A follower is in it while a vehicle has cut
+  // in ahead of it (observed[i].ahead), while its predecessor is in it, and
+  // after that until its gap and speed errors are back within half its
+  // relative-state box. Its planned inputs are then lowered as a leader's
+  // are behind a vehicle: behind the intruder with a short standstill gap
+  // and time gap (it opens the gap), behind its predecessor with the
+  // platoon's desired gap and no time gap (it closes in without racing).
+  // Nothing outside radar mode, or where the plan keeps the distance.
+  std::optional<std::vector<double>> RadarInputs(std::size_t i, const std::vector<VehicleObservation>& observed,
+                                                 const std::vector<double>& planned_inputs);
 
  private:
   const std::vector<Member>& members_;
@@ -48,6 +52,8 @@ class TrafficLeader {
   double max_accel_mps2_{};        // the driver model's a_max: the leader's input bound
   std::vector<double> offset_m_;   // per member: how far its reference runs behind the scenario's
   std::vector<char> catching_up_;  // per member: anchored, and below its reference's speed
+  std::vector<char> radar_;        // per member: in radar mode at its last call
+  RelativeStateBounds bounds_;
 };
 
 }  // namespace tandem::sim
