@@ -213,33 +213,28 @@ TEST(Health, MixedTrafficIsCleanUnderEveryDmpcMethod) {
   }
 }
 
-// A grid whose junctions all have traffic lights: the leader stops at red
-// lights, and the platoon drives on when they turn green.
-TEST(Health, APlatoonStopsAtRedLights) {
-  const auto dir = testing::FreshDir("health_lights");
-  const auto net = dir / "lights.net.xml";
-  ASSERT_EQ(testing::RunCommand((std::filesystem::path(SUMO_BINARY).parent_path() / "netgenerate").string() +
-                                " --grid --grid.number 4 --grid.length 250 --default.lanenumber 2 "
-                                "--default-junction-type traffic_light -o " +
-                                net.string())
-                .exit_code,
-            0);
-  const auto scenario = dir / "lights.yaml";
-  ASSERT_EQ(testing::RunCommand(kTandem + " init --net " + net.string() + " --vehicles 4 --out " + scenario.string())
-                .exit_code,
-            0);
-  const auto out = dir / "out";
-  const auto run =
-      testing::RunCommand(kTandem + " run " + scenario.string() + " --quiet --no-render --out " + out.string());
-  ASSERT_EQ(run.exit_code, 0) << run.output;
-  const nlohmann::json health = Health(out);
-  EXPECT_EQ(health.at("platoon_collisions").get<int>(), 0) << health.dump();
-  EXPECT_EQ(health.at("emergency_brakes").get<int>(), 0) << health.dump();
-  EXPECT_EQ(health.at("leader_stalls").get<int>(), 0) << "waiting at a red light is not a stall: " << health.dump();
-  EXPECT_GT(health.at("traffic_capped_steps").get<int>(), 0);
+// The shipped town.yaml: a grid with a traffic light at every junction,
+// left turns and lane changes. Under every DMPC method the leader stops at
+// the red lights and drives on at green, no collision and no emergency
+// brake, and the platoon drives its route to the end.
+TEST(Health, TheTownOfLightsIsDrivenToTheEndUnderEveryDmpcMethod) {
+  const auto out = testing::FreshDir("health_town_lights");
+  const auto compare = testing::RunCommand(kTandem + " compare " + Shipped("town.yaml") +
+                                           " --methods predicted,worst-case,latest,zero-delay --quiet --no-render "
+                                           "--out " +
+                                           out.string());
+  ASSERT_EQ(compare.exit_code, 0) << compare.output;
+  for (const char* method : {"predicted", "worst-case", "latest", "zero-delay"}) {
+    const nlohmann::json health = Health(out / method);
+    EXPECT_EQ(health.at("platoon_collisions").get<int>(), 0) << method << ": " << health.dump();
+    EXPECT_EQ(health.at("emergency_brakes").get<int>(), 0) << method << ": " << health.dump();
+    EXPECT_EQ(health.at("leader_stalls").get<int>(), 0) << method << ": waiting at a red light is not a stall";
+    EXPECT_EQ(health.at("route_end_vehicle"), "v1") << method << ": the end of the route";
+    EXPECT_GT(health.at("traffic_capped_steps").get<int>(), 0) << method;
+  }
   // The leader came to rest (at a red light) and drove on.
   bool stopped = false, moved_after = false;
-  for (double speed : Speeds(out, "v1")) {
+  for (double speed : Speeds(out / "predicted", "v1")) {
     stopped = stopped || speed < 0.05;
     moved_after = moved_after || (stopped && speed > 5.0);
   }
