@@ -70,7 +70,11 @@ TEST_P(Fuzz, MutantsLoadOrFailAsInputErrorsAndValidOnesRun) {
   const std::string name = GetParam();
   const auto dir = testing::FreshDir("fuzz_" + name);
   std::string original = testing::ReadFile(testing::SourceDir() / "scenarios" / name);
-  original.replace(original.find("../sumo_networks"), 16, (testing::SourceDir() / "sumo_networks").string());
+  // Every path to the networks (a network, a route file) from the mutants' folder.
+  const std::string networks = (testing::SourceDir() / "sumo_networks").string();
+  for (auto at = original.find("../sumo_networks"); at != std::string::npos; at = original.find("../sumo_networks")) {
+    original.replace(at, 16, networks);
+  }
   const std::vector<std::string> lines = Lines(original);
   Rng rng(2026, static_cast<std::uint64_t>(std::hash<std::string>{}(name) % 1000));
   int valid = 0, invalid = 0, checked = 0;
