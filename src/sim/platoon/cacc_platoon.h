@@ -8,7 +8,7 @@
 #include "sim/parts/network.h"
 #include "sim/parts/platoon_members.h"
 #include "sim/platoon/platoon_mail.h"
-#include "sim/platoon/traffic_leader.h"
+#include "sim/platoon/traffic_rules.h"
 
 namespace tandem::sim {
 
@@ -54,7 +54,7 @@ class CaccPlatoon : public Controllers {
   const control::MethodSpec& method_;
   PlatoonMail mail_;                  // a member's last message: its beacon of the last step
   std::vector<double> last_command_;  // per member: u_{k-1}
-  TrafficLeader traffic_;             // the leaders' inputs among SUMO's traffic
+  TrafficRules traffic_;              // leaders' inputs and followers' radar mode among SUMO's traffic
 };
 
 }  // namespace tandem::sim

@@ -11,7 +11,7 @@
 #include "sim/parts/controllers.h"
 #include "sim/parts/platoon_members.h"
 #include "sim/platoon/platoon_mail.h"
-#include "sim/platoon/traffic_leader.h"
+#include "sim/platoon/traffic_rules.h"
 #include "sim/process/thread_pool.h"
 
 namespace tandem::sim {
@@ -58,7 +58,7 @@ class DmpcPlatoon : public Controllers {
   std::unique_ptr<control::QpSolver> solver_;
   std::unique_ptr<ThreadPool> pool_;  // the vehicles of a step decide at once (see Decide)
   PlatoonMail mail_;                  // a member's last message is its promise to nest the next one in
-  TrafficLeader traffic_;             // the leaders' references among SUMO's traffic
+  TrafficRules traffic_;              // leaders' references and followers' radar mode among SUMO's traffic
   std::vector<std::optional<control::DelayPolicy>> policies_;  // followers only
 };
 

@@ -18,7 +18,8 @@ struct LeaderTarget {
   bool capped{false};  // traffic held the leader back at this step: its inputs or its speed lowered
 };
 
-// A leader among SUMO's traffic (docs/method.md 2.8, Tandem's extension).
+// How platoon members drive among SUMO's traffic (docs/method.md 2.8,
+// Tandem's extension): a leader's reference, and a follower's radar mode.
 // Where the plant sees a place to stop ahead (a red light, a vehicle ahead),
 // the scenario's reference inputs are lowered so that the leader can stop
 // before it (control/traffic_cap.h), and the reference is re-anchored on
@@ -27,9 +28,9 @@ struct LeaderTarget {
 // The anchor holds until the leader is back at its reference's speed; from
 // then on the reference runs that far behind the scenario's. Where nothing
 // is ahead, the scenario's reference is returned untouched.
-class TrafficLeader {
+class TrafficRules {
  public:
-  TrafficLeader(const Scenario& scenario, const std::vector<Member>& members);
+  TrafficRules(const Scenario& scenario, const std::vector<Member>& members);
   // Member i (a leader) at step k, whose reference inputs from k on are
   // `reference_inputs` (as its controller knows them).
   LeaderTarget At(int k, std::size_t i, const VehicleObservation& observed, std::vector<double> reference_inputs);

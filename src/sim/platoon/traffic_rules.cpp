@@ -1,4 +1,4 @@
-#include "sim/platoon/traffic_leader.h"
+#include "sim/platoon/traffic_rules.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,7 +26,7 @@ constexpr double kComfortableDecelMps2 = 2.0;
 
 }  // namespace
 
-TrafficLeader::TrafficLeader(const Scenario& scenario, const std::vector<Member>& members)
+TrafficRules::TrafficRules(const Scenario& scenario, const std::vector<Member>& members)
     : members_(members),
       vehicle_gap_m_(scenario.control.desired_gap_m),
       offset_m_(members.size(), 0.0),
@@ -40,8 +40,8 @@ TrafficLeader::TrafficLeader(const Scenario& scenario, const std::vector<Member>
   max_accel_mps2_ = scenario.control.input_bounds.max_mps2;
 }
 
-LeaderTarget TrafficLeader::At(int k, std::size_t i, const VehicleObservation& observed,
-                               std::vector<double> reference_inputs) {
+LeaderTarget TrafficRules::At(int k, std::size_t i, const VehicleObservation& observed,
+                              std::vector<double> reference_inputs) {
   const VehicleState reference = members_[i].reference.StateAt(k);
   LeaderTarget target{reference.position_m - offset_m_[i], reference.speed_mps, std::move(reference_inputs), false};
   std::optional<std::vector<double>> capped;
@@ -98,9 +98,9 @@ LeaderTarget TrafficLeader::At(int k, std::size_t i, const VehicleObservation& o
   return target;
 }
 
-std::optional<std::vector<double>> TrafficLeader::RadarInputs(std::size_t i,
-                                                              const std::vector<VehicleObservation>& observed,
-                                                              const std::vector<double>& planned_inputs) {
+std::optional<std::vector<double>> TrafficRules::RadarInputs(std::size_t i,
+                                                             const std::vector<VehicleObservation>& observed,
+                                                             const std::vector<double>& planned_inputs) {
   const Member& m = members_[i];
   const VehicleObservation& own = observed[i];
   const std::size_t pred = *m.predecessor;
