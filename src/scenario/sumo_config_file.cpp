@@ -41,19 +41,9 @@ double Seconds(const XmlTags& xml, const XmlTag& tag, const std::string& value, 
 }  // namespace
 
 SumoConfigFile ReadSumoConfigFile(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string() + ": cannot read the SUMO configuration");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  XmlTags xml(buffer.str(), file.string());
-  const std::optional<XmlTag> root = xml.Next();
-  constexpr const char* kExpected =
-      "expected <configuration>, a SUMO configuration as sumo --save-configuration "
-      "writes it";
-  if (!root) xml.Fail(1, std::string("no XML element; ") + kExpected);
-  if (root->name != "configuration" && root->name != "sumoConfiguration") {
-    xml.Fail(root->line, "the root element is <" + root->name + ">; " + kExpected);
-  }
+  XmlTags xml = XmlTags::OfFile(file, "SUMO configuration");
+  xml.Root({"configuration", "sumoConfiguration"},
+           "expected <configuration>, a SUMO configuration as sumo --save-configuration writes it");
   const std::filesystem::path dir = std::filesystem::absolute(file).parent_path();
   SumoConfigFile config;
   while (const std::optional<XmlTag> tag = xml.Next()) {

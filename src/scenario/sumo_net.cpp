@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <optional>
 #include <sstream>
 
@@ -66,15 +65,8 @@ double SumoEdge::speed_limit_mps() const {
 }
 
 SumoNet ReadSumoNet(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string() + ": cannot read the SUMO network");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  XmlTags xml(buffer.str(), file.string());
-  const std::optional<XmlTag> root = xml.Next();
-  constexpr const char* kExpected = "expected <net>, a SUMO network as netconvert writes it (not a node or edge file)";
-  if (!root) xml.Fail(1, std::string("no XML element; ") + kExpected);
-  if (root->name != "net") xml.Fail(root->line, "the root element is <" + root->name + ">; " + kExpected);
+  XmlTags xml = XmlTags::OfFile(file, "SUMO network");
+  xml.Root({"net"}, "expected <net>, a SUMO network as netconvert writes it (not a node or edge file)");
   SumoNet net;
   SumoEdge* edge = nullptr;
   while (const std::optional<XmlTag> tag = xml.Next()) {

@@ -1,10 +1,29 @@
 #include "scenario/xml_tags.h"
 
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 
 #include "core/errors.h"
 
 namespace tandem {
+
+XmlTags XmlTags::OfFile(const std::filesystem::path& file, const std::string& what) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string() + ": cannot read the " + what);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return XmlTags(buffer.str(), file.string());
+}
+
+XmlTag XmlTags::Root(std::initializer_list<const char*> names, const std::string& expected) {
+  const std::optional<XmlTag> root = Next();
+  if (!root) Fail(1, "no XML element; " + expected);
+  if (std::none_of(names.begin(), names.end(), [&](const char* name) { return root->name == name; })) {
+    Fail(root->line, "the root element is <" + root->name + ">; " + expected);
+  }
+  return *root;
+}
 
 std::optional<XmlTag> XmlTags::Next() {
   while (true) {

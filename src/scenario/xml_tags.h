@@ -1,5 +1,7 @@
 #pragma once
 
+#include <filesystem>
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <string>
@@ -21,6 +23,13 @@ struct XmlTag {
 class XmlTags {
  public:
   XmlTags(std::string text, std::string file) : text_(std::move(text)), file_(std::move(file)) {}
+  // The text of `file`; an InputError "FILE: cannot read the <what>" where
+  // it cannot be read.
+  static XmlTags OfFile(const std::filesystem::path& file, const std::string& what);
+
+  // The first element, which must be one of `names`; an InputError that
+  // ends in `expected` where it is not.
+  XmlTag Root(std::initializer_list<const char*> names, const std::string& expected);
 
   // The next tag, or nothing at the end of the text.
   std::optional<XmlTag> Next();

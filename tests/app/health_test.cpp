@@ -19,8 +19,9 @@ const std::string kTandem = TANDEM_EXECUTABLE;
 
 std::string Shipped(const std::string& name) { return (testing::SourceDir() / "scenarios" / name).string(); }
 
-// steps.csv's speed_mps of `vehicle`, step by step.
-std::vector<double> Speeds(const std::filesystem::path& out, const std::string& vehicle) {
+// steps.csv's `column` of `vehicle`, step by step, as text (empty cells too).
+std::vector<std::string> StepsColumn(const std::filesystem::path& out, const std::string& vehicle,
+                                     const std::string& column) {
   std::istringstream steps(testing::ReadFile(out / "steps.csv"));
   std::string line;
   std::getline(steps, line);
@@ -29,13 +30,20 @@ std::vector<double> Speeds(const std::filesystem::path& out, const std::string& 
   const auto at = [&](const std::string& name) {
     return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
   };
-  const std::size_t vehicle_at = at("vehicle"), speed_at = at("speed_mps");
-  std::vector<double> speeds;
+  const std::size_t vehicle_at = at("vehicle"), column_at = at(column);
+  std::vector<std::string> values;
   while (std::getline(steps, line)) {
     std::vector<std::string> cells;
     for (std::istringstream row(line); std::getline(row, line, ',');) cells.push_back(line);
-    if (cells.size() > speed_at && cells[vehicle_at] == vehicle) speeds.push_back(std::stod(cells[speed_at]));
+    if (cells.size() <= vehicle_at || cells[vehicle_at] != vehicle) continue;
+    values.push_back(column_at < cells.size() ? cells[column_at] : std::string());  // a last cell left empty
   }
+  return values;
+}
+
+std::vector<double> Speeds(const std::filesystem::path& out, const std::string& vehicle) {
+  std::vector<double> speeds;
+  for (const std::string& text : StepsColumn(out, vehicle, "speed_mps")) speeds.push_back(std::stod(text));
   return speeds;
 }
 
@@ -108,21 +116,12 @@ TEST(Health, APlatoonTakesTheLanesItsRouteNeedsInOrderAndDrivesItToTheEnd) {
   EXPECT_EQ(health.at("route_end_vehicle"), "v1") << "the leader reached the end of its route";
 
   // steps.csv: the step at which each vehicle first drives on lane index 1.
-  std::istringstream steps(testing::ReadFile(out / "steps.csv"));
-  std::string line;
-  std::getline(steps, line);
-  std::vector<std::string> header;
-  for (std::istringstream cells(line); std::getline(cells, line, ',');) header.push_back(line);
-  const auto column = [&](const std::string& name) {
-    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
-  };
-  const std::size_t k_at = column("k"), vehicle_at = column("vehicle"), lane_at = column("lane");
   std::map<std::string, int> first_on_lane_1;
-  while (std::getline(steps, line)) {
-    std::vector<std::string> cells;
-    for (std::istringstream row(line); std::getline(row, line, ',');) cells.push_back(line);
-    if (cells.size() <= lane_at || !cells[lane_at].ends_with("_1")) continue;
-    first_on_lane_1.emplace(cells[vehicle_at], std::stoi(cells[k_at]));
+  for (const char* vehicle : {"v1", "v2", "v3", "v4"}) {
+    const std::vector<std::string> lanes = StepsColumn(out, vehicle, "lane");
+    const auto on_1 = std::find_if(lanes.begin(), lanes.end(), [](const std::string& l) { return l.ends_with("_1"); });
+    if (on_1 != lanes.end())
+      first_on_lane_1.emplace(vehicle, std::stoi(StepsColumn(out, vehicle, "k")[on_1 - lanes.begin()]));
   }
   ASSERT_EQ(first_on_lane_1.size(), 4u) << "every member changed to lane 1";
   EXPECT_LT(first_on_lane_1.at("v1"), first_on_lane_1.at("v2"));
@@ -179,21 +178,13 @@ TEST(Health, AFollowerStaysSafeBehindAVehicleThatCutsInAndRejoinsAfter) {
   EXPECT_EQ(health.at("cut_ins").get<int>(), 1) << health.dump();
   EXPECT_GT(health.at("cut_in_steps").get<int>(), 50) << health.dump();
   // cps2 at the end: back behind cps1 at the desired gap of 10 m; while the
-  // intruder was there, steps.csv's cut_in_gap_m (the last column) held
-  // the radar's gap to it.
-  std::istringstream steps(testing::ReadFile(out / "steps.csv"));
-  std::string line, last;
-  int radar_rows = 0;
-  while (std::getline(steps, line)) {
-    if (line.find(",cps2,") == std::string::npos) continue;
-    last = line;
-    if (line.back() != ',') ++radar_rows;
-  }
-  EXPECT_EQ(radar_rows, health.at("cut_in_steps").get<int>());
-  std::vector<std::string> cells;
-  for (std::istringstream row(last); std::getline(row, line, ',');) cells.push_back(line);
-  ASSERT_GT(cells.size(), 10u);
-  EXPECT_NEAR(std::stod(cells[10]), 10.0, 0.5) << "gap_m of cps2's last row: " << last;
+  // intruder was there, steps.csv's cut_in_gap_m held the radar's gap to it.
+  const std::vector<std::string> radar = StepsColumn(out, "cps2", "cut_in_gap_m");
+  EXPECT_EQ(std::count_if(radar.begin(), radar.end(), [](const std::string& cell) { return !cell.empty(); }),
+            health.at("cut_in_steps").get<int>());
+  const std::vector<std::string> gaps = StepsColumn(out, "cps2", "gap_m");
+  ASSERT_FALSE(gaps.empty());
+  EXPECT_NEAR(std::stod(gaps.back()), 10.0, 0.5) << "gap_m of cps2's last row";
 }
 
 // The shipped mixed_traffic.yaml under every DMPC method: no collision of

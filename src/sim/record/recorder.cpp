@@ -94,7 +94,7 @@ void Recorder::Record(int k, double state_time_s, const std::vector<VehicleObser
     if (commands[i].dmpc) NoteDmpc(k, i, *commands[i].dmpc, row);
     steps_csv_.Write(row);
     // Waiting at a red light or behind a standing vehicle is not a stall.
-    if (members_[i].is_leader()) NoteStill(i, commands[i].traffic_capped ? kStallSpeedMps : observed[i].speed_mps);
+    if (members_[i].is_leader()) NoteStill(i, observed[i].speed_mps < kStallSpeedMps && !commands[i].traffic_capped);
     if (commands[i].traffic_capped) ++summary_.health.traffic_capped_steps;
     NoteCutIn(i, observed[i]);
   }
@@ -108,9 +108,9 @@ void Recorder::NoteCutIn(std::size_t i, const VehicleObservation& observed) {
   cut_in_[i] = cut_in;
 }
 
-void Recorder::NoteStill(std::size_t i, double speed_mps) {
+void Recorder::NoteStill(std::size_t i, bool still) {
   int& steps = still_steps_[i];
-  steps = speed_mps < kStallSpeedMps ? steps + 1 : 0;
+  steps = still ? steps + 1 : 0;
   const double seconds = steps * scenario_.step_length_s;
   // A stall counts once, when it has lasted kStallSeconds.
   if (steps > 0 && (steps - 1) * scenario_.step_length_s <= kStallSeconds && seconds > kStallSeconds) {

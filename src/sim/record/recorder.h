@@ -61,7 +61,7 @@ class Recorder {
                    double applied);
   void NoteDmpc(int k, std::size_t i, const DmpcTrace& trace, StepRecord& row);
   void NoteTauBar(std::size_t i, const std::optional<int>& age);
-  void NoteStill(std::size_t i, double speed_mps);
+  void NoteStill(std::size_t i, bool still);  // a leader below kStallSpeedMps, no traffic holding it
   void NoteCutIn(std::size_t i, const VehicleObservation& observed);
 
   const Scenario& scenario_;
