@@ -77,6 +77,11 @@ add_test(NAME Tutorial.RunsAsWritten
           $<TARGET_FILE_DIR:tandem>)
 set_tests_properties(Tutorial.RunsAsWritten PROPERTIES LABELS integration TIMEOUT 600)
 
+# README.md's commands, as written, after `make demo`, in a fresh copy of the tree.
+add_test(NAME Readme.EveryCommandRunsAfterMakeDemo
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme/run_readme.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(Readme.EveryCommandRunsAfterMakeDemo PROPERTIES LABELS integration TIMEOUT 900)
+
 # The tree follows .clang-format (docs/architecture.md).
 find_program(CLANG_FORMAT clang-format REQUIRED)
 add_test(NAME Format.TreeFollowsClangFormat
