@@ -200,6 +200,7 @@ DmpcDecision SolveLeader(const DmpcParams& params, const LeaderInputs& in, const
     z.push_back(prob.AddVariable(0.0, lo - ref, hi - ref));
     prob.AddHessian(z.back(), z.back(), 2.0 * params.weight_input);
   }
+  AddSpeedBounds(prob, in.speed_mps, t, z, in.reference_inputs, in.max_speed_mps);
   const double e0 = in.position_m - in.reference_position_m;
   const double ev0 = in.speed_mps - in.reference_speed_mps;
   for (int l = 1; l <= h; ++l) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -115,6 +116,9 @@ struct LeaderInputs : OwnInputs {
   double reference_position_m{};
   double reference_speed_mps{};
   std::vector<double> reference_inputs;
+  // The speed limit of the lane it drives (docs/method.md 2.8): its planned
+  // speed stays below it. Infinite on a road without one.
+  double max_speed_mps{std::numeric_limits<double>::infinity()};
 };
 
 DmpcDecision SolveLeader(const DmpcParams& params, const LeaderInputs& inputs, const QpSolver& solver);

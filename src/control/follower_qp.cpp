@@ -276,10 +276,33 @@ FollowerModel BuildFollowerModel(const DmpcParams& p, const FollowerInputs& in) 
   return model;
 }
 
+void AddSpeedBounds(QpProblem& prob, double speed_mps, double step_s, const std::vector<int>& inputs,
+                    const std::vector<double>& offsets, double max_speed_mps) {
+  double lowest_mps = speed_mps;   // the speed after l steps at every column's lower bound
+  double highest_mps = speed_mps;  // ... and at every upper bound
+  double known_mps = speed_mps;    // the part of it the offsets fix
+  for (std::size_t l = 1; l <= inputs.size(); ++l) {
+    const int column = inputs[l - 1];
+    lowest_mps += step_s * (prob.lower[At(column)] + offsets[l - 1]);
+    highest_mps += step_s * (prob.upper[At(column)] + offsets[l - 1]);
+    known_mps += step_s * offsets[l - 1];
+    const bool can_reverse = lowest_mps < 0.0;
+    // A vehicle already above the limit may take the steps its brakes need.
+    const bool can_exceed = highest_mps > max_speed_mps && lowest_mps <= max_speed_mps;
+    if (!can_reverse && !can_exceed) continue;
+    const int row = prob.AddRow(can_reverse ? -known_mps : -kQpInfinity,
+                                can_exceed ? max_speed_mps - known_mps : kQpInfinity);
+    for (std::size_t a = 0; a < l; ++a) prob.AddConstraint(row, inputs[a], step_s);
+  }
+}
+
 FollowerQp BuildFollowerQp(const DmpcParams& p, const FollowerInputs& in, const FollowerModel& model,
                            const FollowerQpSpec& spec) {
   FollowerQp qp;
   const FeedbackColumns columns = AddVariables(p, model, spec, qp);
+  if (spec.stage == FollowerStage::kOne) {
+    AddSpeedBounds(qp.problem, in.speed_mps, p.step_length_s, qp.v, std::vector<double>(qp.v.size(), 0.0));
+  }
   AddPromise(p, in, model, columns, qp);
   for (int l = 1; l <= p.horizon_steps; ++l) {
     for (const bool position : {true, false}) AddRobustRows(p, in, model, columns, l, position, spec.state_box, qp);

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <map>
 #include <utility>
 #include <vector>
@@ -33,6 +34,17 @@ struct FollowerModel {
 };
 
 FollowerModel BuildFollowerModel(const DmpcParams& params, const FollowerInputs& inputs);
+
+// The planned speed stays within [0, max_speed_mps] over the horizon
+// (docs/method.md 2.9, Tandem's extension: a vehicle in SUMO cannot
+// reverse, and a leader keeps its lane's speed limit):
+// 0 <= speed + T sum_{a<l} (x_a + offset_a) <= max for l = 1..H, where
+// input a is column inputs[a] plus offset[a]. A bound that the columns'
+// bounds cannot violate is not built, so a QP away from standstill and
+// from the limit is unchanged.
+void AddSpeedBounds(QpProblem& prob, double speed_mps, double step_s, const std::vector<int>& inputs,
+                    const std::vector<double>& offsets,
+                    double max_speed_mps = std::numeric_limits<double>::infinity());
 
 // Stage 1 minimises J1 over (v, K); stage 2 fixes v and minimises J2 over
 // (K, b_Delta) (docs/method.md 2.5).

@@ -37,6 +37,30 @@ std::optional<std::vector<double>> CapReferenceInputs(double speed_mps, const st
   return capped;
 }
 
+std::optional<std::vector<double>> CapForSpeedLimit(double speed_mps, const std::vector<double>& reference_inputs,
+                                                    double distance_m, double limit_mps,
+                                                    const TrafficCapParams& params) {
+  const double t = params.step_s, b = params.comfortable_decel_mps2;
+  std::vector<double> capped = reference_inputs;
+  bool binding = false;
+  double s = 0.0, v = std::max(0.0, speed_mps);
+  for (double& u : capped) {
+    // At the end of this step (its distance taken at the present speed),
+    // at most the speed from which braking at b reaches the limit at its start.
+    const double before_m = distance_m - s - v * t;
+    const double v_allowed = before_m > 0.0 ? std::sqrt(limit_mps * limit_mps + 2.0 * b * before_m) : limit_mps;
+    const double u_allowed = std::max({(v_allowed - v) / t, params.input_min_mps2, -v / t});
+    if (u_allowed < u) {
+      u = u_allowed;
+      binding = true;
+    }
+    s += v * t + u * t * t / 2.0;
+    v = std::max(0.0, v + u * t);
+  }
+  if (!binding) return std::nullopt;
+  return capped;
+}
+
 std::optional<std::vector<double>> FollowVehicleInputs(double speed_mps, const std::vector<double>& reference_inputs,
                                                        const StopAhead& vehicle, const TrafficCapParams& params,
                                                        double max_accel_mps2, double time_gap_s) {

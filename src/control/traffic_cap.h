@@ -31,6 +31,14 @@ struct TrafficCapParams {
 std::optional<std::vector<double>> CapReferenceInputs(double speed_mps, const std::vector<double>& reference_inputs,
                                                       const StopAhead& stop, const TrafficCapParams& params);
 
+// A speed limit `limit_mps` from `distance_m` ahead on (0: the lane driven
+// now): the reference inputs lowered where following them would reach the
+// limit's start faster than braking at comfortable_decel_mps2 allows, or
+// drive beyond it above the limit. Nothing where nothing is lowered.
+std::optional<std::vector<double>> CapForSpeedLimit(double speed_mps, const std::vector<double>& reference_inputs,
+                                                    double distance_m, double limit_mps,
+                                                    const TrafficCapParams& params);
+
 // Behind a vehicle ahead that keeps its speed: the reference inputs lowered
 // to what the Intelligent Driver Model's interaction term allows,
 // a_max (1 - (s* / s)^2) with s* = s0 + v T + v (v - v_o) / (2 sqrt(a_max b)),

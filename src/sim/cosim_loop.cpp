@@ -1,5 +1,6 @@
 #include "sim/cosim_loop.h"
 
+#include <cmath>
 #include <iostream>
 #include <optional>
 
@@ -8,6 +9,12 @@
 #include "sim/process/stream_lines.h"
 
 namespace tandem::sim {
+namespace {
+
+// 1e-6 m/s^2 over a step is a speed below zero of about 1e-7 m/s.
+constexpr double kClampToleranceMps2 = 1e-6;
+
+}  // namespace
 
 void RunLoop(LoopParts parts, int steps, const std::string& progress_label, bool show_progress) {
   ProgressBar progress(progress_label, steps, show_progress);
@@ -27,7 +34,9 @@ void RunLoop(LoopParts parts, int steps, const std::string& progress_label, bool
     std::vector<double> applied(commands.size());
     for (std::size_t i = 0; i < commands.size(); ++i) {
       applied[i] = parts.plant.Command(i, observed[i].speed_mps, commands[i].input_mps2);
-      if (applied[i] != commands[i].input_mps2) parts.recorder.NoteSpeedClamp();
+      // A QP's speed row holds to its solver's tolerance: a command that
+      // undershoots zero speed by round-off is not a clamp worth a warning.
+      if (std::abs(applied[i] - commands[i].input_mps2) > kClampToleranceMps2) parts.recorder.NoteSpeedClamp();
     }
     parts.recorder.Record(k, state_time_s, observed, commands, applied, parts.network.plan_ms());
     parts.plant.Advance();

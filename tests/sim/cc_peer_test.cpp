@@ -79,6 +79,7 @@ Trajectories RunOnSumosCcModel(const Scenario& scenario, control::Method method,
                         m.spec->initial_position_m,
                         m.spec->initial_speed_mps,
                         m.is_leader(),
+                        false,
                         {}});
   }
   session.Step();

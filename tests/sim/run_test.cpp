@@ -72,12 +72,13 @@ TEST_P(ShippedScenario, StepsCsvMatchesSumosFcdOutput) {
   const auto out = testing::FreshDir("run_fcd_" + scenario.name);
   const RunSummary summary = RunScenario(scenario, OptionsFor(out));
   EXPECT_TRUE(summary.completed);
-  EXPECT_EQ(summary.steps_done, scenario.steps);
+  // A run ends at its steps, or where the platoon reaches the end of its route.
+  if (!summary.health.route_end_vehicle) EXPECT_EQ(summary.steps_done, scenario.steps);
   EXPECT_TRUE(summary.collisions.empty());
 
   const std::size_t vehicles = VehicleIds(scenario).size();
   const auto rows = testing::ReadCsv(out / "steps.csv");
-  ASSERT_EQ(rows.size(), static_cast<std::size_t>(scenario.steps) * vehicles);
+  ASSERT_EQ(rows.size(), static_cast<std::size_t>(summary.steps_done) * vehicles);
   const auto fcd = ReadFcd(out / "fcd.xml", scenario.step_length_s);
   // FCD is written with --precision 6: six decimals, so half a unit of 1e-6.
   constexpr double kFcdRounding = 5.1e-7;

@@ -35,7 +35,7 @@ std::unique_ptr<SumoSession> OpenWithEgo(double step_s, double speed_mps, const 
   auto session = std::make_unique<SumoSession>(options);
   session->AddRoute("r", {"hw"});
   session->AddVehicleType({"car", 5.0});
-  session->AddVehicle({"ego", "r", "car", 0, 100.0, speed_mps, true, {}});
+  session->AddVehicle({"ego", "r", "car", 0, 100.0, speed_mps, true, false, {}});
   session->Step();
   return session;
 }

@@ -10,6 +10,14 @@
 
 namespace tandem::sim {
 
+// A leader's reference where traffic moved it (docs/method.md 2.8): what
+// it tracked at this step, and what J1 measures it against.
+struct TrafficReference {
+  double position_m{};
+  double speed_mps{};
+  double input_mps2{};
+};
+
 // What a DMPC vehicle decided at one step, with what it used.
 struct DmpcTrace {
   control::DmpcDecision decision;
@@ -19,6 +27,7 @@ struct DmpcTrace {
   int tau_out_steps{};            // predicted delay of its own message
   bool prediction_failed{false};  // it held older information than the method counts on
   bool traffic_capped{false};     // a leader whose reference traffic lowered (docs/method.md 2.8)
+  std::optional<TrafficReference> traffic_reference;  // a leader's, where traffic moved its reference
 };
 
 // One vehicle's command at one step.
@@ -28,6 +37,7 @@ struct VehicleCommand {
   std::optional<int> info_age_used;  // a follower's: k minus the sending step of what it used
   std::optional<int> newest_age;     // a follower's: k minus the sending step of the newest it holds
   bool traffic_capped{false};        // a leader whose reference traffic lowered (docs/method.md 2.8)
+  std::optional<TrafficReference> traffic_reference;  // a leader's, where traffic moved its reference
 };
 
 // Every platoon member's controller, run in platoon order each step. They

@@ -10,10 +10,10 @@ namespace tandem::sim {
 // Where a leader may have to stop: the rear of the vehicle ahead on its
 // route, or the stop line of a red or yellow light (docs/method.md 2.8).
 struct SeenAhead {
-  enum class Kind { kVehicle, kRedLight, kYellowLight };
+  enum class Kind { kVehicle, kRedLight, kYellowLight, kSpeedLimit };
   Kind kind{Kind::kVehicle};
   double distance_m{};  // from the front bumper
-  double speed_mps{};   // 0 for a stop line
+  double speed_mps{};   // 0 for a stop line; a speed limit's limit
 };
 
 // What the loop reads of one vehicle at the start of a step.

@@ -11,6 +11,9 @@ namespace tandem::sim {
 
 namespace {
 
+// Plexe's cruise control gain (ccKp, 1/s): a leader back to its target's speed.
+constexpr double kLeaderSpeedGain = 1.0;
+
 // One entry of plan and box: a beacon carries the acceleration now.
 std::vector<Message> InitialBeacons(const std::vector<Member>& members, double step_length_s) {
   std::vector<Message> initial;
@@ -103,8 +106,16 @@ std::vector<VehicleCommand> CaccPlatoon::Decide(int k, const std::vector<Vehicle
     if (m.is_leader()) {
       // The scenario's reference input, or what traffic allows (docs/method.md 2.8).
       const LeaderTarget target = traffic_.At(k, i, observed[i], {m.reference.InputAt(k)});
-      commands[i].input_mps2 = std::clamp(target.inputs.front(), bounds.min_mps2, bounds.max_mps2);
+      double input = target.inputs.front();
+      // Anchored, the feed-forward input alone would leave a leader that
+      // traffic stopped standing: a cruise control brings it back to the
+      // target's speed, Plexe's CC law u = -k (v - v_des).
+      if (target.anchored) input += kLeaderSpeedGain * (target.speed_mps - observed[i].speed_mps);
+      commands[i].input_mps2 = std::clamp(input, bounds.min_mps2, bounds.max_mps2);
       commands[i].traffic_capped = target.capped;
+      if (target.moved) {
+        commands[i].traffic_reference = TrafficReference{target.position_m, target.speed_mps, target.inputs.front()};
+      }
       relayed = tandem::LeaderBeacon{k, observed[i].speed_mps, commands[i].input_mps2};
     } else {
       const Beacon predecessor = PredecessorBeacon(i, observed);

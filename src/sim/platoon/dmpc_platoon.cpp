@@ -124,7 +124,8 @@ std::vector<VehicleCommand> DmpcPlatoon::Decide(int k, const std::vector<Vehicle
       newest = trace.newest_age;
     }
     const bool capped = trace.traffic_capped;
-    commands[i] = {trace.decision.input_mps2, std::move(trace), age, newest, capped};
+    const std::optional<TrafficReference> moved = trace.traffic_reference;
+    commands[i] = {trace.decision.input_mps2, std::move(trace), age, newest, capped, moved};
   }
   return commands;
 }
@@ -150,15 +151,19 @@ DmpcTrace DmpcPlatoon::DecideLeader(int k, std::size_t i, const VehicleObservati
   std::vector<double> known;
   for (int l = 0; l < params_.horizon_steps; ++l) known.push_back(members_[i].reference.KnownInputAt(k, l));
   LeaderTarget target = traffic_.At(k, i, observed, std::move(known));
+  std::optional<TrafficReference> moved;
+  if (target.moved) moved = TrafficReference{target.position_m, target.speed_mps, target.inputs.front()};
   control::LeaderInputs in;
   static_cast<control::OwnInputs&>(in) = OwnOf(k, i, observed, tau_out);
   in.reference_position_m = target.position_m;
   in.reference_speed_mps = target.speed_mps;
   in.reference_inputs = std::move(target.inputs);
+  in.max_speed_mps = target.max_speed_mps;
   DmpcTrace trace;
   trace.tau_out_steps = tau_out;
   trace.decision = control::SolveLeader(params_, in, *solver_);
   trace.traffic_capped = target.capped;
+  trace.traffic_reference = moved;
   return trace;
 }
 

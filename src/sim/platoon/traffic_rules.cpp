@@ -18,6 +18,9 @@ constexpr double kTimeGapS = 1.0;
 // and time gap: the room it has is short.
 constexpr double kCutInGapM = 2.0;
 constexpr double kCutInTimeGapS = 0.5;
+// Closer than this to where it would stop at a stop line, a leader stays
+// where it is: SUMO holds a vehicle at a red light's line anyway.
+constexpr double kCreepM = 0.25;
 // A leader catching up closes the room to what is ahead in about this time.
 constexpr double kClosingTimeS = 2.0;
 // The braking a leader plans for a red light (a vehicle ahead is answered
@@ -47,6 +50,19 @@ LeaderTarget TrafficRules::At(int k, std::size_t i, const VehicleObservation& ob
   std::optional<std::vector<double>> capped;
   double speed_cap_mps = std::numeric_limits<double>::infinity();
   for (const SeenAhead& stop : observed.ahead) {
+    if (stop.kind == SeenAhead::Kind::kSpeedLimit) {
+      if (auto lower = control::CapForSpeedLimit(observed.speed_mps, capped ? *capped : target.inputs, stop.distance_m,
+                                                 stop.speed_mps, params_)) {
+        capped = std::move(lower);
+      }
+      if (stop.distance_m <= 0.0) speed_cap_mps = std::min(speed_cap_mps, stop.speed_mps);
+      // A limit the horizon can reach binds the whole plan: the inputs the
+      // leader promises now must not carry it into a slower lane too fast.
+      const double horizon_s = params_.step_s * static_cast<double>(target.inputs.size());
+      const double reach_m = observed.speed_mps * horizon_s + max_accel_mps2_ * horizon_s * horizon_s / 2.0;
+      if (stop.distance_m <= reach_m) target.max_speed_mps = std::min(target.max_speed_mps, stop.speed_mps);
+      continue;
+    }
     const bool vehicle = stop.kind == SeenAhead::Kind::kVehicle;
     // A yellow light is stopped for where comfortable braking can; closer,
     // the leader drives on (as SUMO's drivers do).
@@ -65,7 +81,7 @@ LeaderTarget TrafficRules::At(int k, std::size_t i, const VehicleObservation& ob
     } else {
       const double slack_m = stop.distance_m - params.standstill_gap_m -
                              observed.speed_mps * observed.speed_mps / (2.0 * kComfortableDecelMps2);
-      speed_cap_mps = std::min(speed_cap_mps, std::max(0.0, slack_m) / kClosingTimeS);
+      speed_cap_mps = std::min(speed_cap_mps, slack_m > kCreepM ? slack_m / kClosingTimeS : 0.0);
     }
     // Each stop lowers what the one before left: behind a vehicle, first
     // the driver model's comfortable following, then the hard condition
@@ -81,10 +97,13 @@ LeaderTarget TrafficRules::At(int k, std::size_t i, const VehicleObservation& ob
       capped = std::move(lower);
     }
   }
+  target.moved = offset_m_[i] != 0.0;
   if (!capped && !catching_up_[i]) return target;
   // Anchored on the leader: no position error to make up for.
   offset_m_[i] = reference.position_m - observed.position_m;
   target.position_m = observed.position_m;
+  target.anchored = true;
+  target.moved = true;
   if (capped) {
     target.speed_mps = observed.speed_mps;
     target.inputs = *capped;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <vector>
 
 #include "control/traffic_cap.h"
@@ -16,6 +17,14 @@ struct LeaderTarget {
   double speed_mps{};
   std::vector<double> inputs;
   bool capped{false};  // traffic held the leader back at this step: its inputs or its speed lowered
+  // Re-anchored on the leader (traffic holds it, or it is catching up):
+  // speed_mps is then what it should drive, not its reference's.
+  bool anchored{false};
+  // Anywhere the target is not the scenario's reference: anchored now, or
+  // running behind it since an anchor.
+  bool moved{false};
+  // The lowest speed limit within the horizon's reach, where the plant reads them.
+  double max_speed_mps{std::numeric_limits<double>::infinity()};
 };
 
 // How platoon members drive among SUMO's traffic (docs/method.md 2.8,

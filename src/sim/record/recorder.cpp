@@ -87,7 +87,7 @@ void Recorder::Record(int k, double state_time_s, const std::vector<VehicleObser
     rpnc_timing_csv_->Write(k, *rpnc_ms);
   }
   for (std::size_t i = 0; i < members_.size(); ++i) {
-    StepRecord row = RowOf(k, state_time_s, i, observed, applied[i]);
+    StepRecord row = RowOf(k, state_time_s, i, observed, applied[i], commands[i].traffic_reference);
     if (!members_[i].is_leader() && !observed[i].ahead.empty()) row.cut_in_gap_m = observed[i].ahead.front().distance_m;
     row.info_age_used = commands[i].info_age_used;
     NoteTauBar(i, commands[i].newest_age);
@@ -120,7 +120,7 @@ void Recorder::NoteStill(std::size_t i, bool still) {
 }
 
 StepRecord Recorder::RowOf(int k, double state_time_s, std::size_t i, const std::vector<VehicleObservation>& observed,
-                           double applied) {
+                           double applied, const std::optional<TrafficReference>& traffic_reference) {
   const Member& m = members_[i];
   const VehicleObservation& o = observed[i];
   StepRecord row;
@@ -140,12 +140,17 @@ StepRecord Recorder::RowOf(int k, double state_time_s, std::size_t i, const std:
   row.lane_position_m = o.lane_position_m;
   row.length_m = m.spec->length_m;
   // The deviations of J1 (docs/method.md 2.7): a leader's from its
-  // reference trajectory, a follower's from its predecessor.
+  // reference trajectory (where traffic moved it, the one it tracked:
+  // docs/method.md 2.8), a follower's from its predecessor.
   StepDeviation deviation;
   deviation.accel_mps2 = applied;
   if (m.is_leader()) {
-    const VehicleState ref = m.reference.StateAt(k);
-    const double ref_input = m.reference.InputAt(k);
+    VehicleState ref = m.reference.StateAt(k);
+    double ref_input = m.reference.InputAt(k);
+    if (traffic_reference) {
+      ref = {traffic_reference->position_m, traffic_reference->speed_mps};
+      ref_input = traffic_reference->input_mps2;
+    }
     deviation.position_error_m = o.position_m - ref.position_m;
     deviation.speed_error_mps = o.speed_mps - ref.speed_mps;
     deviation.input_error_mps2 = applied - ref_input;

@@ -58,7 +58,7 @@ class Recorder {
 
  private:
   StepRecord RowOf(int k, double state_time_s, std::size_t i, const std::vector<VehicleObservation>& observed,
-                   double applied);
+                   double applied, const std::optional<TrafficReference>& traffic_reference);
   void NoteDmpc(int k, std::size_t i, const DmpcTrace& trace, StepRecord& row);
   void NoteTauBar(std::size_t i, const std::optional<int>& age);
   void NoteStill(std::size_t i, bool still);  // a leader below kStallSpeedMps, no traffic holding it

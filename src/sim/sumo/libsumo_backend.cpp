@@ -1,5 +1,9 @@
 #include <libsumo/libsumo.h>
 
+#include <algorithm>
+#include <optional>
+#include <utility>
+
 #include "core/number_format.h"
 #include "sim/sumo/sumo_backend.h"
 #include "sim/sumo/sumo_backend_impl.inc"

@@ -1,6 +1,8 @@
 #include <libsumo/libtraci.h>
 
+#include <algorithm>
 #include <csignal>
+#include <optional>
 #include <string>
 
 #include "core/number_format.h"

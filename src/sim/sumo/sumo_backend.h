@@ -31,6 +31,7 @@ class SumoBackend {
   virtual SumoVehicleAhead VehicleAhead(const std::string& id, double look_ahead_m) = 0;
   virtual double Speed(const std::string& id) = 0;
   virtual void SetParameter(const std::string& vehicle_id, const std::string& key, const std::string& value) = 0;
+  virtual void SetSafetyLayer(const std::string& vehicle_id, bool on) = 0;
   virtual std::string Option(const std::string& name) = 0;
   virtual double DeltaT() = 0;
   virtual std::string Version() = 0;

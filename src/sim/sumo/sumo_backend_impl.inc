@@ -7,6 +7,14 @@ namespace {
 
 namespace api = LIBSUMO_NAMESPACE;
 
+// SUMO's safety layer under Tandem's commanded speeds, the last resort
+// (docs/method.md 2.8): SUMO's safe speed to the vehicle ahead (bit 0),
+// right of way to foes approaching a junction (bit 3) and a hard brake
+// before a red light (bit 4). Acceleration and deceleration limits (bits 1
+// and 2) stay off: the commanded input is the plant input. Every step that
+// SUMO drives slower than commanded is counted in the health block.
+constexpr int kSafetyLayerSpeedMode = 0b011001;
+
 class ApiBackend : public SumoBackend {
  public:
   ~ApiBackend() override { Close(); }
@@ -18,8 +26,9 @@ class ApiBackend : public SumoBackend {
   void AddVehicleType(const SumoVehicleType& type) override {
     api::VehicleType::copy(type.copy_of, type.id);
     api::VehicleType::setLength(type.id, type.length_m);
-    // Small gaps and hard braking let SUMO's insertion accept a tight platoon;
-    // after insertion speed mode 0 bypasses the car-following model anyway.
+    // Small gaps and hard braking let SUMO's insertion accept a tight platoon,
+    // and keep SUMO's safe speed (the safety layer below) out of the way of
+    // every gap that is not about to close.
     api::VehicleType::setMinGap(type.id, 0.0);
     api::VehicleType::setTau(type.id, 0.01);
     api::VehicleType::setAccel(type.id, 10.0);
@@ -34,7 +43,7 @@ class ApiBackend : public SumoBackend {
   void AddVehicle(const SumoVehicleSpawn& spawn) override {
     api::Vehicle::add(spawn.id, spawn.route_id, spawn.type_id, "now", std::to_string(spawn.lane),
                       FormatDouble(spawn.position_m), FormatDouble(spawn.speed_mps));
-    if (spawn.commanded) api::Vehicle::setSpeedMode(spawn.id, 0);
+    if (spawn.commanded) SetSafetyLayer(spawn.id, spawn.safety_layer);
     api::Vehicle::setColor(spawn.id, libsumo::TraCIColor(spawn.colour.r, spawn.colour.g, spawn.colour.b, 255));
     // Strategic lane changes only (the lanes its route needs), never for
     // speed or to keep right: the platoon drives the lanes its route needs.
@@ -43,6 +52,12 @@ class ApiBackend : public SumoBackend {
 
   void SetParameter(const std::string& id, const std::string& key, const std::string& value) override {
     api::Vehicle::setParameter(id, key, value);
+  }
+
+  // Speed mode 0 trusts the commanded speed alone: within a platoon the
+  // robust DMPC's constraints keep the gap (docs/method.md 2.2).
+  void SetSafetyLayer(const std::string& id, bool on) override {
+    api::Vehicle::setSpeedMode(id, on ? kSafetyLayerSpeedMode : 0);
   }
 
   void Step() override { api::Simulation::step(); }
@@ -95,10 +110,36 @@ class ApiBackend : public SumoBackend {
       ahead.light_distance_m = lights.front().dist;
       ahead.light_state = lights.front().state;
     }
+    ahead.speed_limits.emplace_back(0.0, api::Vehicle::getAllowedSpeed(id));
+    if (const std::optional<std::pair<double, std::string>> next = NextLane(id)) {
+      ahead.speed_limits.emplace_back(next->first, api::Lane::getMaxSpeed(next->second));
+    }
     return ahead;
   }
 
   double Speed(const std::string& id) override { return api::Vehicle::getSpeed(id); }
+
+  // The lane a vehicle enters next along its route, and how far ahead: from
+  // a normal lane, the junction's internal lane towards the next lane of its
+  // best continuation (SUMO 1.15 has no getNextLinks). Nothing on an
+  // internal lane, or where the route needs a lane change first.
+  std::optional<std::pair<double, std::string>> NextLane(const std::string& id) {
+    const std::string lane = api::Vehicle::getLaneID(id);
+    if (lane.empty() || lane.front() == ':') return std::nullopt;
+    for (const libsumo::TraCIBestLanesData& best : api::Vehicle::getBestLanes(id)) {
+      if (best.laneID != lane) continue;
+      const auto next = std::find_if(best.continuationLanes.begin(), best.continuationLanes.end(),
+                                     [&](const std::string& l) { return l != lane && !l.empty(); });
+      if (next == best.continuationLanes.end()) return std::nullopt;
+      const double distance_m = api::Lane::getLength(lane) - api::Vehicle::getLanePosition(id);
+      for (const libsumo::TraCIConnection& link : api::Lane::getLinks(lane)) {
+        if (link.approachedLane != *next) continue;
+        return std::make_pair(distance_m, link.approachedInternal.empty() ? *next : link.approachedInternal);
+      }
+      return std::nullopt;
+    }
+    return std::nullopt;
+  }
 
   SumoVehicleAhead VehicleAhead(const std::string& id, double look_ahead_m) override {
     const auto [leader, gap] = api::Vehicle::getLeader(id, look_ahead_m);

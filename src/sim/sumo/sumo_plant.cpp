@@ -22,7 +22,7 @@ void InsertVehicles(SumoSession& session, const Scenario& scenario, const std::v
     session.AddVehicleType(
         {type_id, m.spec->length_m, m.spec->vtype.empty() ? std::string("DEFAULT_VEHTYPE") : m.spec->vtype});
     session.AddVehicle({m.spec->id, route_id, type_id, m.platoon->lane, m.spec->initial_position_m,
-                        m.spec->initial_speed_mps, true, PlatoonColour(scenario, *m.platoon)});
+                        m.spec->initial_speed_mps, true, m.is_leader(), PlatoonColour(scenario, *m.platoon)});
   }
   session.Step();  // SUMO inserts the vehicles during this step
   for (const Member& m : members) {
@@ -49,6 +49,9 @@ std::vector<SeenAhead> SeenAheadOf(const SumoAhead& ahead) {
     } else if (state == 'y' || state == 'Y') {
       seen.push_back({SeenAhead::Kind::kYellowLight, *ahead.light_distance_m, 0.0});
     }
+  }
+  for (const auto& [distance_m, limit_mps] : ahead.speed_limits) {
+    seen.push_back({SeenAhead::Kind::kSpeedLimit, std::max(0.0, distance_m), limit_mps});
   }
   return seen;
 }
@@ -106,7 +109,8 @@ SumoPlant::SumoPlant(const Scenario& scenario, const std::vector<Member>& member
       session_(SumoOptionsFor(scenario, gui_ ? WithPort(options, gui_->port()) : options)),
       lags_(members.size(), ActuatorLag(scenario.vehicle.actuator_lag_s, scenario.step_length_s)),
       commanded_speeds_(members.size(), std::numeric_limits<double>::quiet_NaN()),
-      drift_m_(members.size(), 0.0) {
+      drift_m_(members.size(), 0.0),
+      safety_layer_(members.size(), 0) {
   WriteSumoConfig(options.out_dir, scenario, members, SumoOptionsFor(scenario, options));
   InsertVehicles(session_, scenario, members);
   if (gui_ && !members.empty()) {
@@ -128,6 +132,11 @@ std::vector<VehicleObservation> SumoPlant::Observe() {
     std::vector<SeenAhead> cut_in;
     if (m.predecessor && *m.predecessor < observed.size()) {
       cut_in = MeasureGap(i, r.odometer_m, observed[*m.predecessor]);
+      // The foreign vehicle promised nothing: SUMO's safety layer watches it.
+      if (cut_in.empty() == static_cast<bool>(safety_layer_[i])) {
+        safety_layer_[i] = !cut_in.empty();
+        session_.SetSafetyLayer(m.spec->id, !cut_in.empty());
+      }
     }
     observed.push_back({m.spec->initial_position_m + r.odometer_m + drift_m_[i], r.speed_mps, lags_[i].applied_mps2(),
                         r.x_m, r.y_m, r.angle_deg, r.lane_id, r.lane_position_m, std::move(cut_in)});

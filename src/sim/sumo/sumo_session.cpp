@@ -208,6 +208,12 @@ void SumoSession::SetParameter(const std::string& vehicle_id, const std::string&
           [&] { backend_->SetParameter(vehicle_id, key, value); });
 }
 
+void SumoSession::SetSafetyLayer(const std::string& vehicle_id, bool on) {
+  Guarded(traci_.get(), std::string(on ? "switching on" : "switching off") + " SUMO's safety layer of vehicle '" +
+                            vehicle_id + "'",
+          [&] { backend_->SetSafetyLayer(vehicle_id, on); });
+}
+
 void SumoSession::AddVehicle(const SumoVehicleSpawn& spawn) {
   Guarded(
       traci_.get(),

@@ -52,9 +52,13 @@ struct SumoVehicleSpawn {
   int lane{0};
   double position_m{0.0};  // front bumper, on the route's first edge
   double speed_mps{0.0};
-  // Tandem commands its speed every step (speed mode 0). False leaves the
-  // vehicle to its type's car-following model (the peer tests' CC model).
+  // Tandem commands its speed every step. False leaves the vehicle to its
+  // type's car-following model (the peer tests' CC model).
   bool commanded{true};
+  // SUMO's safety layer under the commanded speed (docs/method.md 2.8): on
+  // for a leader, off for a follower until a foreign vehicle is between it
+  // and its predecessor (SetSafetyLayer).
+  bool safety_layer{false};
   Rgb colour;  // its platoon's (core/palette.h), in SUMO and sumo-gui
 };
 
@@ -89,6 +93,10 @@ struct SumoAhead {
   double vehicle_speed_mps{};
   std::optional<double> light_distance_m;  // the next light's stop line
   char light_state{'G'};                   // SUMO's letter: r, y, G, g, u, o, O, s
+  // Speed limits along the route, as (distance, limit): the lane it drives
+  // now (distance 0) and the next lane it enters (a junction's internal
+  // lane, slower through a turn).
+  std::vector<std::pair<double, double>> speed_limits;
 };
 
 // Vehicles SUMO acted on in the last step, beyond its commands.
@@ -137,6 +145,7 @@ class SumoSession {
   double Speed(const std::string& vehicle_id) const;  // any vehicle's, also the user's traffic
   // Sets a vehicle's parameter, e.g. "carFollowModel.ccpsa" of SUMO's CC model.
   void SetParameter(const std::string& vehicle_id, const std::string& key, const std::string& value);
+  void SetSafetyLayer(const std::string& vehicle_id, bool on);
 
   // For a route that is a cycle (a ring road): when less than one lap is
   // left ahead of the vehicle, one more lap is appended, so the platoon can
