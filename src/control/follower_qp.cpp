@@ -290,8 +290,8 @@ void AddSpeedBounds(QpProblem& prob, double speed_mps, double step_s, const std:
     // A vehicle already above the limit may take the steps its brakes need.
     const bool can_exceed = highest_mps > max_speed_mps && lowest_mps <= max_speed_mps;
     if (!can_reverse && !can_exceed) continue;
-    const int row = prob.AddRow(can_reverse ? -known_mps : -kQpInfinity,
-                                can_exceed ? max_speed_mps - known_mps : kQpInfinity);
+    const int row =
+        prob.AddRow(can_reverse ? -known_mps : -kQpInfinity, can_exceed ? max_speed_mps - known_mps : kQpInfinity);
     for (std::size_t a = 0; a < l; ++a) prob.AddConstraint(row, inputs[a], step_s);
   }
 }

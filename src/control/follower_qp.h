@@ -43,8 +43,7 @@ FollowerModel BuildFollowerModel(const DmpcParams& params, const FollowerInputs&
 // bounds cannot violate is not built, so a QP away from standstill and
 // from the limit is unchanged.
 void AddSpeedBounds(QpProblem& prob, double speed_mps, double step_s, const std::vector<int>& inputs,
-                    const std::vector<double>& offsets,
-                    double max_speed_mps = std::numeric_limits<double>::infinity());
+                    const std::vector<double>& offsets, double max_speed_mps = std::numeric_limits<double>::infinity());
 
 // Stage 1 minimises J1 over (v, K); stage 2 fixes v and minimises J2 over
 // (K, b_Delta) (docs/method.md 2.5).

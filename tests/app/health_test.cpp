@@ -64,18 +64,22 @@ TEST(Health, AStalledLeaderWarnsAndStrictExitsThree) {
   EXPECT_NE(strict.output.find("tandem: warning: a leader stood still for longer than 10 s (1 stall"),
             std::string::npos)
       << strict.output;
-  EXPECT_NE(strict.output.find("would have taken a speed below zero"), std::string::npos) << strict.output;
   const nlohmann::json health = Health(out);
   EXPECT_FALSE(health.at("clean").get<bool>());
   EXPECT_EQ(health.at("leader_stalls").get<int>(), 1);
   EXPECT_GT(health.at("longest_stall_s").get<double>(), 10.0);
-  EXPECT_GT(health.at("speed_clamps").get<int>(), 0);
+  // The DMPC plans its speed >= 0 (docs/method.md 2.9): it never asks to reverse.
+  EXPECT_EQ(health.at("speed_clamps").get<int>(), 0);
   EXPECT_EQ(health.at("platoon_collisions").get<int>(), 0);
 
+  // The PATH CACC's leader applies the reference's braking as it is, and
+  // would reverse at rest: each such command is clamped and said.
   const auto lenient = testing::RunCommand(kTandem + " run " + Shipped("paper.yaml") + kStallingLeader +
-                                           " --quiet --no-render --out " + out.string());
+                                           " --method cacc --quiet --no-render --out " + out.string() + "_cacc");
   EXPECT_EQ(lenient.exit_code, 0) << lenient.output;
   EXPECT_NE(lenient.output.find("tandem: warning: a leader stood still"), std::string::npos) << lenient.output;
+  EXPECT_NE(lenient.output.find("would have taken a speed below zero"), std::string::npos) << lenient.output;
+  EXPECT_GT(Health(out.string() + "_cacc").at("speed_clamps").get<int>(), 0);
 }
 
 TEST(Health, ACleanRunSaysSoAndStrictExitsZero) {

@@ -73,7 +73,9 @@ TEST_P(ShippedScenario, StepsCsvMatchesSumosFcdOutput) {
   const RunSummary summary = RunScenario(scenario, OptionsFor(out));
   EXPECT_TRUE(summary.completed);
   // A run ends at its steps, or where the platoon reaches the end of its route.
-  if (!summary.health.route_end_vehicle) EXPECT_EQ(summary.steps_done, scenario.steps);
+  if (!summary.health.route_end_vehicle) {
+    EXPECT_EQ(summary.steps_done, scenario.steps);
+  }
   EXPECT_TRUE(summary.collisions.empty());
 
   const std::size_t vehicles = VehicleIds(scenario).size();

@@ -21,22 +21,22 @@ struct TrafficReference {
 // What a DMPC vehicle decided at one step, with what it used.
 struct DmpcTrace {
   control::DmpcDecision decision;
-  int info_age_used{};            // k minus the sending step of the message it used; 0 for a leader
-  int newest_age{};               // k minus the sending step of the newest message it holds
-  int predicted_age_head{};       // d_{k+1} it planned with
-  int tau_out_steps{};            // predicted delay of its own message
-  bool prediction_failed{false};  // it held older information than the method counts on
-  bool traffic_capped{false};     // a leader whose reference traffic lowered (docs/method.md 2.8)
+  int info_age_used{};                                // k minus the sending step of the message it used; 0 for a leader
+  int newest_age{};                                   // k minus the sending step of the newest message it holds
+  int predicted_age_head{};                           // d_{k+1} it planned with
+  int tau_out_steps{};                                // predicted delay of its own message
+  bool prediction_failed{false};                      // it held older information than the method counts on
+  bool traffic_capped{false};                         // a leader whose reference traffic lowered (docs/method.md 2.8)
   std::optional<TrafficReference> traffic_reference;  // a leader's, where traffic moved its reference
 };
 
 // One vehicle's command at one step.
 struct VehicleCommand {
   double input_mps2{};
-  std::optional<DmpcTrace> dmpc;     // the DMPC methods only
-  std::optional<int> info_age_used;  // a follower's: k minus the sending step of what it used
-  std::optional<int> newest_age;     // a follower's: k minus the sending step of the newest it holds
-  bool traffic_capped{false};        // a leader whose reference traffic lowered (docs/method.md 2.8)
+  std::optional<DmpcTrace> dmpc;                      // the DMPC methods only
+  std::optional<int> info_age_used;                   // a follower's: k minus the sending step of what it used
+  std::optional<int> newest_age;                      // a follower's: k minus the sending step of the newest it holds
+  bool traffic_capped{false};                         // a leader whose reference traffic lowered (docs/method.md 2.8)
   std::optional<TrafficReference> traffic_reference;  // a leader's, where traffic moved its reference
 };
 

@@ -8,12 +8,14 @@ namespace {
 namespace api = LIBSUMO_NAMESPACE;
 
 // SUMO's safety layer under Tandem's commanded speeds, the last resort
-// (docs/method.md 2.8): SUMO's safe speed to the vehicle ahead (bit 0),
-// right of way to foes approaching a junction (bit 3) and a hard brake
-// before a red light (bit 4). Acceleration and deceleration limits (bits 1
-// and 2) stay off: the commanded input is the plant input. Every step that
-// SUMO drives slower than commanded is counted in the health block.
-constexpr int kSafetyLayerSpeedMode = 0b011001;
+// (docs/method.md 2.8): SUMO's safe speed to the vehicle ahead and its
+// lane's speed limit (bit 0), and a hard brake before a red light (bit 4).
+// Acceleration and deceleration limits (bits 1 and 2) stay off: the
+// commanded input is the plant input. Right of way at junctions without
+// lights (bit 3) stays off too: SUMO then slows at every minor link, with
+// or without a foe, and the leader's reference does not anticipate it yet.
+// Every step that SUMO drives otherwise than commanded is counted.
+constexpr int kSafetyLayerSpeedMode = 0b010001;
 
 class ApiBackend : public SumoBackend {
  public:

@@ -77,7 +77,7 @@ class SumoPlant : public Plant {
   // one SUMO measures (a radar's).
   std::vector<double> drift_m_;
   std::vector<char> safety_layer_;  // per follower: SUMO's safety layer on (a foreign vehicle ahead)
-  PlantEvents events_;  // since TakeEvents
+  PlantEvents events_;              // since TakeEvents
   std::optional<std::filesystem::path> screenshot_;
   int steps_advanced_{0};
 };

@@ -209,8 +209,8 @@ void SumoSession::SetParameter(const std::string& vehicle_id, const std::string&
 }
 
 void SumoSession::SetSafetyLayer(const std::string& vehicle_id, bool on) {
-  Guarded(traci_.get(), std::string(on ? "switching on" : "switching off") + " SUMO's safety layer of vehicle '" +
-                            vehicle_id + "'",
+  Guarded(traci_.get(),
+          std::string(on ? "switching on" : "switching off") + " SUMO's safety layer of vehicle '" + vehicle_id + "'",
           [&] { backend_->SetSafetyLayer(vehicle_id, on); });
 }
 
