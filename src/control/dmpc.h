@@ -116,8 +116,8 @@ struct LeaderInputs : OwnInputs {
   double reference_position_m{};
   double reference_speed_mps{};
   std::vector<double> reference_inputs;
-  // The speed limit of the lane it drives (docs/method.md 2.8): its planned
-  // speed stays below it. Infinite on a road without one.
+  // The lowest lane speed limit within reach of its horizon (docs/method.md
+  // 2.8, 2.9): its planned speed stays below it. Infinite without one.
   double max_speed_mps{std::numeric_limits<double>::infinity()};
 };
 

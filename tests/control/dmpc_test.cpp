@@ -254,6 +254,49 @@ TEST(Dmpc, LeaderTightensWhileItsFollowerCannotHearIt) {
   EXPECT_EQ(worst.stage2, StageStatus::kSkipped);
 }
 
+// docs/method.md 2.9: a leader at 1 m/s whose reference brakes hard, 1 m
+// behind its reference position, plans no speed below 0, and one at 13 m/s
+// below a 12 m/s limit plans none above it; far from both, no row is built.
+TEST(Dmpc, LeaderPlansItsSpeedWithinZeroAndTheLimit) {
+  DmpcParams p;
+  const double t = p.step_length_s;
+  for (const auto& backend : {QpBackend::kDense, QpBackend::kClp}) {
+    LeaderInputs in;
+    in.k = 9;
+    in.position_m = 100.0;
+    in.reference_position_m = 99.0;
+    in.speed_mps = 1.0;
+    in.reference_speed_mps = 0.0;
+    in.reference_inputs = {-4, -4, -4, -4, -4};
+    const DmpcDecision stopping = SolveLeader(p, in, *MakeQpSolver(backend));
+    double v = in.speed_mps;
+    for (double u : stopping.plan) {
+      v += t * u;
+      EXPECT_GE(v, -1e-7);
+    }
+    in.speed_mps = 11.0;
+    in.reference_speed_mps = 14.0;
+    in.position_m = 100.0;
+    in.reference_position_m = 110.0;
+    in.reference_inputs = {4, 4, 4, 4, 4};
+    in.max_speed_mps = 12.0;
+    const DmpcDecision limited = SolveLeader(p, in, *MakeQpSolver(backend));
+    v = in.speed_mps;
+    for (double u : limited.plan) {
+      v += t * u;
+      EXPECT_LE(v, 12.0 + 1e-7);
+    }
+    EXPECT_GT(v, 11.9) << "it still drives at the limit";
+  }
+  QpProblem far;
+  std::vector<int> columns;
+  for (int m = 0; m < 5; ++m) columns.push_back(far.AddVariable(0.0, -4.0, 4.0));
+  AddSpeedBounds(far, 25.0, t, columns, std::vector<double>(5, 0.0), 33.0);
+  EXPECT_EQ(far.rows(), 0) << "25 m/s cannot reach 0 or 33 m/s in 5 steps of at most 4 m/s^2";
+  AddSpeedBounds(far, 2.0, t, columns, std::vector<double>(5, 0.0));
+  EXPECT_EQ(far.rows(), 4) << "from 2 m/s, the speed after steps 2 to 5 could be below 0";
+}
+
 }  // namespace
 }  // namespace tandem::control
 

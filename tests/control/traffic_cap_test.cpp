@@ -29,6 +29,27 @@ TEST(TrafficCap, AFarObstacleLeavesTheReferenceAsItWas) {
       << "a stop line 40 m ahead of 25 m/s is not";
 }
 
+// A turn limited to 6.5 m/s, 30 m ahead of 14 m/s: the leader arrives at
+// the limit (braking at 2 m/s^2) and stays below it once there; a limit
+// above its speed leaves the reference alone.
+TEST(TrafficCap, ASlowerLaneAheadIsReachedAtItsLimit) {
+  const TrafficCapParams params = Params();
+  EXPECT_FALSE(CapForSpeedLimit(10.0, {0.0, 0.0, 0.0}, 20.0, 13.9, params).has_value());
+  double v = 14.0, distance = 30.0;
+  for (int k = 0; k < 60; ++k) {
+    const auto capped = CapForSpeedLimit(v, std::vector<double>(10, 1.0), distance, 6.5, params);
+    const double u = capped ? capped->front() : 1.0;
+    EXPECT_GE(u, params.input_min_mps2);
+    const double s = v * params.step_s + u * params.step_s * params.step_s / 2.0;
+    v += u * params.step_s;
+    distance -= s;
+    if (distance <= 0.0) {
+      EXPECT_LE(v, 6.5 + 1e-9) << "past the limit's start at step " << k;
+    }
+  }
+  EXPECT_NEAR(v, 6.5, 1e-9) << "on the slower lane, at its limit";
+}
+
 TEST(TrafficCap, ARedLightAheadIsApproachedAtComfortableBrakingAndNeverPassed) {
   // 14 m/s, a stop line 60 m ahead: 14^2 / (2 * 2) = 49 m to stop, 58 m of room.
   const TrafficCapParams params = Params();
