@@ -77,6 +77,14 @@ add_test(NAME Tutorial.RunsAsWritten
           $<TARGET_FILE_DIR:tandem>)
 set_tests_properties(Tutorial.RunsAsWritten PROPERTIES LABELS integration TIMEOUT 600)
 
+# python/tandem_results on outputs Tandem writes, with Debian's python3
+# (python3-pandas, python3-pytest): another python3 first on the PATH may lack them.
+find_program(TANDEM_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME Python.TandemResultsLoadRunsComparesAndCampaigns
+  COMMAND ${TANDEM_DEBIAN_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+set_tests_properties(Python.TandemResultsLoadRunsComparesAndCampaigns PROPERTIES LABELS integration TIMEOUT 600
+  ENVIRONMENT "TANDEM_EXE=$<TARGET_FILE:tandem>;TANDEM_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONPATH=${PROJECT_SOURCE_DIR}/python")
+
 # README.md's commands, as written, after `make demo`, in a fresh copy of the tree.
 add_test(NAME Readme.EveryCommandRunsAfterMakeDemo
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme/run_readme.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

@@ -95,8 +95,7 @@ class Recorder {
     }
     const RunSpec& run = runs_[static_cast<std::size_t>(index)];
     const std::string dir = "runs/" + run.run_id;
-    db_.Insert("runs", tables_.run_columns,
-               RunRow(tables_, variants_[static_cast<std::size_t>(run.variant)], run, outcome, dir));
+    InsertRun(db_, tables_, variants_[static_cast<std::size_t>(run.variant)], run, outcome, dir);
     if (outcome.status == RunStatus::kOk) ++tally_.ok;
     if (outcome.status == RunStatus::kFailed) ++tally_.failed;
     if (outcome.status == RunStatus::kCrashed) ++tally_.crashed;

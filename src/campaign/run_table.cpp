@@ -66,6 +66,19 @@ const std::vector<Column> kTail = {{"collisions", "INTEGER"},
                                    {"host", "TEXT"},
                                    {"run_dir", "TEXT"}};
 
+nlohmann::json SummaryOf(const RunOutcome& outcome) {
+  if (outcome.summary_json.empty()) return nlohmann::json::object();
+  nlohmann::json summary = nlohmann::json::parse(outcome.summary_json, nullptr, false);
+  return summary.is_discarded() ? nlohmann::json::object() : summary;
+}
+
+void CreateLongTables(ResultsDb& db) {
+  db.Execute("CREATE TABLE run_params (run_id TEXT, path TEXT, value, PRIMARY KEY (run_id, path))");
+  db.Execute(
+      "CREATE TABLE vehicle_costs (run_id TEXT, vehicle TEXT, role TEXT, total_cost REAL, state_cost REAL, "
+      "PRIMARY KEY (run_id, vehicle))");
+}
+
 std::vector<Column> RunColumns(const Campaign& campaign, const std::vector<std::string>& vehicle_ids) {
   std::vector<Column> columns = kHead;
   for (const std::string& path : campaign.GridPaths()) columns.push_back({path, ""});  // any type: numbers or text
@@ -117,6 +130,9 @@ CampaignTables PrepareTables(ResultsDb& db, const Campaign& campaign, const std:
           "other input file changed since it started; expected the same files (use a new --out, or --force to "
           "start again)");
     }
+    // A campaign started before schema version 2 gains the long tables
+    // now; its earlier runs have rows in `runs` only.
+    if (!db.HasTable("run_params")) CreateLongTables(db);
     tables.run_columns = db.ColumnNames("runs");
     for (const std::string& column : tables.run_columns) {
       if (column.rfind("cost_", 0) == 0) tables.vehicle_ids.push_back(column.substr(5));
@@ -129,6 +145,7 @@ CampaignTables PrepareTables(ResultsDb& db, const Campaign& campaign, const std:
   db.CreateTable("campaign", {{"key", "TEXT"}, {"value", "TEXT"}}, "key");
   const std::vector<std::string> pair = {"key", "value"};
   db.Insert("campaign", pair, {std::string("name"), campaign.name});
+  db.Insert("campaign", pair, {std::string("schema_version"), static_cast<std::int64_t>(kSchemaVersion)});
   db.Insert("campaign", pair, {std::string("fingerprint"), fingerprint});
   db.Insert("campaign", pair, {std::string("campaign_file"), FileText(campaign.file)});
   db.Insert("campaign", pair, {std::string("scenario_file"), campaign.scenario_file.string()});
@@ -148,6 +165,7 @@ CampaignTables PrepareTables(ResultsDb& db, const Campaign& campaign, const std:
   }
   const std::vector<Column> columns = RunColumns(campaign, tables.vehicle_ids);
   db.CreateTable("runs", columns, "run_id");
+  CreateLongTables(db);
   db.Execute("COMMIT");
   for (const Column& column : columns) tables.run_columns.push_back(column.name);
   return tables;
@@ -170,7 +188,9 @@ std::vector<std::string> ForgetRunsFailedFromOutside(ResultsDb& db) {
   for (const std::string& id : forgotten) {
     std::string quoted;
     for (char c : id) quoted.append(c == '\'' ? 2 : 1, c);
-    db.Execute("DELETE FROM runs WHERE run_id = '" + quoted + "'");
+    for (const char* table : {"runs", "run_params", "vehicle_costs"}) {
+      db.Execute(std::string("DELETE FROM ") + table + " WHERE run_id = '" + quoted + "'");
+    }
   }
   return forgotten;
 }
@@ -181,13 +201,40 @@ std::set<std::string> RecordedRunIds(ResultsDb& db) {
   return ids;
 }
 
+LongRows RunLongRows(const Variant& variant, const RunSpec& run, const RunOutcome& outcome) {
+  LongRows rows;
+  for (const auto& [path, value] : variant.values) rows.params.push_back({run.run_id, path, ValueCell(value)});
+  const nlohmann::json summary = SummaryOf(outcome);
+  if (!summary.contains("vehicles")) return rows;
+  for (const auto& vehicle : summary.at("vehicles")) {
+    const auto role = vehicle.find("role");
+    rows.vehicle_costs.push_back({run.run_id, vehicle.at("id").get<std::string>(),
+                                  role != vehicle.end() && role->is_string() ? Cell{role->get<std::string>()} : Cell{},
+                                  NumberOf(vehicle, "cost"), NumberOf(vehicle, "state_cost")});
+  }
+  return rows;
+}
+
+void InsertRun(ResultsDb& db, const CampaignTables& tables, const Variant& variant, const RunSpec& run,
+               const RunOutcome& outcome, const std::string& run_dir) {
+  const LongRows long_rows = RunLongRows(variant, run, outcome);
+  db.Execute("BEGIN");
+  try {
+    db.Insert("runs", tables.run_columns, RunRow(tables, variant, run, outcome, run_dir));
+    for (const Row& row : long_rows.params) db.Insert("run_params", {"run_id", "path", "value"}, row);
+    for (const Row& row : long_rows.vehicle_costs) {
+      db.Insert("vehicle_costs", {"run_id", "vehicle", "role", "total_cost", "state_cost"}, row);
+    }
+  } catch (...) {
+    db.Execute("ROLLBACK");
+    throw;
+  }
+  db.Execute("COMMIT");
+}
+
 Row RunRow(const CampaignTables& tables, const Variant& variant, const RunSpec& run, const RunOutcome& outcome,
            const std::string& run_dir) {
-  nlohmann::json summary = nlohmann::json::object();
-  if (!outcome.summary_json.empty()) {
-    summary = nlohmann::json::parse(outcome.summary_json, nullptr, false);
-    if (summary.is_discarded()) summary = nlohmann::json::object();
-  }
+  const nlohmann::json summary = SummaryOf(outcome);
   std::map<std::string, Cell> cells;
   cells["run_id"] = run.run_id;
   cells["variant"] = variant.id;

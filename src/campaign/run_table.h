@@ -37,6 +37,23 @@ std::set<std::string> RecordedRunIds(ResultsDb& db);
 // returns their ids.
 std::vector<std::string> ForgetRunsFailedFromOutside(ResultsDb& db);
 
+// The database's layout version, in the `campaign` table's `schema_version`
+// (docs/campaigns.md): 2 added the long tables `run_params` and
+// `vehicle_costs`. Readers check it.
+inline constexpr int kSchemaVersion = 2;
+
+// A run's rows of the long tables: one per grid value (run_id, path,
+// value) and one per vehicle (run_id, vehicle, role, total_cost,
+// state_cost), so that campaigns over different grids and scenarios stack.
+struct LongRows {
+  std::vector<Row> params;
+  std::vector<Row> vehicle_costs;
+};
+LongRows RunLongRows(const Variant& variant, const RunSpec& run, const RunOutcome& outcome);
+// Writes a run's row of `runs` and its long rows in one transaction.
+void InsertRun(ResultsDb& db, const CampaignTables& tables, const Variant& variant, const RunSpec& run,
+               const RunOutcome& outcome, const std::string& run_dir);
+
 // The run's row, in `tables.run_columns` order. `run_dir` is relative to
 // the campaign folder, so rows do not depend on where it lies.
 Row RunRow(const CampaignTables& tables, const Variant& variant, const RunSpec& run, const RunOutcome& outcome,
