@@ -9,6 +9,7 @@
 #include <set>
 
 #include "core/errors.h"
+#include "core/number_format.h"
 #include "render/chart.h"
 #include "render/plot_window.h"
 
@@ -128,34 +129,32 @@ bool PlotSchedule(const RunData& run, const std::filesystem::path& file) {
   return true;
 }
 
-void PlotTable(const std::vector<RunData>& runs, const std::map<std::string, std::vector<double>>& paper,
-               const std::string& scenario, const std::filesystem::path& file) {
+void PlotTable(const ResultsTable& table, const std::filesystem::path& file) {
   cv::Mat canvas = NewCanvas();
-  DrawHeading(canvas, "Performance measure per vehicle (" + scenario + ")");
-  std::vector<std::string> header = {"method"};
-  if (!runs.empty()) {
-    for (const auto& c : runs.front().costs) header.push_back(c.id);
-  }
-  header.insert(header.end(), {"total", "state only", "collisions"});
+  DrawHeading(canvas, "Performance measure per vehicle (" + table.scenario + ")");
+  const std::vector<std::string>& header = table.header;
   std::vector<std::vector<std::string>> rows;
-  for (const RunData& run : runs) {
-    std::vector<std::string> row = {"Tandem " + run.method};
-    for (const auto& c : run.costs) row.push_back(Format(c.cost, 2));
-    row.push_back(Format(run.total_cost, 2));
-    row.push_back(run.total_state_cost ? Format(*run.total_state_cost, 2) : "-");
-    row.push_back(std::to_string(run.collisions.size()));
-    rows.push_back(row);
-  }
-  for (const auto& [method, values] : paper) {
-    std::vector<std::string> row = {"paper " + method};
-    for (double v : values) row.push_back(Format(v, 2));
+  for (const ResultsTable::Row& r : table.rows) {
+    std::vector<std::string> row = {(r.paper ? "paper " : "Tandem ") + r.method};
+    for (std::size_t c = 0; c < r.values.size(); ++c) {
+      const bool count = header[c + 1] == "collisions";
+      if (r.paper && count) break;  // the paper's table has no collision column
+      row.push_back(count ? FormatFixed(r.values[c], 0) : FormatSignificant(r.values[c], 4));
+    }
     rows.push_back(row);
   }
   // Columns share the canvas; the text shrinks when there are many vehicles.
   const int columns = static_cast<int>(header.size());
   const int first_width = 300;
   const int column_width = std::min(180, (kCanvasWidth - 100 - first_width) / std::max(1, columns - 1));
-  const double scale = std::min(0.8, 0.8 * column_width / 150.0);
+  // The widest cell fits its column with a margin: large numbers never run
+  // into their neighbours.
+  int widest = 1;
+  for (const auto& row : rows) {
+    for (std::size_t c = 1; c < row.size(); ++c) widest = std::max(widest, TextSize(row[c], 0.8, 2).width);
+  }
+  for (std::size_t c = 1; c < header.size(); ++c) widest = std::max(widest, TextSize(header[c], 0.8, 2).width);
+  const double scale = std::min({0.8, 0.8 * column_width / 150.0, 0.8 * (column_width - 20) / widest});
   const int width = first_width + column_width * (columns - 1);
   const int left = (canvas.cols - width) / 2;
   const int row_height = 56;
@@ -183,8 +182,8 @@ void PlotTable(const std::vector<RunData>& runs, const std::map<std::string, std
   const std::string caption =
       "Sum over the run of the weighted quadratic deviations of J1 (docs/method.md 2.7); state only: without the input "
       "term";
-  PutText(canvas, caption + (paper.empty() ? "." : "; grey: the paper's Table 1."), {left, bottom + 40}, 0.6,
-          {60, 60, 60});
+  const bool has_paper = std::any_of(table.rows.begin(), table.rows.end(), [](const auto& r) { return r.paper; });
+  PutText(canvas, caption + (has_paper ? "; grey: the paper's Table 1." : "."), {left, bottom + 40}, 0.6, {60, 60, 60});
   SavePng(canvas, file);
 }
 

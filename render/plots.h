@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "render/results_table.h"
 #include "render/run_data.h"
 
 // The plots of docs/outputs.md, each a PNG of 1600 x 900 pixels.
@@ -23,8 +24,8 @@ bool PlotSchedule(const RunData& run, const std::filesystem::path& file);
 // the platoon, and that peak over the one ahead, one line per run (and per
 // platoon). Nothing when no platoon has three followers.
 bool PlotString(const std::vector<RunData>& runs, const std::filesystem::path& file);
-// The results table, with the paper's rows where the comparison has them.
-void PlotTable(const std::vector<RunData>& runs, const std::map<std::string, std::vector<double>>& paper,
-               const std::string& scenario, const std::filesystem::path& file);
+// The results table (render/results_table.h), with the paper's rows where
+// the comparison has them.
+void PlotTable(const ResultsTable& table, const std::filesystem::path& file);
 
 }  // namespace tandem::render

@@ -1,6 +1,7 @@
 #include "render/render.h"
 
 #include "render/plots.h"
+#include "render/results_table.h"
 #include "render/run_data.h"
 #include "render/video.h"
 
@@ -50,6 +51,13 @@ void SpeedAndGap(const RunData& run, const std::filesystem::path& plots, const s
   result.plots.push_back(speed_gap);
 }
 
+// The results table as an image, and as CSV, Markdown and LaTeX beside it.
+void Table(const ResultsTable& table, const std::filesystem::path& plots, RenderResult& result) {
+  PlotTable(table, plots / "results_table.png");
+  result.plots.push_back(plots / "results_table.png");
+  result.tables = WriteResultsTableFiles(table, plots / "results_table.png");
+}
+
 }  // namespace
 
 RenderResult RenderFolder(const std::filesystem::path& dir, const RenderProgress& progress) {
@@ -63,8 +71,7 @@ RenderResult RenderFolder(const std::filesystem::path& dir, const RenderProgress
     steps.Say("fig3 and the results table");
     PlotFigure3(comparison.runs, plots / "fig3.png");
     result.plots.push_back(plots / "fig3.png");
-    PlotTable(comparison.runs, comparison.paper, comparison.scenario, plots / "results_table.png");
-    result.plots.push_back(plots / "results_table.png");
+    Table(BuildResultsTable(comparison.runs, comparison.paper, comparison.scenario), plots, result);
     if (PlotString(comparison.runs, plots / "string.png")) result.plots.push_back(plots / "string.png");
     // Speed and gap of every method, so that each one's collisions show.
     for (const RunData& run : comparison.runs) SpeedAndGap(run, plots, run.method + "_", steps, result);
@@ -87,8 +94,7 @@ RenderResult RenderFolder(const std::filesystem::path& dir, const RenderProgress
   steps.Say("fig3 and the results table");
   PlotFigure3({run}, plots / "fig3.png");
   result.plots.push_back(plots / "fig3.png");
-  PlotTable({run}, {}, run.scenario, plots / "results_table.png");
-  result.plots.push_back(plots / "results_table.png");
+  Table(BuildResultsTable({run}, {}, run.scenario), plots, result);
   SpeedAndGap(run, plots, "", steps, result);
   if (PlotString({run}, plots / "string.png")) result.plots.push_back(plots / "string.png");
   NetworkPlots(run, plots, "", steps, result);

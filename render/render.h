@@ -13,7 +13,8 @@ namespace tandem::render {
 struct RenderResult {
   std::vector<std::filesystem::path> plots;
   std::vector<std::filesystem::path> videos;
-  std::vector<std::string> warnings;  // e.g. no H.264 encoder: the video fell back to MPEG-4 Part 2
+  std::vector<std::filesystem::path> tables;  // the results table as CSV, Markdown and LaTeX
+  std::vector<std::string> warnings;          // e.g. no H.264 encoder: the video fell back to MPEG-4 Part 2
 };
 
 // Told what is being drawn and how far it is (done of total), a few times per

@@ -8,6 +8,7 @@
 #include "app/report.h"
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/number_format.h"
 #include "render/render.h"
 #include "scenario/scenario_loader.h"
 #include "scenario/starter_scenario.h"
@@ -69,6 +70,7 @@ void RenderAndReport(const std::filesystem::path& dir, bool quiet) {
   // The figures are the folder's outputs too: the next command removes them with the rest.
   std::vector<std::filesystem::path> written = result.plots;
   written.insert(written.end(), result.videos.begin(), result.videos.end());
+  written.insert(written.end(), result.tables.begin(), result.tables.end());
   sim::RecordWrittenFiles(dir, written);
   for (const std::string& warning : result.warnings) std::cerr << "tandem: warning: " << warning << '\n';
   if (quiet) return;
@@ -154,8 +156,8 @@ int NetworkCommand(const RunFlags& flags) {
         if (flags.quiet) return kExitOk;
         const auto& packets = summary.network->at("packets");
         std::cout << scenario.name << " / network alone: " << summary.steps_done << " steps, " << packets.at("promised")
-                  << " packets promised, on time " << packets.at("on_time_fraction") << " (phi " << scenario.network.phi
-                  << "), " << summary.wall_s << " s\n"
+                  << " packets promised, on time " << FormatFixed(packets.at("on_time_fraction").get<double>(), 4)
+                  << " (phi " << scenario.network.phi << "), " << FormatFixed(summary.wall_s, 3) << " s\n"
                   << "outputs: " << options.out_dir.string()
                   << "/{topology.json, packets.csv, hops.csv, steps.csv, summary.json}\n";
         return kExitOk;

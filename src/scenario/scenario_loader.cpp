@@ -91,7 +91,7 @@ Platoon ReadPlatoon(MapReader reader, const ControlConfig& control, std::set<std
         vehicle.initial_position_m - vehicle.length_m >= 0.0 && vehicle.initial_position_m <= route.first_edge_length_m,
         "position_m",
         "a position from the vehicle's length to the length of the route's first edge '" + route.first_edge + "' (" +
-            FormatDouble(route.first_edge_length_m) + " m), so that it starts on the route" + defaulted);
+            FormatFixed(route.first_edge_length_m, 1) + " m), so that it starts on the route" + defaulted);
     if (!platoon.vehicles.empty()) {
       const VehicleSpec& ahead = platoon.vehicles.back();
       vehicle_reader.Check(

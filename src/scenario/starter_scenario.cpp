@@ -167,7 +167,7 @@ std::string StarterScenarioYaml(const StarterOptions& given) {
   const Route route = LongestRoute(net, platoon_length_m);
   if (route.edges.empty()) {
     throw InputError(options.network_file.string() + ": no passenger edge is long enough (" +
-                     FormatDouble(platoon_length_m) + " m) to hold a platoon of " + std::to_string(options.vehicles) +
+                     FormatFixed(platoon_length_m, 1) + " m) to hold a platoon of " + std::to_string(options.vehicles) +
                      " vehicles; try fewer --vehicles");
   }
   const double first_edge_m = net.edges.at(route.edges.front()).length_m();

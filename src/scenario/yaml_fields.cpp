@@ -99,7 +99,11 @@ YAML::Node MapReader::Required(const std::string& key) const {
 void MapReader::FailAt(int line, const std::string& field, const std::string& value,
                        const std::string& expected) const {
   std::ostringstream message;
-  message << Location(line, field) << ": field '" << field << "' has value " << value << "; expected " << expected;
+  // A value shown as what it is ("a list", "a mapping") reads as "is a
+  // list"; a quoted scalar, null or a note in parentheses keeps "has value".
+  const bool shown_as_kind = value.rfind("a ", 0) == 0;
+  message << Location(line, field) << ": field '" << field << "' " << (shown_as_kind ? "is " : "has value ") << value
+          << "; expected " << expected;
   throw InputError(message.str());
 }
 

@@ -8,6 +8,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -15,6 +16,7 @@
 #include "render/campaign_plots.h"
 #include "render/chart.h"
 #include "render/plots.h"
+#include "render/results_table.h"
 #include "test_support.h"
 
 namespace tandem::render {
@@ -48,6 +50,34 @@ TEST_F(RenderedFixture, WritesEveryPlotAtLeast1600By900) {
     EXPECT_GE(image.cols, 1600) << name;
     EXPECT_GE(image.rows, 900) << name;
   }
+}
+
+// The results table beside its image: exact numbers in CSV, four
+// significant digits in Markdown and LaTeX (booktabs), and every file
+// listed for the run folder's manifest.
+TEST_F(RenderedFixture, TheResultsTableIsAlsoCsvMarkdownAndLatex) {
+  ASSERT_EQ(result_.tables.size(), 3u);
+  const std::string csv = testing::ReadFile(dir_ / "plots" / "results_table.csv");
+  const std::string md = testing::ReadFile(dir_ / "plots" / "results_table.md");
+  const std::string tex = testing::ReadFile(dir_ / "plots" / "results_table.tex");
+  EXPECT_EQ(csv.rfind("method,source,", 0), 0u) << csv;
+  EXPECT_NE(csv.find("total,state only,collisions\n"), std::string::npos) << csv;
+  EXPECT_NE(md.find("|---|"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Tandem "), std::string::npos) << md;
+  for (const char* rule : {"\\toprule", "\\midrule", "\\bottomrule", "\\end{tabular}"}) {
+    EXPECT_NE(tex.find(rule), std::string::npos) << rule << "\n" << tex;
+  }
+}
+
+TEST(Render, NumbersKeepFourSignificantDigitsAndNeverAnExponent) {
+  EXPECT_EQ(FormatSignificant(2275.678, 4), "2276");
+  EXPECT_EQ(FormatSignificant(23073912.66, 4), "23073913");
+  EXPECT_EQ(FormatSignificant(50.2576, 4), "50.26");
+  EXPECT_EQ(FormatSignificant(0.08352, 4), "0.08352");
+  EXPECT_EQ(FormatSignificant(0.0, 4), "0.000");
+  EXPECT_EQ(FormatSignificant(5.97e-26, 4), "0.000") << "round-off is zero";
+  EXPECT_EQ(FormatSignificant(-13.285, 4), "-13.29");
+  EXPECT_EQ(FormatSignificant(std::nan(""), 4), "-");
 }
 
 // Every series colour appears inside the plot areas, and no series colour

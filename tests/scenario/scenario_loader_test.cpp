@@ -155,6 +155,11 @@ TEST_F(ScenarioFile, RejectsAnIntegerFieldGivenAFraction) {
   EXPECT_NE(message.find(":3: field 'steps' has value '50.5'; expected a whole number"), std::string::npos) << message;
 }
 
+TEST_F(ScenarioFile, AListWhereANumberBelongsIsCalledAList) {
+  const std::string message = ErrorFor(Replace(ValidText(), "steps: 50", "steps: [50]"));
+  EXPECT_NE(message.find(":3: field 'steps' is a list; expected"), std::string::npos) << message;
+}
+
 TEST_F(ScenarioFile, RejectsAMissingRequiredField) {
   const std::string message = ErrorFor(Replace(ValidText(), "seed: 3\n", ""));
   EXPECT_NE(message.find("field 'seed' has value (missing)"), std::string::npos) << message;
