@@ -8,6 +8,7 @@ add_library(tandem_render
   run_data.cpp
   string_plot.cpp
   plot_window.cpp
+  html_report.cpp
   results_table.cpp
   table_file.cpp
   trace_plots.cpp

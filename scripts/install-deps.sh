@@ -14,6 +14,7 @@ packages=(
   openmpi-bin libopenmpi-dev libsqlite3-dev sqlite3
   ffmpeg xvfb
   clang-format python3 python3-pandas python3-pytest
+  chromium fonts-dejavu-core
 )
 
 missing=()

@@ -51,9 +51,10 @@ add_executable(tandem_integration_tests
   app/fuzz_test.cpp
   app/user_world_test.cpp
   app/health_test.cpp
+  app/report_test.cpp
   campaign/campaign_test.cpp)
 target_link_libraries(tandem_integration_tests PRIVATE
-  tandem_core tandem_scenario tandem_sim tandem_campaign tandem_warnings GTest::gtest_main nlohmann_json::nlohmann_json Threads::Threads)
+  tandem_core tandem_scenario tandem_sim tandem_campaign tandem_render tandem_warnings GTest::gtest_main nlohmann_json::nlohmann_json Threads::Threads)
 target_include_directories(tandem_integration_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(tandem_integration_tests PRIVATE
   TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -10,6 +10,7 @@
 #include "campaign/report.h"
 #include "core/errors.h"
 #include "render/campaign_plots.h"
+#include "render/html_report.h"
 #include "sim/process/interrupt.h"
 
 namespace tandem::app {
@@ -90,10 +91,12 @@ int CampaignReportCommand(const std::string& dir, bool quiet) {
   campaign::WriteRunsCsv(out_dir, out_dir / "runs.csv");
   sim::RestoreDefaultInterruptHandlers();  // drawing has no run to finish: Ctrl-C ends it
   const auto plots = render::DrawCampaignPlots(out_dir);
+  render::WriteHtmlReport(out_dir);
   if (quiet) return kExitOk;
   campaign::PrintReport(std::cout, report);
   std::cout << "\nreport: " << (out_dir / "report.csv").string() << ", runs: " << (out_dir / "runs.csv").string()
-            << "; " << plots.size() << " plots in " << (out_dir / "plots").string() << "\n";
+            << "; " << plots.size() << " plots in " << (out_dir / "plots").string()
+            << "; the page: " << (out_dir / "index.html").string() << "\n";
   return kExitOk;
 }
 

@@ -9,6 +9,7 @@
 #include "core/atomic_file.h"
 #include "core/errors.h"
 #include "core/number_format.h"
+#include "render/html_report.h"
 #include "render/render.h"
 #include "scenario/scenario_loader.h"
 #include "scenario/starter_scenario.h"
@@ -50,6 +51,12 @@ Scenario LoadWithOverrides(const RunFlags& flags) {
   return scenario;
 }
 
+// Each page into the manifest of the folder it lies in: a compare's method
+// pages belong to the method folders.
+void RecordPages(const std::vector<std::filesystem::path>& pages) {
+  for (const auto& page : pages) sim::RecordWrittenFiles(page.parent_path(), {page});
+}
+
 void RenderAndReport(const std::filesystem::path& dir, bool quiet) {
   sim::RestoreDefaultInterruptHandlers();  // rendering has no step to finish: Ctrl-C ends it
   // One line per figure, and a bar over a video's frames: a long run's video takes a minute.
@@ -72,10 +79,12 @@ void RenderAndReport(const std::filesystem::path& dir, bool quiet) {
   written.insert(written.end(), result.videos.begin(), result.videos.end());
   written.insert(written.end(), result.tables.begin(), result.tables.end());
   sim::RecordWrittenFiles(dir, written);
+  RecordPages(render::WriteHtmlReport(dir));
   for (const std::string& warning : result.warnings) std::cerr << "tandem: warning: " << warning << '\n';
   if (quiet) return;
   std::cout << "rendered " << result.plots.size() << " plots to " << (dir / "plots").string() << " and "
-            << result.videos.size() << " video to " << (dir / "video").string() << "\n";
+            << result.videos.size() << " video to " << (dir / "video").string()
+            << "; the page: " << (dir / "index.html").string() << "\n";
 }
 
 sim::PlantKind PlantOf(const std::string& name) {
@@ -287,6 +296,14 @@ int InitCommand(const InitFlags& flags) {
 
 int RenderCommand(const std::string& dir) {
   RenderAndReport(dir, false);
+  return kExitOk;
+}
+
+int ReportCommand(const std::string& dir) {
+  const std::vector<std::filesystem::path> pages = render::WriteHtmlReport(dir);
+  RecordPages(pages);
+  std::cout << "wrote " << pages.front().string()
+            << (pages.size() > 1 ? " and " + std::to_string(pages.size() - 1) + " more pages" : std::string()) << "\n";
   return kExitOk;
 }
 

@@ -66,6 +66,8 @@ int CompareCommand(const CompareFlags& flags);
 int ValidateCommand(const std::string& file, bool no_network_check, const std::vector<std::string>& sets);
 int SumoArgsCommand(const RunFlags& flags, int port);
 int RenderCommand(const std::string& dir);
+// DIR/index.html (render/html_report.h) for a run, compare or campaign folder.
+int ReportCommand(const std::string& dir);
 
 // Runs a command and turns what it throws into a message on stderr and the
 // exit code that the kind of failure has.

@@ -62,6 +62,7 @@ struct Commands {
   RunFlags run, network, sumo;
   CompareFlags compare;
   std::string render_dir;
+  std::string report_dir;
   std::string validate_file;
   bool validate_no_network_check{false};
   std::vector<std::string> validate_sets;
@@ -70,6 +71,7 @@ struct Commands {
   CLI::App* network_command{};
   CLI::App* compare_command{};
   CLI::App* render_command{};
+  CLI::App* report_command{};
   CLI::App* validate_command{};
   CLI::App* sumo_command{};
   tandem::app::InitFlags init;
@@ -163,6 +165,10 @@ void AddOtherCommands(CLI::App& app, Commands& c) {
   c.render_command = app.add_subcommand("render", "Draw the plots and video of a finished run or compare folder");
   c.render_command->add_option("RUN_DIR", c.render_dir, "A folder that tandem run or tandem compare wrote")->required();
 
+  c.report_command = app.add_subcommand(
+      "report", "Write DIR/index.html: one page with the summary, health, table, figures, video and files");
+  c.report_command->add_option("DIR", c.report_dir, "A folder that tandem run, compare or campaign wrote")->required();
+
   c.validate_command = app.add_subcommand("validate", "Check a scenario file and exit 0, or 2 with the reason");
   c.validate_command->add_option("FILE", c.validate_file, "Scenario file")->required();
   c.validate_command->add_flag("--no-network-check", c.validate_no_network_check,
@@ -201,6 +207,7 @@ int Dispatch(const Commands& c) {
   if (*c.run_command) return RunCommand(c.run);
   if (*c.validate_command) return ValidateCommand(c.validate_file, c.validate_no_network_check, c.validate_sets);
   if (*c.render_command) return RenderCommand(c.render_dir);
+  if (*c.report_command) return ReportCommand(c.report_dir);
   if (*c.network_command) return NetworkCommand(c.network);
   if (*c.compare_command) return CompareCommand(c.compare);
   if (*c.sumo_command) return SumoArgsCommand(c.sumo, c.sumo_port);

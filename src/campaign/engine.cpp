@@ -52,10 +52,11 @@ void PrepareFolder(const Campaign& campaign, const CampaignOptions& options) {
       throw InputError(options.out_dir.string() + ": refused even with --force, since " + *why +
                        "; expected a folder for the campaign");
     }
-    for (const char* name : {"campaign.sqlite", "campaign.sqlite-wal", "campaign.sqlite-shm", "report.csv"}) {
+    for (const char* name :
+         {"campaign.sqlite", "campaign.sqlite-wal", "campaign.sqlite-shm", "report.csv", "runs.csv", "index.html"}) {
       std::filesystem::remove(options.out_dir / name);
     }
-    for (const char* name : {"runs", "logs", "plots"}) std::filesystem::remove_all(options.out_dir / name);
+    for (const char* name : {"runs", "logs", "plots", "pages"}) std::filesystem::remove_all(options.out_dir / name);
     return;
   }
   if (std::filesystem::exists(db) && !options.resume) {

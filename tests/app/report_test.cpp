@@ -1,0 +1,116 @@
+// The HTML report in a real browser (Debian's chromium, headless): a run, a
+// compare and a campaign page load with every image and the video, no
+// console message, and a screenshot that is not blank; a page whose image
+// or video is gone says so.
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <filesystem>
+#include <string>
+
+#include "test_support.h"
+
+namespace tandem {
+namespace {
+
+const std::string kTandem = TANDEM_EXECUTABLE;
+
+std::string Shipped(const std::string& name) { return (testing::SourceDir() / "scenarios" / name).string(); }
+
+std::string Chromium() {
+  for (const char* candidate : {"/usr/bin/chromium", "/usr/bin/chromium-browser"}) {
+    if (std::filesystem::exists(candidate)) return candidate;
+  }
+  return "";
+}
+
+struct Browsed {
+  std::string checked;  // the page's own data-checked verdict
+  std::string console;  // console lines chromium logged
+  bool screenshot_blank{true};
+};
+
+Browsed Browse(const std::filesystem::path& page, const std::filesystem::path& work) {
+  const std::string flags =
+      " --headless --no-sandbox --disable-gpu --hide-scrollbars --user-data-dir=" + (work / "profile").string() +
+      " --virtual-time-budget=10000 ";
+  const std::string url = "file://" + std::filesystem::absolute(page).string();
+  Browsed seen;
+  const auto dom = testing::RunCommand(Chromium() + flags + "--enable-logging=stderr --v=0 --dump-dom " + url);
+  const auto at = dom.output.find("data-checked=\"");
+  if (at != std::string::npos) {
+    const auto from = at + 14;
+    seen.checked = dom.output.substr(from, dom.output.find('"', from) - from);
+  }
+  std::size_t line_start = 0;
+  while (line_start < dom.output.size()) {
+    const std::size_t end = dom.output.find('\n', line_start);
+    const std::string line = dom.output.substr(line_start, end - line_start);
+    if (line.find(":CONSOLE") != std::string::npos) seen.console += line + "\n";
+    if (end == std::string::npos) break;
+    line_start = end + 1;
+  }
+  const auto shot = work / "shot.png";
+  testing::RunCommand(Chromium() + flags + "--window-size=1280,1600 --screenshot=" + shot.string() + " " + url);
+  const cv::Mat image = cv::imread(shot.string(), cv::IMREAD_GRAYSCALE);
+  if (!image.empty()) {
+    cv::Scalar mean, stddev;
+    cv::meanStdDev(image, mean, stddev);
+    seen.screenshot_blank = stddev[0] < 5.0;
+  }
+  return seen;
+}
+
+void ExpectLoads(const std::filesystem::path& page, const std::filesystem::path& work) {
+  const Browsed seen = Browse(page, work);
+  EXPECT_EQ(seen.checked, "ok") << page;
+  EXPECT_EQ(seen.console, "") << page;
+  EXPECT_FALSE(seen.screenshot_blank) << page;
+}
+
+class Browser : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (Chromium().empty())
+      GTEST_SKIP() << "chromium is not installed (Debian package chromium): make deps installs it";
+  }
+};
+
+TEST_F(Browser, ARunPageLoadsWholeAndSaysWhenAFigureOrTheVideoIsGone) {
+  const auto work = testing::FreshDir("browser_run");
+  const auto run = work / "run";
+  ASSERT_EQ(
+      testing::RunCommand(kTandem + " run " + Shipped("quickstart.yaml") + " --quiet --out " + run.string()).exit_code,
+      0);
+  ASSERT_TRUE(std::filesystem::is_regular_file(run / "index.html"));
+  ExpectLoads(run / "index.html", work);
+
+  std::filesystem::remove(run / "plots" / "fig3.png");
+  EXPECT_EQ(Browse(run / "index.html", work).checked, "missing plots/fig3.png");
+  for (const auto& video : std::filesystem::directory_iterator(run / "video")) std::filesystem::remove(video.path());
+  const std::string checked = Browse(run / "index.html", work).checked;
+  EXPECT_NE(checked.find("video/"), std::string::npos) << checked;
+}
+
+TEST_F(Browser, ACompareAndACampaignPageLoadWhole) {
+  const auto work = testing::FreshDir("browser_compare");
+  const auto compare = work / "compare";
+  ASSERT_EQ(testing::RunCommand(kTandem + " compare " + Shipped("quickstart.yaml") +
+                                " --methods predicted,latest --quiet --out " + compare.string())
+                .exit_code,
+            0);
+  ExpectLoads(compare / "index.html", work);
+  ExpectLoads(compare / "predicted" / "index.html", work);
+
+  const auto campaign = work / "campaign";
+  ASSERT_EQ(testing::RunCommand(kTandem + " campaign " + Shipped("campaigns/quickstart_seeds.yaml") +
+                                " --jobs 2 --quiet --out " + campaign.string())
+                .exit_code,
+            0);
+  ExpectLoads(campaign / "index.html", work);
+  ExpectLoads(campaign / "pages" / "v00-s0001-predicted.html", work);
+}
+
+}  // namespace
+}  // namespace tandem
