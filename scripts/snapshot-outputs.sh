@@ -25,7 +25,7 @@ done
 printf '%s\n' "${jobs[@]}" | xargs -P "${JOBS:-2}" -I{} sh -c "$tandem {} > /dev/null || echo 'failed: {}' >&2"
 # Wall-clock figures and SUMO's date comment are the only parts allowed to differ.
 find "$out" \( -name timing.csv -o -name rpnc_timing.csv -o -name provenance.json -o -name sumo.log \
-  -o -name .tandem-run -o -name .tandem.lock \) -delete
+  -o -name .tandem-run -o -name .tandem.lock -o -name index.html \) -delete
 find "$out" -name fcd.xml -exec sed -i '/^<!-- generated on/,/-->/d' {} +
 find "$out" \( -name summary.json -o -name comparison.json \) -print0 | xargs -0 python3 -c '
 import json, sys
