@@ -282,8 +282,10 @@ std::filesystem::path DrawBoxFigure(const TableFile& runs, const std::filesystem
     Panel panel;
     panel.area = areas[v];
     panel.title = VariantLabel(runs, variants[v]);
-    panel.x_label = "method (legend order)";
+    panel.x_label = "method";
     panel.y_label = "total cost";
+    panel.x_categories = methods;
+    std::vector<double> all_totals;
     for (std::size_t m = 0; m < methods.size(); ++m) {
       std::vector<double> totals;
       for (std::size_t r = 0; r < runs.rows(); ++r) {
@@ -293,8 +295,12 @@ std::filesystem::path DrawBoxFigure(const TableFile& runs, const std::filesystem
         }
         if (const auto total = runs.OptionalNumber(r, runs.Column("total_cost"))) totals.push_back(*total);
       }
-      AddBox(panel, methods[m], PaletteColor(m), static_cast<double>(m + 1), totals);
+      all_totals.insert(all_totals.end(), totals.begin(), totals.end());
+      // The x axis names the methods: no legend needed.
+      AddBox(panel, "", PaletteColor(m), static_cast<double>(m + 1), totals);
     }
+    panel.log_y = SpansDecades(all_totals);
+    if (panel.log_y) panel.y_label = "total cost (log scale)";
     // Room beside the outer boxes: two lone points, which draw nothing.
     panel.series.push_back(
         {"", cv::Scalar(255, 255, 255), {0.4, kNan, static_cast<double>(methods.size()) + 0.6}, {kNan, kNan, kNan}});

@@ -200,24 +200,38 @@ Axes AxesOf(const Panel& panel) {
   return axes;
 }
 
-void DrawGrid(cv::Mat& canvas, const Axes& a, bool integer_x) {
+// A power of ten as a tick label: 0.01 .. 10000 written out, 1e5 beyond.
+std::string PowerLabel(double exponent) {
+  const int k = static_cast<int>(std::lround(exponent));
+  if (k >= -2 && k <= 4) return TickLabel(std::pow(10.0, k), std::pow(10.0, std::min(k, 0)));
+  return "1e" + std::to_string(k);
+}
+
+void DrawGrid(cv::Mat& canvas, const Axes& a, const Panel& panel) {
   const cv::Rect& plot = a.plot;
-  const double x_step = integer_x ? std::max(1.0, NiceStep(a.x_hi - a.x_lo, 8)) : NiceStep(a.x_hi - a.x_lo, 8);
-  const double y_step = NiceStep(a.y_hi - a.y_lo, 6);
+  const bool categories = !panel.x_categories.empty();
+  const double x_step =
+      categories || panel.integer_x ? std::max(1.0, NiceStep(a.x_hi - a.x_lo, 8)) : NiceStep(a.x_hi - a.x_lo, 8);
+  // On a log axis (y in log10 units), a tick per decade.
+  const double y_step =
+      panel.log_y ? std::max(1.0, std::round(NiceStep(a.y_hi - a.y_lo, 6))) : NiceStep(a.y_hi - a.y_lo, 6);
   int baseline = 0;
   for (double x = std::ceil(a.x_lo / x_step) * x_step; x <= a.x_hi + 1e-9; x += x_step) {
+    const long index = std::lround(x);
+    if (categories && (index < 1 || index > static_cast<long>(panel.x_categories.size()))) continue;
     const int px = static_cast<int>(std::lround(a.ToPx(x, a.y_lo).x));
     cv::line(canvas, {px, plot.y}, {px, plot.y + plot.height}, kGrid, 1, cv::LINE_AA);
     cv::line(canvas, {px, plot.y + plot.height}, {px, plot.y + plot.height + 6}, kBlack, 1, cv::LINE_AA);
-    const std::string label = TickLabel(x, x_step);
+    const std::string label =
+        categories ? panel.x_categories[static_cast<std::size_t>(index - 1)] : TickLabel(x, x_step);
     const cv::Size size = cv::getTextSize(label, kFont, 0.5, 1, &baseline);
-    PutText(canvas, label, {px - size.width / 2, plot.y + plot.height + 24}, 0.5, kGrey);
+    PutText(canvas, label, {px - size.width / 2, plot.y + plot.height + 24}, 0.5, categories ? kBlack : kGrey);
   }
   for (double y = std::ceil(a.y_lo / y_step) * y_step; y <= a.y_hi + 1e-9; y += y_step) {
     const int py = static_cast<int>(std::lround(a.ToPx(a.x_lo, y).y));
     cv::line(canvas, {plot.x, py}, {plot.x + plot.width, py}, kGrid, 1, cv::LINE_AA);
     cv::line(canvas, {plot.x - 6, py}, {plot.x, py}, kBlack, 1, cv::LINE_AA);
-    const std::string label = TickLabel(y, y_step);
+    const std::string label = panel.log_y ? PowerLabel(y) : TickLabel(y, y_step);
     const cv::Size size = cv::getTextSize(label, kFont, 0.5, 1, &baseline);
     PutText(canvas, label, {plot.x - 10 - size.width, py + 5}, 0.5, kGrey);
   }
@@ -321,12 +335,33 @@ void DrawLegend(cv::Mat& canvas, const std::vector<Series>& series, const cv::Re
 
 }  // namespace
 
+bool SpansDecades(const std::vector<double>& values) {
+  double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+  for (double v : values) {
+    if (!(v > 0.0) || !std::isfinite(v)) continue;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  return hi > 0.0 && hi / lo >= 100.0;
+}
+
 cv::Rect DrawPanel(cv::Mat& canvas, const Panel& panel) {
-  const Axes axes = AxesOf(panel);
-  DrawGrid(canvas, axes, panel.integer_x);
-  DrawSeries(canvas, axes, panel.series);
-  DrawLabels(canvas, panel, axes.plot);
-  DrawLegend(canvas, panel.series, axes.plot);
+  // A log axis is drawn as a linear one over log10 of the values.
+  Panel shown = panel;
+  if (panel.log_y) {
+    auto log_of = [](double v) { return v > 0.0 ? std::log10(v) : std::numeric_limits<double>::quiet_NaN(); };
+    for (Series& s : shown.series) {
+      for (auto* values : {&s.y, &s.y_low, &s.y_high}) {
+        for (double& v : *values) v = log_of(v);
+      }
+    }
+    if (shown.y_range) shown.y_range = std::make_pair(log_of(shown.y_range->first), log_of(shown.y_range->second));
+  }
+  const Axes axes = AxesOf(shown);
+  DrawGrid(canvas, axes, shown);
+  DrawSeries(canvas, axes, shown.series);
+  DrawLabels(canvas, shown, axes.plot);
+  DrawLegend(canvas, shown.series, axes.plot);
   return axes.plot;
 }
 

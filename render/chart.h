@@ -41,7 +41,17 @@ struct Panel {
   std::vector<Series> series;
   std::optional<std::pair<double, double>> y_range;
   bool integer_x{false};  // x ticks on whole numbers only (positions in a platoon)
+  // Named categories at x = 1..n (methods in a box plot): the x ticks carry
+  // the names instead of numbers.
+  std::vector<std::string> x_categories{};
+  // A log10 y axis, ticks at powers of ten, for values that span decades;
+  // values <= 0 are not drawn.
+  bool log_y{false};
 };
+
+// True when the positive values span at least two decades, where a linear
+// axis would flatten the small ones to a line at zero.
+bool SpansDecades(const std::vector<double>& values);
 
 constexpr int kCanvasWidth = 1600;
 constexpr int kCanvasHeight = 900;

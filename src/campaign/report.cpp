@@ -165,6 +165,10 @@ CampaignReport BuildReport(const std::filesystem::path& out_dir) {
         }
       }
       if (row.runs == 0) continue;
+      if (total.size() >= 2) {
+        const auto [lo, hi] = std::minmax_element(total.begin(), total.end());
+        row.seeds_identical = *hi - *lo <= 1e-12 * std::max(1.0, std::abs(*hi));
+      }
       row.total = Bootstrap(total);
       row.state_total = Bootstrap(state);
       row.ratio = Bootstrap(ratio);
@@ -206,6 +210,7 @@ void WriteReportCsv(const std::filesystem::path& file, const CampaignReport& rep
   }
   header.emplace_back("collisions");
   header.emplace_back("fallbacks");
+  header.emplace_back("seeds_identical");
   CsvWriter csv(file, header);
   for (const ReportRow& row : report.rows) {
     CsvWriter::Row line;
@@ -215,7 +220,7 @@ void WriteReportCsv(const std::filesystem::path& file, const CampaignReport& rep
     for (const Estimate* estimate : {&row.total, &row.state_total, &row.ratio, &row.state_ratio, &row.gap_closed}) {
       AddEstimate(line, *estimate);
     }
-    line.Add(row.collisions).Add(row.fallbacks);
+    line.Add(row.collisions).Add(row.fallbacks).Add(row.seeds_identical ? 1 : 0);
     csv.Write(line);
   }
 }
@@ -241,6 +246,14 @@ void PrintReport(std::ostream& out, const CampaignReport& report) {
                   row.runs, Show(row.total).c_str(), Show(row.state_total).c_str(), Show(row.ratio).c_str(),
                   Show(row.state_ratio).c_str(), row.collisions);
     out << line;
+  }
+  std::string same;
+  for (const ReportRow& row : report.rows) {
+    if (row.seeds_identical) same += (same.empty() ? "" : ", ") + row.method + " (" + row.variant + ")";
+  }
+  if (!same.empty()) {
+    out << "\nnote: every seed gave the same total for " << same
+        << ": the seeds make no difference there, and their intervals have no width\n";
   }
 }
 

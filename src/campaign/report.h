@@ -32,6 +32,9 @@ struct ReportRow {
   Estimate gap_closed;   // (worst-case - method) / (worst-case - zero-delay), same seed
   int collisions{};
   int fallbacks{};
+  // Two or more runs, every seed with the same total: the seeds make no
+  // difference to this method here, and more of them add nothing.
+  bool seeds_identical{false};
 };
 
 struct CampaignReport {

@@ -100,6 +100,15 @@ def test_two_campaigns_over_different_scenarios_stack_without_renaming(outputs):
     assert sorted(params["value"].unique()) == [0.1, 1.0]
 
 
+def test_the_report_marks_methods_whose_seeds_make_no_difference(outputs):
+    # paper.yaml's good cell delivers every packet as planned, whatever the
+    # seed; quickstart's cell does not.
+    paper = pd.read_csv(outputs / "paper_grid" / "report.csv")
+    quick = pd.read_csv(outputs / "quick" / "report.csv").set_index("method")
+    assert (paper["seeds_identical"] == 1).all()
+    assert quick.loc["predicted", "seeds_identical"] == 0
+
+
 def test_a_database_of_another_schema_version_is_refused(outputs, tmp_path):
     copy = tmp_path / "old"
     shutil.copytree(outputs / "quick", copy)
