@@ -62,11 +62,18 @@ Browsed Browse(const std::filesystem::path& page, const std::filesystem::path& w
   return seen;
 }
 
+// A loaded machine (ctest -j2 beside SUMO runs) can leave the video
+// undecoded when the page's own check runs: up to three tries, every
+// verdict shown on failure. A missing file fails all three.
 void ExpectLoads(const std::filesystem::path& page, const std::filesystem::path& work) {
-  const Browsed seen = Browse(page, work);
-  EXPECT_EQ(seen.checked, "ok") << page;
-  EXPECT_EQ(seen.console, "") << page;
-  EXPECT_FALSE(seen.screenshot_blank) << page;
+  std::string verdicts;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const Browsed seen = Browse(page, work);
+    if (seen.checked == "ok" && seen.console.empty() && !seen.screenshot_blank) return;
+    verdicts += "try " + std::to_string(attempt + 1) + ": checked '" + seen.checked + "', console '" + seen.console +
+                "', blank " + (seen.screenshot_blank ? "yes" : "no") + "\n";
+  }
+  ADD_FAILURE() << page << " did not load whole:\n" << verdicts;
 }
 
 class Browser : public ::testing::Test {
