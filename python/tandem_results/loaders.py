@@ -172,7 +172,8 @@ class Campaign:
 
 def load_campaign(path: PathLike) -> Campaign:
     folder = _folder(path, "campaign", "campaign.sqlite")
-    with sqlite3.connect(f"file:{folder / 'campaign.sqlite'}?mode=ro", uri=True) as db:
+    # Read-only, so that loading never changes a campaign (nor waits on its writer).
+    with sqlite3.connect((folder / "campaign.sqlite").resolve().as_uri() + "?mode=ro", uri=True) as db:
         meta = dict(db.execute("SELECT key, value FROM campaign").fetchall())
         version = int(meta.get("schema_version", 1))
         if version not in SCHEMA_VERSIONS:
