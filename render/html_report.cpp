@@ -299,7 +299,7 @@ std::vector<fs::path> CampaignReport(const fs::path& dir) {
               Page(id, "<p><a href=\"../index.html\">the campaign</a></p>\n" + RunBody(run, dir / "pages"))));
   }
   body += "</ul>\n" + RawFiles(dir, dir);
-  Write(dir / "index.html", Page("campaign " + dir.filename().string(), body));
+  Write(dir / "index.html", Page("campaign " + fs::weakly_canonical(dir).filename().string(), body));
   return pages;
 }
 
