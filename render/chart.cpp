@@ -154,8 +154,9 @@ void DrawHeading(cv::Mat& canvas, const std::string& text) {
   PutText(canvas, text, {(canvas.cols - size.width) / 2, 38}, 1.0, kBlack, 2);
 }
 
-std::vector<cv::Rect> Grid(const cv::Mat& canvas, int rows, int columns) {
-  const int top = 55;
+namespace {
+
+std::vector<cv::Rect> GridFrom(const cv::Mat& canvas, int rows, int columns, int top) {
   const int width = canvas.cols / columns;
   const int height = (canvas.rows - top) / rows;
   std::vector<cv::Rect> areas;
@@ -163,6 +164,14 @@ std::vector<cv::Rect> Grid(const cv::Mat& canvas, int rows, int columns) {
     for (int c = 0; c < columns; ++c) areas.emplace_back(c * width, top + r * height, width, height);
   }
   return areas;
+}
+
+}  // namespace
+
+std::vector<cv::Rect> Grid(const cv::Mat& canvas, int rows, int columns) { return GridFrom(canvas, rows, columns, 55); }
+
+std::vector<cv::Rect> GridBelowLegend(const cv::Mat& canvas, int rows, int columns) {
+  return GridFrom(canvas, rows, columns, kFigureLegendTop + kFigureLegendHeight);
 }
 
 cv::Rect PlotArea(const cv::Rect& area) {
@@ -306,6 +315,19 @@ void DrawLabels(cv::Mat& canvas, const Panel& panel, const cv::Rect& plot) {
   }
 }
 
+// A legend entry's sample, 26 px wide from x, centred on y: the series'
+// own mark (a cross, a dot or ring) or its line.
+void DrawSample(cv::Mat& image, const Series& s, int x, int y) {
+  if (s.markers && s.crosses) {
+    cv::line(image, {x + 7, y - 6}, {x + 19, y + 6}, s.color, 3, cv::LINE_AA);
+    cv::line(image, {x + 7, y + 6}, {x + 19, y - 6}, s.color, 3, cv::LINE_AA);
+  } else if (s.markers) {
+    cv::circle(image, {x + 13, y}, s.rings ? 6 : 4, s.color, s.rings ? 2 : cv::FILLED, cv::LINE_AA);
+  } else {
+    cv::line(image, {x, y}, {x + 26, y}, s.color, s.thickness + 1, cv::LINE_AA);
+  }
+}
+
 // The legend, inside the plot area, top right.
 void DrawLegend(cv::Mat& canvas, const std::vector<Series>& series, const cv::Rect& plot) {
   std::vector<const Series*> labelled;
@@ -323,12 +345,7 @@ void DrawLegend(cv::Mat& canvas, const std::vector<Series>& series, const cv::Re
   cv::rectangle(inside, box, kGrey, 1, cv::LINE_AA);
   for (std::size_t i = 0; i < labelled.size(); ++i) {
     const int y = box.y + 4 + row_height * static_cast<int>(i) + row_height / 2;
-    if (labelled[i]->markers && labelled[i]->crosses) {
-      cv::line(inside, {box.x + 15, y - 6}, {box.x + 27, y + 6}, labelled[i]->color, 3, cv::LINE_AA);
-      cv::line(inside, {box.x + 15, y + 6}, {box.x + 27, y - 6}, labelled[i]->color, 3, cv::LINE_AA);
-    } else {
-      cv::line(inside, {box.x + 8, y}, {box.x + 34, y}, labelled[i]->color, labelled[i]->thickness + 1, cv::LINE_AA);
-    }
+    DrawSample(inside, *labelled[i], box.x + 8, y);
     PutText(inside, labelled[i]->label, {box.x + 40, y + 5}, 0.5, kBlack);
   }
 }
@@ -361,8 +378,32 @@ cv::Rect DrawPanel(cv::Mat& canvas, const Panel& panel) {
   DrawGrid(canvas, axes, shown);
   DrawSeries(canvas, axes, shown.series);
   DrawLabels(canvas, shown, axes.plot);
-  DrawLegend(canvas, shown.series, axes.plot);
+  if (shown.legend) DrawLegend(canvas, shown.series, axes.plot);
   return axes.plot;
+}
+
+void DrawFigureLegend(cv::Mat& canvas, const std::vector<Series>& series) {
+  std::vector<const Series*> entries;
+  for (const Series& s : series) {
+    const bool seen = std::any_of(entries.begin(), entries.end(), [&](const Series* e) { return e->label == s.label; });
+    if (!s.label.empty() && !seen) entries.push_back(&s);
+  }
+  if (entries.empty()) return;
+  constexpr int kGap = 28, kSample = 34;
+  double scale = 0.55;
+  auto width_at = [&](double at) {
+    int width = 0;
+    for (const Series* e : entries) width += kSample + TextSize(e->label, at).width + kGap;
+    return width - kGap;
+  };
+  while (scale > 0.35 && width_at(scale) > canvas.cols - 40) scale -= 0.05;
+  int x = std::max(20, (canvas.cols - width_at(scale)) / 2);
+  const int y = kFigureLegendTop + kFigureLegendHeight / 2;
+  for (const Series* e : entries) {
+    DrawSample(canvas, *e, x, y);
+    PutText(canvas, e->label, {x + kSample, y + 5}, scale, kBlack);
+    x += kSample + TextSize(e->label, scale).width + kGap;
+  }
 }
 
 }  // namespace tandem::render

@@ -47,7 +47,19 @@ struct Panel {
   // A log10 y axis, ticks at powers of ten, for values that span decades;
   // values <= 0 are not drawn.
   bool log_y{false};
+  // The panel's own legend, inside its plot area. Off where the figure has
+  // one shared legend (DrawFigureLegend).
+  bool legend{true};
 };
+
+// The band below the heading that a figure's shared legend takes.
+constexpr int kFigureLegendTop = 52;
+constexpr int kFigureLegendHeight = 30;
+
+// One legend for a whole figure, in a row below the heading: every label
+// of `series` once, in order, with its line or marker. Draw the panels with
+// `legend = false` and the grid with GridBelowLegend.
+void DrawFigureLegend(cv::Mat& canvas, const std::vector<Series>& series);
 
 // True when the positive values span at least two decades, where a linear
 // axis would flatten the small ones to a line at zero.
@@ -69,6 +81,8 @@ cv::Rect PlotArea(const cv::Rect& area);
 cv::Scalar PaletteColor(std::size_t index);
 // Panel areas of a rows x columns grid below the heading.
 std::vector<cv::Rect> Grid(const cv::Mat& canvas, int rows, int columns);
+// The same grid, below a shared legend's band.
+std::vector<cv::Rect> GridBelowLegend(const cv::Mat& canvas, int rows, int columns);
 // Text in OpenCV's Hershey font, which has no superscripts: "^2" (or
 // "^-1") is drawn raised and smaller, so "m/s^2" reads as it should.
 void PutText(cv::Mat& canvas, const std::string& text, cv::Point origin, double scale, const cv::Scalar& color,

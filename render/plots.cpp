@@ -33,7 +33,7 @@ void PlotFigure3(const std::vector<RunData>& runs, const std::filesystem::path& 
   const double t = runs.empty() ? 0.0 : runs.front().step_length_s;
   const std::string span = windowed ? ", " + Format(window.begin * t, 0) + "-" + Format(window.end * t, 0) + " s" : "";
   DrawHeading(canvas, "Control input and distance to reference (" + scenario + span + ", cf. the paper's Fig. 3)");
-  const auto areas = Grid(canvas, 2, 2);
+  const auto areas = GridBelowLegend(canvas, 2, 2);
   auto shown = [&](Series series) { return windowed ? InWindow(series, window, t) : series; };
   std::vector<Panel> panels(4);
   for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -57,10 +57,15 @@ void PlotFigure3(const std::vector<RunData>& runs, const std::filesystem::path& 
     panels[static_cast<std::size_t>(p)].area = areas[static_cast<std::size_t>(p)];
     panels[static_cast<std::size_t>(p)].x_label = "time [s]";
     panels[static_cast<std::size_t>(p)].y_label = p < 2 ? "acceleration [m/s^2]" : "distance [m]";
+    panels[static_cast<std::size_t>(p)].legend = false;
     DrawPanel(canvas, panels[static_cast<std::size_t>(p)]);
   }
+  DrawFigureLegend(canvas, panels[0].series);
   SavePng(canvas, file);
 }
+
+// The schedule shows at most this many steps, so that a hop stays a block.
+constexpr int kScheduleSteps = 60;
 
 bool PlotSchedule(const RunData& run, const std::filesystem::path& file) {
   if (run.hops.empty()) return false;
@@ -72,13 +77,46 @@ bool PlotSchedule(const RunData& run, const std::filesystem::path& file) {
   }
   std::sort(groups.begin(), groups.end());
   cv::Mat canvas = NewCanvas();
-  // A long run's schedule is a carpet: show a window of it, at a readable scale.
-  const bool windowed = IsLongRun(run);
-  const StepWindow window = windowed ? WindowOf(run) : StepWindow{0, std::max(run.steps, 1), ""};
+  // More than kScheduleSteps is a barcode at this width: a window of them,
+  // from the long run's window of interest or the first failed attempt.
+  const bool windowed = run.steps > kScheduleSteps;
+  StepWindow window{0, std::max(run.steps, 1), ""};
+  if (windowed) {
+    window = IsLongRun(run) ? WindowOf(run) : StepWindow{0, 0, "from the first failed attempt"};
+    if (!IsLongRun(run)) {
+      for (const HopRow& h : run.hops) {
+        if (h.attempts > (h.success_step ? 1 : 0)) {
+          window.begin = std::max(0, h.start_step - kScheduleSteps / 6);
+          break;
+        }
+      }
+    }
+    window.begin = std::min(window.begin, std::max(0, run.steps - kScheduleSteps));
+    window.end = window.begin + kScheduleSteps;
+  }
   const std::string span =
       windowed ? ", steps " + std::to_string(window.begin) + "-" + std::to_string(window.end) + " " + window.why : "";
   DrawHeading(canvas, "Network schedule by conflict group (" + run.scenario + ", " + run.method + span + ")");
-  const cv::Rect area(0, 55, canvas.cols, canvas.rows - 55);
+  // Colour by flow, with a legend: packets are too many to tell apart.
+  std::vector<std::string> flows;
+  auto flow_of = [&](int packet_id) {
+    const auto i = static_cast<std::size_t>(packet_id);
+    return i < run.packets.size() ? run.packets[i].flow : std::string("?");
+  };
+  for (const HopRow& h : run.hops) {
+    if (std::find(flows.begin(), flows.end(), flow_of(h.packet_id)) == flows.end())
+      flows.push_back(flow_of(h.packet_id));
+  }
+  auto flow_color = [&](int packet_id) {
+    const auto at = std::find(flows.begin(), flows.end(), flow_of(packet_id)) - flows.begin();
+    return PaletteColor(static_cast<std::size_t>(at));
+  };
+  std::vector<Series> legend;
+  for (std::size_t f = 0; f < flows.size(); ++f)
+    legend.push_back({"flow " + flows[f], PaletteColor(f), {}, {}, false, false, 8});
+  DrawFigureLegend(canvas, legend);
+  const cv::Rect area(0, kFigureLegendTop + kFigureLegendHeight, canvas.cols,
+                      canvas.rows - kFigureLegendTop - kFigureLegendHeight);
   const cv::Rect plot(area.x + 150, area.y + 40, area.width - 180, area.height - 120);
   const int first = window.begin;
   const int shown_steps = std::max(window.end - window.begin, 1);
@@ -101,7 +139,7 @@ bool PlotSchedule(const RunData& run, const std::filesystem::path& file) {
   cv::Mat inside = canvas(plot);
   for (const HopRow& h : run.hops) {
     if (h.start_step + h.reserved_steps < first || h.start_step > window.end) continue;
-    const cv::Scalar color = PaletteColor(static_cast<std::size_t>(h.packet_id));
+    const cv::Scalar color = flow_color(h.packet_id);
     for (const auto& g : h.groups) {
       const auto gi = static_cast<double>(std::find(groups.begin(), groups.end(), g) - groups.begin());
       const int y0 = static_cast<int>(gi * row + row * 0.15);
@@ -123,7 +161,7 @@ bool PlotSchedule(const RunData& run, const std::filesystem::path& file) {
       }
     }
   }
-  PutText(canvas, "filled: attempts made, outline: reservation, x: failed attempt; colour: packet",
+  PutText(canvas, "filled: attempts made, outline: reservation, x: failed attempt; colour: the packet's flow",
           {plot.x, area.y + 28}, 0.55, {60, 60, 60});
   SavePng(canvas, file);
   return true;

@@ -93,12 +93,12 @@ bool PlotString(const std::vector<RunData>& runs, const std::filesystem::path& f
   cv::Mat canvas = NewCanvas();
   const std::string omitted = left_out == 0 ? "" : "; " + std::to_string(left_out) + " smaller lines left out";
   DrawHeading(canvas, "String behaviour: spacing errors down the platoon (" + runs.front().scenario + omitted + ")");
-  const auto areas = Grid(canvas, 1, 2);
+  const auto areas = GridBelowLegend(canvas, 1, 2);
   Panel peak{
       areas[0],    "peak |spacing error| of each follower", "position in the platoon (leader 1)", "error [m]", {},
       std::nullopt};
   Panel ratio{areas[1],
-              "peak / peak ahead (< 1: shrinking), where ahead >= 1 % of max",
+              "peak / peak ahead (< 1: shrinking; ahead >= 1 % of max)",
               "position in the platoon",
               "amplification",
               {},
@@ -117,6 +117,8 @@ bool PlotString(const std::vector<RunData>& runs, const std::filesystem::path& f
     last_position = std::max(last_position, s.position.back());
   }
   ratio.series.push_back({"1: neither", cv::Scalar(150, 150, 150), {2.0, last_position}, {1.0, 1.0}, false, false, 1});
+  peak.legend = ratio.legend = false;
+  DrawFigureLegend(canvas, ratio.series);
   DrawPanel(canvas, peak);
   DrawPanel(canvas, ratio);
   SavePng(canvas, file);

@@ -91,9 +91,13 @@ void PlotSpeedAndGap(const RunData& run, const std::filesystem::path& file) {
   DrawHeading(canvas, "Speed and gap of every vehicle (" + run.scenario + ", " + run.method + collisions + ")");
   const SpeedGapSeries all = SeriesOf(run);
   const bool windowed = IsLongRun(run);
-  const auto areas = Grid(canvas, windowed ? 2 : 1, 2);
+  const auto areas = GridBelowLegend(canvas, windowed ? 2 : 1, 2);
   Panel speed{areas[0], "speed", "time [s]", "speed [m/s]", {}, std::nullopt};
   Panel gap{areas[1], "bumper-to-bumper gap to the predecessor", "time [s]", "gap [m]", {}, std::nullopt};
+  speed.legend = gap.legend = false;
+  std::vector<Series> legend = all.speed;
+  legend.insert(legend.end(), all.gap.begin(), all.gap.end());
+  DrawFigureLegend(canvas, legend);
   if (!windowed) {
     speed.series = all.speed;
     gap.series = all.gap;
@@ -115,6 +119,7 @@ void PlotSpeedAndGap(const RunData& run, const std::filesystem::path& file) {
       Seconds(window.begin * run.step_length_s) + "-" + Seconds(window.end * run.step_length_s) + " s, " + window.why;
   Panel speed_zoom{areas[2], "speed, " + span, "time [s]", "speed [m/s]", {}, std::nullopt};
   Panel gap_zoom{areas[3], "gap, " + span, "time [s]", "gap [m]", {}, std::nullopt};
+  speed_zoom.legend = gap_zoom.legend = false;
   for (const Series& s : all.speed) speed_zoom.series.push_back(InWindow(s, window, run.step_length_s));
   for (const Series& s : all.gap) gap_zoom.series.push_back(InWindow(s, window, run.step_length_s));
   DrawPanel(canvas, speed_zoom);
@@ -131,12 +136,14 @@ bool PlotDelays(const RunData& run, const std::filesystem::path& file) {
   const std::size_t shown = std::min<std::size_t>(flows.size(), 3);
   cv::Mat canvas = NewCanvas();
   DrawHeading(canvas, "Predicted and realised delays, and information age (" + run.scenario + ", " + run.method + ")");
-  const auto areas = Grid(canvas, 2, static_cast<int>(std::max<std::size_t>(shown, 1)));
+  const auto areas = GridBelowLegend(canvas, 2, static_cast<int>(std::max<std::size_t>(shown, 1)));
+  std::vector<Series> legend;
   for (std::size_t f = 0; f < shown; ++f) {
     Panel panel{areas[f],    "flow " + flows[f] + ": delay by sending step", "sending step", "delay [steps]", {},
                 std::nullopt};
-    Series predicted{"predicted", PaletteColor(0), {}, {}, true, true};
-    Series realised{"realised", PaletteColor(1), {}, {}, true};
+    // Greys, so that the followers' palette colours below mean vehicles only.
+    Series predicted{"predicted delay", cv::Scalar(90, 90, 90), {}, {}, true, true};
+    Series realised{"realised delay", cv::Scalar(0, 0, 0), {}, {}, true};
     for (const PacketRow& p : run.packets) {
       if (p.flow != flows[f]) continue;
       if (p.predicted_arrival_step) {
@@ -149,6 +156,8 @@ bool PlotDelays(const RunData& run, const std::filesystem::path& file) {
       }
     }
     panel.series = {predicted, realised};
+    panel.legend = false;
+    if (legend.empty()) legend = panel.series;
     DrawPanel(canvas, panel);
   }
   // Information age of every follower, across the bottom row: a step
@@ -167,6 +176,9 @@ bool PlotDelays(const RunData& run, const std::filesystem::path& file) {
     series.steps = true;
     age.series.push_back(windowed ? InWindow(series, window, run.step_length_s) : series);
   }
+  age.legend = false;
+  legend.insert(legend.end(), age.series.begin(), age.series.end());
+  DrawFigureLegend(canvas, legend);
   DrawPanel(canvas, age);
   SavePng(canvas, file);
   return true;

@@ -81,14 +81,17 @@ TEST(Render, NumbersKeepFourSignificantDigitsAndNeverAnExponent) {
 }
 
 // Every series colour appears inside the plot areas, and no series colour
-// appears outside them (the legend sits inside too).
+// appears outside them but in the figure's shared legend below the heading.
 TEST_F(RenderedFixture, SeriesStayInsideTheirPlotAreas) {
   const cv::Mat image = cv::imread((dir_ / "plots" / "speed_gap.png").string());
   ASSERT_FALSE(image.empty());
   const cv::Mat blank = NewCanvas();
-  const auto areas = Grid(blank, 1, 2);
+  const auto areas = GridBelowLegend(blank, 1, 2);
   const cv::Rect plots[2] = {PlotArea(areas[0]), PlotArea(areas[1])};
-  auto inside = [&](int x, int y) { return plots[0].contains({x, y}) || plots[1].contains({x, y}); };
+  const cv::Rect legend(0, kFigureLegendTop, blank.cols, kFigureLegendHeight);
+  auto inside = [&](int x, int y) {
+    return plots[0].contains({x, y}) || plots[1].contains({x, y}) || legend.contains({x, y});
+  };
   for (std::size_t v = 0; v < 3; ++v) {
     const cv::Scalar c = PaletteColor(v);
     const cv::Vec3b colour(static_cast<uchar>(c[0]), static_cast<uchar>(c[1]), static_cast<uchar>(c[2]));
@@ -99,6 +102,11 @@ TEST_F(RenderedFixture, SeriesStayInsideTheirPlotAreas) {
       }
     }
     EXPECT_GT(in, 50) << "colour of vehicle " << v << " inside the plots";
+    int in_legend = 0;
+    for (int y = legend.y; y < legend.y + legend.height; ++y) {
+      for (int x = 0; x < image.cols; ++x) in_legend += image.at<cv::Vec3b>(y, x) == colour ? 1 : 0;
+    }
+    EXPECT_GT(in_legend, 10) << "vehicle " << v << " in the shared legend";
     EXPECT_EQ(out, 0) << "colour of vehicle " << v << " outside the plots";
   }
 }
