@@ -145,6 +145,21 @@ Series Decimated(const Series& series, std::size_t buckets) {
     out.y_low.push_back(count > 0 ? lo : nan);
     out.y_high.push_back(count > 0 ? hi : nan);
   }
+  // The line is the mean over kTrendBuckets buckets around each one: a
+  // single bucket's mean of an oscillation near the bucket's length beats
+  // with it and draws a sawtooth that is not in the data.
+  std::vector<double> sum(buckets + 1, 0.0), weight(buckets + 1, 0.0);
+  for (std::size_t b = 0; b < buckets; ++b) {
+    const bool finite = std::isfinite(out.y[b]);
+    sum[b + 1] = sum[b] + (finite ? out.y[b] : 0.0);
+    weight[b + 1] = weight[b] + (finite ? 1.0 : 0.0);
+  }
+  for (std::size_t b = 0; b < buckets; ++b) {
+    if (!std::isfinite(out.y[b])) continue;
+    const std::size_t from = b >= kTrendBuckets / 2 ? b - kTrendBuckets / 2 : 0;
+    const std::size_t to = std::min(buckets, b + kTrendBuckets / 2 + 1);
+    out.y[b] = (sum[to] - sum[from]) / (weight[to] - weight[from]);
+  }
   return out;
 }
 

@@ -29,8 +29,11 @@ struct Series {
   std::vector<double> y_high{};
 };
 
-// A long series reduced to `buckets` points: each bucket's mean, with its
-// minimum and maximum as the band. Short series are returned as they are.
+// A long series reduced to `buckets` points: each bucket's minimum and
+// maximum as the band, and as the line the mean over kTrendBuckets buckets
+// around it (a trend that does not alias an oscillation). Short series are
+// returned as they are.
+constexpr std::size_t kTrendBuckets = 8;
 Series Decimated(const Series& series, std::size_t buckets);
 
 struct Panel {

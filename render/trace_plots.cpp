@@ -108,8 +108,8 @@ void PlotSpeedAndGap(const RunData& run, const std::filesystem::path& file) {
   }
   // The whole run as each bucket's mean with its range shaded; below, a
   // window at full resolution.
-  speed.title = "speed, whole run (bucket mean, range shaded)";
-  gap.title = "gap, whole run (bucket mean, range shaded)";
+  speed.title = "speed, whole run (range shaded, line: mean over 8 buckets)";
+  gap.title = "gap, whole run (range shaded, line: mean over 8 buckets)";
   for (const Series& s : all.speed) speed.series.push_back(Decimated(s, kDecimatedPoints));
   for (const Series& s : all.gap) gap.series.push_back(s.markers ? s : Decimated(s, kDecimatedPoints));
   DrawPanel(canvas, speed);

@@ -69,6 +69,29 @@ TEST_F(RenderedFixture, TheResultsTableIsAlsoCsvMarkdownAndLatex) {
   }
 }
 
+// A swing with a 6 s period, 2000 steps of 0.3 s, in 120 buckets of 5 s:
+// single-bucket means beat with it into a sawtooth of about 0.19 of the
+// amplitude; the 8-bucket trend stays near the true mean of 0 (about 0.04),
+// and the band keeps the swing.
+TEST(Render, ALongOscillationDecimatesToItsBandAndAFlatTrend) {
+  Series swing{"v", PaletteColor(0), {}, {}};
+  for (int k = 0; k < 2000; ++k) {
+    swing.x.push_back(0.3 * k);
+    swing.y.push_back(std::sin(2.0 * M_PI * 0.3 * k / 6.0 + 0.3));
+  }
+  const Series decimated = Decimated(swing, 120);
+  ASSERT_EQ(decimated.y.size(), 120u);
+  double trend = 0.0, low = 0.0, high = 0.0;
+  for (std::size_t b = 0; b < decimated.y.size(); ++b) {
+    trend = std::max(trend, std::abs(decimated.y[b]));
+    low = std::min(low, decimated.y_low[b]);
+    high = std::max(high, decimated.y_high[b]);
+  }
+  EXPECT_LT(trend, 0.1);
+  EXPECT_LT(low, -0.95);
+  EXPECT_GT(high, 0.95);
+}
+
 TEST(Render, NumbersKeepFourSignificantDigitsAndNeverAnExponent) {
   EXPECT_EQ(FormatSignificant(2275.678, 4), "2276");
   EXPECT_EQ(FormatSignificant(23073912.66, 4), "23073913");
