@@ -64,8 +64,61 @@ void PlotFigure3(const std::vector<RunData>& runs, const std::filesystem::path& 
   SavePng(canvas, file);
 }
 
+namespace {
+
 // The schedule shows at most this many steps, so that a hop stays a block.
 constexpr int kScheduleSteps = 60;
+
+// More than kScheduleSteps is a barcode at this width: a window of them,
+// from the long run's window of interest or the first failed attempt.
+StepWindow ScheduleWindow(const RunData& run) {
+  if (run.steps <= kScheduleSteps) return {0, std::max(run.steps, 1), ""};
+  StepWindow window = IsLongRun(run) ? WindowOf(run) : StepWindow{0, 0, "from the first failed attempt"};
+  if (!IsLongRun(run)) {
+    for (const HopRow& h : run.hops) {
+      if (h.attempts > (h.success_step ? 1 : 0)) {
+        window.begin = std::max(0, h.start_step - kScheduleSteps / 6);
+        break;
+      }
+    }
+  }
+  window.begin = std::min(window.begin, std::max(0, run.steps - kScheduleSteps));
+  window.end = window.begin + kScheduleSteps;
+  return window;
+}
+
+// A colour per flow, in the order the hops first name them.
+class FlowColours {
+ public:
+  explicit FlowColours(const RunData& run) : run_(run) {
+    for (const HopRow& h : run.hops) {
+      if (std::find(flows_.begin(), flows_.end(), FlowOf(h.packet_id)) == flows_.end()) {
+        flows_.push_back(FlowOf(h.packet_id));
+      }
+    }
+  }
+  cv::Scalar Of(int packet_id) const {
+    const auto at = std::find(flows_.begin(), flows_.end(), FlowOf(packet_id)) - flows_.begin();
+    return PaletteColor(static_cast<std::size_t>(at));
+  }
+  std::vector<Series> Legend() const {
+    std::vector<Series> legend;
+    for (std::size_t f = 0; f < flows_.size(); ++f) {
+      legend.push_back({"flow " + flows_[f], PaletteColor(f), {}, {}, false, false, 8});
+    }
+    return legend;
+  }
+
+ private:
+  std::string FlowOf(int packet_id) const {
+    const auto i = static_cast<std::size_t>(packet_id);
+    return i < run_.packets.size() ? run_.packets[i].flow : std::string("?");
+  }
+  const RunData& run_;
+  std::vector<std::string> flows_;
+};
+
+}  // namespace
 
 bool PlotSchedule(const RunData& run, const std::filesystem::path& file) {
   if (run.hops.empty()) return false;
@@ -77,44 +130,14 @@ bool PlotSchedule(const RunData& run, const std::filesystem::path& file) {
   }
   std::sort(groups.begin(), groups.end());
   cv::Mat canvas = NewCanvas();
-  // More than kScheduleSteps is a barcode at this width: a window of them,
-  // from the long run's window of interest or the first failed attempt.
   const bool windowed = run.steps > kScheduleSteps;
-  StepWindow window{0, std::max(run.steps, 1), ""};
-  if (windowed) {
-    window = IsLongRun(run) ? WindowOf(run) : StepWindow{0, 0, "from the first failed attempt"};
-    if (!IsLongRun(run)) {
-      for (const HopRow& h : run.hops) {
-        if (h.attempts > (h.success_step ? 1 : 0)) {
-          window.begin = std::max(0, h.start_step - kScheduleSteps / 6);
-          break;
-        }
-      }
-    }
-    window.begin = std::min(window.begin, std::max(0, run.steps - kScheduleSteps));
-    window.end = window.begin + kScheduleSteps;
-  }
+  const StepWindow window = ScheduleWindow(run);
   const std::string span =
       windowed ? ", steps " + std::to_string(window.begin) + "-" + std::to_string(window.end) + " " + window.why : "";
   DrawHeading(canvas, "Network schedule by conflict group (" + run.scenario + ", " + run.method + span + ")");
   // Colour by flow, with a legend: packets are too many to tell apart.
-  std::vector<std::string> flows;
-  auto flow_of = [&](int packet_id) {
-    const auto i = static_cast<std::size_t>(packet_id);
-    return i < run.packets.size() ? run.packets[i].flow : std::string("?");
-  };
-  for (const HopRow& h : run.hops) {
-    if (std::find(flows.begin(), flows.end(), flow_of(h.packet_id)) == flows.end())
-      flows.push_back(flow_of(h.packet_id));
-  }
-  auto flow_color = [&](int packet_id) {
-    const auto at = std::find(flows.begin(), flows.end(), flow_of(packet_id)) - flows.begin();
-    return PaletteColor(static_cast<std::size_t>(at));
-  };
-  std::vector<Series> legend;
-  for (std::size_t f = 0; f < flows.size(); ++f)
-    legend.push_back({"flow " + flows[f], PaletteColor(f), {}, {}, false, false, 8});
-  DrawFigureLegend(canvas, legend);
+  const FlowColours colours(run);
+  DrawFigureLegend(canvas, colours.Legend());
   const cv::Rect area(0, kFigureLegendTop + kFigureLegendHeight, canvas.cols,
                       canvas.rows - kFigureLegendTop - kFigureLegendHeight);
   const cv::Rect plot(area.x + 150, area.y + 40, area.width - 180, area.height - 120);
@@ -139,7 +162,7 @@ bool PlotSchedule(const RunData& run, const std::filesystem::path& file) {
   cv::Mat inside = canvas(plot);
   for (const HopRow& h : run.hops) {
     if (h.start_step + h.reserved_steps < first || h.start_step > window.end) continue;
-    const cv::Scalar color = flow_color(h.packet_id);
+    const cv::Scalar color = colours.Of(h.packet_id);
     for (const auto& g : h.groups) {
       const auto gi = static_cast<double>(std::find(groups.begin(), groups.end(), g) - groups.begin());
       const int y0 = static_cast<int>(gi * row + row * 0.15);
