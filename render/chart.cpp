@@ -412,13 +412,20 @@ void DrawFigureLegend(cv::Mat& canvas, const std::vector<Series>& series) {
     return width - kGap;
   };
   while (scale > 0.35 && width_at(scale) > canvas.cols - 40) scale -= 0.05;
-  int x = std::max(20, (canvas.cols - width_at(scale)) / 2);
+  // A long platoon's hundred vehicles do not fit one row: the first ones
+  // that do, and how many more there are.
+  const std::size_t all = entries.size();
+  while (entries.size() > 1 && width_at(scale) > canvas.cols - 160) entries.pop_back();
+  const std::string more = entries.size() < all ? "and " + std::to_string(all - entries.size()) + " more" : "";
+  const int more_width = more.empty() ? 0 : kGap + TextSize(more, scale).width;
+  int x = std::max(20, (canvas.cols - width_at(scale) - more_width) / 2);
   const int y = kFigureLegendTop + kFigureLegendHeight / 2;
   for (const Series* e : entries) {
     DrawSample(canvas, *e, x, y);
     PutText(canvas, e->label, {x + kSample, y + 5}, scale, kBlack);
     x += kSample + TextSize(e->label, scale).width + kGap;
   }
+  if (!more.empty()) PutText(canvas, more, {x, y + 5}, scale, kGrey);
 }
 
 }  // namespace tandem::render
