@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/errors.h"
+#include "core/markup.h"
 #include "core/number_format.h"
 #include "render/results_table.h"
 
@@ -17,20 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-std::string Escaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string FileText(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -79,8 +66,8 @@ std::string CsvTable(const fs::path& file) {
       const double number = std::strtod(cell.c_str(), &end);
       const bool numeric = !cell.empty() && end == cell.c_str() + cell.size();
       if (!header && numeric && cell.find_first_of(".e") != std::string::npos) shown = FormatSignificant(number, 4);
-      html +=
-          header ? "<th>" + Escaped(shown) + "</th>" : (numeric ? "<td class=num>" : "<td>") + Escaped(shown) + "</td>";
+      html += header ? "<th>" + EscapeMarkup(shown) + "</th>"
+                     : (numeric ? "<td class=num>" : "<td>") + EscapeMarkup(shown) + "</td>";
     }
     html += "</tr>\n";
     header = false;
@@ -152,14 +139,14 @@ pre { background: #f7f7f7; padding: 0.8em; overflow: auto; font-size: 0.85em; }
 )";
 
 std::string Page(const std::string& title, const std::string& body) {
-  return "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + Escaped(title) +
-         "</title>\n" + kStyle + "</head>\n<body>\n<h1>" + Escaped(title) + "</h1>\n" + body + kCheckScript +
+  return "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + EscapeMarkup(title) +
+         "</title>\n" + kStyle + "</head>\n<body>\n<h1>" + EscapeMarkup(title) + "</h1>\n" + body + kCheckScript +
          "</body>\n</html>\n";
 }
 
 std::string KeyValues(const std::vector<std::pair<std::string, std::string>>& rows) {
   std::string html = "<table>\n";
-  for (const auto& [key, value] : rows) html += "<tr><th>" + Escaped(key) + "</th><td>" + value + "</td></tr>\n";
+  for (const auto& [key, value] : rows) html += "<tr><th>" + EscapeMarkup(key) + "</th><td>" + value + "</td></tr>\n";
   return html + "</table>\n";
 }
 
@@ -172,7 +159,7 @@ std::string Health(const json& summary) {
                                     : (value.is_number() && value.get<double>() != 0.0 &&
                                        key != "traffic_capped_steps" && key != "cut_ins" && key != "cut_in_steps" &&
                                        key != "max_intervention_mps" && key != "longest_stall_s");
-    rows.push_back({key, std::string(bad ? "<span class=bad>" : "<span>") + Escaped(Shown(value)) + "</span>"});
+    rows.push_back({key, std::string(bad ? "<span class=bad>" : "<span>") + EscapeMarkup(Shown(value)) + "</span>"});
   }
   return "<h2>Health</h2>\n" + KeyValues(rows);
 }
@@ -181,8 +168,8 @@ std::string Figures(const fs::path& dir, const fs::path& page_dir) {
   std::string html;
   for (const fs::path& file : FilesIn(dir / "plots", ".png")) {
     const std::string src = Relative(file, page_dir);
-    html += "<figure><img src=\"" + Escaped(src) + "\" alt=\"" + Escaped(file.stem().string()) + "\"><figcaption>" +
-            Escaped(file.filename().string()) + "</figcaption></figure>\n";
+    html += "<figure><img src=\"" + EscapeMarkup(src) + "\" alt=\"" + EscapeMarkup(file.stem().string()) +
+            "\"><figcaption>" + EscapeMarkup(file.filename().string()) + "</figcaption></figure>\n";
   }
   return html.empty() ? "" : "<h2>Figures</h2>\n" + html;
 }
@@ -190,7 +177,7 @@ std::string Figures(const fs::path& dir, const fs::path& page_dir) {
 std::string Video(const fs::path& dir, const fs::path& page_dir) {
   const std::vector<fs::path> videos = FilesIn(dir / "video", ".mp4");
   if (videos.empty()) return "";
-  const std::string src = Escaped(Relative(videos.front(), page_dir));
+  const std::string src = EscapeMarkup(Relative(videos.front(), page_dir));
   return "<h2>Video</h2>\n<video src=\"" + src + "\" controls muted preload=\"auto\"></video>\n";
 }
 
@@ -203,22 +190,22 @@ std::string RawFiles(const fs::path& dir, const fs::path& page_dir) {
   }
   std::sort(files.begin(), files.end());
   for (const fs::path& file : files) {
-    const std::string href = Escaped(Relative(file, page_dir));
-    html += "<li><a href=\"" + href + "\">" + Escaped(file.filename().string()) + "</a></li>\n";
+    const std::string href = EscapeMarkup(Relative(file, page_dir));
+    html += "<li><a href=\"" + href + "\">" + EscapeMarkup(file.filename().string()) + "</a></li>\n";
   }
   return html + "</ul>\n";
 }
 
 std::string TextFile(const std::string& heading, const fs::path& file) {
   if (!fs::is_regular_file(file)) return "";
-  return "<h2>" + Escaped(heading) + "</h2>\n<pre>" + Escaped(FileText(file)) + "</pre>\n";
+  return "<h2>" + EscapeMarkup(heading) + "</h2>\n<pre>" + EscapeMarkup(FileText(file)) + "</pre>\n";
 }
 
 std::string RunSummary(const json& s) {
   std::vector<std::pair<std::string, std::string>> rows;
   for (const char* key : {"scenario", "method", "plant", "seed", "steps", "completed", "failure", "total_cost",
                           "total_state_cost", "collisions", "fallbacks", "wall_s", "real_time_factor"}) {
-    if (s.contains(key)) rows.push_back({key, Escaped(Shown(s.at(key)))});
+    if (s.contains(key)) rows.push_back({key, EscapeMarkup(Shown(s.at(key)))});
   }
   return "<h2>Summary</h2>\n" + KeyValues(rows);
 }
@@ -254,8 +241,8 @@ std::vector<fs::path> CompareReport(const fs::path& dir) {
     const json s = JsonOf(method / "summary.json");
     const bool clean = s.contains("health") && s.at("health").value("clean", false);
     const std::string name = method.filename().string();
-    body += "<tr><td><a href=\"" + Escaped(name) + "/index.html\">" + Escaped(name) + "</a></td><td class=num>" +
-            Escaped(Shown(s.value("total_cost", json()))) + "</td><td>" +
+    body += "<tr><td><a href=\"" + EscapeMarkup(name) + "/index.html\">" + EscapeMarkup(name) +
+            "</a></td><td class=num>" + EscapeMarkup(Shown(s.value("total_cost", json()))) + "</td><td>" +
             (clean ? "<span class=ok>clean</span>" : "<span class=bad>see its page</span>") + "</td></tr>\n";
     pages.push_back(Write(method / "index.html",
                           Page(s.value("scenario", std::string()) + " / " + name,
@@ -292,8 +279,8 @@ std::vector<fs::path> CampaignReport(const fs::path& dir) {
   for (const fs::path& run : runs) {
     const std::string id = run.filename().string();
     const json s = JsonOf(run / "summary.json");
-    body += "<li><a href=\"pages/" + Escaped(id) + ".html\">" + Escaped(id) + "</a> total " +
-            Escaped(Shown(s.value("total_cost", json()))) + "</li>\n";
+    body += "<li><a href=\"pages/" + EscapeMarkup(id) + ".html\">" + EscapeMarkup(id) + "</a> total " +
+            EscapeMarkup(Shown(s.value("total_cost", json()))) + "</li>\n";
     pages.push_back(
         Write(dir / "pages" / (id + ".html"),
               Page(id, "<p><a href=\"../index.html\">the campaign</a></p>\n" + RunBody(run, dir / "pages"))));

@@ -9,6 +9,7 @@ add_custom_target(tandem_version_file
 add_library(tandem_core
   atomic_file.cpp
   csv_writer.cpp
+  markup.cpp
   number_format.cpp
   stats.cpp
   ${TANDEM_VERSION_FILE})
