@@ -1,7 +1,5 @@
 #include "render/campaign_plots.h"
 
-#include <opencv2/imgcodecs.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,6 +11,7 @@
 #include "core/errors.h"
 #include "core/stats.h"
 #include "render/chart.h"
+#include "render/figure_file.h"
 #include "render/table_file.h"
 
 namespace tandem::render {
@@ -182,8 +181,7 @@ Panel RatioPanel(const TableFile& report, const std::vector<std::size_t>& rows, 
   return panel;
 }
 
-std::filesystem::path DrawRatioFigure(const TableFile& report, const std::filesystem::path& dir,
-                                      const std::vector<std::string>& paths, const std::string& swept) {
+Canvas RatioFigure(const TableFile& report, const std::vector<std::string>& paths, const std::string& swept) {
   const XAxis axis = AxisOf(report, report.Column(swept));
   const std::vector<std::string> methods = Methods(report);
   std::vector<std::string> groups;
@@ -195,7 +193,7 @@ std::filesystem::path DrawRatioFigure(const TableFile& report, const std::filesy
   }
   if (groups.size() > kMaxPanels) groups.resize(kMaxPanels);
   const std::vector<Measure> measures = MeasuresOf(report, methods);
-  cv::Mat canvas = NewCanvas();
+  Canvas canvas = NewCanvas();
   DrawHeading(canvas, Shortened((measures.front().ratio ? "Cost / worst-case against " : "Cost against ") + swept, 70) +
                           " (median, 95 % interval)");
   const auto areas = Grid(canvas, 2, static_cast<int>(groups.size()));
@@ -211,11 +209,7 @@ std::filesystem::path DrawRatioFigure(const TableFile& report, const std::filesy
       DrawPanel(canvas, panel);
     }
   }
-  std::string name = swept;
-  std::replace(name.begin(), name.end(), '.', '_');
-  const std::filesystem::path file = dir / ("ratio_vs_" + name + ".png");
-  SavePng(canvas, file);
-  return file;
+  return canvas;
 }
 
 // Box (quartiles), whiskers (the farthest runs within 1.5 IQR) and the
@@ -263,7 +257,7 @@ std::string VariantLabel(const TableFile& runs, const std::string& variant) {
   return label;
 }
 
-std::filesystem::path DrawBoxFigure(const TableFile& runs, const std::filesystem::path& dir) {
+Canvas BoxFigure(const TableFile& runs) {
   const std::vector<std::string> methods = Methods(runs);
   std::vector<std::string> variants;
   for (std::size_t r = 0; r < runs.rows(); ++r) {
@@ -271,7 +265,7 @@ std::filesystem::path DrawBoxFigure(const TableFile& runs, const std::filesystem
     if (std::find(variants.begin(), variants.end(), variant) == variants.end()) variants.push_back(variant);
   }
   const std::size_t shown = std::min<std::size_t>(variants.size(), 6);
-  cv::Mat canvas = NewCanvas();
+  Canvas canvas = NewCanvas();
   DrawHeading(canvas, "Total cost over seeds (box: quartiles, whiskers: 1.5 IQR, rings: outliers)" +
                           std::string(variants.size() > shown ? ", first 6 variants" : ""));
   const int columns = shown <= 1 ? 1 : (shown <= 4 ? 2 : 3);
@@ -310,14 +304,13 @@ std::filesystem::path DrawBoxFigure(const TableFile& runs, const std::filesystem
     }
     DrawPanel(canvas, panel);
   }
-  const std::filesystem::path file = dir / "boxes.png";
-  SavePng(canvas, file);
-  return file;
+  return canvas;
 }
 
 }  // namespace
 
-std::vector<std::filesystem::path> DrawCampaignPlots(const std::filesystem::path& campaign_dir) {
+std::vector<std::filesystem::path> DrawCampaignPlots(const std::filesystem::path& campaign_dir,
+                                                     const FigureFormats& formats) {
   const TableFile report = TableFile::Read(campaign_dir / "report.csv");
   const TableFile runs = TableFile::Read(campaign_dir / "runs.csv");
   const std::filesystem::path dir = campaign_dir / "plots";
@@ -327,9 +320,16 @@ std::vector<std::filesystem::path> DrawCampaignPlots(const std::filesystem::path
     // A zip group gets one figure, under its first path.
     const bool follows = std::any_of(paths.begin(), paths.begin() + static_cast<std::ptrdiff_t>(i),
                                      [&](const std::string& earlier) { return Coupled(report, earlier, paths[i]); });
-    if (!follows) files.push_back(DrawRatioFigure(report, dir, paths, paths[i]));
+    if (follows) continue;
+    std::string name = paths[i];
+    std::replace(name.begin(), name.end(), '.', '_');
+    const auto written = SaveFigure(RatioFigure(report, paths, paths[i]), dir / ("ratio_vs_" + name), formats);
+    files.insert(files.end(), written.begin(), written.end());
   }
-  if (runs.rows() > 0) files.push_back(DrawBoxFigure(runs, dir));
+  if (runs.rows() > 0) {
+    const auto written = SaveFigure(BoxFigure(runs), dir / "boxes", formats);
+    files.insert(files.end(), written.begin(), written.end());
+  }
   return files;
 }
 

@@ -1,12 +1,4 @@
 #include "render/chart.h"
-#include "core/palette.h"
-
-#include <opencv2/imgcodecs.hpp>
-
-#include "core/atomic_file.h"
-#include "core/errors.h"
-
-#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -15,6 +7,8 @@
 #include <limits>
 #include <tuple>
 
+#include "core/palette.h"
+
 namespace tandem::render {
 namespace {
 
@@ -22,7 +16,6 @@ const cv::Scalar kBlack(0, 0, 0);
 const cv::Scalar kGrey(110, 110, 110);
 const cv::Scalar kGrid(225, 225, 225);
 const cv::Scalar kWhite(255, 255, 255);
-constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
 std::string TickLabel(double value, double step) {
   char buffer[32];
@@ -86,36 +79,28 @@ double NiceStep(double range, int count) {
   return 10.0 * power;
 }
 
-void SavePng(const cv::Mat& canvas, const std::filesystem::path& file) {
-  std::filesystem::create_directories(file.parent_path());
-  std::vector<unsigned char> png;
-  if (!cv::imencode(".png", canvas, png)) throw RuntimeFailure("cannot encode " + file.string() + " as PNG");
-  WriteFileAtomically(file, std::string(png.begin(), png.end()));
-}
+Canvas NewCanvas(int width, int height) { return Canvas(width, height); }
 
-cv::Mat NewCanvas(int width, int height) { return cv::Mat(height, width, CV_8UC3, kWhite); }
-
-void PutText(cv::Mat& canvas, const std::string& text, cv::Point origin, double scale, const cv::Scalar& color,
+void PutText(Canvas& canvas, const std::string& text, cv::Point origin, double scale, const cv::Scalar& color,
              int thickness) {
-  int baseline = 0;
+  double x = origin.x;
   for (const auto& [piece, raised] : Pieces(text)) {
-    const double s = raised ? scale * kSuperscriptScale : scale;
-    const int lift = raised ? static_cast<int>(std::lround(12.0 * scale)) : 0;
-    cv::putText(canvas, piece, {origin.x, origin.y - lift}, kFont, s, color, thickness, cv::LINE_AA);
-    origin.x += cv::getTextSize(piece, kFont, s, thickness, &baseline).width;
+    const double size = (raised ? scale * kSuperscriptScale : scale) * kPxPerScale;
+    const double lift = raised ? 0.4 * scale * kPxPerScale : 0.0;
+    canvas.Text({piece, {x, origin.y - lift}, size, color, thickness >= 2});
+    x += MeasureText(piece, size, thickness >= 2).width;
   }
 }
 
 cv::Size TextSize(const std::string& text, double scale, int thickness) {
-  int baseline = 0;
-  cv::Size total(0, 0);
+  cv::Size2d total(0.0, 0.0);
   for (const auto& [piece, raised] : Pieces(text)) {
-    const cv::Size size =
-        cv::getTextSize(piece, kFont, raised ? scale * kSuperscriptScale : scale, thickness, &baseline);
+    const cv::Size2d size =
+        MeasureText(piece, (raised ? scale * kSuperscriptScale : scale) * kPxPerScale, thickness >= 2);
     total.width += size.width;
     total.height = std::max(total.height, size.height);
   }
-  return total;
+  return {static_cast<int>(std::ceil(total.width)), static_cast<int>(std::ceil(total.height))};
 }
 
 Series Decimated(const Series& series, std::size_t buckets) {
@@ -163,17 +148,18 @@ Series Decimated(const Series& series, std::size_t buckets) {
   return out;
 }
 
-void DrawHeading(cv::Mat& canvas, const std::string& text) {
-  int baseline = 0;
-  const cv::Size size = cv::getTextSize(text, kFont, 1.0, 2, &baseline);
-  PutText(canvas, text, {(canvas.cols - size.width) / 2, 38}, 1.0, kBlack, 2);
+void DrawHeading(Canvas& canvas, const std::string& text) {
+  // A long heading shrinks to fit the page.
+  double scale = 0.9;
+  while (scale > 0.5 && TextSize(text, scale, 2).width > canvas.width() - 40) scale -= 0.05;
+  PutText(canvas, text, {(canvas.width() - TextSize(text, scale, 2).width) / 2, 38}, scale, kBlack, 2);
 }
 
 namespace {
 
-std::vector<cv::Rect> GridFrom(const cv::Mat& canvas, int rows, int columns, int top) {
-  const int width = canvas.cols / columns;
-  const int height = (canvas.rows - top) / rows;
+std::vector<cv::Rect> GridFrom(const Canvas& canvas, int rows, int columns, int top) {
+  const int width = canvas.width() / columns;
+  const int height = (canvas.height() - top) / rows;
   std::vector<cv::Rect> areas;
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < columns; ++c) areas.emplace_back(c * width, top + r * height, width, height);
@@ -183,9 +169,9 @@ std::vector<cv::Rect> GridFrom(const cv::Mat& canvas, int rows, int columns, int
 
 }  // namespace
 
-std::vector<cv::Rect> Grid(const cv::Mat& canvas, int rows, int columns) { return GridFrom(canvas, rows, columns, 55); }
+std::vector<cv::Rect> Grid(const Canvas& canvas, int rows, int columns) { return GridFrom(canvas, rows, columns, 55); }
 
-std::vector<cv::Rect> GridBelowLegend(const cv::Mat& canvas, int rows, int columns) {
+std::vector<cv::Rect> GridBelowLegend(const Canvas& canvas, int rows, int columns) {
   return GridFrom(canvas, rows, columns, kFigureLegendTop + kFigureLegendHeight);
 }
 
@@ -231,7 +217,7 @@ std::string PowerLabel(double exponent) {
   return "1e" + std::to_string(k);
 }
 
-void DrawGrid(cv::Mat& canvas, const Axes& a, const Panel& panel) {
+void DrawGrid(Canvas& canvas, const Axes& a, const Panel& panel) {
   const cv::Rect& plot = a.plot;
   const bool categories = !panel.x_categories.empty();
   const double x_step =
@@ -239,56 +225,71 @@ void DrawGrid(cv::Mat& canvas, const Axes& a, const Panel& panel) {
   // On a log axis (y in log10 units), a tick per decade.
   const double y_step =
       panel.log_y ? std::max(1.0, std::round(NiceStep(a.y_hi - a.y_lo, 6))) : NiceStep(a.y_hi - a.y_lo, 6);
-  int baseline = 0;
   for (double x = std::ceil(a.x_lo / x_step) * x_step; x <= a.x_hi + 1e-9; x += x_step) {
     const long index = std::lround(x);
     if (categories && (index < 1 || index > static_cast<long>(panel.x_categories.size()))) continue;
     const int px = static_cast<int>(std::lround(a.ToPx(x, a.y_lo).x));
-    cv::line(canvas, {px, plot.y}, {px, plot.y + plot.height}, kGrid, 1, cv::LINE_AA);
-    cv::line(canvas, {px, plot.y + plot.height}, {px, plot.y + plot.height + 6}, kBlack, 1, cv::LINE_AA);
+    canvas.Line({1.0 * px, 1.0 * plot.y}, {1.0 * px, 1.0 * plot.y + plot.height}, kGrid);
+    canvas.Line({1.0 * px, 1.0 * plot.y + plot.height}, {1.0 * px, plot.y + plot.height + 6.0}, kBlack);
     const std::string label =
         categories ? panel.x_categories[static_cast<std::size_t>(index - 1)] : TickLabel(x, x_step);
-    const cv::Size size = cv::getTextSize(label, kFont, 0.5, 1, &baseline);
+    const cv::Size size = TextSize(label, 0.5);
     PutText(canvas, label, {px - size.width / 2, plot.y + plot.height + 24}, 0.5, categories ? kBlack : kGrey);
   }
   for (double y = std::ceil(a.y_lo / y_step) * y_step; y <= a.y_hi + 1e-9; y += y_step) {
     const int py = static_cast<int>(std::lround(a.ToPx(a.x_lo, y).y));
-    cv::line(canvas, {plot.x, py}, {plot.x + plot.width, py}, kGrid, 1, cv::LINE_AA);
-    cv::line(canvas, {plot.x - 6, py}, {plot.x, py}, kBlack, 1, cv::LINE_AA);
+    canvas.Line({1.0 * plot.x, 1.0 * py}, {1.0 * plot.x + plot.width, 1.0 * py}, kGrid);
+    canvas.Line({plot.x - 6.0, 1.0 * py}, {1.0 * plot.x, 1.0 * py}, kBlack);
     const std::string label = panel.log_y ? PowerLabel(y) : TickLabel(y, y_step);
-    const cv::Size size = cv::getTextSize(label, kFont, 0.5, 1, &baseline);
+    const cv::Size size = TextSize(label, 0.5);
     PutText(canvas, label, {plot.x - 10 - size.width, py + 5}, 0.5, kGrey);
   }
-  cv::rectangle(canvas, plot, kBlack, 1, cv::LINE_AA);
+  canvas.Rectangle(plot, kBlack, 1.0);
 }
 
-// The band of a decimated series, shaded and translucent so bands overlap legibly.
-void DrawBand(cv::Mat& inside, const Axes& a, const cv::Point2d& origin, const Series& s) {
+// The band of a decimated series, shaded and translucent so bands overlap
+// legibly: one polygon per unbroken stretch, along the highs and back along
+// the lows.
+void DrawBand(Canvas& canvas, const Axes& a, const Series& s) {
   if (s.y_low.size() != s.x.size() || s.y_high.size() != s.x.size()) return;
-  cv::Mat overlay = inside.clone();
-  for (std::size_t i = 0; i + 1 < s.x.size(); ++i) {
-    const double values[] = {s.y_low[i], s.y_high[i], s.y_low[i + 1], s.y_high[i + 1]};
-    if (!std::all_of(std::begin(values), std::end(values), [](double v) { return std::isfinite(v); })) continue;
-    auto at = [&](double x, double y) {
-      const cv::Point2d p = a.ToPx(x, y) - origin;
-      return cv::Point(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
-    };
-    const std::vector<cv::Point> quad = {at(s.x[i], s.y_low[i]), at(s.x[i], s.y_high[i]),
-                                         at(s.x[i + 1], s.y_high[i + 1]), at(s.x[i + 1], s.y_low[i + 1])};
-    cv::fillConvexPoly(overlay, quad, s.color, cv::LINE_AA);
+  std::vector<cv::Point2d> highs, lows;
+  auto flush = [&] {
+    if (highs.size() > 1) {
+      highs.insert(highs.end(), lows.rbegin(), lows.rend());
+      canvas.Polygon(highs, s.color, 0.25);
+    }
+    highs.clear();
+    lows.clear();
+  };
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y_low[i]) || !std::isfinite(s.y_high[i])) {
+      flush();
+      continue;
+    }
+    highs.push_back(a.ToPx(s.x[i], s.y_high[i]));
+    lows.push_back(a.ToPx(s.x[i], s.y_low[i]));
   }
-  cv::addWeighted(overlay, 0.25, inside, 0.75, 0.0, inside);
+  flush();
+}
+
+// A series' marks at a point: a cross, a dot or a ring.
+void DrawMark(Canvas& canvas, const Series& s, const cv::Point2d& q) {
+  if (s.crosses) {
+    canvas.Line(q + cv::Point2d(-8, -8), q + cv::Point2d(8, 8), s.color, 3.0);
+    canvas.Line(q + cv::Point2d(-8, 8), q + cv::Point2d(8, -8), s.color, 3.0);
+  } else {
+    canvas.Circle(q, s.rings ? 6.0 : 3.0, s.color, s.rings ? 2.0 : 0.0);
+  }
 }
 
 // Series, drawn into the plot area only; a non-finite value breaks a line.
-void DrawSeries(cv::Mat& canvas, const Axes& a, const std::vector<Series>& series) {
-  cv::Mat inside = canvas(a.plot);
-  const cv::Point2d origin(a.plot.x, a.plot.y);
-  for (const Series& s : series) DrawBand(inside, a, origin, s);
+void DrawSeries(Canvas& canvas, const Axes& a, const std::vector<Series>& series) {
+  canvas.ClipTo(a.plot);
+  for (const Series& s : series) DrawBand(canvas, a, s);
   for (const Series& s : series) {
-    std::vector<cv::Point> run;
+    std::vector<cv::Point2d> run;
     auto flush = [&] {
-      if (run.size() > 1 && !s.markers) cv::polylines(inside, run, false, s.color, s.thickness, cv::LINE_AA);
+      if (!s.markers) canvas.Polyline(run, s.color, s.thickness);
       run.clear();
     };
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
@@ -296,55 +297,42 @@ void DrawSeries(cv::Mat& canvas, const Axes& a, const std::vector<Series>& serie
         flush();
         continue;
       }
-      const cv::Point2d p = a.ToPx(s.x[i], s.y[i]) - origin;
-      const cv::Point q(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
-      if (s.markers && s.crosses) {
-        cv::line(inside, q + cv::Point(-8, -8), q + cv::Point(8, 8), s.color, 3, cv::LINE_AA);
-        cv::line(inside, q + cv::Point(-8, 8), q + cv::Point(8, -8), s.color, 3, cv::LINE_AA);
-      } else if (s.markers) {
-        cv::circle(inside, q, s.rings ? 6 : 3, s.color, s.rings ? 2 : cv::FILLED, cv::LINE_AA);
-      }
+      const cv::Point2d q = a.ToPx(s.x[i], s.y[i]);
+      if (s.markers) DrawMark(canvas, s, q);
       // A step function holds its value until the next sample's x.
       if (s.steps && !run.empty()) run.push_back({q.x, run.back().y});
       run.push_back(q);
     }
     flush();
   }
+  canvas.EndClip();
 }
 
-void DrawLabels(cv::Mat& canvas, const Panel& panel, const cv::Rect& plot) {
+void DrawLabels(Canvas& canvas, const Panel& panel, const cv::Rect& plot) {
   PutText(canvas, panel.title, {plot.x, panel.area.y + 28}, 0.65, kBlack, 1);
-  int baseline = 0;
   const cv::Size x_size = TextSize(panel.x_label, 0.55);
   PutText(canvas, panel.x_label, {plot.x + (plot.width - x_size.width) / 2, plot.y + plot.height + 50}, 0.55, kBlack);
-  // The y label, rotated: drawn on a strip, then turned.
+  // The y label reads upwards, centred on the plot's height.
   const cv::Size y_size = TextSize(panel.y_label, 0.55);
-  cv::Mat strip(y_size.height + baseline + 4, y_size.width + 4, CV_8UC3, kWhite);
-  PutText(strip, panel.y_label, {2, y_size.height + 1}, 0.55, kBlack);
-  cv::Mat turned;
-  cv::rotate(strip, turned, cv::ROTATE_90_COUNTERCLOCKWISE);
-  const int ty = std::max(panel.area.y, plot.y + (plot.height - turned.rows) / 2);
-  const int tx = panel.area.x + 8;
-  if (ty + turned.rows <= canvas.rows && tx + turned.cols <= canvas.cols) {
-    turned.copyTo(canvas(cv::Rect(tx, ty, turned.cols, turned.rows)));
-  }
+  const double bottom = std::min<double>(plot.y + (plot.height + y_size.width) / 2.0, panel.area.y + panel.area.height);
+  canvas.Text({panel.y_label, {panel.area.x + 8.0 + y_size.height, bottom}, 0.55 * kPxPerScale, kBlack, false, true});
 }
 
 // A legend entry's sample, 26 px wide from x, centred on y: the series'
 // own mark (a cross, a dot or ring) or its line.
-void DrawSample(cv::Mat& image, const Series& s, int x, int y) {
+void DrawSample(Canvas& canvas, const Series& s, int x, int y) {
   if (s.markers && s.crosses) {
-    cv::line(image, {x + 7, y - 6}, {x + 19, y + 6}, s.color, 3, cv::LINE_AA);
-    cv::line(image, {x + 7, y + 6}, {x + 19, y - 6}, s.color, 3, cv::LINE_AA);
+    canvas.Line(cv::Point2d(x + 7, y - 6), cv::Point2d(x + 19, y + 6), s.color, 3.0);
+    canvas.Line(cv::Point2d(x + 7, y + 6), cv::Point2d(x + 19, y - 6), s.color, 3.0);
   } else if (s.markers) {
-    cv::circle(image, {x + 13, y}, s.rings ? 6 : 4, s.color, s.rings ? 2 : cv::FILLED, cv::LINE_AA);
+    canvas.Circle(cv::Point2d(x + 13, y), s.rings ? 6.0 : 4.0, s.color, s.rings ? 2.0 : 0.0);
   } else {
-    cv::line(image, {x, y}, {x + 26, y}, s.color, s.thickness + 1, cv::LINE_AA);
+    canvas.Line(cv::Point2d(x, y), cv::Point2d(x + 26, y), s.color, s.thickness + 1.0);
   }
 }
 
 // The legend, inside the plot area, top right.
-void DrawLegend(cv::Mat& canvas, const std::vector<Series>& series, const cv::Rect& plot) {
+void DrawLegend(Canvas& canvas, const std::vector<Series>& series, const cv::Rect& plot) {
   std::vector<const Series*> labelled;
   for (const Series& s : series) {
     if (!s.label.empty()) labelled.push_back(&s);
@@ -353,16 +341,18 @@ void DrawLegend(cv::Mat& canvas, const std::vector<Series>& series, const cv::Re
   int width = 0;
   for (const Series* s : labelled) width = std::max(width, TextSize(s->label, 0.5).width);
   const int row_height = 22;
-  const cv::Rect box(plot.width - width - 60, 8, width + 50, row_height * static_cast<int>(labelled.size()) + 8);
-  if (box.x <= 0) return;
-  cv::Mat inside = canvas(plot);
-  cv::rectangle(inside, box, kWhite, cv::FILLED);
-  cv::rectangle(inside, box, kGrey, 1, cv::LINE_AA);
+  const cv::Rect box(plot.x + plot.width - width - 60, plot.y + 8, width + 50,
+                     row_height * static_cast<int>(labelled.size()) + 8);
+  if (box.x <= plot.x) return;
+  canvas.ClipTo(plot);
+  canvas.FillRectangle(box, kWhite);
+  canvas.Rectangle(box, kGrey, 1.0);
   for (std::size_t i = 0; i < labelled.size(); ++i) {
     const int y = box.y + 4 + row_height * static_cast<int>(i) + row_height / 2;
-    DrawSample(inside, *labelled[i], box.x + 8, y);
-    PutText(inside, labelled[i]->label, {box.x + 40, y + 5}, 0.5, kBlack);
+    DrawSample(canvas, *labelled[i], box.x + 8, y);
+    PutText(canvas, labelled[i]->label, {box.x + 40, y + 5}, 0.5, kBlack);
   }
+  canvas.EndClip();
 }
 
 }  // namespace
@@ -377,7 +367,7 @@ bool SpansDecades(const std::vector<double>& values) {
   return hi > 0.0 && hi / lo >= 100.0;
 }
 
-cv::Rect DrawPanel(cv::Mat& canvas, const Panel& panel) {
+cv::Rect DrawPanel(Canvas& canvas, const Panel& panel) {
   // A log axis is drawn as a linear one over log10 of the values.
   Panel shown = panel;
   if (panel.log_y) {
@@ -397,7 +387,7 @@ cv::Rect DrawPanel(cv::Mat& canvas, const Panel& panel) {
   return axes.plot;
 }
 
-void DrawFigureLegend(cv::Mat& canvas, const std::vector<Series>& series) {
+void DrawFigureLegend(Canvas& canvas, const std::vector<Series>& series) {
   std::vector<const Series*> entries;
   for (const Series& s : series) {
     const bool seen = std::any_of(entries.begin(), entries.end(), [&](const Series* e) { return e->label == s.label; });
@@ -411,14 +401,14 @@ void DrawFigureLegend(cv::Mat& canvas, const std::vector<Series>& series) {
     for (const Series* e : entries) width += kSample + TextSize(e->label, at).width + kGap;
     return width - kGap;
   };
-  while (scale > 0.35 && width_at(scale) > canvas.cols - 40) scale -= 0.05;
+  while (scale > 0.35 && width_at(scale) > canvas.width() - 40) scale -= 0.05;
   // A long platoon's hundred vehicles do not fit one row: the first ones
   // that do, and how many more there are.
   const std::size_t all = entries.size();
-  while (entries.size() > 1 && width_at(scale) > canvas.cols - 160) entries.pop_back();
+  while (entries.size() > 1 && width_at(scale) > canvas.width() - 160) entries.pop_back();
   const std::string more = entries.size() < all ? "and " + std::to_string(all - entries.size()) + " more" : "";
   const int more_width = more.empty() ? 0 : kGap + TextSize(more, scale).width;
-  int x = std::max(20, (canvas.cols - width_at(scale) - more_width) / 2);
+  int x = std::max(20, (canvas.width() - width_at(scale) - more_width) / 2);
   const int y = kFigureLegendTop + kFigureLegendHeight / 2;
   for (const Series* e : entries) {
     DrawSample(canvas, *e, x, y);

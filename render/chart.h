@@ -1,6 +1,6 @@
 #pragma once
 
-#include <filesystem>
+#include "render/canvas.h"
 
 #include <opencv2/core.hpp>
 
@@ -8,9 +8,10 @@
 #include <string>
 #include <vector>
 
-// Charts drawn with OpenCV: panels with axes, ticks, grid, units, a legend
-// and antialiased lines. Series are drawn into the panel's plot area only,
-// and the legend sits inside it, so no series colour lands outside.
+// Charts drawn into a Canvas (canvas.h), which the back ends turn into PNG,
+// SVG and PDF: panels with axes, ticks, grid, units, a legend and
+// antialiased lines. Series are drawn into the panel's plot area only, and
+// the legend sits inside it, so no series colour lands outside.
 namespace tandem::render {
 
 struct Series {
@@ -62,7 +63,7 @@ constexpr int kFigureLegendHeight = 30;
 // One legend for a whole figure, in a row below the heading: every label
 // of `series` once, in order, with its line or marker. Draw the panels with
 // `legend = false` and the grid with GridBelowLegend.
-void DrawFigureLegend(cv::Mat& canvas, const std::vector<Series>& series);
+void DrawFigureLegend(Canvas& canvas, const std::vector<Series>& series);
 
 // True when the positive values span at least two decades, where a linear
 // axis would flatten the small ones to a line at zero.
@@ -71,24 +72,23 @@ bool SpansDecades(const std::vector<double>& values);
 constexpr int kCanvasWidth = 1600;
 constexpr int kCanvasHeight = 900;
 
-cv::Mat NewCanvas(int width = kCanvasWidth, int height = kCanvasHeight);
-// Writes the canvas as a PNG, whole or not at all: an interrupted render
-// never leaves a truncated figure in place of an earlier one.
-void SavePng(const cv::Mat& canvas, const std::filesystem::path& file);
-void DrawHeading(cv::Mat& canvas, const std::string& text);
+Canvas NewCanvas(int width = kCanvasWidth, int height = kCanvasHeight);
+void DrawHeading(Canvas& canvas, const std::string& text);
 // Draws the panel and returns its plot area (inside the axes).
-cv::Rect DrawPanel(cv::Mat& canvas, const Panel& panel);
+cv::Rect DrawPanel(Canvas& canvas, const Panel& panel);
 // The plot area DrawPanel uses for a panel area.
 cv::Rect PlotArea(const cv::Rect& area);
 // Distinct, colour-blind-friendly colours (Okabe-Ito), in BGR.
 cv::Scalar PaletteColor(std::size_t index);
 // Panel areas of a rows x columns grid below the heading.
-std::vector<cv::Rect> Grid(const cv::Mat& canvas, int rows, int columns);
+std::vector<cv::Rect> Grid(const Canvas& canvas, int rows, int columns);
 // The same grid, below a shared legend's band.
-std::vector<cv::Rect> GridBelowLegend(const cv::Mat& canvas, int rows, int columns);
-// Text in OpenCV's Hershey font, which has no superscripts: "^2" (or
-// "^-1") is drawn raised and smaller, so "m/s^2" reads as it should.
-void PutText(cv::Mat& canvas, const std::string& text, cv::Point origin, double scale, const cv::Scalar& color,
+std::vector<cv::Rect> GridBelowLegend(const Canvas& canvas, int rows, int columns);
+// Text in the figures' font at `scale` (1.0: a heading; kPxPerScale pixels
+// to the em), bold from thickness 2. "^2" (or "^-1") is drawn raised and
+// smaller, so "m/s^2" reads as it should.
+constexpr double kPxPerScale = 28.0;
+void PutText(Canvas& canvas, const std::string& text, cv::Point origin, double scale, const cv::Scalar& color,
              int thickness = 1);
 // The width and height PutText takes for the text.
 cv::Size TextSize(const std::string& text, double scale, int thickness = 1);

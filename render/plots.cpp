@@ -1,8 +1,5 @@
 #include "render/plots.h"
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -24,8 +21,8 @@ std::string Format(double value, int decimals) {
 
 }  // namespace
 
-void PlotFigure3(const std::vector<RunData>& runs, const std::filesystem::path& file) {
-  cv::Mat canvas = NewCanvas();
+Canvas PlotFigure3(const std::vector<RunData>& runs) {
+  Canvas canvas = NewCanvas();
   const std::string scenario = runs.empty() ? "" : runs.front().scenario;
   // A long run is shown in a window, at full resolution, like its other plots.
   const bool windowed = !runs.empty() && IsLongRun(runs.front());
@@ -61,7 +58,7 @@ void PlotFigure3(const std::vector<RunData>& runs, const std::filesystem::path& 
     DrawPanel(canvas, panels[static_cast<std::size_t>(p)]);
   }
   DrawFigureLegend(canvas, panels[0].series);
-  SavePng(canvas, file);
+  return canvas;
 }
 
 namespace {
@@ -120,8 +117,8 @@ class FlowColours {
 
 }  // namespace
 
-bool PlotSchedule(const RunData& run, const std::filesystem::path& file) {
-  if (run.hops.empty()) return false;
+std::optional<Canvas> PlotSchedule(const RunData& run) {
+  if (run.hops.empty()) return std::nullopt;
   std::vector<std::string> groups;
   for (const HopRow& h : run.hops) {
     for (const auto& g : h.groups) {
@@ -129,7 +126,7 @@ bool PlotSchedule(const RunData& run, const std::filesystem::path& file) {
     }
   }
   std::sort(groups.begin(), groups.end());
-  cv::Mat canvas = NewCanvas();
+  Canvas canvas = NewCanvas();
   const bool windowed = run.steps > kScheduleSteps;
   const StepWindow window = ScheduleWindow(run);
   const std::string span =
@@ -138,18 +135,18 @@ bool PlotSchedule(const RunData& run, const std::filesystem::path& file) {
   // Colour by flow, with a legend: packets are too many to tell apart.
   const FlowColours colours(run);
   DrawFigureLegend(canvas, colours.Legend());
-  const cv::Rect area(0, kFigureLegendTop + kFigureLegendHeight, canvas.cols,
-                      canvas.rows - kFigureLegendTop - kFigureLegendHeight);
+  const cv::Rect area(0, kFigureLegendTop + kFigureLegendHeight, canvas.width(),
+                      canvas.height() - kFigureLegendTop - kFigureLegendHeight);
   const cv::Rect plot(area.x + 150, area.y + 40, area.width - 180, area.height - 120);
   const int first = window.begin;
   const int shown_steps = std::max(window.end - window.begin, 1);
   const double px_per_step = static_cast<double>(plot.width) / shown_steps;
   const double row = static_cast<double>(plot.height) / static_cast<double>(groups.size());
-  cv::rectangle(canvas, plot, {0, 0, 0}, 1, cv::LINE_AA);
+  canvas.Rectangle(plot, {0, 0, 0}, 1.0);
   const int tick = std::max(1, static_cast<int>(NiceStep(shown_steps, 12)));
   for (int s = (first + tick - 1) / tick * tick; s <= window.end; s += tick) {
     const int x = plot.x + static_cast<int>((s - first) * px_per_step);
-    cv::line(canvas, {x, plot.y}, {x, plot.y + plot.height}, {225, 225, 225}, 1);
+    canvas.Line(cv::Point(x, plot.y), cv::Point(x, plot.y + plot.height), {225, 225, 225});
     const cv::Size size = TextSize(std::to_string(s), 0.5);
     PutText(canvas, std::to_string(s), {x - size.width / 2, plot.y + plot.height + 22}, 0.5, {110, 110, 110});
   }
@@ -157,41 +154,41 @@ bool PlotSchedule(const RunData& run, const std::filesystem::path& file) {
   for (std::size_t g = 0; g < groups.size(); ++g) {
     const int y = plot.y + static_cast<int>(static_cast<double>(g) * row);
     PutText(canvas, groups[g], {area.x + 10, y + static_cast<int>(row / 2) + 5}, 0.5, {0, 0, 0});
-    cv::line(canvas, {plot.x, y}, {plot.x + plot.width, y}, {235, 235, 235}, 1);
+    canvas.Line(cv::Point(plot.x, y), cv::Point(plot.x + plot.width, y), {235, 235, 235});
   }
-  cv::Mat inside = canvas(plot);
+  canvas.ClipTo(plot);
   for (const HopRow& h : run.hops) {
     if (h.start_step + h.reserved_steps < first || h.start_step > window.end) continue;
     const cv::Scalar color = colours.Of(h.packet_id);
     for (const auto& g : h.groups) {
       const auto gi = static_cast<double>(std::find(groups.begin(), groups.end(), g) - groups.begin());
-      const int y0 = static_cast<int>(gi * row + row * 0.15);
-      const int y1 = static_cast<int>((gi + 1) * row - row * 0.15);
-      const int x0 = static_cast<int>((h.start_step - first) * px_per_step);
-      const int x_used = static_cast<int>((h.start_step - first + h.attempts) * px_per_step);
-      const int x_reserved = static_cast<int>((h.start_step - first + h.reserved_steps) * px_per_step);
+      const double y0 = plot.y + gi * row + row * 0.15;
+      const double y1 = plot.y + (gi + 1) * row - row * 0.15;
+      const double x0 = plot.x + (h.start_step - first) * px_per_step;
+      const double x_used = plot.x + (h.start_step - first + h.attempts) * px_per_step;
+      const double x_reserved = plot.x + (h.start_step - first + h.reserved_steps) * px_per_step;
       // Reserved but freed after an early success: outlined only.
-      cv::rectangle(inside, {x0, y0}, {std::max(x_reserved - 1, x0 + 1), y1}, color, 1, cv::LINE_AA);
-      cv::rectangle(inside, {x0, y0}, {std::max(x_used - 1, x0 + 1), y1}, color, cv::FILLED, cv::LINE_AA);
+      canvas.Rectangle({x0, y0, std::max(x_reserved - 1 - x0, 1.0), y1 - y0}, color, 1.0);
+      canvas.FillRectangle({x0, y0, std::max(x_used - 1 - x0, 1.0), y1 - y0}, color);
       // Each failed attempt: a black cross on its step.
       const int failed = h.success_step ? h.attempts - 1 : h.attempts;
       for (int a = 0; a < failed; ++a) {
-        const int xa = static_cast<int>((h.start_step - first + a + 0.5) * px_per_step);
-        const int ym = (y0 + y1) / 2;
-        const int d = std::max(2, std::min(6, static_cast<int>(px_per_step / 3)));
-        cv::line(inside, {xa - d, ym - d}, {xa + d, ym + d}, {0, 0, 0}, 1, cv::LINE_AA);
-        cv::line(inside, {xa - d, ym + d}, {xa + d, ym - d}, {0, 0, 0}, 1, cv::LINE_AA);
+        const double xa = plot.x + (h.start_step - first + a + 0.5) * px_per_step;
+        const double ym = (y0 + y1) / 2;
+        const double d = std::max(2.0, std::min(6.0, std::floor(px_per_step / 3)));
+        canvas.Line({xa - d, ym - d}, {xa + d, ym + d}, {0, 0, 0});
+        canvas.Line({xa - d, ym + d}, {xa + d, ym - d}, {0, 0, 0});
       }
     }
   }
+  canvas.EndClip();
   PutText(canvas, "filled: attempts made, outline: reservation, x: failed attempt; colour: the packet's flow",
           {plot.x, area.y + 28}, 0.55, {60, 60, 60});
-  SavePng(canvas, file);
-  return true;
+  return canvas;
 }
 
-void PlotTable(const ResultsTable& table, const std::filesystem::path& file) {
-  cv::Mat canvas = NewCanvas();
+Canvas PlotTable(const ResultsTable& table) {
+  Canvas canvas = NewCanvas();
   DrawHeading(canvas, "Performance measure per vehicle (" + table.scenario + ")");
   const std::vector<std::string>& header = table.header;
   std::vector<std::vector<std::string>> rows;
@@ -217,7 +214,7 @@ void PlotTable(const ResultsTable& table, const std::filesystem::path& file) {
   for (std::size_t c = 1; c < header.size(); ++c) widest = std::max(widest, TextSize(header[c], 0.8, 2).width);
   const double scale = std::min({0.8, 0.8 * column_width / 150.0, 0.8 * (column_width - 20) / widest});
   const int width = first_width + column_width * (columns - 1);
-  const int left = (canvas.cols - width) / 2;
+  const int left = (canvas.width() - width) / 2;
   const int row_height = 56;
   const int top = 130;
   auto cell_x = [&](int c) { return c == 0 ? left + 20 : left + first_width + column_width * c - 10; };
@@ -225,10 +222,10 @@ void PlotTable(const ResultsTable& table, const std::filesystem::path& file) {
     const std::string& text = header[static_cast<std::size_t>(c)];
     PutText(canvas, text, {c == 0 ? cell_x(0) : cell_x(c) - TextSize(text, scale, 2).width, top}, scale, {0, 0, 0}, 2);
   }
-  cv::line(canvas, {left, top + 18}, {left + width, top + 18}, {0, 0, 0}, 2, cv::LINE_AA);
+  canvas.Line(cv::Point(left, top + 18), cv::Point(left + width, top + 18), {0, 0, 0}, 2.0);
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const int y = top + 18 + row_height * static_cast<int>(r + 1) - 18;
-    if (r % 2 == 1) cv::rectangle(canvas, {left, y - 36}, {left + width, y + 18}, {245, 245, 245}, cv::FILLED);
+    if (r % 2 == 1) canvas.FillRectangle(cv::Rect(left, y - 36, width, 54), {245, 245, 245});
     const bool is_paper = rows[r][0].rfind("paper", 0) == 0;
     const cv::Scalar color = is_paper ? cv::Scalar(110, 110, 110) : cv::Scalar(0, 0, 0);
     for (int c = 0; c < columns && c < static_cast<int>(rows[r].size()); ++c) {
@@ -239,13 +236,13 @@ void PlotTable(const ResultsTable& table, const std::filesystem::path& file) {
     }
   }
   const int bottom = top + 18 + row_height * static_cast<int>(rows.size()) + 10;
-  cv::line(canvas, {left, bottom}, {left + width, bottom}, {0, 0, 0}, 2, cv::LINE_AA);
+  canvas.Line(cv::Point(left, bottom), cv::Point(left + width, bottom), {0, 0, 0}, 2.0);
   const std::string caption =
       "Sum over the run of the weighted quadratic deviations of J1 (docs/method.md 2.7); state only: without the input "
       "term";
   const bool has_paper = std::any_of(table.rows.begin(), table.rows.end(), [](const auto& r) { return r.paper; });
   PutText(canvas, caption + (has_paper ? "; grey: the paper's Table 1." : "."), {left, bottom + 40}, 0.6, {60, 60, 60});
-  SavePng(canvas, file);
+  return canvas;
 }
 
 }  // namespace tandem::render

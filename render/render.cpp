@@ -1,5 +1,7 @@
 #include "render/render.h"
 
+#include <optional>
+
 #include "render/plots.h"
 #include "render/results_table.h"
 #include "render/run_data.h"
@@ -23,6 +25,25 @@ class Steps {
   const RenderProgress& progress_;
 };
 
+// Where the figures go, and in which formats.
+class Figures {
+ public:
+  Figures(const std::filesystem::path& dir, const FigureFormats& formats, RenderResult& result)
+      : dir_(dir), formats_(formats), result_(result) {}
+  void Save(const std::optional<Canvas>& figure, const std::string& name) const {
+    if (!figure) return;
+    const auto written = SaveFigure(*figure, dir_ / name, formats_);
+    result_.plots.insert(result_.plots.end(), written.begin(), written.end());
+    ++result_.figures;
+  }
+  const std::filesystem::path& dir() const { return dir_; }
+
+ private:
+  std::filesystem::path dir_;
+  const FigureFormats& formats_;
+  RenderResult& result_;
+};
+
 void Video(const RunData& run, const std::filesystem::path& videos, const Steps& steps, RenderResult& result) {
   const auto video = videos / (run.scenario + "_" + run.method + ".mp4");
   const std::string codec = RenderVideo(run, video, steps.Frames("video " + video.filename().string()));
@@ -34,47 +55,40 @@ void Video(const RunData& run, const std::filesystem::path& videos, const Steps&
 }
 
 // The figures of one run's network: delays and ages, and the schedule.
-void NetworkPlots(const RunData& run, const std::filesystem::path& plots, const std::string& prefix, const Steps& steps,
-                  RenderResult& result) {
+void NetworkPlots(const RunData& run, const Figures& figures, const std::string& prefix, const Steps& steps) {
   steps.Say("delays and schedule of " + run.method);
-  const auto delays = plots / (prefix + "delays.png");
-  if (PlotDelays(run, delays)) result.plots.push_back(delays);
-  const auto schedule = plots / (prefix + "schedule.png");
-  if (PlotSchedule(run, schedule)) result.plots.push_back(schedule);
+  figures.Save(PlotDelays(run), prefix + "delays");
+  figures.Save(PlotSchedule(run), prefix + "schedule");
 }
 
-void SpeedAndGap(const RunData& run, const std::filesystem::path& plots, const std::string& prefix, const Steps& steps,
-                 RenderResult& result) {
+void SpeedAndGap(const RunData& run, const Figures& figures, const std::string& prefix, const Steps& steps) {
   steps.Say("speed and gap of " + run.method);
-  const auto speed_gap = plots / (prefix + "speed_gap.png");
-  PlotSpeedAndGap(run, speed_gap);
-  result.plots.push_back(speed_gap);
+  figures.Save(PlotSpeedAndGap(run), prefix + "speed_gap");
 }
 
-// The results table as an image, and as CSV, Markdown and LaTeX beside it.
-void Table(const ResultsTable& table, const std::filesystem::path& plots, RenderResult& result) {
-  PlotTable(table, plots / "results_table.png");
-  result.plots.push_back(plots / "results_table.png");
-  result.tables = WriteResultsTableFiles(table, plots / "results_table.png");
+// The results table as a figure, and as CSV, Markdown and LaTeX beside it.
+void Table(const ResultsTable& table, const Figures& figures, RenderResult& result) {
+  figures.Save(PlotTable(table), "results_table");
+  result.tables = WriteResultsTableFiles(table, figures.dir() / "results_table.png");
 }
 
 }  // namespace
 
-RenderResult RenderFolder(const std::filesystem::path& dir, const RenderProgress& progress) {
+RenderResult RenderFolder(const std::filesystem::path& dir, const RenderProgress& progress,
+                          const FigureFormats& formats) {
   RenderResult result;
   const Steps steps(progress);
-  const auto plots = dir / "plots";
+  const Figures figures(dir / "plots", formats, result);
   const auto videos = dir / "video";
   if (std::filesystem::exists(dir / "comparison.json")) {
     steps.Say("reading " + dir.string());
     const ComparisonData comparison = ReadComparison(dir);
     steps.Say("fig3 and the results table");
-    PlotFigure3(comparison.runs, plots / "fig3.png");
-    result.plots.push_back(plots / "fig3.png");
-    Table(BuildResultsTable(comparison.runs, comparison.paper, comparison.scenario), plots, result);
-    if (PlotString(comparison.runs, plots / "string.png")) result.plots.push_back(plots / "string.png");
+    figures.Save(PlotFigure3(comparison.runs), "fig3");
+    Table(BuildResultsTable(comparison.runs, comparison.paper, comparison.scenario), figures, result);
+    figures.Save(PlotString(comparison.runs), "string");
     // Speed and gap of every method, so that each one's collisions show.
-    for (const RunData& run : comparison.runs) SpeedAndGap(run, plots, run.method + "_", steps, result);
+    for (const RunData& run : comparison.runs) SpeedAndGap(run, figures, run.method + "_", steps);
     // The paper's method in detail: the first run with packets, else the first.
     const RunData* detail = comparison.runs.empty() ? nullptr : &comparison.runs.front();
     for (const RunData& run : comparison.runs) {
@@ -84,7 +98,7 @@ RenderResult RenderFolder(const std::filesystem::path& dir, const RenderProgress
       }
     }
     if (detail) {
-      NetworkPlots(*detail, plots, detail->method + "_", steps, result);
+      NetworkPlots(*detail, figures, detail->method + "_", steps);
       Video(*detail, videos, steps, result);
     }
     return result;
@@ -92,12 +106,11 @@ RenderResult RenderFolder(const std::filesystem::path& dir, const RenderProgress
   steps.Say("reading " + dir.string());
   const RunData run = ReadRun(dir);
   steps.Say("fig3 and the results table");
-  PlotFigure3({run}, plots / "fig3.png");
-  result.plots.push_back(plots / "fig3.png");
-  Table(BuildResultsTable({run}, {}, run.scenario), plots, result);
-  SpeedAndGap(run, plots, "", steps, result);
-  if (PlotString({run}, plots / "string.png")) result.plots.push_back(plots / "string.png");
-  NetworkPlots(run, plots, "", steps, result);
+  figures.Save(PlotFigure3({run}), "fig3");
+  Table(BuildResultsTable({run}, {}, run.scenario), figures, result);
+  SpeedAndGap(run, figures, "", steps);
+  figures.Save(PlotString({run}), "string");
+  NetworkPlots(run, figures, "", steps);
   Video(run, videos, steps, result);
   return result;
 }

@@ -1,6 +1,5 @@
 // String behaviour of long platoons (docs/outputs.md "string.png"): whether
 // a spacing error grows or shrinks from vehicle to vehicle.
-#include <opencv2/imgcodecs.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -86,11 +85,11 @@ std::size_t KeepTheLargest(std::vector<StringSeries>& all) {
 
 }  // namespace
 
-bool PlotString(const std::vector<RunData>& runs, const std::filesystem::path& file) {
+std::optional<Canvas> PlotString(const std::vector<RunData>& runs) {
   std::vector<StringSeries> all = SeriesOf(runs);
-  if (all.empty()) return false;
+  if (all.empty()) return std::nullopt;
   const std::size_t left_out = KeepTheLargest(all);
-  cv::Mat canvas = NewCanvas();
+  Canvas canvas = NewCanvas();
   const std::string omitted = left_out == 0 ? "" : "; " + std::to_string(left_out) + " smaller lines left out";
   DrawHeading(canvas, "String behaviour: spacing errors down the platoon (" + runs.front().scenario + omitted + ")");
   const auto areas = GridBelowLegend(canvas, 1, 2);
@@ -121,8 +120,7 @@ bool PlotString(const std::vector<RunData>& runs, const std::filesystem::path& f
   DrawFigureLegend(canvas, ratio.series);
   DrawPanel(canvas, peak);
   DrawPanel(canvas, ratio);
-  SavePng(canvas, file);
-  return true;
+  return canvas;
 }
 
 }  // namespace tandem::render

@@ -1,7 +1,5 @@
 // Plots of the vehicles' traces over time: speed and gap, and the delays
 // and information ages of their messages.
-#include <opencv2/imgcodecs.hpp>
-
 #include <algorithm>
 #include <cmath>
 
@@ -84,8 +82,8 @@ SpeedGapSeries SeriesOf(const RunData& run) {
 
 }  // namespace
 
-void PlotSpeedAndGap(const RunData& run, const std::filesystem::path& file) {
-  cv::Mat canvas = NewCanvas();
+Canvas PlotSpeedAndGap(const RunData& run) {
+  Canvas canvas = NewCanvas();
   const std::string collisions =
       run.collisions.empty() ? "" : ", " + std::to_string(run.collisions.size()) + " collisions";
   DrawHeading(canvas, "Speed and gap of every vehicle (" + run.scenario + ", " + run.method + collisions + ")");
@@ -103,8 +101,7 @@ void PlotSpeedAndGap(const RunData& run, const std::filesystem::path& file) {
     gap.series = all.gap;
     DrawPanel(canvas, speed);
     DrawPanel(canvas, gap);
-    SavePng(canvas, file);
-    return;
+    return canvas;
   }
   // The whole run as each bucket's mean with its range shaded; below, a
   // window at full resolution.
@@ -124,17 +121,17 @@ void PlotSpeedAndGap(const RunData& run, const std::filesystem::path& file) {
   for (const Series& s : all.gap) gap_zoom.series.push_back(InWindow(s, window, run.step_length_s));
   DrawPanel(canvas, speed_zoom);
   DrawPanel(canvas, gap_zoom);
-  SavePng(canvas, file);
+  return canvas;
 }
 
-bool PlotDelays(const RunData& run, const std::filesystem::path& file) {
-  if (run.packets.empty()) return false;
+std::optional<Canvas> PlotDelays(const RunData& run) {
+  if (run.packets.empty()) return std::nullopt;
   std::vector<std::string> flows;
   for (const PacketRow& p : run.packets) {
     if (std::find(flows.begin(), flows.end(), p.flow) == flows.end()) flows.push_back(p.flow);
   }
   const std::size_t shown = std::min<std::size_t>(flows.size(), 3);
-  cv::Mat canvas = NewCanvas();
+  Canvas canvas = NewCanvas();
   DrawHeading(canvas, "Predicted and realised delays, and information age (" + run.scenario + ", " + run.method + ")");
   const auto areas = GridBelowLegend(canvas, 2, static_cast<int>(std::max<std::size_t>(shown, 1)));
   std::vector<Series> legend;
@@ -162,7 +159,7 @@ bool PlotDelays(const RunData& run, const std::filesystem::path& file) {
   }
   // Information age of every follower, across the bottom row: a step
   // function (an age holds for its whole step), windowed on long runs.
-  const cv::Rect bottom(areas[shown].x, areas[shown].y, canvas.cols, areas[shown].height);
+  const cv::Rect bottom(areas[shown].x, areas[shown].y, canvas.width(), areas[shown].height);
   const bool windowed = IsLongRun(run);
   const StepWindow window = windowed ? WindowOf(run) : StepWindow{0, run.steps, ""};
   const std::string span = windowed ? ", " + Seconds(window.begin * run.step_length_s) + "-" +
@@ -180,8 +177,7 @@ bool PlotDelays(const RunData& run, const std::filesystem::path& file) {
   legend.insert(legend.end(), age.series.begin(), age.series.end());
   DrawFigureLegend(canvas, legend);
   DrawPanel(canvas, age);
-  SavePng(canvas, file);
-  return true;
+  return canvas;
 }
 
 }  // namespace tandem::render

@@ -8,13 +8,13 @@ packages=(
   libeigen3-dev
   coinor-libipopt-dev coinor-libclp-dev coinor-libcbc-dev
   sumo
-  libopencv-dev
+  libopencv-dev libopencv-contrib-dev libcairo2-dev libfreetype-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   openmpi-bin libopenmpi-dev libsqlite3-dev sqlite3
   ffmpeg xvfb
   clang-format python3 python3-pandas python3-pytest
-  chromium fonts-dejavu-core
+  chromium fonts-dejavu-core libxml2-utils
 )
 
 missing=()
