@@ -5,9 +5,11 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <set>
 #include <tuple>
 
 #include "core/palette.h"
+#include "render/fonts.h"
 
 namespace tandem::render {
 namespace {
@@ -46,27 +48,29 @@ std::pair<double, double> Extent(const std::vector<Series>& series, bool x) {
   return {lo, hi};
 }
 
-// The text split at superscripts: (piece, raised), "m/s^2" -> ("m/s", no), ("2", yes).
-std::vector<std::pair<std::string, bool>> Pieces(const std::string& text) {
-  std::vector<std::pair<std::string, bool>> pieces;
-  std::size_t i = 0;
-  while (i < text.size()) {
-    const std::size_t caret = text.find('^', i);
-    if (caret == std::string::npos || caret + 1 >= text.size()) {
-      pieces.push_back({text.substr(i), false});
-      break;
+// "^2" and "^-1" as Unicode superscripts ("m/s^2" -> "m/s²"), which the
+// font has, so that units read as they should in every back end and in
+// turned text.
+std::string Superscripted(const std::string& text) {
+  static const char* const kDigits[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const bool minus = i + 2 < text.size() && text[i + 1] == '-';
+    const std::size_t first = minus ? i + 2 : i + 1;
+    if (text[i] != '^' || first >= text.size() || std::isdigit(static_cast<unsigned char>(text[first])) == 0) {
+      out.push_back(text[i]);
+      continue;
     }
-    if (caret > i) pieces.push_back({text.substr(i, caret - i), false});
-    std::size_t end = caret + 1;
-    if (text[end] == '-') ++end;
-    while (end < text.size() && std::isdigit(static_cast<unsigned char>(text[end])) != 0) ++end;
-    pieces.push_back({text.substr(caret + 1, end - caret - 1), true});
-    i = end;
+    if (minus) out += "⁻";
+    std::size_t end = first;
+    while (end < text.size() && std::isdigit(static_cast<unsigned char>(text[end])) != 0) {
+      out += kDigits[text[end] - '0'];
+      ++end;
+    }
+    i = end - 1;
   }
-  return pieces;
+  return out;
 }
-
-constexpr double kSuperscriptScale = 0.65;
 
 }  // namespace
 
@@ -83,24 +87,17 @@ Canvas NewCanvas(int width, int height) { return Canvas(width, height); }
 
 void PutText(Canvas& canvas, const std::string& text, cv::Point origin, double scale, const cv::Scalar& color,
              int thickness) {
-  double x = origin.x;
-  for (const auto& [piece, raised] : Pieces(text)) {
-    const double size = (raised ? scale * kSuperscriptScale : scale) * kPxPerScale;
-    const double lift = raised ? 0.4 * scale * kPxPerScale : 0.0;
-    canvas.Text({piece, {x, origin.y - lift}, size, color, thickness >= 2});
-    x += MeasureText(piece, size, thickness >= 2).width;
-  }
+  canvas.Text({Superscripted(text), origin, scale * kPxPerScale, color, thickness >= 2});
+}
+
+void PutText(cv::Mat& image, const std::string& text, cv::Point origin, double scale, const cv::Scalar& color,
+             int thickness) {
+  DrawRasterText(image, Superscripted(text), origin, scale * kPxPerScale, color, thickness >= 2);
 }
 
 cv::Size TextSize(const std::string& text, double scale, int thickness) {
-  cv::Size2d total(0.0, 0.0);
-  for (const auto& [piece, raised] : Pieces(text)) {
-    const cv::Size2d size =
-        MeasureText(piece, (raised ? scale * kSuperscriptScale : scale) * kPxPerScale, thickness >= 2);
-    total.width += size.width;
-    total.height = std::max(total.height, size.height);
-  }
-  return {static_cast<int>(std::ceil(total.width)), static_cast<int>(std::ceil(total.height))};
+  const cv::Size2d size = MeasureText(Superscripted(text), scale * kPxPerScale, thickness >= 2);
+  return {static_cast<int>(std::ceil(size.width)), static_cast<int>(std::ceil(size.height))};
 }
 
 Series Decimated(const Series& series, std::size_t buckets) {
@@ -288,6 +285,9 @@ void DrawSeries(Canvas& canvas, const Axes& a, const std::vector<Series>& series
   for (const Series& s : series) DrawBand(canvas, a, s);
   for (const Series& s : series) {
     std::vector<cv::Point2d> run;
+    // A mark on the pixel of an earlier one of its series adds nothing to
+    // see, only bytes: a long run's thousands of delays on one row.
+    std::set<std::pair<long, long>> marked;
     auto flush = [&] {
       if (!s.markers) canvas.Polyline(run, s.color, s.thickness);
       run.clear();
@@ -298,7 +298,7 @@ void DrawSeries(Canvas& canvas, const Axes& a, const std::vector<Series>& series
         continue;
       }
       const cv::Point2d q = a.ToPx(s.x[i], s.y[i]);
-      if (s.markers) DrawMark(canvas, s, q);
+      if (s.markers && marked.insert({std::lround(q.x), std::lround(q.y)}).second) DrawMark(canvas, s, q);
       // A step function holds its value until the next sample's x.
       if (s.steps && !run.empty()) run.push_back({q.x, run.back().y});
       run.push_back(q);
@@ -315,7 +315,8 @@ void DrawLabels(Canvas& canvas, const Panel& panel, const cv::Rect& plot) {
   // The y label reads upwards, centred on the plot's height.
   const cv::Size y_size = TextSize(panel.y_label, 0.55);
   const double bottom = std::min<double>(plot.y + (plot.height + y_size.width) / 2.0, panel.area.y + panel.area.height);
-  canvas.Text({panel.y_label, {panel.area.x + 8.0 + y_size.height, bottom}, 0.55 * kPxPerScale, kBlack, false, true});
+  canvas.Text({Superscripted(panel.y_label), {panel.area.x + 8.0 + y_size.height, bottom}, 0.55 * kPxPerScale, kBlack,
+               false, true});
 }
 
 // A legend entry's sample, 26 px wide from x, centred on y: the series'

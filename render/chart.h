@@ -84,11 +84,14 @@ cv::Scalar PaletteColor(std::size_t index);
 std::vector<cv::Rect> Grid(const Canvas& canvas, int rows, int columns);
 // The same grid, below a shared legend's band.
 std::vector<cv::Rect> GridBelowLegend(const Canvas& canvas, int rows, int columns);
-// Text in the figures' font at `scale` (1.0: a heading; kPxPerScale pixels
-// to the em), bold from thickness 2. "^2" (or "^-1") is drawn raised and
-// smaller, so "m/s^2" reads as it should.
+// Text in the figures' font at `scale` (kPxPerScale pixels to the em),
+// bold from thickness 2. "^2" (or "^-1") is drawn as a superscript, so
+// "m/s^2" reads as it should.
 constexpr double kPxPerScale = 28.0;
 void PutText(Canvas& canvas, const std::string& text, cv::Point origin, double scale, const cv::Scalar& color,
+             int thickness = 1);
+// The same text drawn straight into an image (the video's frames).
+void PutText(cv::Mat& image, const std::string& text, cv::Point origin, double scale, const cv::Scalar& color,
              int thickness = 1);
 // The width and height PutText takes for the text.
 cv::Size TextSize(const std::string& text, double scale, int thickness = 1);

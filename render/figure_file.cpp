@@ -13,6 +13,7 @@ namespace tandem::render {
 
 std::optional<FigureFormats> ParseFigureFormats(const std::string& list) {
   FigureFormats formats{false, false, false};
+  if (list.empty() || list.back() == ',') return std::nullopt;
   std::stringstream in(list);
   std::string name;
   bool any = false;
@@ -33,9 +34,14 @@ std::optional<FigureFormats> ParseFigureFormats(const std::string& list) {
 }
 
 std::string FigureFormatsText(const FigureFormats& formats) {
+  std::vector<std::string> names;
+  if (formats.png) names.emplace_back("png");
+  if (formats.svg) names.emplace_back("svg");
+  if (formats.pdf) names.emplace_back("pdf");
   std::string text;
-  for (const auto& [on, name] : {std::pair{formats.png, "png"}, {formats.svg, "svg"}, {formats.pdf, "pdf"}}) {
-    if (on) text += (text.empty() ? "" : ",") + std::string(name);
+  for (const std::string& name : names) {
+    if (!text.empty()) text.push_back(',');
+    text.append(name);
   }
   return text;
 }

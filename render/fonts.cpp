@@ -1,6 +1,7 @@
 #include "render/fonts.h"
 
 #include <opencv2/freetype.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <cmath>
 #include <mutex>

@@ -164,12 +164,31 @@ std::string Health(const json& summary) {
   return "<h2>Health</h2>\n" + KeyValues(rows);
 }
 
+// Each figure once, as its SVG where there is one (sharp at any zoom), else
+// its PNG; the caption links every format written.
 std::string Figures(const fs::path& dir, const fs::path& page_dir) {
+  std::vector<fs::path> stems;
+  for (const char* extension : {".svg", ".png", ".pdf"}) {
+    for (const fs::path& file : FilesIn(dir / "plots", extension)) {
+      fs::path stem = file;
+      stem.replace_extension();
+      if (std::find(stems.begin(), stems.end(), stem) == stems.end()) stems.push_back(stem);
+    }
+  }
   std::string html;
-  for (const fs::path& file : FilesIn(dir / "plots", ".png")) {
-    const std::string src = Relative(file, page_dir);
-    html += "<figure><img src=\"" + EscapeMarkup(src) + "\" alt=\"" + EscapeMarkup(file.stem().string()) +
-            "\"><figcaption>" + EscapeMarkup(file.filename().string()) + "</figcaption></figure>\n";
+  for (const fs::path& stem : stems) {
+    auto with = [&](const char* extension) { return fs::path(stem.string() + extension); };
+    const fs::path shown = fs::is_regular_file(with(".svg")) ? with(".svg") : with(".png");
+    if (!fs::is_regular_file(shown)) continue;
+    std::string links;
+    for (const char* extension : {".png", ".svg", ".pdf"}) {
+      if (!fs::is_regular_file(with(extension))) continue;
+      links += std::string(links.empty() ? "" : " &middot; ") + "<a href=\"" +
+               EscapeMarkup(Relative(with(extension), page_dir)) + "\">" + (extension + 1) + "</a>";
+    }
+    html += "<figure><img src=\"" + EscapeMarkup(Relative(shown, page_dir)) + "\" alt=\"" +
+            EscapeMarkup(stem.filename().string()) + "\"><figcaption>" + EscapeMarkup(stem.filename().string()) +
+            " (" + links + ")</figcaption></figure>\n";
   }
   return html.empty() ? "" : "<h2>Figures</h2>\n" + html;
 }

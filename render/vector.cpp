@@ -115,6 +115,17 @@ class Painter {
   cairo_t* cr_;
 };
 
+// cairo names the drawing's group after a counter of every surface the
+// process made ("surface6"), so the same figure drawn after others would
+// differ in that one attribute: it gets a fixed name. Nothing refers to it.
+void NameTheDrawing(std::string& svg) {
+  const std::string group = "<g id=\"surface";
+  const std::size_t at = svg.find(group);
+  if (at == std::string::npos) return;
+  const std::size_t end = svg.find('"', at + group.size());
+  if (end != std::string::npos) svg.replace(at, end - at, "<g id=\"figure");
+}
+
 }  // namespace
 
 std::string DrawVector(const Canvas& canvas, VectorFormat format) {
@@ -146,6 +157,7 @@ std::string DrawVector(const Canvas& canvas, VectorFormat format) {
     throw RuntimeFailure(std::string("cairo cannot draw the figure: ") +
                          cairo_status_to_string(status != CAIRO_STATUS_SUCCESS ? status : finished));
   }
+  if (format == VectorFormat::kSvg) NameTheDrawing(bytes);
   return bytes;
 }
 

@@ -62,7 +62,7 @@ int RunAsCoordinator(const CampaignFlags& flags, const campaign::MpiSession* ses
               << "; every finished run is recorded\n";
     return 128 + *tally.interrupted_by;
   }
-  return CampaignReportCommand(options.out_dir.string(), flags.quiet);
+  return CampaignReportCommand(options.out_dir.string(), flags.quiet, flags.figure_formats);
 }
 
 }  // namespace
@@ -84,13 +84,13 @@ int CampaignCommand(const CampaignFlags& flags) {
   return kExitOk;
 }
 
-int CampaignReportCommand(const std::string& dir, bool quiet) {
+int CampaignReportCommand(const std::string& dir, bool quiet, const std::string& figure_formats) {
   const campaign::CampaignReport report = campaign::BuildReport(dir);
   const std::filesystem::path out_dir(dir);
   campaign::WriteReportCsv(out_dir / "report.csv", report);
   campaign::WriteRunsCsv(out_dir, out_dir / "runs.csv");
   sim::RestoreDefaultInterruptHandlers();  // drawing has no run to finish: Ctrl-C ends it
-  const auto plots = render::DrawCampaignPlots(out_dir);
+  const auto plots = render::DrawCampaignPlots(out_dir, *render::ParseFigureFormats(figure_formats));  // CLI11 checked
   render::WriteHtmlReport(out_dir);
   if (quiet) return kExitOk;
   campaign::PrintReport(std::cout, report);

@@ -13,9 +13,10 @@ struct CampaignFlags {
   bool resume{false};
   bool force{false};
   bool quiet{false};
+  std::string figure_formats{"png,svg,pdf"};  // --format
 };
 
 int CampaignCommand(const CampaignFlags& flags);
-int CampaignReportCommand(const std::string& dir, bool quiet);
+int CampaignReportCommand(const std::string& dir, bool quiet, const std::string& figure_formats);
 
 }  // namespace tandem::app

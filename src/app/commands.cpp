@@ -57,7 +57,8 @@ void RecordPages(const std::vector<std::filesystem::path>& pages) {
   for (const auto& page : pages) sim::RecordWrittenFiles(page.parent_path(), {page});
 }
 
-void RenderAndReport(const std::filesystem::path& dir, bool quiet) {
+void RenderAndReport(const std::filesystem::path& dir, bool quiet, const std::string& figure_formats) {
+  const render::FigureFormats formats = *render::ParseFigureFormats(figure_formats);  // CLI11 checked
   sim::RestoreDefaultInterruptHandlers();  // rendering has no step to finish: Ctrl-C ends it
   // One line per figure, and a bar over a video's frames: a long run's video takes a minute.
   std::string current;
@@ -72,7 +73,7 @@ void RenderAndReport(const std::filesystem::path& dir, bool quiet) {
     if (bar) bar->Update(static_cast<long>(done));
   };
   const render::RenderResult result =
-      quiet ? render::RenderFolder(dir) : render::RenderFolder(dir, render::RenderProgress(progress));
+      render::RenderFolder(dir, quiet ? render::RenderProgress() : render::RenderProgress(progress), formats);
   bar.reset();
   // The figures are the folder's outputs too: the next command removes them with the rest.
   std::vector<std::filesystem::path> written = result.plots;
@@ -82,7 +83,8 @@ void RenderAndReport(const std::filesystem::path& dir, bool quiet) {
   RecordPages(render::WriteHtmlReport(dir));
   for (const std::string& warning : result.warnings) std::cerr << "tandem: warning: " << warning << '\n';
   if (quiet) return;
-  std::cout << "rendered " << result.plots.size() << " plots to " << (dir / "plots").string() << " and "
+  std::cout << "rendered " << result.figures << " figures (" << render::FigureFormatsText(formats) << ") to "
+            << (dir / "plots").string() << " and "
             << result.videos.size() << " video to " << (dir / "video").string()
             << "; the page: " << (dir / "index.html").string() << "\n";
 }
@@ -147,7 +149,7 @@ int RunCommand(const RunFlags& flags) {
         }
         if (!flags.quiet) PrintRunReport(std::cout, summary, options.out_dir);
         PrintHealthWarnings(std::cerr, summary, "");
-        if (!flags.no_render) RenderAndReport(options.out_dir, flags.quiet);
+        if (!flags.no_render) RenderAndReport(options.out_dir, flags.quiet, flags.figure_formats);
         return flags.strict && !summary.health.clean() ? kExitUnhealthy : kExitOk;
       },
       [&](int signal) { sim::WriteSummaryAfterCrash(scenario, options, signal); });
@@ -216,7 +218,7 @@ int CompareCommand(const CompareFlags& flags) {
           PrintHealthWarnings(std::cerr, result, result.method + ": ");
           clean = clean && result.health.clean();
         }
-        if (!flags.run.no_render) RenderAndReport(options.out_dir, flags.run.quiet);
+        if (!flags.run.no_render) RenderAndReport(options.out_dir, flags.run.quiet, flags.run.figure_formats);
         return flags.run.strict && !clean ? kExitUnhealthy : kExitOk;
       },
       after_crash);
@@ -294,8 +296,8 @@ int InitCommand(const InitFlags& flags) {
   return kExitOk;
 }
 
-int RenderCommand(const std::string& dir) {
-  RenderAndReport(dir, false);
+int RenderCommand(const std::string& dir, const std::string& figure_formats) {
+  RenderAndReport(dir, false, figure_formats);
   return kExitOk;
 }
 

@@ -39,6 +39,7 @@ struct RunFlags {
   bool gui{false};                        // run: sumo-gui over TraCI
   int threads{0};                         // vehicles deciding at once; 0: the machine's cores
   std::string gui_screenshot;             // run --gui: a PNG of the view half-way
+  std::string figure_formats{"png,svg,pdf"};  // --format: the files each figure is written as
   std::vector<std::string> command_line;  // argv, for provenance.json
 };
 
@@ -65,7 +66,7 @@ int NetworkCommand(const RunFlags& flags);
 int CompareCommand(const CompareFlags& flags);
 int ValidateCommand(const std::string& file, bool no_network_check, const std::vector<std::string>& sets);
 int SumoArgsCommand(const RunFlags& flags, int port);
-int RenderCommand(const std::string& dir);
+int RenderCommand(const std::string& dir, const std::string& figure_formats);
 // DIR/index.html (render/html_report.h) for a run, compare or campaign folder.
 int ReportCommand(const std::string& dir);
 

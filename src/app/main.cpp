@@ -11,6 +11,7 @@
 #include "control/qp/qp_solver.h"
 #include "core/errors.h"
 #include "core/version.h"
+#include "render/figure_file.h"
 
 namespace {
 
@@ -23,6 +24,21 @@ void AddSetOption(CLI::App& command, std::vector<std::string>& sets) {
   command.add_option("--set", sets, "Replace a scenario field: PATH=VALUE, e.g. control.weights.input=1 (repeatable)")
       ->take_all()
       ->allow_extra_args(false);
+}
+
+// --format png,svg,pdf: the files each figure is written as.
+void AddFormatOption(CLI::App& command, std::string& formats) {
+  command
+      .add_option("--format", formats,
+                  "The files each figure is written as: png, svg and pdf, comma-separated (default: all three)")
+      ->capture_default_str()
+      ->check(CLI::Validator(
+          [](const std::string& value) {
+            return tandem::render::ParseFigureFormats(value)
+                       ? std::string()
+                       : "expected png, svg and pdf, comma-separated (e.g. png,pdf), got '" + value + "'";
+          },
+          "FORMATS"));
 }
 
 void AddRunFlags(CLI::App& command, RunFlags& flags) {
@@ -62,6 +78,7 @@ struct Commands {
   RunFlags run, network, sumo;
   CompareFlags compare;
   std::string render_dir;
+  std::string render_formats{"png,svg,pdf"};
   std::string report_dir;
   std::string validate_file;
   bool validate_no_network_check{false};
@@ -78,6 +95,7 @@ struct Commands {
   CLI::App* init_command{};
   tandem::app::CampaignFlags campaign;
   std::string campaign_report_dir;
+  std::string campaign_report_formats{"png,svg,pdf"};
   CLI::App* campaign_command{};
   CLI::App* campaign_report_command{};
 };
@@ -95,10 +113,12 @@ void AddCampaignCommand(CLI::App& app, Commands& c) {
   campaign->add_flag("--resume", c.campaign.resume, "Continue the campaign in the folder: run only what it lacks");
   campaign->add_flag("--force", c.campaign.force, "Replace the campaign the folder holds");
   campaign->add_flag("--quiet", c.campaign.quiet, "Print nothing but errors; no progress bar");
+  AddFormatOption(*campaign, c.campaign.figure_formats);
   c.campaign_report_command =
       campaign->add_subcommand("report", "Statistics, report.csv, runs.csv and plots of a campaign folder");
   c.campaign_report_command->add_option("DIR", c.campaign_report_dir, "A folder that tandem campaign wrote")
       ->required();
+  AddFormatOption(*c.campaign_report_command, c.campaign_report_formats);
 }
 
 void AddRunCommand(CLI::App& app, Commands& c) {
@@ -130,6 +150,7 @@ void AddRunCommand(CLI::App& app, Commands& c) {
   run->add_option("--screenshot", c.run.gui_screenshot, "With --gui: save sumo-gui's view half-way through, as a PNG")
       ->needs("--gui");
   run->add_flag("--no-render", c.run.no_render, "Do not draw plots and video at the end");
+  AddFormatOption(*run, c.run.figure_formats);
   AddThreadsOption(*run, c.run);
   AddOutputFlags(*run, c.run);
 }
@@ -152,6 +173,7 @@ void AddCompareCommand(CLI::App& app, Commands& c) {
   compare->add_flag("--sweep-weights", c.compare.sweep,
                     "Repeat for input weight 0.01, 0.1, 1 and speed weight 0.1, 1 (docs/method.md 2.7)");
   compare->add_flag("--no-render", c.compare.run.no_render, "Do not draw plots and video at the end");
+  AddFormatOption(*compare, c.compare.run.figure_formats);
   AddThreadsOption(*compare, c.compare.run);
   AddOutputFlags(*compare, c.compare.run);
 }
@@ -164,6 +186,7 @@ void AddOtherCommands(CLI::App& app, Commands& c) {
 
   c.render_command = app.add_subcommand("render", "Draw the plots and video of a finished run or compare folder");
   c.render_command->add_option("RUN_DIR", c.render_dir, "A folder that tandem run or tandem compare wrote")->required();
+  AddFormatOption(*c.render_command, c.render_formats);
 
   c.report_command = app.add_subcommand(
       "report", "Write DIR/index.html: one page with the summary, health, table, figures, video and files");
@@ -206,12 +229,12 @@ int Dispatch(const Commands& c) {
   if (*c.init_command) return InitCommand(c.init);
   if (*c.run_command) return RunCommand(c.run);
   if (*c.validate_command) return ValidateCommand(c.validate_file, c.validate_no_network_check, c.validate_sets);
-  if (*c.render_command) return RenderCommand(c.render_dir);
+  if (*c.render_command) return RenderCommand(c.render_dir, c.render_formats);
   if (*c.report_command) return ReportCommand(c.report_dir);
   if (*c.network_command) return NetworkCommand(c.network);
   if (*c.compare_command) return CompareCommand(c.compare);
   if (*c.sumo_command) return SumoArgsCommand(c.sumo, c.sumo_port);
-  if (*c.campaign_report_command) return CampaignReportCommand(c.campaign_report_dir, false);
+  if (*c.campaign_report_command) return CampaignReportCommand(c.campaign_report_dir, false, c.campaign_report_formats);
   if (*c.campaign_command) {
     if (c.campaign.file.empty())
       throw tandem::InputError("campaign: a CAMPAIGN file is required (or: campaign report DIR)");

@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
+#include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <string>
 
 #include "test_support.h"
@@ -76,6 +79,29 @@ void ExpectLoads(const std::filesystem::path& page, const std::filesystem::path&
   ADD_FAILURE() << page << " did not load whole:\n" << verdicts;
 }
 
+// The figure's SVG as chromium draws it, at the PNG's size.
+cv::Mat SvgShot(const std::filesystem::path& svg, const std::filesystem::path& work) {
+  const auto shot = work / (svg.stem().string() + "_svg.png");
+  testing::RunCommand(Chromium() + " --headless --no-sandbox --disable-gpu --hide-scrollbars --user-data-dir=" +
+                      (work / "profile").string() + " --window-size=1600,900 --screenshot=" + shot.string() +
+                      " file://" + std::filesystem::absolute(svg).string());
+  return cv::imread(shot.string());
+}
+
+// How alike two figures are: the correlation, -1..1, of their colours on
+// an 8-pixel grid (cells average out antialiasing and the two back ends'
+// hinting; the white page does not count, since the mean is taken out).
+double Likeness(const cv::Mat& a, const cv::Mat& b) {
+  cv::Mat small_a, small_b;
+  cv::resize(a, small_a, {200, 112}, 0, 0, cv::INTER_AREA);
+  cv::resize(b, small_b, {200, 112}, 0, 0, cv::INTER_AREA);
+  small_a.convertTo(small_a, CV_64F);
+  small_b.convertTo(small_b, CV_64F);
+  small_a -= cv::mean(small_a);
+  small_b -= cv::mean(small_b);
+  return small_a.dot(small_b) / std::sqrt(small_a.dot(small_a) * small_b.dot(small_b));
+}
+
 class Browser : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -93,11 +119,35 @@ TEST_F(Browser, ARunPageLoadsWholeAndSaysWhenAFigureOrTheVideoIsGone) {
   ASSERT_TRUE(std::filesystem::is_regular_file(run / "index.html"));
   ExpectLoads(run / "index.html", work);
 
-  std::filesystem::remove(run / "plots" / "fig3.png");
-  EXPECT_EQ(Browse(run / "index.html", work).checked, "missing plots/fig3.png");
+  std::filesystem::remove(run / "plots" / "fig3.svg");
+  EXPECT_EQ(Browse(run / "index.html", work).checked, "missing plots/fig3.svg");
   for (const auto& video : std::filesystem::directory_iterator(run / "video")) std::filesystem::remove(video.path());
   const std::string checked = Browse(run / "index.html", work).checked;
   EXPECT_NE(checked.find("video/"), std::string::npos) << checked;
+}
+
+// The PNG (OpenCV) and the SVG (cairo, drawn by chromium) of each figure
+// show the same: close to each other, and far from another figure.
+TEST_F(Browser, EachFiguresSvgShowsWhatItsPngShows) {
+  const auto work = testing::FreshDir("browser_svg");
+  const auto run = work / "run";
+  ASSERT_EQ(
+      testing::RunCommand(kTandem + " run " + Shipped("quickstart.yaml") + " --quiet --out " + run.string()).exit_code,
+      0);
+  const auto plots = run / "plots";
+  for (const char* name : {"fig3", "speed_gap", "delays", "schedule", "results_table"}) {
+    const cv::Mat png = cv::imread((plots / (std::string(name) + ".png")).string());
+    const cv::Mat svg = SvgShot(plots / (std::string(name) + ".svg"), work);
+    ASSERT_FALSE(png.empty()) << name;
+    ASSERT_EQ(svg.size(), png.size()) << name << ": chromium's screenshot of the SVG";
+    const double likeness = Likeness(png, svg);
+    std::cout << name << ": PNG and SVG alike " << likeness << "\n";
+    EXPECT_GT(likeness, 0.9) << name;
+  }
+  const cv::Mat other = cv::imread((plots / "speed_gap.png").string());
+  const double apart = Likeness(other, SvgShot(plots / "fig3.svg", work));
+  std::cout << "speed_gap.png and fig3.svg alike " << apart << "\n";
+  EXPECT_LT(apart, 0.7) << "the check tells two figures apart";
 }
 
 TEST_F(Browser, ACompareAndACampaignPageLoadWhole) {

@@ -16,6 +16,8 @@
 #include "render/campaign_plots.h"
 #include "render/chart.h"
 #include "render/plots.h"
+#include "render/raster.h"
+#include "render/vector.h"
 #include "render/results_table.h"
 #include "test_support.h"
 
@@ -50,6 +52,41 @@ TEST_F(RenderedFixture, WritesEveryPlotAtLeast1600By900) {
     EXPECT_GE(image.cols, 1600) << name;
     EXPECT_GE(image.rows, 900) << name;
   }
+}
+
+// Each figure also as SVG, well-formed XML (xmllint, Debian's
+// libxml2-utils) at the PNG's size, and as PDF; and the same figure gives
+// the same bytes when drawn again.
+TEST_F(RenderedFixture, EveryFigureIsAlsoAValidSvgAndAPdf) {
+  EXPECT_EQ(result_.plots.size(), 3 * result_.figures) << "PNG, SVG and PDF of each";
+  for (const char* name : {"fig3", "speed_gap", "delays", "schedule", "results_table"}) {
+    const auto svg = dir_ / "plots" / (std::string(name) + ".svg");
+    const auto checked = testing::RunCommand("xmllint --noout " + svg.string() + " 2>&1");
+    EXPECT_EQ(checked.exit_code, 0) << svg << ": " << checked.output;
+    std::ifstream in(svg);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("width=\"1600px\" height=\"900px\""), std::string::npos) << svg;
+    std::ifstream pdf(dir_ / "plots" / (std::string(name) + ".pdf"), std::ios::binary);
+    std::string head(5, '\0');
+    pdf.read(head.data(), 5);
+    EXPECT_EQ(head, "%PDF-") << name;
+  }
+  const RunData run = ReadRun(dir_);
+  const Canvas figure = PlotFigure3({run});
+  EXPECT_TRUE(DrawVector(figure, VectorFormat::kSvg) == DrawVector(figure, VectorFormat::kSvg));
+  const std::string pdf = DrawVector(figure, VectorFormat::kPdf);
+  EXPECT_TRUE(pdf == DrawVector(figure, VectorFormat::kPdf)) << "no creation date, no clock";
+  EXPECT_EQ(pdf.find("CreationDate"), std::string::npos);
+}
+
+TEST(Render, FormatsAreAListOfPngSvgAndPdf) {
+  const auto some = ParseFigureFormats("pdf,png");
+  ASSERT_TRUE(some);
+  EXPECT_TRUE(some->png && some->pdf && !some->svg);
+  EXPECT_EQ(FigureFormatsText(*some), "png,pdf");
+  EXPECT_FALSE(ParseFigureFormats(""));
+  EXPECT_FALSE(ParseFigureFormats("png,jpg"));
+  EXPECT_FALSE(ParseFigureFormats("png,"));
 }
 
 // The results table beside its image: exact numbers in CSV, four
@@ -108,10 +145,10 @@ TEST(Render, NumbersKeepFourSignificantDigitsAndNeverAnExponent) {
 TEST_F(RenderedFixture, SeriesStayInsideTheirPlotAreas) {
   const cv::Mat image = cv::imread((dir_ / "plots" / "speed_gap.png").string());
   ASSERT_FALSE(image.empty());
-  const cv::Mat blank = NewCanvas();
+  const Canvas blank = NewCanvas();
   const auto areas = GridBelowLegend(blank, 1, 2);
   const cv::Rect plots[2] = {PlotArea(areas[0]), PlotArea(areas[1])};
-  const cv::Rect legend(0, kFigureLegendTop, blank.cols, kFigureLegendHeight);
+  const cv::Rect legend(0, kFigureLegendTop, blank.width(), kFigureLegendHeight);
   auto inside = [&](int x, int y) {
     return plots[0].contains({x, y}) || plots[1].contains({x, y}) || legend.contains({x, y});
   };
@@ -223,12 +260,12 @@ RunData StringRun(const std::vector<double>& peaks) {
 // run's colour inside the plot areas; nothing for a shorter platoon.
 TEST(Render, TheStringPlotShowsEachRunsPeaksByPosition) {
   const auto dir = testing::FreshDir("render_string");
-  EXPECT_FALSE(PlotString({StringRun({1.0, 2.0})}, dir / "short.png"));
-  EXPECT_FALSE(std::filesystem::exists(dir / "short.png"));
+  EXPECT_FALSE(PlotString({StringRun({1.0, 2.0})}));
   RunData headway = StringRun({1.0, 0.8, 0.5, 0.3});
   headway.method = "headway";
-  ASSERT_TRUE(PlotString({StringRun({1.0, 2.0, 4.0, 8.0}), headway}, dir / "string.png"));
-  const cv::Mat image = cv::imread((dir / "string.png").string());
+  const std::optional<Canvas> figure = PlotString({StringRun({1.0, 2.0, 4.0, 8.0}), headway});
+  ASSERT_TRUE(figure);
+  const cv::Mat image = Rasterize(*figure);
   ASSERT_FALSE(image.empty());
   EXPECT_EQ(image.cols, 1600);
   const auto areas = Grid(NewCanvas(), 1, 2);
@@ -277,8 +314,10 @@ TEST(Render, ACampaignWithoutWorstCaseDrawsItsTotals) {
        << "v00-s0001-predicted,v00,1,predicted,0,ok,1.5e7\nv01-s0001-predicted,v01,1,predicted,0.5,ok,1.7e5\n"
        << "v02-s0001-predicted,v02,1,predicted,1,ok,658\n";
   runs.close();
-  const auto files = DrawCampaignPlots(dir);
-  ASSERT_EQ(files.size(), 2u);
+  const auto files = DrawCampaignPlots(dir, FigureFormats{true, false, true});
+  ASSERT_EQ(files.size(), 4u) << "two figures, each as PNG and PDF";
+  EXPECT_TRUE(std::filesystem::exists(dir / "plots" / "boxes.pdf"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "plots" / "boxes.svg")) << "not asked for";
   const cv::Mat image = cv::imread((dir / "plots" / "ratio_vs_h.png").string());
   ASSERT_FALSE(image.empty());
   const auto areas = Grid(NewCanvas(), 2, 1);
