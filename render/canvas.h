@@ -37,9 +37,9 @@ struct CircleOp {
   double width{0.0};  // 0: filled
 };
 struct TextOp {
-  std::string text;     // UTF-8
-  cv::Point2d origin;   // the left end of the baseline; for vertical text, its bottom end
-  double size_px{};     // the font's em size
+  std::string text;    // UTF-8
+  cv::Point2d origin;  // the left end of the baseline; for vertical text, its bottom end
+  double size_px{};    // the font's em size
   Colour colour;
   bool bold{false};
   bool vertical{false};  // turned 90 degrees counter-clockwise, reading upwards

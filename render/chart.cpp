@@ -315,8 +315,12 @@ void DrawLabels(Canvas& canvas, const Panel& panel, const cv::Rect& plot) {
   // The y label reads upwards, centred on the plot's height.
   const cv::Size y_size = TextSize(panel.y_label, 0.55);
   const double bottom = std::min<double>(plot.y + (plot.height + y_size.width) / 2.0, panel.area.y + panel.area.height);
-  canvas.Text({Superscripted(panel.y_label), {panel.area.x + 8.0 + y_size.height, bottom}, 0.55 * kPxPerScale, kBlack,
-               false, true});
+  canvas.Text({Superscripted(panel.y_label),
+               {panel.area.x + 8.0 + y_size.height, bottom},
+               0.55 * kPxPerScale,
+               kBlack,
+               false,
+               true});
 }
 
 // A legend entry's sample, 26 px wide from x, centred on y: the series'

@@ -53,8 +53,8 @@ std::filesystem::path FontFile(bool bold) {
   return file;
 }
 
-void DrawRasterText(cv::Mat& image, const std::string& text, cv::Point origin, double size_px,
-                    const cv::Scalar& colour, bool bold) {
+void DrawRasterText(cv::Mat& image, const std::string& text, cv::Point origin, double size_px, const cv::Scalar& colour,
+                    bool bold) {
   RasterFonts& fonts = RasterFonts::Get();
   const std::lock_guard lock(fonts.mutex());
   // bottomLeftOrigin = true: OpenCV's FreeType then takes `origin` as the baseline's left end.

@@ -16,7 +16,7 @@ std::filesystem::path FontFile(bool bold);
 // Text drawn by OpenCV's FreeType module into an image, the baseline's left
 // end at `origin`. Loaded once per process; calls are serialised, since one
 // FreeType face is shared.
-void DrawRasterText(cv::Mat& image, const std::string& text, cv::Point origin, double size_px,
-                    const cv::Scalar& colour, bool bold);
+void DrawRasterText(cv::Mat& image, const std::string& text, cv::Point origin, double size_px, const cv::Scalar& colour,
+                    bool bold);
 
 }  // namespace tandem::render

@@ -187,8 +187,8 @@ std::string Figures(const fs::path& dir, const fs::path& page_dir) {
                EscapeMarkup(Relative(with(extension), page_dir)) + "\">" + (extension + 1) + "</a>";
     }
     html += "<figure><img src=\"" + EscapeMarkup(Relative(shown, page_dir)) + "\" alt=\"" +
-            EscapeMarkup(stem.filename().string()) + "\"><figcaption>" + EscapeMarkup(stem.filename().string()) +
-            " (" + links + ")</figcaption></figure>\n";
+            EscapeMarkup(stem.filename().string()) + "\"><figcaption>" + EscapeMarkup(stem.filename().string()) + " (" +
+            links + ")</figcaption></figure>\n";
   }
   return html.empty() ? "" : "<h2>Figures</h2>\n" + html;
 }

@@ -67,9 +67,9 @@ class Painter {
     const cv::Size2d size = MeasureText(op.text, op.size_px, op.bold);
     const int descent = static_cast<int>(std::ceil(0.3 * op.size_px));
     const cv::Point base = Px(op.origin, offset_);
-    const cv::Rect region =
-        cv::Rect(base.x - static_cast<int>(std::ceil(size.height)) - 1, base.y - static_cast<int>(std::ceil(size.width)),
-                 static_cast<int>(std::ceil(size.height)) + descent + 1, static_cast<int>(std::ceil(size.width)));
+    const cv::Rect region = cv::Rect(
+        base.x - static_cast<int>(std::ceil(size.height)) - 1, base.y - static_cast<int>(std::ceil(size.width)),
+        static_cast<int>(std::ceil(size.height)) + descent + 1, static_cast<int>(std::ceil(size.width)));
     if ((region & cv::Rect(0, 0, target_.cols, target_.rows)) != region) return;
     cv::Mat strip;
     cv::rotate(target_(region), strip, cv::ROTATE_90_CLOCKWISE);

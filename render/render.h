@@ -13,8 +13,8 @@
 namespace tandem::render {
 
 struct RenderResult {
-  std::size_t figures{};                         // each written in every format asked for
-  std::vector<std::filesystem::path> plots;      // every figure file
+  std::size_t figures{};                     // each written in every format asked for
+  std::vector<std::filesystem::path> plots;  // every figure file
   std::vector<std::filesystem::path> videos;
   std::vector<std::filesystem::path> tables;  // the results table as CSV, Markdown and LaTeX
   std::vector<std::string> warnings;          // e.g. no H.264 encoder: the video fell back to MPEG-4 Part 2

@@ -84,8 +84,7 @@ void RenderAndReport(const std::filesystem::path& dir, bool quiet, const std::st
   for (const std::string& warning : result.warnings) std::cerr << "tandem: warning: " << warning << '\n';
   if (quiet) return;
   std::cout << "rendered " << result.figures << " figures (" << render::FigureFormatsText(formats) << ") to "
-            << (dir / "plots").string() << " and "
-            << result.videos.size() << " video to " << (dir / "video").string()
+            << (dir / "plots").string() << " and " << result.videos.size() << " video to " << (dir / "video").string()
             << "; the page: " << (dir / "index.html").string() << "\n";
 }
 

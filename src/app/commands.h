@@ -35,12 +35,12 @@ struct RunFlags {
   std::optional<int> max_steps;  // run only the first N steps of the scenario
   std::string plant{"sumo"};
   std::string qp_backend{"dense"};
-  std::vector<std::string> set;           // --set PATH=VALUE, in order
-  bool gui{false};                        // run: sumo-gui over TraCI
-  int threads{0};                         // vehicles deciding at once; 0: the machine's cores
-  std::string gui_screenshot;             // run --gui: a PNG of the view half-way
+  std::vector<std::string> set;               // --set PATH=VALUE, in order
+  bool gui{false};                            // run: sumo-gui over TraCI
+  int threads{0};                             // vehicles deciding at once; 0: the machine's cores
+  std::string gui_screenshot;                 // run --gui: a PNG of the view half-way
   std::string figure_formats{"png,svg,pdf"};  // --format: the files each figure is written as
-  std::vector<std::string> command_line;  // argv, for provenance.json
+  std::vector<std::string> command_line;      // argv, for provenance.json
 };
 
 struct InitFlags {

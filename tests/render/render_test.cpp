@@ -17,8 +17,8 @@
 #include "render/chart.h"
 #include "render/plots.h"
 #include "render/raster.h"
-#include "render/vector.h"
 #include "render/results_table.h"
+#include "render/vector.h"
 #include "test_support.h"
 
 namespace tandem::render {
