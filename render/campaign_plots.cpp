@@ -196,7 +196,10 @@ Canvas RatioFigure(const TableFile& report, const std::vector<std::string>& path
   Canvas canvas = NewCanvas();
   DrawHeading(canvas, Shortened((measures.front().ratio ? "Cost / worst-case against " : "Cost against ") + swept, 70) +
                           " (median, 95 % interval)");
-  const auto areas = Grid(canvas, 2, static_cast<int>(groups.size()));
+  // One legend for the figure: every panel has the same methods in the
+  // same colours.
+  const auto areas = GridBelowLegend(canvas, 2, static_cast<int>(groups.size()));
+  std::vector<Series> legend;
   for (std::size_t g = 0; g < groups.size(); ++g) {
     for (int measure = 0; measure < 2; ++measure) {
       Panel panel =
@@ -206,9 +209,12 @@ Canvas RatioFigure(const TableFile& report, const std::vector<std::string>& path
       panel.title = Shortened((measure == 0 ? "full measure" : "state-only measure") +
                                   (groups[g].empty() ? std::string() : " | " + groups[g]),
                               room);
+      panel.legend = false;
+      legend.insert(legend.end(), panel.series.begin(), panel.series.end());
       DrawPanel(canvas, panel);
     }
   }
+  DrawFigureLegend(canvas, legend);
   return canvas;
 }
 
