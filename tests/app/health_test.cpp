@@ -237,5 +237,46 @@ TEST(Health, TheTownOfLightsIsDrivenToTheEndUnderEveryDmpcMethod) {
   EXPECT_TRUE(moved_after);
 }
 
+// A platoon of 12 is longer than the town's green phases: a light turns
+// red with half the platoon over the line. The followers behind stop at it,
+// none drives over red, and they rejoin at the road's pace (docs/method.md
+// 2.8). Before, 13 followers ran red lights, counted nowhere.
+TEST(Health, APlatoonSplitByALightStopsThereAndRejoinsAtTheRoadsPace) {
+  const auto out = testing::FreshDir("health_town_split");
+  const auto scenario = out / "town12.yaml";
+  ASSERT_EQ(testing::RunCommand(kTandem + " init --net " +
+                                (testing::SourceDir() / "sumo_networks/town/town.net.xml").string() +
+                                " --vehicles 12 --out " + scenario.string())
+                .exit_code,
+            0);
+  const auto run = testing::RunCommand(kTandem + " run " + scenario.string() + " --quiet --no-render --strict --out " +
+                                       (out / "run").string());
+  const nlohmann::json health = Health(out / "run");
+  EXPECT_EQ(run.exit_code, 0) << run.output << health.dump();
+  EXPECT_EQ(health.at("red_light_violations").get<int>(), 0) << health.dump();
+  EXPECT_EQ(health.at("platoon_collisions").get<int>(), 0) << health.dump();
+  EXPECT_GT(health.at("light_splits").get<int>(), 0) << health.dump();
+  // A follower stood at a light while its predecessor drove on, and never
+  // raced: no member faster than the town's 13.89 m/s.
+  bool split = false;
+  double fastest = 0.0;
+  std::vector<std::vector<double>> speeds;
+  for (int v = 1; v <= 12; ++v) {
+    std::string id = "v";
+    id += std::to_string(v);
+    speeds.push_back(Speeds(out / "run", id));
+  }
+  for (std::size_t v = 1; v < speeds.size(); ++v) {
+    const std::vector<double>& own = speeds[v];
+    const std::vector<double>& ahead = speeds[v - 1];
+    for (std::size_t k = 0; k < own.size() && k < ahead.size(); ++k) {
+      split = split || (own[k] < 0.05 && ahead[k] > 5.0);
+      fastest = std::max(fastest, own[k]);
+    }
+  }
+  EXPECT_TRUE(split);
+  EXPECT_LE(fastest, 13.89 + 0.1);
+}
+
 }  // namespace
 }  // namespace tandem

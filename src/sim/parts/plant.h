@@ -7,6 +7,15 @@
 
 namespace tandem::sim {
 
+// A light that is not green is stopped for where braking at this can stop
+// the vehicle kStopLineGapM short of its line; closer, the driver is
+// committed and drives on, as SUMO's drivers do (docs/method.md 2.8).
+constexpr double kComfortableDecelMps2 = 2.0;
+constexpr double kStopLineGapM = 1.0;
+inline bool CanStopComfortably(double speed_mps, double distance_m) {
+  return distance_m >= speed_mps * speed_mps / (2.0 * kComfortableDecelMps2) + kStopLineGapM;
+}
+
 // Where a leader may have to stop: the rear of the vehicle ahead on its
 // route, or the stop line of a red or yellow light (docs/method.md 2.8).
 struct SeenAhead {
@@ -27,7 +36,8 @@ struct VehicleObservation {
   std::string lane;
   double lane_position_m{};
   // On SUMO: a leader's vehicle ahead and next light that is not green; a
-  // follower's vehicle between it and its predecessor (a cut-in).
+  // follower's vehicle between it and its predecessor (a cut-in), or a light
+  // its predecessor passed that is no longer green (the platoon splits).
   std::vector<SeenAhead> ahead;
 };
 
@@ -48,6 +58,7 @@ struct PlantEvents {
   std::vector<std::string> left;               // no longer in the simulation (its route ended, or SUMO removed it)
   // SUMO drove it at another speed than commanded, by this much (m/s).
   std::vector<std::pair<std::string, double>> overridden;
+  std::vector<std::string> ran_red_light;  // passed a stop line while its signal was red
 };
 
 // The vehicles' world: SUMO, or the exact vehicle model. The loop reads it,

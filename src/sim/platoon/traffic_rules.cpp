@@ -9,8 +9,6 @@ namespace {
 
 // Back at its reference's speed within this, a leader stops catching up.
 constexpr double kCaughtUpMps = 0.1;
-// Short of a stop line at rest.
-constexpr double kStopLineGapM = 1.0;
 // Behind a vehicle that is not in its platoon, a leader keeps this time gap
 // beyond the platoon's own standstill gap.
 constexpr double kTimeGapS = 1.0;
@@ -23,9 +21,8 @@ constexpr double kCutInTimeGapS = 0.5;
 constexpr double kCreepM = 0.25;
 // A leader catching up closes the room to what is ahead in about this time.
 constexpr double kClosingTimeS = 2.0;
-// The braking a leader plans for a red light (a vehicle ahead is answered
-// at the leader's input bound).
-constexpr double kComfortableDecelMps2 = 2.0;
+// A follower rejoining its predecessor drives at most this much faster.
+constexpr double kRejoinClosingMps = 3.0;
 
 }  // namespace
 
@@ -66,8 +63,8 @@ LeaderTarget TrafficRules::At(int k, std::size_t i, const VehicleObservation& ob
     const bool vehicle = stop.kind == SeenAhead::Kind::kVehicle;
     // A yellow light is stopped for where comfortable braking can; closer,
     // the leader drives on (as SUMO's drivers do).
-    const double comfortable_m = observed.speed_mps * observed.speed_mps / (2.0 * kComfortableDecelMps2);
-    if (stop.kind == SeenAhead::Kind::kYellowLight && stop.distance_m < comfortable_m + kStopLineGapM) continue;
+    if (stop.kind == SeenAhead::Kind::kYellowLight && !CanStopComfortably(observed.speed_mps, stop.distance_m))
+      continue;
     control::TrafficCapParams params = params_;
     params.standstill_gap_m = vehicle ? vehicle_gap_m_ : kStopLineGapM;
     // What a leader catching up aims at, rather than its reference's speed:
@@ -124,27 +121,67 @@ std::optional<std::vector<double>> TrafficRules::RadarInputs(std::size_t i,
   const VehicleObservation& own = observed[i];
   const std::size_t pred = *m.predecessor;
   const double gap_m = observed[pred].position_m - members_[pred].spec->length_m - own.position_m;
-  const bool cut_in = !own.ahead.empty();
+  // What lies between it and its predecessor: a vehicle that cut in, or a
+  // light the predecessor passed, stopped for only where comfortable
+  // braking can (closer, it was committed while the light was yellow, and
+  // follows its predecessor over the line, as SUMO's drivers do).
+  const SeenAhead* between = own.ahead.empty() ? nullptr : &own.ahead.front();
+  if (between && between->kind != SeenAhead::Kind::kVehicle &&
+      !CanStopComfortably(own.speed_mps, between->distance_m)) {
+    between = nullptr;
+  }
+  const bool cut_in = between != nullptr;
   const bool settled = std::abs(gap_m - vehicle_gap_m_) <= bounds_.position_m / 2.0 &&
                        std::abs(observed[pred].speed_mps - own.speed_mps) <= bounds_.speed_mps / 2.0;
   radar_[i] = cut_in || radar_[pred] || (radar_[i] && !settled);
   if (!radar_[i] || planned_inputs.empty()) return std::nullopt;
   control::TrafficCapParams params = params_;
   std::optional<std::vector<double>> capped;
-  if (cut_in) {
-    const SeenAhead& intruder = own.ahead.front();
+  if (cut_in && between->kind == SeenAhead::Kind::kVehicle) {
     params.standstill_gap_m = kCutInGapM;
-    const control::StopAhead ahead{intruder.distance_m, intruder.speed_mps, true};
+    const control::StopAhead ahead{between->distance_m, between->speed_mps, true};
     capped =
         control::FollowVehicleInputs(own.speed_mps, planned_inputs, ahead, params, max_accel_mps2_, kCutInTimeGapS);
     if (auto lower = control::CapReferenceInputs(own.speed_mps, capped ? *capped : planned_inputs, ahead, params)) {
       capped = std::move(lower);
     }
-  } else {
-    params.standstill_gap_m = vehicle_gap_m_;
-    capped = control::FollowVehicleInputs(own.speed_mps, planned_inputs, {gap_m, observed[pred].speed_mps, true},
-                                          params, max_accel_mps2_, 0.0);
+    return capped;
   }
+  params.standstill_gap_m = vehicle_gap_m_;
+  capped = control::FollowVehicleInputs(own.speed_mps, planned_inputs, {gap_m, observed[pred].speed_mps, true}, params,
+                                        max_accel_mps2_, 0.0);
+  if (cut_in) {
+    // A light its predecessor passed: it stops at the line.
+    params.standstill_gap_m = kStopLineGapM;
+    if (auto lower = control::CapReferenceInputs(own.speed_mps, capped ? *capped : planned_inputs,
+                                                 {between->distance_m, 0.0, false}, params)) {
+      capped = std::move(lower);
+    }
+  }
+  // Rejoining, it closes the gap at most kRejoinClosingMps faster than its
+  // predecessor drives: a platoon split at a light catches up at the road's
+  // pace, not at its input bound. Behind a predecessor that is rejoining
+  // too, it keeps that one's speed: the tail closes as a block, each member
+  // no faster than the first.
+  const double closing_mps =
+      radar_[pred] ? 0.0 : std::clamp((gap_m - vehicle_gap_m_) / kClosingTimeS, 0.0, kRejoinClosingMps);
+  if (auto lower = control::CapForSpeedLimit(own.speed_mps, capped ? *capped : planned_inputs, 0.0,
+                                             observed[pred].speed_mps + closing_mps, params)) {
+    capped = std::move(lower);
+  }
+  // At rest behind a stop, the DMPC's plan (its predecessor long gone) may
+  // brake on: the radar drives it as the vehicle can, never below rest.
+  std::vector<double> driven = capped ? *capped : planned_inputs;
+  double v = std::max(0.0, own.speed_mps);
+  bool raised = false;
+  for (double& u : driven) {
+    if (u < -v / params.step_s) {
+      u = -v / params.step_s;
+      raised = true;
+    }
+    v = std::max(0.0, v + u * params.step_s);
+  }
+  if (raised) capped = std::move(driven);
   return capped;
 }
 

@@ -23,7 +23,8 @@ Recorder::Recorder(const Scenario& scenario, const std::vector<Member>& members,
       steps_csv_(out_dir / "steps.csv"),
       timing_csv_(out_dir / "timing.csv"),
       still_steps_(members.size(), 0),
-      cut_in_(members.size(), 0) {
+      cut_in_(members.size(), 0),
+      light_split_(members.size(), 0) {
   summary_.scenario = scenario.name;
   summary_.scenario_file = scenario.source_file;
   summary_.method = std::move(method);
@@ -68,6 +69,7 @@ bool Recorder::NoteEvents(int k, const PlantEvents& events) {
   RunHealth& health = summary_.health;
   health.emergency_brakes += static_cast<int>(events.emergency_braking.size());
   health.teleports += static_cast<int>(events.teleported.size());
+  health.red_light_violations += static_cast<int>(events.ran_red_light.size());
   for (const auto& [vehicle, deviation_mps] : events.overridden) {
     ++health.sumo_interventions;
     health.max_intervention_mps = std::max(health.max_intervention_mps, deviation_mps);
@@ -88,7 +90,10 @@ void Recorder::Record(int k, double state_time_s, const std::vector<VehicleObser
   }
   for (std::size_t i = 0; i < members_.size(); ++i) {
     StepRecord row = RowOf(k, state_time_s, i, observed, applied[i], commands[i].traffic_reference);
-    if (!members_[i].is_leader() && !observed[i].ahead.empty()) row.cut_in_gap_m = observed[i].ahead.front().distance_m;
+    if (!members_[i].is_leader() && !observed[i].ahead.empty() &&
+        observed[i].ahead.front().kind == SeenAhead::Kind::kVehicle) {
+      row.cut_in_gap_m = observed[i].ahead.front().distance_m;
+    }
     row.info_age_used = commands[i].info_age_used;
     NoteTauBar(i, commands[i].newest_age);
     if (commands[i].dmpc) NoteDmpc(k, i, *commands[i].dmpc, row);
@@ -102,10 +107,15 @@ void Recorder::Record(int k, double state_time_s, const std::vector<VehicleObser
 }
 
 void Recorder::NoteCutIn(std::size_t i, const VehicleObservation& observed) {
-  const bool cut_in = !members_[i].is_leader() && !observed.ahead.empty();
+  const bool between = !members_[i].is_leader() && !observed.ahead.empty();
+  const bool cut_in = between && observed.ahead.front().kind == SeenAhead::Kind::kVehicle;
   if (cut_in) ++summary_.health.cut_in_steps;
   if (cut_in && !cut_in_[i]) ++summary_.health.cut_ins;
   cut_in_[i] = cut_in;
+  // Held at a light its predecessor passed: counted when it first is.
+  const bool light = between && !cut_in;
+  if (light && !light_split_[i]) ++summary_.health.light_splits;
+  light_split_[i] = light;
 }
 
 void Recorder::NoteStill(std::size_t i, bool still) {

@@ -14,7 +14,7 @@ std::string Count(int n, const std::string& one, const std::string& many) {
 
 bool RunHealth::clean() const {
   return platoon_collisions == 0 && background_collisions == 0 && emergency_brakes == 0 && sumo_interventions == 0 &&
-         teleports == 0 && speed_clamps == 0 && leader_stalls == 0;
+         teleports == 0 && red_light_violations == 0 && speed_clamps == 0 && leader_stalls == 0;
 }
 
 std::vector<std::string> RunHealth::Warnings() const {
@@ -36,6 +36,9 @@ std::vector<std::string> RunHealth::Warnings() const {
                     FormatFixed(max_intervention_mps, 3) + " m/s)");
   }
   if (teleports > 0) lines.push_back(Count(teleports, "teleport", "teleports") + " of platoon vehicles");
+  if (red_light_violations > 0) {
+    lines.push_back(Count(red_light_violations, "platoon vehicle", "platoon vehicles") + " drove over a red light");
+  }
   if (speed_clamps > 0) {
     lines.push_back(Count(speed_clamps, "command", "commands") + " would have taken a speed below zero (clamped)");
   }
@@ -56,12 +59,14 @@ nlohmann::ordered_json HealthJson(const RunHealth& h) {
           {"sumo_interventions", h.sumo_interventions},
           {"max_intervention_mps", h.max_intervention_mps},
           {"teleports", h.teleports},
+          {"red_light_violations", h.red_light_violations},
           {"speed_clamps", h.speed_clamps},
           {"leader_stalls", h.leader_stalls},
           {"longest_stall_s", h.longest_stall_s},
           {"traffic_capped_steps", h.traffic_capped_steps},
           {"cut_ins", h.cut_ins},
           {"cut_in_steps", h.cut_in_steps},
+          {"light_splits", h.light_splits},
           {"route_end_vehicle", h.route_end_vehicle ? Json(*h.route_end_vehicle) : Json()},
           {"route_end_step", h.route_end_step ? Json(*h.route_end_step) : Json()}};
 }

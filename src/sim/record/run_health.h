@@ -22,8 +22,9 @@ struct RunHealth {
   int sumo_interventions{};     // member-steps SUMO drove at another speed than commanded
   double max_intervention_mps{};
   int teleports{};
-  int speed_clamps{};   // commands that would have taken a speed below zero
-  int leader_stalls{};  // a leader below kStallSpeedMps for longer than kStallSeconds, no traffic holding it
+  int red_light_violations{};  // member-steps a member drove over a stop line while its signal was red
+  int speed_clamps{};          // commands that would have taken a speed below zero
+  int leader_stalls{};         // a leader below kStallSpeedMps for longer than kStallSeconds, no traffic holding it
   double longest_stall_s{};
   // Leader-steps whose reference traffic lowered (a red light, a vehicle
   // ahead: docs/method.md 2.8). Not trouble: how much traffic held it back.
@@ -32,6 +33,9 @@ struct RunHealth {
   // follower-steps they were there (the follower's radar fallback ran).
   int cut_ins{};
   int cut_in_steps{};
+  // Followers held at a light their predecessor had passed (the platoon
+  // split there, and rejoined after).
+  int light_splits{};
   // The first member that left the simulation, and when: its route ended
   // (the run ends there, completed), or SUMO removed it.
   std::optional<std::string> route_end_vehicle;

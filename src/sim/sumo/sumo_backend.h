@@ -1,6 +1,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,7 @@ class SumoBackend {
   virtual SumoStepEvents StepEvents() = 0;
   virtual SumoAhead Ahead(const std::string& id, double look_ahead_m) = 0;
   virtual SumoVehicleAhead VehicleAhead(const std::string& id, double look_ahead_m) = 0;
+  virtual std::optional<SumoLight> NextLight(const std::string& id) = 0;
   virtual double Speed(const std::string& id) = 0;
   virtual void SetParameter(const std::string& vehicle_id, const std::string& key, const std::string& value) = 0;
   virtual void SetSafetyLayer(const std::string& vehicle_id, bool on) = 0;

@@ -143,6 +143,13 @@ class ApiBackend : public SumoBackend {
     return std::nullopt;
   }
 
+  std::optional<SumoLight> NextLight(const std::string& id) override {
+    const std::vector<libsumo::TraCINextTLSData> lights = api::Vehicle::getNextTLS(id);
+    if (lights.empty()) return std::nullopt;
+    const libsumo::TraCINextTLSData& next = lights.front();
+    return SumoLight{next.id + ":" + std::to_string(next.tlIndex), next.dist, next.state};
+  }
+
   SumoVehicleAhead VehicleAhead(const std::string& id, double look_ahead_m) override {
     const auto [leader, gap] = api::Vehicle::getLeader(id, look_ahead_m);
     return {leader, gap};

@@ -110,7 +110,9 @@ SumoPlant::SumoPlant(const Scenario& scenario, const std::vector<Member>& member
       lags_(members.size(), ActuatorLag(scenario.vehicle.actuator_lag_s, scenario.step_length_s)),
       commanded_speeds_(members.size(), std::numeric_limits<double>::quiet_NaN()),
       drift_m_(members.size(), 0.0),
-      safety_layer_(members.size(), 0) {
+      safety_layer_(members.size(), 0),
+      last_light_(members.size()),
+      last_speed_mps_(members.size(), 0.0) {
   WriteSumoConfig(options.out_dir, scenario, members, SumoOptionsFor(scenario, options));
   InsertVehicles(session_, scenario, members);
   if (gui_ && !members.empty()) {
@@ -129,17 +131,24 @@ std::vector<VehicleObservation> SumoPlant::Observe() {
     const double deviation = std::abs(r.speed_mps - commanded_speeds_[i]);
     if (deviation > kInterventionToleranceMps) events_.overridden.emplace_back(m.spec->id, deviation);
     // Members come in platoon order: the predecessor's observation is made.
-    std::vector<SeenAhead> cut_in;
-    if (m.predecessor && *m.predecessor < observed.size()) {
-      cut_in = MeasureGap(i, r.odometer_m, observed[*m.predecessor]);
-      // The foreign vehicle promised nothing: SUMO's safety layer watches it.
-      if (cut_in.empty() == static_cast<bool>(safety_layer_[i])) {
-        safety_layer_[i] = !cut_in.empty();
-        session_.SetSafetyLayer(m.spec->id, !cut_in.empty());
-      }
+    const double position_m = m.spec->initial_position_m + r.odometer_m + drift_m_[i];
+    std::vector<SeenAhead> between;
+    const VehicleObservation* predecessor =
+        m.predecessor && *m.predecessor < observed.size() ? &observed[*m.predecessor] : nullptr;
+    if (predecessor) between = MeasureGap(i, r.odometer_m, *predecessor);
+    // A foreign vehicle promised nothing: SUMO's safety layer watches it.
+    // Not a light: SUMO's hard brake at a red line is more than the
+    // followers behind can answer; the follower decides (traffic_rules).
+    if (m.predecessor && between.empty() == static_cast<bool>(safety_layer_[i])) {
+      safety_layer_[i] = !between.empty();
+      session_.SetSafetyLayer(m.spec->id, !between.empty());
     }
-    observed.push_back({m.spec->initial_position_m + r.odometer_m + drift_m_[i], r.speed_mps, lags_[i].applied_mps2(),
-                        r.x_m, r.y_m, r.angle_deg, r.lane_id, r.lane_position_m, std::move(cut_in)});
+    const std::optional<SeenAhead> light =
+        WatchLight(i, r.speed_mps, predecessor ? predecessor->position_m - position_m : -1.0,
+                   predecessor ? predecessor->speed_mps : 0.0);
+    if (light && between.empty()) between.push_back(*light);
+    observed.push_back({position_m, r.speed_mps, lags_[i].applied_mps2(), r.x_m, r.y_m, r.angle_deg, r.lane_id,
+                        r.lane_position_m, std::move(between)});
     if (m.is_leader()) observed.back().ahead = SeenAheadOf(session_.Ahead(m.spec->id, kLookAheadM));
   }
   return observed;
@@ -172,6 +181,30 @@ std::vector<SeenAhead> SumoPlant::MeasureGap(std::size_t i, double odometer_m, c
   const bool between = !ahead.id.empty() && ahead.gap_m < odometer_gap_m;
   if (!between) return {};
   return {{SeenAhead::Kind::kVehicle, std::max(0.0, ahead.gap_m), session_.Speed(ahead.id)}};
+}
+
+std::optional<SeenAhead> SumoPlant::WatchLight(std::size_t i, double speed_mps, double predecessor_front_m,
+                                               double predecessor_speed_mps) {
+  const std::string& id = members_[i].spec->id;
+  std::optional<SumoLight> light = session_.NextLight(id);
+  const std::optional<SumoLight>& last = last_light_[i];
+  // The stop line it was about to reach is no longer ahead: it drove over.
+  const bool passed = last && last->distance_m <= last_speed_mps_[i] * scenario_.step_length_s + kStopLineReachM &&
+                      (!light || light->id != last->id);
+  if (passed && (last->state == 'r' || last->state == 'u')) events_.ran_red_light.push_back(id);
+  last_light_[i] = light;
+  last_speed_mps_[i] = speed_mps;
+  // A follower whose signal is not green, and whose predecessor drives over
+  // the line (it is over it or past it, or committed: too close to stop
+  // comfortably): the follower may have to stop there.
+  if (!light || predecessor_front_m < 0.0) return std::nullopt;
+  const double predecessor_to_line_m = light->distance_m - predecessor_front_m;
+  if (predecessor_to_line_m >= 0.0 && CanStopComfortably(predecessor_speed_mps, predecessor_to_line_m)) {
+    return std::nullopt;
+  }
+  if (light->state == 'r' || light->state == 'u') return SeenAhead{SeenAhead::Kind::kRedLight, light->distance_m, 0.0};
+  if (light->state == 'y') return SeenAhead{SeenAhead::Kind::kYellowLight, light->distance_m, 0.0};
+  return std::nullopt;
 }
 
 PlantEvents SumoPlant::TakeEvents() { return std::exchange(events_, {}); }

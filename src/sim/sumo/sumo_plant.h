@@ -39,6 +39,9 @@ constexpr double kInterventionToleranceMps = 1e-4;
 // lengths. On one lane the two agree to rounding, and nothing changes.
 constexpr double kGapDriftM = 0.01;
 constexpr double kGapLookAheadM = 150.0;
+// A stop line this close beyond what a vehicle drives in a step counts as
+// reached: one it was this close to and no longer sees, it drove over.
+constexpr double kStopLineReachM = 2.0;
 // How far ahead a leader looks for a vehicle to stop behind (a red light is
 // seen at any distance): more than braking from 30 m/s at 2 m/s^2 needs.
 constexpr double kLookAheadM = 300.0;
@@ -65,6 +68,11 @@ class SumoPlant : public Plant {
   // Corrects member i's position to the gap SUMO measures to its
   // predecessor; returns a vehicle that cut in between them, if any.
   std::vector<SeenAhead> MeasureGap(std::size_t i, double odometer_m, const VehicleObservation& predecessor);
+  // Member i's next light: a red one it passed since the last step is
+  // noted; for a follower, one its predecessor passed that is not green now
+  // is returned, to stop at.
+  std::optional<SeenAhead> WatchLight(std::size_t i, double speed_mps, double predecessor_front_m,
+                                      double predecessor_speed_mps);
 
   const Scenario& scenario_;
   const std::vector<Member>& members_;
@@ -76,8 +84,11 @@ class SumoPlant : public Plant {
   // odometer) is corrected by, so that its gap to its predecessor is the
   // one SUMO measures (a radar's).
   std::vector<double> drift_m_;
-  std::vector<char> safety_layer_;  // per follower: SUMO's safety layer on (a foreign vehicle ahead)
-  PlantEvents events_;              // since TakeEvents
+  std::vector<char> safety_layer_;  // per follower: SUMO's safety layer on (something between it and its predecessor)
+  // Per member: its next light when last observed, and its speed then.
+  std::vector<std::optional<SumoLight>> last_light_;
+  std::vector<double> last_speed_mps_;
+  PlantEvents events_;  // since TakeEvents
   std::optional<std::filesystem::path> screenshot_;
   int steps_advanced_{0};
 };

@@ -285,6 +285,11 @@ SumoVehicleAhead SumoSession::VehicleAhead(const std::string& vehicle_id, double
                  [&] { return backend_->VehicleAhead(vehicle_id, look_ahead_m); });
 }
 
+std::optional<SumoLight> SumoSession::NextLight(const std::string& vehicle_id) const {
+  return Guarded(traci_.get(), "reading the next traffic light of vehicle '" + vehicle_id + "'",
+                 [&] { return backend_->NextLight(vehicle_id); });
+}
+
 double SumoSession::Speed(const std::string& vehicle_id) const {
   return Guarded(traci_.get(), "reading the speed of vehicle '" + vehicle_id + "'",
                  [&] { return backend_->Speed(vehicle_id); });

@@ -99,6 +99,14 @@ struct SumoAhead {
   std::vector<std::pair<double, double>> speed_limits;
 };
 
+// The next traffic light on a vehicle's route: its stop line and the state
+// of the vehicle's signal there.
+struct SumoLight {
+  std::string id;  // the light's id and the link's index: "J3:2"
+  double distance_m{};
+  char state{'G'};  // SUMO's letter: r, y, G, g, u, o, O, s
+};
+
 // Vehicles SUMO acted on in the last step, beyond its commands.
 struct SumoStepEvents {
   std::vector<std::string> emergency_stopping;
@@ -142,6 +150,7 @@ class SumoSession {
   SumoStepEvents StepEvents() const;              // the vehicles' events of the last step
   SumoAhead Ahead(const std::string& vehicle_id, double look_ahead_m) const;
   SumoVehicleAhead VehicleAhead(const std::string& vehicle_id, double look_ahead_m) const;
+  std::optional<SumoLight> NextLight(const std::string& vehicle_id) const;
   double Speed(const std::string& vehicle_id) const;  // any vehicle's, also the user's traffic
   // Sets a vehicle's parameter, e.g. "carFollowModel.ccpsa" of SUMO's CC model.
   void SetParameter(const std::string& vehicle_id, const std::string& key, const std::string& value);
