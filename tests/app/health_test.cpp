@@ -100,17 +100,24 @@ TEST(Health, ACleanRunSaysSoAndStrictExitsZero) {
 // The tutorial's town: two lanes, and left turns that only lane 1 leads to.
 // Held on lane 0, the leader stopped at a lane end and its followers ran
 // into it; now each member changes where its route needs it, leader first.
-TEST(Health, APlatoonTakesTheLanesItsRouteNeedsInOrderAndDrivesItToTheEnd) {
-  const auto dir = testing::FreshDir("health_town");
+// The tutorial's town (docs/tutorial.md): netgenerate's grid of priority
+// junctions, and tandem init's platoon of 4 on it.
+std::filesystem::path TutorialTown(const std::filesystem::path& dir) {
   const auto net = dir / "town.net.xml";
-  ASSERT_EQ(testing::RunCommand((std::filesystem::path(SUMO_BINARY).parent_path() / "netgenerate").string() +
+  EXPECT_EQ(testing::RunCommand((std::filesystem::path(SUMO_BINARY).parent_path() / "netgenerate").string() +
                                 " --grid --grid.number 4 --grid.length 250 --default.lanenumber 2 -o " + net.string())
                 .exit_code,
             0);
   const auto scenario = dir / "town.yaml";
-  ASSERT_EQ(testing::RunCommand(kTandem + " init --net " + net.string() + " --vehicles 4 --out " + scenario.string())
+  EXPECT_EQ(testing::RunCommand(kTandem + " init --net " + net.string() + " --vehicles 4 --out " + scenario.string())
                 .exit_code,
             0);
+  return scenario;
+}
+
+TEST(Health, APlatoonTakesTheLanesItsRouteNeedsInOrderAndDrivesItToTheEnd) {
+  const auto dir = testing::FreshDir("health_town");
+  const auto scenario = TutorialTown(dir);
   const auto out = dir / "out";
   const auto run = testing::RunCommand(kTandem + " run " + scenario.string() + " --quiet --no-render --strict --out " +
                                        out.string());
@@ -237,6 +244,54 @@ TEST(Health, TheTownOfLightsIsDrivenToTheEndUnderEveryDmpcMethod) {
   EXPECT_TRUE(moved_after);
 }
 
+// The slowest speed of the user's vehicles whose id starts with `prefix`
+// on lanes whose id starts with one of `lanes`, from SUMO's fcd.xml.
+double SlowestOn(const std::filesystem::path& fcd, const std::string& prefix, const std::vector<std::string>& lanes) {
+  std::istringstream in(testing::ReadFile(fcd));
+  double slowest = 1e9;
+  for (std::string line; std::getline(in, line);) {
+    auto attribute = [&](const std::string& name) {
+      const auto at = line.find(" " + name + "=\"");
+      if (at == std::string::npos) return std::string();
+      const auto from = at + name.size() + 3;
+      return line.substr(from, line.find('"', from) - from);
+    };
+    if (!attribute("id").starts_with(prefix)) continue;
+    const std::string lane = attribute("lane");
+    if (std::none_of(lanes.begin(), lanes.end(), [&](const std::string& l) { return lane.starts_with(l); })) continue;
+    slowest = std::min(slowest, std::stod(attribute("speed")));
+  }
+  return slowest;
+}
+
+// The tutorial's platoon crosses C2 on a minor road (B2C2 -> C2D2, state
+// m) while a car every 4 s drives north through it on the major road. The
+// platoon gives way (docs/method.md 2.8): its leader waits on B2C2, and no
+// crossing car comes to a stop at C2. Before, the platoon forced its way
+// and a crossing car stopped dead in the junction.
+TEST(Health, APlatoonOnAMinorRoadGivesWayToCrossTraffic) {
+  const auto dir = testing::FreshDir("health_give_way");
+  const auto scenario = TutorialTown(dir);
+  const auto routes = dir / "cross.rou.xml";
+  std::ofstream(routes) << "<routes>\n  <route id=\"north\" edges=\"C0C1 C1C2 C2C3\"/>\n"
+                           "  <flow id=\"cross\" route=\"north\" begin=\"0\" end=\"400\" period=\"4\" "
+                           "departSpeed=\"max\" departLane=\"best\"/>\n</routes>\n";
+  const auto out = dir / "out";
+  const auto run = testing::RunCommand(kTandem + " run " + scenario.string() + " --set 'sumo.route_files=[" +
+                                       routes.string() + "]' --quiet --no-render --strict --out " + out.string());
+  const nlohmann::json health = Health(out);
+  EXPECT_EQ(run.exit_code, 0) << run.output << health.dump();
+  EXPECT_EQ(health.at("background_collisions").get<int>(), 0) << health.dump();
+  const std::vector<std::string> lanes = StepsColumn(out, "v1", "lane");
+  const std::vector<double> speeds = Speeds(out, "v1");
+  bool waited = false;
+  for (std::size_t k = 0; k < lanes.size() && k < speeds.size(); ++k) {
+    waited = waited || (lanes[k].starts_with("B2C2") && speeds[k] < 0.05);
+  }
+  EXPECT_TRUE(waited) << "the leader gave way on B2C2";
+  EXPECT_GT(SlowestOn(out / "fcd.xml", "cross", {"C1C2", ":C2"}), 1.0) << "no crossing car stopped for the platoon";
+}
+
 // A platoon of 12 is longer than the town's green phases: a light turns
 // red with half the platoon over the line. The followers behind stop at it,
 // none drives over red, and they rejoin at the road's pace (docs/method.md
@@ -255,7 +310,7 @@ TEST(Health, APlatoonSplitByALightStopsThereAndRejoinsAtTheRoadsPace) {
   EXPECT_EQ(run.exit_code, 0) << run.output << health.dump();
   EXPECT_EQ(health.at("red_light_violations").get<int>(), 0) << health.dump();
   EXPECT_EQ(health.at("platoon_collisions").get<int>(), 0) << health.dump();
-  EXPECT_GT(health.at("light_splits").get<int>(), 0) << health.dump();
+  EXPECT_GT(health.at("platoon_splits").get<int>(), 0) << health.dump();
   // A follower stood at a light while its predecessor drove on, and never
   // raced: no member faster than the town's 13.89 m/s.
   bool split = false;

@@ -19,7 +19,8 @@ inline bool CanStopComfortably(double speed_mps, double distance_m) {
 // Where a leader may have to stop: the rear of the vehicle ahead on its
 // route, or the stop line of a red or yellow light (docs/method.md 2.8).
 struct SeenAhead {
-  enum class Kind { kVehicle, kRedLight, kYellowLight, kSpeedLimit };
+  // kGiveWay: the end of its lane, where a minor link meets a foe.
+  enum class Kind { kVehicle, kRedLight, kYellowLight, kSpeedLimit, kGiveWay };
   Kind kind{Kind::kVehicle};
   double distance_m{};  // from the front bumper
   double speed_mps{};   // 0 for a stop line; a speed limit's limit

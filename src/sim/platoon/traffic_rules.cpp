@@ -61,10 +61,11 @@ LeaderTarget TrafficRules::At(int k, std::size_t i, const VehicleObservation& ob
       continue;
     }
     const bool vehicle = stop.kind == SeenAhead::Kind::kVehicle;
-    // A yellow light is stopped for where comfortable braking can; closer,
-    // the leader drives on (as SUMO's drivers do).
-    if (stop.kind == SeenAhead::Kind::kYellowLight && !CanStopComfortably(observed.speed_mps, stop.distance_m))
-      continue;
+    // A yellow light, and a junction to give way at, are stopped for where
+    // comfortable braking can; closer, the leader drives on, committed (as
+    // SUMO's drivers do).
+    const bool committable = stop.kind == SeenAhead::Kind::kYellowLight || stop.kind == SeenAhead::Kind::kGiveWay;
+    if (committable && !CanStopComfortably(observed.speed_mps, stop.distance_m)) continue;
     control::TrafficCapParams params = params_;
     params.standstill_gap_m = vehicle ? vehicle_gap_m_ : kStopLineGapM;
     // What a leader catching up aims at, rather than its reference's speed:

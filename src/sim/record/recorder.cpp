@@ -24,7 +24,7 @@ Recorder::Recorder(const Scenario& scenario, const std::vector<Member>& members,
       timing_csv_(out_dir / "timing.csv"),
       still_steps_(members.size(), 0),
       cut_in_(members.size(), 0),
-      light_split_(members.size(), 0) {
+      split_(members.size(), 0) {
   summary_.scenario = scenario.name;
   summary_.scenario_file = scenario.source_file;
   summary_.method = std::move(method);
@@ -112,10 +112,11 @@ void Recorder::NoteCutIn(std::size_t i, const VehicleObservation& observed) {
   if (cut_in) ++summary_.health.cut_in_steps;
   if (cut_in && !cut_in_[i]) ++summary_.health.cut_ins;
   cut_in_[i] = cut_in;
-  // Held at a light its predecessor passed: counted when it first is.
-  const bool light = between && !cut_in;
-  if (light && !light_split_[i]) ++summary_.health.light_splits;
-  light_split_[i] = light;
+  // Held at a light or a junction its predecessor drove over: counted
+  // when it first is.
+  const bool split = between && !cut_in;
+  if (split && !split_[i]) ++summary_.health.platoon_splits;
+  split_[i] = split;
 }
 
 void Recorder::NoteStill(std::size_t i, bool still) {

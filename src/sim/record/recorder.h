@@ -78,9 +78,9 @@ class Recorder {
   std::set<std::pair<std::string, std::string>> touching_;
   std::vector<int*> breach_counters_;  // per member: its flow's tau_bar_exceeded entry (std::map keeps it in place)
   std::vector<int> breach_guarantees_;
-  std::vector<int> still_steps_;   // per member: steps in a row below kStallSpeedMps (leaders only)
-  std::vector<char> cut_in_;       // per member: a vehicle between it and its predecessor at the last step
-  std::vector<char> light_split_;  // per member: a light between it and its predecessor at the last step
+  std::vector<int> still_steps_;  // per member: steps in a row below kStallSpeedMps (leaders only)
+  std::vector<char> cut_in_;      // per member: a vehicle between it and its predecessor at the last step
+  std::vector<char> split_;       // per member: a light or junction between it and its predecessor at the last step
 };
 
 }  // namespace tandem::sim

@@ -66,7 +66,7 @@ nlohmann::ordered_json HealthJson(const RunHealth& h) {
           {"traffic_capped_steps", h.traffic_capped_steps},
           {"cut_ins", h.cut_ins},
           {"cut_in_steps", h.cut_in_steps},
-          {"light_splits", h.light_splits},
+          {"platoon_splits", h.platoon_splits},
           {"route_end_vehicle", h.route_end_vehicle ? Json(*h.route_end_vehicle) : Json()},
           {"route_end_step", h.route_end_step ? Json(*h.route_end_step) : Json()}};
 }

@@ -33,9 +33,9 @@ struct RunHealth {
   // follower-steps they were there (the follower's radar fallback ran).
   int cut_ins{};
   int cut_in_steps{};
-  // Followers held at a light their predecessor had passed (the platoon
-  // split there, and rejoined after).
-  int light_splits{};
+  // Followers held at a light or a junction to give way at that their
+  // predecessor had driven over (the platoon split there, and rejoined).
+  int platoon_splits{};
   // The first member that left the simulation, and when: its route ended
   // (the run ends there, completed), or SUMO removed it.
   std::optional<std::string> route_end_vehicle;

@@ -31,6 +31,8 @@ class SumoBackend {
   virtual SumoAhead Ahead(const std::string& id, double look_ahead_m) = 0;
   virtual SumoVehicleAhead VehicleAhead(const std::string& id, double look_ahead_m) = 0;
   virtual std::optional<SumoLight> NextLight(const std::string& id) = 0;
+  virtual std::optional<SumoNextLink> NextLinkOf(const std::string& id) = 0;
+  virtual double LaneLength(const std::string& lane_id) = 0;
   virtual double Speed(const std::string& id) = 0;
   virtual void SetParameter(const std::string& vehicle_id, const std::string& key, const std::string& value) = 0;
   virtual void SetSafetyLayer(const std::string& vehicle_id, bool on) = 0;

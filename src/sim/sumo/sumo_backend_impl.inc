@@ -113,19 +113,25 @@ class ApiBackend : public SumoBackend {
       ahead.light_state = lights.front().state;
     }
     ahead.speed_limits.emplace_back(0.0, api::Vehicle::getAllowedSpeed(id));
-    if (const std::optional<std::pair<double, std::string>> next = NextLane(id)) {
-      ahead.speed_limits.emplace_back(next->first, api::Lane::getMaxSpeed(next->second));
+    if (const std::optional<SumoNextLink> next = NextLink(id)) {
+      ahead.speed_limits.emplace_back(next->distance_m, api::Lane::getMaxSpeed(next->lane));
+      if (next->must_yield) ahead.yield_distance_m = next->distance_m;
     }
     return ahead;
   }
+
+  std::optional<SumoNextLink> NextLinkOf(const std::string& id) override { return NextLink(id); }
+  double LaneLength(const std::string& lane_id) override { return api::Lane::getLength(lane_id); }
 
   double Speed(const std::string& id) override { return api::Vehicle::getSpeed(id); }
 
   // The lane a vehicle enters next along its route, and how far ahead: from
   // a normal lane, the junction's internal lane towards the next lane of its
-  // best continuation (SUMO 1.15 has no getNextLinks). Nothing on an
-  // internal lane, or where the route needs a lane change first.
-  std::optional<std::pair<double, std::string>> NextLane(const std::string& id) {
+  // best continuation (SUMO 1.15 has no getNextLinks); and whether it must
+  // yield there now: a link without priority (a minor road, a left turn on
+  // green) that SUMO says is not open or has a foe approaching. Nothing on
+  // an internal lane, or where the route needs a lane change first.
+  std::optional<SumoNextLink> NextLink(const std::string& id) {
     const std::string lane = api::Vehicle::getLaneID(id);
     if (lane.empty() || lane.front() == ':') return std::nullopt;
     for (const libsumo::TraCIBestLanesData& best : api::Vehicle::getBestLanes(id)) {
@@ -136,7 +142,8 @@ class ApiBackend : public SumoBackend {
       const double distance_m = api::Lane::getLength(lane) - api::Vehicle::getLanePosition(id);
       for (const libsumo::TraCIConnection& link : api::Lane::getLinks(lane)) {
         if (link.approachedLane != *next) continue;
-        return std::make_pair(distance_m, link.approachedInternal.empty() ? *next : link.approachedInternal);
+        const bool must_yield = !link.hasPrio && (!link.isOpen || link.hasFoe);
+        return SumoNextLink{distance_m, link.approachedInternal.empty() ? *next : link.approachedInternal, must_yield};
       }
       return std::nullopt;
     }

@@ -53,6 +53,7 @@ std::vector<SeenAhead> SeenAheadOf(const SumoAhead& ahead) {
   for (const auto& [distance_m, limit_mps] : ahead.speed_limits) {
     seen.push_back({SeenAhead::Kind::kSpeedLimit, std::max(0.0, distance_m), limit_mps});
   }
+  if (ahead.yield_distance_m) seen.push_back({SeenAhead::Kind::kGiveWay, std::max(0.0, *ahead.yield_distance_m), 0.0});
   return seen;
 }
 
@@ -143,10 +144,11 @@ std::vector<VehicleObservation> SumoPlant::Observe() {
       safety_layer_[i] = !between.empty();
       session_.SetSafetyLayer(m.spec->id, !between.empty());
     }
-    const std::optional<SeenAhead> light =
-        WatchLight(i, r.speed_mps, predecessor ? predecessor->position_m - position_m : -1.0,
-                   predecessor ? predecessor->speed_mps : 0.0);
-    if (light && between.empty()) between.push_back(*light);
+    const double predecessor_front_m = predecessor ? predecessor->position_m - position_m : -1.0;
+    const double predecessor_speed_mps = predecessor ? predecessor->speed_mps : 0.0;
+    std::optional<SeenAhead> stop = WatchLight(i, r.speed_mps, predecessor_front_m, predecessor_speed_mps);
+    if (!stop && predecessor) stop = GiveWayBetween(r, predecessor_front_m, predecessor_speed_mps, m.spec->id);
+    if (stop && between.empty()) between.push_back(*stop);
     observed.push_back({position_m, r.speed_mps, lags_[i].applied_mps2(), r.x_m, r.y_m, r.angle_deg, r.lane_id,
                         r.lane_position_m, std::move(between)});
     if (m.is_leader()) observed.back().ahead = SeenAheadOf(session_.Ahead(m.spec->id, kLookAheadM));
@@ -205,6 +207,24 @@ std::optional<SeenAhead> SumoPlant::WatchLight(std::size_t i, double speed_mps, 
   if (light->state == 'r' || light->state == 'u') return SeenAhead{SeenAhead::Kind::kRedLight, light->distance_m, 0.0};
   if (light->state == 'y') return SeenAhead{SeenAhead::Kind::kYellowLight, light->distance_m, 0.0};
   return std::nullopt;
+}
+
+std::optional<SeenAhead> SumoPlant::GiveWayBetween(const SumoVehicleReading& r, double predecessor_front_m,
+                                                   double predecessor_speed_mps, const std::string& id) {
+  // Only near its lane's end: a junction further ahead is the
+  // predecessor's to meet first.
+  if (r.lane_id.empty() || r.lane_id.front() == ':') return std::nullopt;
+  auto length = lane_lengths_.find(r.lane_id);
+  if (length == lane_lengths_.end()) length = lane_lengths_.emplace(r.lane_id, session_.LaneLength(r.lane_id)).first;
+  if (length->second - r.lane_position_m > kGiveWayLookAheadM) return std::nullopt;
+  const std::optional<SumoNextLink> link = session_.NextLink(id);
+  if (!link || !link->must_yield) return std::nullopt;
+  // As at a light: the predecessor drove over (or is committed to).
+  const double predecessor_to_line_m = link->distance_m - predecessor_front_m;
+  if (predecessor_to_line_m >= 0.0 && CanStopComfortably(predecessor_speed_mps, predecessor_to_line_m)) {
+    return std::nullopt;
+  }
+  return SeenAhead{SeenAhead::Kind::kGiveWay, std::max(0.0, link->distance_m), 0.0};
 }
 
 PlantEvents SumoPlant::TakeEvents() { return std::exchange(events_, {}); }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -42,6 +43,9 @@ constexpr double kGapLookAheadM = 150.0;
 // A stop line this close beyond what a vehicle drives in a step counts as
 // reached: one it was this close to and no longer sees, it drove over.
 constexpr double kStopLineReachM = 2.0;
+// A follower looks for a junction to give way at within this of its lane's
+// end (stopping from 14 m/s at 2 m/s^2 takes 49 m).
+constexpr double kGiveWayLookAheadM = 60.0;
 // How far ahead a leader looks for a vehicle to stop behind (a red light is
 // seen at any distance): more than braking from 30 m/s at 2 m/s^2 needs.
 constexpr double kLookAheadM = 300.0;
@@ -73,6 +77,10 @@ class SumoPlant : public Plant {
   // is returned, to stop at.
   std::optional<SeenAhead> WatchLight(std::size_t i, double speed_mps, double predecessor_front_m,
                                       double predecessor_speed_mps);
+  // For a follower near its lane's end: the junction there, where it must
+  // give way now while its predecessor drove over.
+  std::optional<SeenAhead> GiveWayBetween(const SumoVehicleReading& r, double predecessor_front_m,
+                                          double predecessor_speed_mps, const std::string& id);
 
   const Scenario& scenario_;
   const std::vector<Member>& members_;
@@ -88,7 +96,8 @@ class SumoPlant : public Plant {
   // Per member: its next light when last observed, and its speed then.
   std::vector<std::optional<SumoLight>> last_light_;
   std::vector<double> last_speed_mps_;
-  PlantEvents events_;  // since TakeEvents
+  std::map<std::string, double> lane_lengths_;  // read once per lane
+  PlantEvents events_;                          // since TakeEvents
   std::optional<std::filesystem::path> screenshot_;
   int steps_advanced_{0};
 };

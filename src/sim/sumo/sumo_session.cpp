@@ -290,6 +290,16 @@ std::optional<SumoLight> SumoSession::NextLight(const std::string& vehicle_id) c
                  [&] { return backend_->NextLight(vehicle_id); });
 }
 
+std::optional<SumoNextLink> SumoSession::NextLink(const std::string& vehicle_id) const {
+  return Guarded(traci_.get(), "reading the next junction of vehicle '" + vehicle_id + "'",
+                 [&] { return backend_->NextLinkOf(vehicle_id); });
+}
+
+double SumoSession::LaneLength(const std::string& lane_id) const {
+  return Guarded(traci_.get(), "reading the length of lane '" + lane_id + "'",
+                 [&] { return backend_->LaneLength(lane_id); });
+}
+
 double SumoSession::Speed(const std::string& vehicle_id) const {
   return Guarded(traci_.get(), "reading the speed of vehicle '" + vehicle_id + "'",
                  [&] { return backend_->Speed(vehicle_id); });

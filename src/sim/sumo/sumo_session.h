@@ -97,6 +97,18 @@ struct SumoAhead {
   // now (distance 0) and the next lane it enters (a junction's internal
   // lane, slower through a turn).
   std::vector<std::pair<double, double>> speed_limits;
+  // The end of its lane, where it must give way now (a minor link with a
+  // foe approaching: SumoNextLink).
+  std::optional<double> yield_distance_m;
+};
+
+// The link a vehicle takes next on its route: how far its lane's end is,
+// the lane it enters (a junction's internal lane), and whether it must give
+// way there now.
+struct SumoNextLink {
+  double distance_m{};
+  std::string lane;
+  bool must_yield{false};
 };
 
 // The next traffic light on a vehicle's route: its stop line and the state
@@ -151,6 +163,8 @@ class SumoSession {
   SumoAhead Ahead(const std::string& vehicle_id, double look_ahead_m) const;
   SumoVehicleAhead VehicleAhead(const std::string& vehicle_id, double look_ahead_m) const;
   std::optional<SumoLight> NextLight(const std::string& vehicle_id) const;
+  std::optional<SumoNextLink> NextLink(const std::string& vehicle_id) const;
+  double LaneLength(const std::string& lane_id) const;
   double Speed(const std::string& vehicle_id) const;  // any vehicle's, also the user's traffic
   // Sets a vehicle's parameter, e.g. "carFollowModel.ccpsa" of SUMO's CC model.
   void SetParameter(const std::string& vehicle_id, const std::string& key, const std::string& value);
