@@ -115,16 +115,23 @@ std::filesystem::path TutorialTown(const std::filesystem::path& dir) {
   return scenario;
 }
 
+// The tutorial's town under every DMPC method, and the lanes its route needs,
+// taken leader first.
 TEST(Health, APlatoonTakesTheLanesItsRouteNeedsInOrderAndDrivesItToTheEnd) {
   const auto dir = testing::FreshDir("health_town");
   const auto scenario = TutorialTown(dir);
-  const auto out = dir / "out";
-  const auto run = testing::RunCommand(kTandem + " run " + scenario.string() + " --quiet --no-render --strict --out " +
-                                       out.string());
-  EXPECT_EQ(run.exit_code, 0) << run.output;
-  const nlohmann::json health = Health(out);
-  EXPECT_TRUE(health.at("clean").get<bool>()) << health.dump();
-  EXPECT_EQ(health.at("route_end_vehicle"), "v1") << "the leader reached the end of its route";
+  // Under every DMPC method: clean, to the end of the route.
+  const auto compare =
+      testing::RunCommand(kTandem + " compare " + scenario.string() +
+                          " --methods predicted,worst-case,latest,zero-delay --quiet --no-render --strict --out " +
+                          (dir / "compare").string());
+  EXPECT_EQ(compare.exit_code, 0) << compare.output;
+  for (const char* method : {"predicted", "worst-case", "latest", "zero-delay"}) {
+    const nlohmann::json health = Health(dir / "compare" / method);
+    EXPECT_TRUE(health.at("clean").get<bool>()) << method << ": " << health.dump();
+    EXPECT_EQ(health.at("route_end_vehicle"), "v1") << method << ": the leader reached the end of its route";
+  }
+  const auto out = dir / "compare" / "predicted";
 
   // steps.csv: the step at which each vehicle first drives on lane index 1.
   std::map<std::string, int> first_on_lane_1;
