@@ -132,11 +132,12 @@ std::vector<VehicleObservation> SumoPlant::Observe() {
     const double deviation = std::abs(r.speed_mps - commanded_speeds_[i]);
     if (deviation > kInterventionToleranceMps) events_.overridden.emplace_back(m.spec->id, deviation);
     // Members come in platoon order: the predecessor's observation is made.
-    const double position_m = m.spec->initial_position_m + r.odometer_m + drift_m_[i];
     std::vector<SeenAhead> between;
     const VehicleObservation* predecessor =
         m.predecessor && *m.predecessor < observed.size() ? &observed[*m.predecessor] : nullptr;
     if (predecessor) between = MeasureGap(i, r.odometer_m, *predecessor);
+    // After MeasureGap: it corrects the drift through a junction.
+    const double position_m = m.spec->initial_position_m + r.odometer_m + drift_m_[i];
     // A foreign vehicle promised nothing: SUMO's safety layer watches it.
     // Not a light: SUMO's hard brake at a red line is more than the
     // followers behind can answer; the follower decides (traffic_rules).
