@@ -21,6 +21,7 @@ class SumoBackend {
   virtual void Step() = 0;
   virtual double Time() = 0;
   virtual std::vector<std::string> VehicleIds() = 0;
+  virtual bool HasTrafficLights() = 0;
   virtual SumoVehicleReading ReadVehicle(const std::string& vehicle_id) = 0;
   virtual void SetSpeed(const std::string& vehicle_id, double speed_mps) = 0;
   virtual int RouteIndex(const std::string& vehicle_id) = 0;

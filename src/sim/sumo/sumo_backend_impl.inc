@@ -65,6 +65,7 @@ class ApiBackend : public SumoBackend {
   void Step() override { api::Simulation::step(); }
   double Time() override { return api::Simulation::getTime(); }
   std::vector<std::string> VehicleIds() override { return api::Vehicle::getIDList(); }
+  bool HasTrafficLights() override { return !api::TrafficLight::getIDList().empty(); }
 
   SumoVehicleReading ReadVehicle(const std::string& id) override {
     SumoVehicleReading reading;

@@ -116,6 +116,7 @@ SumoPlant::SumoPlant(const Scenario& scenario, const std::vector<Member>& member
       last_speed_mps_(members.size(), 0.0) {
   WriteSumoConfig(options.out_dir, scenario, members, SumoOptionsFor(scenario, options));
   InsertVehicles(session_, scenario, members);
+  has_lights_ = session_.HasTrafficLights();
   if (gui_ && !members.empty()) {
     session_.GuiTrack(members.front().spec->id);
     screenshot_ = options.screenshot;
@@ -188,6 +189,8 @@ std::vector<SeenAhead> SumoPlant::MeasureGap(std::size_t i, double odometer_m, c
 
 std::optional<SeenAhead> SumoPlant::WatchLight(std::size_t i, double speed_mps, double predecessor_front_m,
                                                double predecessor_speed_mps) {
+  // A network without lights (the paper's road) costs no query per member.
+  if (!has_lights_) return std::nullopt;
   const std::string& id = members_[i].spec->id;
   std::optional<SumoLight> light = session_.NextLight(id);
   const std::optional<SumoLight>& last = last_light_[i];

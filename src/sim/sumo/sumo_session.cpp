@@ -285,6 +285,10 @@ SumoVehicleAhead SumoSession::VehicleAhead(const std::string& vehicle_id, double
                  [&] { return backend_->VehicleAhead(vehicle_id, look_ahead_m); });
 }
 
+bool SumoSession::HasTrafficLights() const {
+  return Guarded(traci_.get(), "listing the traffic lights", [&] { return backend_->HasTrafficLights(); });
+}
+
 std::optional<SumoLight> SumoSession::NextLight(const std::string& vehicle_id) const {
   return Guarded(traci_.get(), "reading the next traffic light of vehicle '" + vehicle_id + "'",
                  [&] { return backend_->NextLight(vehicle_id); });

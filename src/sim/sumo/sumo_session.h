@@ -152,6 +152,7 @@ class SumoSession {
   // SUMO's FCD output gives them (one step behind time_s()).
   double state_time_s() const;
   bool HasVehicle(const std::string& vehicle_id) const;
+  bool HasTrafficLights() const;  // anywhere in the network
   SumoVehicleReading ReadVehicle(const std::string& vehicle_id) const;
   // Applies accel_mps2 over the next step exactly, by setting the next speed
   // to v + T u (docs/method.md 3: setAcceleration does not reproduce the model).
