@@ -123,9 +123,10 @@ std::optional<std::vector<double>> TrafficRules::RadarInputs(std::size_t i,
   const std::size_t pred = *m.predecessor;
   const double gap_m = observed[pred].position_m - members_[pred].spec->length_m - own.position_m;
   // What lies between it and its predecessor: a vehicle that cut in, or a
-  // light the predecessor passed, stopped for only where comfortable
-  // braking can (closer, it was committed while the light was yellow, and
-  // follows its predecessor over the line, as SUMO's drivers do).
+  // light or a junction to give way at that the predecessor drove over,
+  // stopped for only where comfortable braking can (closer, it is
+  // committed and follows its predecessor over the line, as SUMO's drivers
+  // do at yellow).
   const SeenAhead* between = own.ahead.empty() ? nullptr : &own.ahead.front();
   if (between && between->kind != SeenAhead::Kind::kVehicle &&
       !CanStopComfortably(own.speed_mps, between->distance_m)) {
@@ -152,7 +153,7 @@ std::optional<std::vector<double>> TrafficRules::RadarInputs(std::size_t i,
   capped = control::FollowVehicleInputs(own.speed_mps, planned_inputs, {gap_m, observed[pred].speed_mps, true}, params,
                                         max_accel_mps2_, 0.0);
   if (cut_in) {
-    // A light its predecessor passed: it stops at the line.
+    // A light or a junction its predecessor drove over: it stops at the line.
     params.standstill_gap_m = kStopLineGapM;
     if (auto lower = control::CapReferenceInputs(own.speed_mps, capped ? *capped : planned_inputs,
                                                  {between->distance_m, 0.0, false}, params)) {
