@@ -98,7 +98,7 @@ class SumoPlant : public Plant {
   std::vector<double> last_speed_mps_;
   std::map<std::string, double> lane_lengths_;  // read once per lane
   bool has_lights_{true};
-  PlantEvents events_;                          // since TakeEvents
+  PlantEvents events_;  // since TakeEvents
   std::optional<std::filesystem::path> screenshot_;
   int steps_advanced_{0};
 };
