@@ -46,8 +46,9 @@ const std::vector<Column> kResult = {{"status", "TEXT"},          {"reason", "TE
                                      {"completed", "INTEGER"},    {"steps_done", "INTEGER"}, {"total_cost", "REAL"},
                                      {"state_cost_total", "REAL"}};
 // The health block's counts (docs/outputs.md "health"), one column each.
-constexpr const char* kHealthCounts[] = {"background_collisions", "emergency_brakes", "sumo_interventions", "teleports",
-                                         "speed_clamps",          "leader_stalls"};
+constexpr const char* kHealthCounts[] = {
+    "background_collisions", "emergency_brakes", "sumo_interventions",   "teleports",
+    "speed_clamps",          "leader_stalls",    "red_light_violations", "platoon_splits"};
 const std::vector<Column> kTail = {{"collisions", "INTEGER"},
                                    {"health_clean", "INTEGER"},
                                    {"background_collisions", "INTEGER"},
@@ -56,6 +57,8 @@ const std::vector<Column> kTail = {{"collisions", "INTEGER"},
                                    {"teleports", "INTEGER"},
                                    {"speed_clamps", "INTEGER"},
                                    {"leader_stalls", "INTEGER"},
+                                   {"red_light_violations", "INTEGER"},
+                                   {"platoon_splits", "INTEGER"},
                                    {"fallbacks", "INTEGER"},
                                    {"bound_violations", "INTEGER"},
                                    {"prediction_failures", "INTEGER"},
