@@ -58,35 +58,23 @@ class Painter {
   explicit Painter(cairo_t* cr) : cr_(cr) {}
 
   void operator()(const LineOp& op) {
-    cairo_move_to(cr_, op.points.front().x, op.points.front().y);
-    for (std::size_t i = 1; i < op.points.size(); ++i) cairo_line_to(cr_, op.points[i].x, op.points[i].y);
+    Trace(op.points);
     Stroke(op.colour, op.width);
   }
   void operator()(const PolygonOp& op) {
-    cairo_move_to(cr_, op.points.front().x, op.points.front().y);
-    for (std::size_t i = 1; i < op.points.size(); ++i) cairo_line_to(cr_, op.points[i].x, op.points[i].y);
+    Trace(op.points);
     cairo_close_path(cr_);
     SetColour(cr_, op.colour, std::min(op.opacity, 1.0));
     cairo_fill(cr_);
   }
   void operator()(const RectangleOp& op) {
     cairo_rectangle(cr_, op.rect.x, op.rect.y, op.rect.width, op.rect.height);
-    if (op.width <= 0.0) {
-      SetColour(cr_, op.colour);
-      cairo_fill(cr_);
-    } else {
-      Stroke(op.colour, op.width);
-    }
+    FillOrStroke(op.colour, op.width);
   }
   void operator()(const CircleOp& op) {
     cairo_new_sub_path(cr_);
     cairo_arc(cr_, op.centre.x, op.centre.y, op.radius, 0.0, 2.0 * M_PI);
-    if (op.width <= 0.0) {
-      SetColour(cr_, op.colour);
-      cairo_fill(cr_);
-    } else {
-      Stroke(op.colour, op.width);
-    }
+    FillOrStroke(op.colour, op.width);
   }
   void operator()(const TextOp& op) {
     cairo_save(cr_);
@@ -107,6 +95,19 @@ class Painter {
   }
 
  private:
+  void Trace(const std::vector<cv::Point2d>& points) {
+    cairo_move_to(cr_, points.front().x, points.front().y);
+    for (std::size_t i = 1; i < points.size(); ++i) cairo_line_to(cr_, points[i].x, points[i].y);
+  }
+  // A width of 0 fills the shape (canvas.h).
+  void FillOrStroke(const Colour& colour, double width) {
+    if (width > 0.0) {
+      Stroke(colour, width);
+      return;
+    }
+    SetColour(cr_, colour);
+    cairo_fill(cr_);
+  }
   void Stroke(const Colour& colour, double width) {
     SetColour(cr_, colour);
     cairo_set_line_width(cr_, width);

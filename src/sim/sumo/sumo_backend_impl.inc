@@ -108,11 +108,7 @@ class ApiBackend : public SumoBackend {
       ahead.vehicle_gap_m = gap;
       ahead.vehicle_speed_mps = api::Vehicle::getSpeed(leader);
     }
-    const std::vector<libsumo::TraCINextTLSData> lights = api::Vehicle::getNextTLS(id);
-    if (!lights.empty()) {
-      ahead.light_distance_m = lights.front().dist;
-      ahead.light_state = lights.front().state;
-    }
+    ahead.light = NextLight(id);
     ahead.speed_limits.emplace_back(0.0, api::Vehicle::getAllowedSpeed(id));
     if (const std::optional<SumoNextLink> next = NextLink(id)) {
       ahead.speed_limits.emplace_back(next->distance_m, api::Lane::getMaxSpeed(next->lane));

@@ -41,13 +41,13 @@ std::vector<SeenAhead> SeenAheadOf(const SumoAhead& ahead) {
   if (!ahead.vehicle_id.empty()) {
     seen.push_back({SeenAhead::Kind::kVehicle, std::max(0.0, ahead.vehicle_gap_m), ahead.vehicle_speed_mps});
   }
-  if (ahead.light_distance_m) {
+  if (ahead.light) {
     // SUMO's states: r red, u red-yellow, y yellow; G, g, s, o, O let it pass.
-    const char state = ahead.light_state;
+    const char state = ahead.light->state;
     if (state == 'r' || state == 'R' || state == 'u') {
-      seen.push_back({SeenAhead::Kind::kRedLight, *ahead.light_distance_m, 0.0});
+      seen.push_back({SeenAhead::Kind::kRedLight, ahead.light->distance_m, 0.0});
     } else if (state == 'y' || state == 'Y') {
-      seen.push_back({SeenAhead::Kind::kYellowLight, *ahead.light_distance_m, 0.0});
+      seen.push_back({SeenAhead::Kind::kYellowLight, ahead.light->distance_m, 0.0});
     }
   }
   for (const auto& [distance_m, limit_mps] : ahead.speed_limits) {
@@ -146,14 +146,20 @@ std::vector<VehicleObservation> SumoPlant::Observe() {
       safety_layer_[i] = !between.empty();
       session_.SetSafetyLayer(m.spec->id, !between.empty());
     }
+    // A leader's light comes with what it sees ahead: one query a step.
+    std::optional<SumoAhead> ahead;
+    if (m.is_leader()) ahead = session_.Ahead(m.spec->id, kLookAheadM);
+    // A network without lights (the paper's road) costs no query per member.
+    const std::optional<SumoLight> light =
+        ahead ? ahead->light : (has_lights_ ? session_.NextLight(m.spec->id) : std::nullopt);
     const double predecessor_front_m = predecessor ? predecessor->position_m - position_m : -1.0;
     const double predecessor_speed_mps = predecessor ? predecessor->speed_mps : 0.0;
-    std::optional<SeenAhead> stop = WatchLight(i, r.speed_mps, predecessor_front_m, predecessor_speed_mps);
+    std::optional<SeenAhead> stop = WatchLight(i, light, r.speed_mps, predecessor_front_m, predecessor_speed_mps);
     if (!stop && predecessor) stop = GiveWayBetween(r, predecessor_front_m, predecessor_speed_mps, m.spec->id);
     if (stop && between.empty()) between.push_back(*stop);
     observed.push_back({position_m, r.speed_mps, lags_[i].applied_mps2(), r.x_m, r.y_m, r.angle_deg, r.lane_id,
                         r.lane_position_m, std::move(between)});
-    if (m.is_leader()) observed.back().ahead = SeenAheadOf(session_.Ahead(m.spec->id, kLookAheadM));
+    if (ahead) observed.back().ahead = SeenAheadOf(*ahead);
   }
   return observed;
 }
@@ -187,12 +193,9 @@ std::vector<SeenAhead> SumoPlant::MeasureGap(std::size_t i, double odometer_m, c
   return {{SeenAhead::Kind::kVehicle, std::max(0.0, ahead.gap_m), session_.Speed(ahead.id)}};
 }
 
-std::optional<SeenAhead> SumoPlant::WatchLight(std::size_t i, double speed_mps, double predecessor_front_m,
-                                               double predecessor_speed_mps) {
-  // A network without lights (the paper's road) costs no query per member.
-  if (!has_lights_) return std::nullopt;
+std::optional<SeenAhead> SumoPlant::WatchLight(std::size_t i, const std::optional<SumoLight>& light, double speed_mps,
+                                               double predecessor_front_m, double predecessor_speed_mps) {
   const std::string& id = members_[i].spec->id;
-  std::optional<SumoLight> light = session_.NextLight(id);
   const std::optional<SumoLight>& last = last_light_[i];
   // The stop line it was about to reach is no longer ahead: it drove over.
   const bool passed = last && last->distance_m <= last_speed_mps_[i] * scenario_.step_length_s + kStopLineReachM &&

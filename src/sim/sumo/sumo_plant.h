@@ -72,11 +72,11 @@ class SumoPlant : public Plant {
   // Corrects member i's position to the gap SUMO measures to its
   // predecessor; returns a vehicle that cut in between them, if any.
   std::vector<SeenAhead> MeasureGap(std::size_t i, double odometer_m, const VehicleObservation& predecessor);
-  // Member i's next light: a red one it passed since the last step is
-  // noted; for a follower, one its predecessor passed that is not green now
-  // is returned, to stop at.
-  std::optional<SeenAhead> WatchLight(std::size_t i, double speed_mps, double predecessor_front_m,
-                                      double predecessor_speed_mps);
+  // Member i's next light, as read this step: a red one it passed since
+  // the last step is noted; for a follower, one its predecessor passed that
+  // is not green now is returned, to stop at.
+  std::optional<SeenAhead> WatchLight(std::size_t i, const std::optional<SumoLight>& light, double speed_mps,
+                                      double predecessor_front_m, double predecessor_speed_mps);
   // For a follower near its lane's end: the junction there, where it must
   // give way now while its predecessor drove over.
   std::optional<SeenAhead> GiveWayBetween(const SumoVehicleReading& r, double predecessor_front_m,

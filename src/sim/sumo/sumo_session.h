@@ -85,14 +85,21 @@ struct SumoVehicleAhead {
   double gap_m{};  // its rear bumper from our front bumper
 };
 
+// The next traffic light on a vehicle's route: its stop line and the state
+// of the vehicle's signal there.
+struct SumoLight {
+  std::string id;  // the light's id and the link's index: "J3:2"
+  double distance_m{};
+  char state{'G'};  // SUMO's letter: r, y, G, g, u, o, O, s
+};
+
 // What lies ahead of a vehicle on its route: the vehicle ahead on its lanes
 // within the look-ahead (none: empty id), and the next traffic light.
 struct SumoAhead {
   std::string vehicle_id;
   double vehicle_gap_m{};  // its rear bumper from our front bumper
   double vehicle_speed_mps{};
-  std::optional<double> light_distance_m;  // the next light's stop line
-  char light_state{'G'};                   // SUMO's letter: r, y, G, g, u, o, O, s
+  std::optional<SumoLight> light;  // the next one
   // Speed limits along the route, as (distance, limit): the lane it drives
   // now (distance 0) and the next lane it enters (a junction's internal
   // lane, slower through a turn).
@@ -109,14 +116,6 @@ struct SumoNextLink {
   double distance_m{};
   std::string lane;
   bool must_yield{false};
-};
-
-// The next traffic light on a vehicle's route: its stop line and the state
-// of the vehicle's signal there.
-struct SumoLight {
-  std::string id;  // the light's id and the link's index: "J3:2"
-  double distance_m{};
-  char state{'G'};  // SUMO's letter: r, y, G, g, u, o, O, s
 };
 
 // Vehicles SUMO acted on in the last step, beyond its commands.
