@@ -12,6 +12,7 @@
 #include "core/markup.h"
 #include "core/number_format.h"
 #include "render/results_table.h"
+#include "render/table_file.h"
 
 namespace tandem::render {
 namespace {
@@ -39,38 +40,25 @@ std::string Shown(const json& value) {
   return value.dump();
 }
 
-std::vector<std::string> SplitCsvLine(const std::string& line) {
-  std::vector<std::string> cells(1);
-  for (char c : line) {
-    if (c == ',') {
-      cells.emplace_back();
-    } else if (c != '\r') {
-      cells.back() += c;
-    }
-  }
-  return cells;
-}
-
-// A CSV file (Tandem's, no quoted commas) as an HTML table; numbers to
-// four significant digits.
+// A CSV file that Tandem wrote (TableFile: quoted cells too) as an HTML
+// table; numbers to four significant digits.
 std::string CsvTable(const fs::path& file) {
-  std::istringstream in(FileText(file));
-  std::string line, html = "<div class=wide><table>\n";
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
+  const TableFile table = TableFile::Read(file);
+  std::string html = "<div class=wide><table>\n<tr>";
+  for (std::size_t c = 0; c < table.columns(); ++c) html += "<th>" + EscapeMarkup(table.Header(c)) + "</th>";
+  html += "</tr>\n";
+  for (std::size_t r = 0; r < table.rows(); ++r) {
     html += "<tr>";
-    for (const std::string& cell : SplitCsvLine(line)) {
-      std::string shown = cell;
+    for (std::size_t c = 0; c < table.columns(); ++c) {
+      const std::string& cell = table.Text(r, c);
       char* end = nullptr;
       const double number = std::strtod(cell.c_str(), &end);
       const bool numeric = !cell.empty() && end == cell.c_str() + cell.size();
-      if (!header && numeric && cell.find_first_of(".e") != std::string::npos) shown = FormatSignificant(number, 4);
-      html += header ? "<th>" + EscapeMarkup(shown) + "</th>"
-                     : (numeric ? "<td class=num>" : "<td>") + EscapeMarkup(shown) + "</td>";
+      const std::string shown =
+          numeric && cell.find_first_of(".e") != std::string::npos ? FormatSignificant(number, 4) : cell;
+      html += (numeric ? "<td class=num>" : "<td>") + EscapeMarkup(shown) + "</td>";
     }
     html += "</tr>\n";
-    header = false;
   }
   return html + "</table></div>\n";
 }
