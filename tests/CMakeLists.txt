@@ -19,11 +19,13 @@ add_executable(tandem_unit_tests
   control/traffic_cap_test.cpp
   control/delay_policy_test.cpp
   network/reliability_test.cpp
+  network/path_arrival_test.cpp
   network/rpnc_test.cpp
   network/milp_test.cpp
   sim/metrics_test.cpp
   sim/reference_signal_test.cpp
   sim/dmpc_platoon_test.cpp
+  sim/codesign_test.cpp
   sim/threads_test.cpp
   sim/defaults_test.cpp
   campaign/campaign_file_test.cpp)

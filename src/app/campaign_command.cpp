@@ -84,19 +84,23 @@ int CampaignCommand(const CampaignFlags& flags) {
   return kExitOk;
 }
 
-int CampaignReportCommand(const std::string& dir, bool quiet, const std::string& figure_formats) {
+int CampaignReportCommand(const std::string& dir, bool quiet, const std::string& figure_formats,
+                          const std::string& by) {
   const campaign::CampaignReport report = campaign::BuildReport(dir);
+  const std::optional<campaign::CampaignReport> pooled =
+      by.empty() ? std::nullopt : std::optional(campaign::BuildReport(dir, by));
   const std::filesystem::path out_dir(dir);
   campaign::WriteReportCsv(out_dir / "report.csv", report);
+  if (pooled) campaign::WriteReportCsv(out_dir / "report_by.csv", *pooled);
   campaign::WriteRunsCsv(out_dir, out_dir / "runs.csv");
   sim::RestoreDefaultInterruptHandlers();  // drawing has no run to finish: Ctrl-C ends it
   const auto plots = render::DrawCampaignPlots(out_dir, *render::ParseFigureFormats(figure_formats));  // CLI11 checked
   render::WriteHtmlReport(out_dir);
   if (quiet) return kExitOk;
-  campaign::PrintReport(std::cout, report);
-  std::cout << "\nreport: " << (out_dir / "report.csv").string() << ", runs: " << (out_dir / "runs.csv").string()
-            << "; " << plots.size() << " plots in " << (out_dir / "plots").string()
-            << "; the page: " << (out_dir / "index.html").string() << "\n";
+  campaign::PrintReport(std::cout, pooled ? *pooled : report);
+  std::cout << "\nreport: " << (out_dir / (pooled ? "report_by.csv" : "report.csv")).string()
+            << ", runs: " << (out_dir / "runs.csv").string() << "; " << plots.size() << " plots in "
+            << (out_dir / "plots").string() << "; the page: " << (out_dir / "index.html").string() << "\n";
   return kExitOk;
 }
 

@@ -17,6 +17,8 @@ struct CampaignFlags {
 };
 
 int CampaignCommand(const CampaignFlags& flags);
-int CampaignReportCommand(const std::string& dir, bool quiet, const std::string& figure_formats);
+// by: a grid path to pool the variants by (empty: none).
+int CampaignReportCommand(const std::string& dir, bool quiet, const std::string& figure_formats,
+                          const std::string& by = "");
 
 }  // namespace tandem::app

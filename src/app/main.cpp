@@ -96,6 +96,7 @@ struct Commands {
   tandem::app::CampaignFlags campaign;
   std::string campaign_report_dir;
   std::string campaign_report_formats{"png,svg,pdf"};
+  std::string campaign_report_by;
   CLI::App* campaign_command{};
   CLI::App* campaign_report_command{};
 };
@@ -119,6 +120,10 @@ void AddCampaignCommand(CLI::App& app, Commands& c) {
   c.campaign_report_command->add_option("DIR", c.campaign_report_dir, "A folder that tandem campaign wrote")
       ->required();
   AddFormatOption(*c.campaign_report_command, c.campaign_report_formats);
+  c.campaign_report_command->add_option(
+      "--by", c.campaign_report_by,
+      "Pool the variants by the value of one grid path (and all of them last), e.g. network.channel.p_success_good; "
+      "writes report_by.csv beside report.csv");
 }
 
 void AddRunCommand(CLI::App& app, Commands& c) {
@@ -234,7 +239,8 @@ int Dispatch(const Commands& c) {
   if (*c.network_command) return NetworkCommand(c.network);
   if (*c.compare_command) return CompareCommand(c.compare);
   if (*c.sumo_command) return SumoArgsCommand(c.sumo, c.sumo_port);
-  if (*c.campaign_report_command) return CampaignReportCommand(c.campaign_report_dir, false, c.campaign_report_formats);
+  if (*c.campaign_report_command)
+    return CampaignReportCommand(c.campaign_report_dir, false, c.campaign_report_formats, c.campaign_report_by);
   if (*c.campaign_command) {
     if (c.campaign.file.empty())
       throw tandem::InputError("campaign: a CAMPAIGN file is required (or: campaign report DIR)");

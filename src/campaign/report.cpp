@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <set>
 
 #include "campaign/engine.h"
@@ -126,7 +127,49 @@ Estimate Bootstrap(const std::vector<double>& values) {
   return estimate;
 }
 
-CampaignReport BuildReport(const std::filesystem::path& out_dir) {
+namespace {
+
+// One method's statistics over the runs of `variants`, each run against the
+// baselines of its own variant and seed.
+ReportRow Summarise(const std::vector<Run>& runs, const std::set<std::string>& variants, const std::string& method) {
+  ReportRow row;
+  row.method = method;
+  std::vector<double> total, state, ratio, state_ratio, latest_ratio, gap;
+  for (const Run& run : runs) {
+    if (!variants.count(run.variant) || run.method != method) continue;
+    ++row.runs;
+    if (run.status != RunStatusName(RunStatus::kOk)) continue;
+    ++row.ok;
+    row.collisions += run.collisions;
+    row.fallbacks += run.fallbacks;
+    total.push_back(run.total);
+    state.push_back(run.state);
+    const Run* worst = Find(runs, run.variant, run.seed, "worst-case");
+    if (worst && worst->total > 0) ratio.push_back(run.total / worst->total);
+    if (worst && worst->state > 0) state_ratio.push_back(run.state / worst->state);
+    const Run* latest = Find(runs, run.variant, run.seed, "latest");
+    if (latest && latest->total > 0) latest_ratio.push_back(run.total / latest->total);
+    const Run* ideal = Find(runs, run.variant, run.seed, "zero-delay");
+    if (worst && ideal && std::abs(worst->total - ideal->total) > 1e-12) {
+      gap.push_back((worst->total - run.total) / (worst->total - ideal->total));
+    }
+  }
+  if (total.size() >= 2) {
+    const auto [lo, hi] = std::minmax_element(total.begin(), total.end());
+    row.seeds_identical = *hi - *lo <= 1e-12 * std::max(1.0, std::abs(*hi));
+  }
+  row.total = Bootstrap(total);
+  row.state_total = Bootstrap(state);
+  row.ratio = Bootstrap(ratio);
+  row.state_ratio = Bootstrap(state_ratio);
+  row.latest_ratio = Bootstrap(latest_ratio);
+  row.gap_closed = Bootstrap(gap);
+  return row;
+}
+
+}  // namespace
+
+CampaignReport BuildReport(const std::filesystem::path& out_dir, const std::optional<std::string>& by) {
   const std::filesystem::path file = DatabaseFile(out_dir);
   if (!std::filesystem::is_regular_file(file)) {
     throw InputError(out_dir.string() + ": no campaign.sqlite; expected a folder that tandem campaign wrote");
@@ -136,44 +179,51 @@ CampaignReport BuildReport(const std::filesystem::path& out_dir) {
   const auto name = db.Query("SELECT value FROM campaign WHERE key='name'");
   report.name = name.empty() ? "" : Text(name.front().front());
   const std::vector<std::string> columns = db.ColumnNames("variants");
-  report.grid_paths.assign(columns.begin() + 2, columns.end());
+  const std::vector<std::string> paths(columns.begin() + 2, columns.end());
+  const auto by_column = by ? std::find(paths.begin(), paths.end(), *by) : paths.end();
+  if (by && by_column == paths.end()) {
+    std::string known;
+    for (const std::string& path : paths) known += (known.empty() ? "" : ", ") + path;
+    throw InputError("campaign report --by: '" + *by + "' is not a grid path of " + out_dir.string() +
+                     "; expected one of: " + (known.empty() ? "(none: the campaign has no grid)" : known));
+  }
   const std::vector<Run> runs = ReadRuns(db);
   const std::vector<std::string> methods = CampaignMethods(db);
+  // The groups of variants a row pools: each variant alone, or (--by) every
+  // variant with one value of that path, then all of them.
+  std::vector<std::pair<std::string, std::vector<std::string>>> groups;  // label, grid values
+  std::vector<std::set<std::string>> members;
+  std::set<std::string> all;
   for (const Row& variant_row : db.Query("SELECT * FROM variants ORDER BY variant")) {
     const std::string variant = Text(variant_row[0]);
+    all.insert(variant);
+    std::vector<std::string> values;
+    for (std::size_t i = 2; i < variant_row.size(); ++i) values.push_back(Text(variant_row[i]));
+    if (!by) {
+      groups.push_back({variant, values});
+      members.push_back({variant});
+      continue;
+    }
+    const std::string value = values[static_cast<std::size_t>(by_column - paths.begin())];
+    const auto known = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.second[0] == value; });
+    if (known == groups.end()) {
+      groups.push_back({*by + "=" + value, {value}});
+      members.push_back({variant});
+    } else {
+      members[static_cast<std::size_t>(known - groups.begin())].insert(variant);
+    }
+  }
+  report.grid_paths = by ? std::vector<std::string>{*by} : paths;
+  if (by) {
+    groups.push_back({"all", {"all"}});
+    members.push_back(all);
+  }
+  for (std::size_t g = 0; g < groups.size(); ++g) {
     for (const std::string& method : methods) {
-      ReportRow row;
-      row.variant = variant;
-      for (std::size_t i = 2; i < variant_row.size(); ++i) row.grid_values.push_back(Text(variant_row[i]));
-      row.method = method;
-      std::vector<double> total, state, ratio, state_ratio, gap;
-      for (const Run& run : runs) {
-        if (run.variant != variant || run.method != method) continue;
-        ++row.runs;
-        if (run.status != RunStatusName(RunStatus::kOk)) continue;
-        ++row.ok;
-        row.collisions += run.collisions;
-        row.fallbacks += run.fallbacks;
-        total.push_back(run.total);
-        state.push_back(run.state);
-        const Run* worst = Find(runs, variant, run.seed, "worst-case");
-        if (worst && worst->total > 0) ratio.push_back(run.total / worst->total);
-        if (worst && worst->state > 0) state_ratio.push_back(run.state / worst->state);
-        const Run* ideal = Find(runs, variant, run.seed, "zero-delay");
-        if (worst && ideal && std::abs(worst->total - ideal->total) > 1e-12) {
-          gap.push_back((worst->total - run.total) / (worst->total - ideal->total));
-        }
-      }
+      ReportRow row = Summarise(runs, members[g], method);
       if (row.runs == 0) continue;
-      if (total.size() >= 2) {
-        const auto [lo, hi] = std::minmax_element(total.begin(), total.end());
-        row.seeds_identical = *hi - *lo <= 1e-12 * std::max(1.0, std::abs(*hi));
-      }
-      row.total = Bootstrap(total);
-      row.state_total = Bootstrap(state);
-      row.ratio = Bootstrap(ratio);
-      row.state_ratio = Bootstrap(state_ratio);
-      row.gap_closed = Bootstrap(gap);
+      row.variant = groups[g].first;
+      row.grid_values = groups[g].second;
       report.rows.push_back(row);
     }
   }
@@ -205,7 +255,7 @@ void WriteReportCsv(const std::filesystem::path& file, const CampaignReport& rep
   header.insert(header.end(), report.grid_paths.begin(), report.grid_paths.end());
   for (const char* column : {"method", "runs", "ok"}) header.emplace_back(column);
   for (const char* measure :
-       {"total", "state_total", "ratio_to_worst_case", "state_ratio_to_worst_case", "gap_closed"}) {
+       {"total", "state_total", "ratio_to_worst_case", "state_ratio_to_worst_case", "ratio_to_latest", "gap_closed"}) {
     for (const char* part : {"_median", "_ci_low", "_ci_high"}) header.push_back(std::string(measure) + part);
   }
   header.emplace_back("collisions");
@@ -217,7 +267,8 @@ void WriteReportCsv(const std::filesystem::path& file, const CampaignReport& rep
     line.Add(row.variant);
     for (const std::string& value : row.grid_values) line.Add(value);
     line.Add(row.method).Add(row.runs).Add(row.ok);
-    for (const Estimate* estimate : {&row.total, &row.state_total, &row.ratio, &row.state_ratio, &row.gap_closed}) {
+    for (const Estimate* estimate :
+         {&row.total, &row.state_total, &row.ratio, &row.state_ratio, &row.latest_ratio, &row.gap_closed}) {
       AddEstimate(line, *estimate);
     }
     line.Add(row.collisions).Add(row.fallbacks).Add(row.seeds_identical ? 1 : 0);
@@ -235,16 +286,17 @@ void PrintReport(std::ostream& out, const CampaignReport& report) {
         out << (i ? ", " : ": ") << report.grid_paths[i] << "=" << row.grid_values[i];
       }
       out << "\n";
-      char head[160];
-      std::snprintf(head, sizeof head, "  %-12s %6s  %-30s %-30s %-26s %-26s %s\n", "method", "ok", "total",
-                    "state-only total", "/ worst-case", "state / worst-case", "coll.");
+      char head[256];
+      std::snprintf(head, sizeof head, "  %-12s %6s  %-30s %-30s %-26s %-26s %-26s %-26s %s\n", "method", "ok", "total",
+                    "state-only total", "/ worst-case", "state / worst-case", "/ latest", "gap closed", "coll.");
       out << head;
       last_variant = row.variant;
     }
-    char line[256];
-    std::snprintf(line, sizeof line, "  %-12s %3d/%-3d %-30s %-30s %-26s %-26s %d\n", row.method.c_str(), row.ok,
-                  row.runs, Show(row.total).c_str(), Show(row.state_total).c_str(), Show(row.ratio).c_str(),
-                  Show(row.state_ratio).c_str(), row.collisions);
+    char line[384];
+    std::snprintf(line, sizeof line, "  %-12s %3d/%-3d %-30s %-30s %-26s %-26s %-26s %-26s %d\n", row.method.c_str(),
+                  row.ok, row.runs, Show(row.total).c_str(), Show(row.state_total).c_str(), Show(row.ratio).c_str(),
+                  Show(row.state_ratio).c_str(), Show(row.latest_ratio).c_str(), Show(row.gap_closed).c_str(),
+                  row.collisions);
     out << line;
   }
   std::string same;

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -27,9 +28,10 @@ struct ReportRow {
   int ok{};
   Estimate total;
   Estimate state_total;
-  Estimate ratio;        // total / worst-case's total on the same seed
-  Estimate state_ratio;  // the same on the state-only measure
-  Estimate gap_closed;   // (worst-case - method) / (worst-case - zero-delay), same seed
+  Estimate ratio;         // total / worst-case's total on the same seed
+  Estimate state_ratio;   // the same on the state-only measure
+  Estimate latest_ratio;  // total / latest's total on the same seed
+  Estimate gap_closed;    // (worst-case - method) / (worst-case - zero-delay), same seed
   int collisions{};
   int fallbacks{};
   // Two or more runs, every seed with the same total: the seeds make no
@@ -51,7 +53,11 @@ constexpr std::uint64_t kBootstrapSeed = 2018;
 // interval on every machine.
 Estimate Bootstrap(const std::vector<double>& values);
 
-CampaignReport BuildReport(const std::filesystem::path& out_dir);
+// One row per variant and method; with `by` (a grid path), one per value of
+// that path and method, pooling the other paths and the seeds, and a last
+// group "all" that pools every variant. Throws InputError for a `by` that
+// is not a grid path.
+CampaignReport BuildReport(const std::filesystem::path& out_dir, const std::optional<std::string>& by = std::nullopt);
 // The `runs` table as CSV, ordered by run_id, for pandas, R and the plots.
 void WriteRunsCsv(const std::filesystem::path& out_dir, const std::filesystem::path& file);
 void WriteReportCsv(const std::filesystem::path& file, const CampaignReport& report);

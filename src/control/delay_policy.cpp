@@ -81,9 +81,23 @@ InformationUsed DelayPolicy::Choose(int k, const Mailbox& mailbox, const DelayPr
   return used;
 }
 
-int DelayPolicy::OutgoingDelay(Information information, const DelayPrediction* outgoing, int tau_bar_steps) {
-  if (information != Information::kPredicted) return 0;
-  return outgoing && outgoing->tau_steps ? *outgoing->tau_steps : tau_bar_steps;
+int DelayPolicy::OutgoingDelay(Commitment commitment, CodesignCommitment codesign, const DelayPrediction* outgoing,
+                               int tau_bar_steps) {
+  const int reliable = outgoing && outgoing->tau_steps ? *outgoing->tau_steps : tau_bar_steps;
+  switch (commitment) {
+    case Commitment::kNone: return 0;
+    case Commitment::kReliable: return reliable;
+    case Commitment::kCodesign: break;
+  }
+  switch (codesign) {
+    case CodesignCommitment::kNone: return 0;
+    case CodesignCommitment::kReliable: return reliable;
+    case CodesignCommitment::kLikely:
+      // Never longer than the reliable one; a pinned or forced packet's
+      // delay is certain, and is its own likely delay.
+      return outgoing && outgoing->likely_tau_steps ? std::min(*outgoing->likely_tau_steps, reliable) : reliable;
+  }
+  return reliable;
 }
 
 }  // namespace tandem::control

@@ -9,6 +9,14 @@
 
 namespace tandem::control {
 
+// How codesign sizes its commitment (docs/method.md 2.6a): the steps it
+// promises with zero boxes.
+enum class CodesignCommitment {
+  kLikely,    // the likely delay of its packet, R-PNC's likely_tau_steps
+  kReliable,  // the phi-reliable delay, as the paper's predicted (an ablation)
+  kNone,      // none: tau_out = 0, as latest (an ablation)
+};
+
 // What a follower plans with at step k: one message from its mailbox and
 // the information ages at k + l, l = 0..H-1, that it may count on (the
 // sparsity of its feedback follows them, docs/method.md 2.4).
@@ -37,10 +45,12 @@ class DelayPolicy {
   // or nullptr where there is none.
   InformationUsed Choose(int k, const Mailbox& mailbox, const DelayPrediction* prediction);
 
-  // tau_out: the predicted delay of the vehicle's own message, which its
-  // stage 2 tightens its promise for. Only predicted counts on one:
-  // R-PNC's tau_k, or tau_bar where the packet has no predicted arrival.
-  static int OutgoingDelay(Information information, const DelayPrediction* outgoing, int tau_bar_steps);
+  // tau_out: the steps l <= tau_out of its own message that stage 2
+  // commits with zero boxes (docs/method.md 2.5, 2.6a): R-PNC's tau_k, or
+  // tau_bar where the packet has no predicted arrival, for the paper's
+  // commitment; 0 for none; codesign's as `codesign` says.
+  static int OutgoingDelay(Commitment commitment, CodesignCommitment codesign, const DelayPrediction* outgoing,
+                           int tau_bar_steps);
 
  private:
   Information information_;

@@ -5,26 +5,29 @@
 namespace tandem::control {
 namespace {
 
-// Every method, named once. docs/method.md 2.6 says what each one is.
+// Every method, named once. docs/method.md 2.6 says what each one is, 2.6a
+// what codesign adds.
 const std::vector<MethodSpec> kMethods = {
     {Method::kPredicted, "predicted", "R-PNC cell, predicted delays", Controller::kDmpc, Information::kPredicted, true,
-     NetworkKind::kCell},
+     NetworkKind::kCell, Commitment::kReliable, false},
     {Method::kWorstCase, "worst-case", "R-PNC cell, delay tau_bar", Controller::kDmpc, Information::kWorstCase, false,
-     NetworkKind::kCell},
+     NetworkKind::kCell, Commitment::kNone, false},
     {Method::kZeroDelay, "zero-delay", "same step, no loss (bound)", Controller::kDmpc, Information::kSameStep, true,
-     NetworkKind::kCellAndSameStepLink},
+     NetworkKind::kCellAndSameStepLink, Commitment::kNone, false},
     {Method::kLatest, "latest", "R-PNC cell, newest, no prediction", Controller::kDmpc, Information::kLatest, false,
-     NetworkKind::kCell},
+     NetworkKind::kCell, Commitment::kNone, false},
     {Method::kCacc, "cacc", "R-PNC cell, newest beacon", Controller::kPathCacc, Information::kNewestBeacon, false,
-     NetworkKind::kCell},
+     NetworkKind::kCell, Commitment::kNone, false},
     {Method::kCaccIdeal, "cacc-ideal", "ideal, 1 step old", Controller::kPathCacc, Information::kPlexeIdeal, false,
-     NetworkKind::kIdeal},
+     NetworkKind::kIdeal, Commitment::kNone, false},
     {Method::kCaccOracle, "cacc-oracle", "same step (acausal)", Controller::kPathCacc, Information::kSameStep, false,
-     NetworkKind::kSameStepLink},
+     NetworkKind::kSameStepLink, Commitment::kNone, false},
     {Method::kPloeg, "ploeg", "R-PNC cell, newest beacon", Controller::kPloeg, Information::kNewestBeacon, false,
-     NetworkKind::kCell},
+     NetworkKind::kCell, Commitment::kNone, false},
     {Method::kPloegIdeal, "ploeg-ideal", "ideal, 1 step old", Controller::kPloeg, Information::kPlexeIdeal, false,
-     NetworkKind::kIdeal},
+     NetworkKind::kIdeal, Commitment::kNone, false},
+    {Method::kCodesign, "codesign", "R-PNC cell, path deadlines, likely commitment", Controller::kDmpc,
+     Information::kPredicted, true, NetworkKind::kCell, Commitment::kCodesign, true},
 };
 
 }  // namespace

@@ -13,7 +13,8 @@ namespace tandem::control {
 // prediction (latest), and the linear CACCs that Plexe ships as
 // familiar references: the PATH CACC and Ploeg's, each over the scenario's
 // network or over Plexe's ideal one, and the PATH CACC with same-step
-// (acausal) information.
+// (acausal) information; and Tandem's own extension of the paper's method,
+// codesign (docs/method.md 2.6a).
 //
 // A method is one row of the table in method.cpp (MethodSpec). Code that
 // asks a question about a method reads its row, or switches over one of the
@@ -29,6 +30,7 @@ enum class Method {
   kCaccOracle,
   kPloeg,
   kPloegIdeal,
+  kCodesign,
 };
 
 // The controller a follower runs.
@@ -57,6 +59,14 @@ enum class NetworkKind {
   kSameStepLink,         // nothing but the same-step link
 };
 
+// What a vehicle commits to with zero boxes in stage 2, the steps
+// l <= tau_out of docs/method.md 2.5 (its commitment, docs/method.md 2.6).
+enum class Commitment {
+  kNone,      // tau_out = 0
+  kReliable,  // the paper's: R-PNC's phi-reliable tau_k, tau_bar if none
+  kCodesign,  // Tandem's extension: as control.codesign.commitment says (docs/method.md 2.6a)
+};
+
 struct MethodSpec {
   Method method;
   std::string_view name;         // as on the command line and in every output
@@ -65,6 +75,8 @@ struct MethodSpec {
   Information information;
   bool runs_stage2;  // the DMPC's stage 2 (docs/method.md 2.5); false for the CACCs
   NetworkKind network;
+  Commitment commitment;
+  bool extension;  // Tandem's own method, not the paper's or a baseline (docs/method.md 2.6a)
 };
 
 // The row of `method`.

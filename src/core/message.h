@@ -65,6 +65,10 @@ struct DelayPrediction {
   // d_{k+l}, l = 0..H_net-1: the predicted age of the newest information of
   // the origin that the destination holds at step k + l.
   std::vector<int> age_steps;
+  // The likely delay of that packet (docs/method.md 1.6a, Tandem's
+  // extension): the step by which it arrives with RpncConfig's
+  // likely_quantile; published only where asked for.
+  std::optional<int> likely_tau_steps;
 };
 
 }  // namespace tandem

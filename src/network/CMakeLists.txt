@@ -5,6 +5,7 @@ add_library(tandem_network
   dtmc.cpp
   milp.cpp
   milp_blocks.cpp
+  path_arrival.cpp
   publish.cpp
   reliability.cpp
   rpnc.cpp

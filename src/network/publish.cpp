@@ -1,24 +1,60 @@
 #include "network/publish.h"
 
 #include <algorithm>
+#include <map>
 #include <utility>
 
 namespace tandem::network {
 namespace {
 
+using FlowSent = std::pair<int, int>;
+
+// The arrival distribution of every packet sent at k or planned for later,
+// along the hops the last solve committed for it (docs/method.md 1.6a).
+std::map<FlowSent, std::vector<double>> PathCdfs(const RpncState& state, const RpncConfig& config, int k,
+                                                 const std::vector<LinkForecast>& links) {
+  std::map<FlowSent, std::vector<double>> cdfs;
+  for (const auto& [key, planned] : state.committed) {
+    if (key.second < k || planned.empty()) continue;
+    std::vector<PlannedHop> hops = planned;
+    std::sort(hops.begin(), hops.end(),
+              [](const PlannedHop& a, const PlannedHop& b) { return a.start_step < b.start_step; });
+    std::vector<LinkForecast> path;
+    for (const PlannedHop& hop : hops) path.push_back(links.at(static_cast<std::size_t>(hop.link)));
+    cdfs[key] = PathArrivalCdf(path, hops.front().start_step - k, config.horizon_steps);
+  }
+  return cdfs;
+}
+
+// Under the path split, a packet's promise is the earlier of its schedule's
+// arrival and its path deadline, while that deadline lies ahead; once it has
+// passed undelivered (probability <= 1 - phi), the schedule's promise stands.
+int PublishedArrival(const PacketRecord& record, int k) {
+  const int promise = *record.current_promise_step;
+  if (!record.path_deadline_step || *record.path_deadline_step <= k) return promise;
+  return std::min(promise, *record.path_deadline_step);
+}
+
 // (sent step, arrival step) of every packet of flow f whose arrival the
 // network counts on: active promises, planned future packets, and pinned
 // and forced packets within the horizon.
-std::vector<std::pair<int, int>> KnownArrivals(const RpncState& state, const RpncConfig& config, int k, int f) {
+std::vector<FlowSent> KnownArrivals(const RpncState& state, const RpncConfig& config, int k, int f,
+                                    const std::map<FlowSent, std::vector<double>>& cdfs) {
   const FlowConfig& flow = config.flows[static_cast<std::size_t>(f)];
-  std::vector<std::pair<int, int>> known;
+  const bool path = config.reliability_split == ReliabilitySplit::kPath;
+  std::vector<FlowSent> known;
   for (int id : state.active) {
     const PacketRecord& record = state.packet(id);
     if (record.flow == f && record.holds_active_promise())
-      known.push_back({record.sent_step, *record.current_promise_step});
+      known.push_back({record.sent_step, PublishedArrival(record, k)});
   }
-  const auto& future = state.planned_future[static_cast<std::size_t>(f)];
-  known.insert(known.end(), future.begin(), future.end());
+  for (auto [sent, arrival] : state.planned_future[static_cast<std::size_t>(f)]) {
+    const auto cdf = cdfs.find({f, sent});
+    if (path && cdf != cdfs.end()) {
+      if (const auto deadline = ArrivalQuantile(cdf->second, config.phi)) arrival = std::min(arrival, k + *deadline);
+    }
+    known.push_back({sent, arrival});
+  }
   for (int l = 1; l < config.horizon_steps; ++l) {
     const int sent = k + l;
     if (sent % flow.period_steps != 0) continue;
@@ -30,19 +66,78 @@ std::vector<std::pair<int, int>> KnownArrivals(const RpncState& state, const Rpn
   return known;
 }
 
+// Fixes the path deadline of each packet sent at k, before it is published.
+void SetPathDeadlines(RpncState& state, const RpncConfig& config, int k,
+                      const std::map<FlowSent, std::vector<double>>& cdfs) {
+  for (int id : state.active) {
+    PacketRecord& record = state.packet(id);
+    if (record.sent_step != k || !record.holds_active_promise()) continue;
+    const auto cdf = cdfs.find({record.flow, k});
+    if (cdf == cdfs.end()) continue;
+    if (const auto deadline = ArrivalQuantile(cdf->second, config.phi)) record.path_deadline_step = k + *deadline;
+  }
+}
+
+// The likely delay of a packet the solve has not planned yet: over the best
+// path from its origin, direct or through one base station, tried from now
+// (docs/method.md 1.6a).
+std::optional<int> LikelyOverAnyPath(const Topology& topology, const RpncConfig& config, const FlowConfig& flow,
+                                     const std::vector<LinkForecast>& links) {
+  std::optional<int> best;
+  auto consider = [&](std::vector<LinkForecast> path) {
+    const auto t = ArrivalQuantile(PathArrivalCdf(path, 0, config.horizon_steps), *config.likely_quantile);
+    if (t && (!best || *t < *best)) best = t;
+  };
+  const auto& all = topology.links();
+  for (std::size_t a = 0; a < all.size(); ++a) {
+    if (all[a].from != flow.origin) continue;
+    if (all[a].to == flow.destination) consider({links.at(a)});
+    for (std::size_t b = 0; b < all.size(); ++b) {
+      if (all[b].from == all[a].to && all[b].to == flow.destination && IsBaseStation(topology, all[a].to))
+        consider({links.at(a), links.at(b)});
+    }
+  }
+  return best;
+}
+
+std::optional<int> LikelyDelay(const Topology& topology, const RpncConfig& config, int k, int f,
+                               const std::map<FlowSent, std::vector<double>>& cdfs,
+                               const std::vector<LinkForecast>& links, const DelayPrediction& prediction) {
+  const FlowConfig& flow = config.flows[static_cast<std::size_t>(f)];
+  // A pinned or forced packet's delay is certain.
+  if (flow.fixed_delay_steps || config.ForcedDelayOf(f, k)) return prediction.tau_steps;
+  const auto cdf = cdfs.find({f, k});
+  std::optional<int> likely = cdf != cdfs.end() ? ArrivalQuantile(cdf->second, *config.likely_quantile)
+                                                : LikelyOverAnyPath(topology, config, flow, links);
+  if (!likely) return prediction.tau_steps;
+  return prediction.tau_steps ? std::min(*likely, *prediction.tau_steps) : *likely;
+}
+
 }  // namespace
 
-void PublishPredictions(RpncState& state, const RpncConfig& config, int k) {
+bool NeedsPathForecasts(const RpncConfig& config) {
+  return config.reliability_split == ReliabilitySplit::kPath || config.likely_quantile.has_value();
+}
+
+void PublishPredictions(RpncState& state, const Topology& topology, const RpncConfig& config, int k,
+                        const std::vector<LinkForecast>& links) {
   const int horizon = config.horizon_steps;
+  const auto cdfs =
+      NeedsPathForecasts(config) ? PathCdfs(state, config, k, links) : std::map<FlowSent, std::vector<double>>{};
+  if (config.reliability_split == ReliabilitySplit::kPath) SetPathDeadlines(state, config, k, cdfs);
   for (std::size_t f = 0; f < config.flows.size(); ++f) {
-    const auto known = KnownArrivals(state, config, k, static_cast<int>(f));
+    const int flow = static_cast<int>(f);
+    const auto known = KnownArrivals(state, config, k, flow, cdfs);
     DelayPrediction& prediction = state.predictions[f];
     prediction.tau_steps.reset();
     for (const auto& [sent, arrival] : known) {
       if (sent == k) prediction.tau_steps = arrival - k;
     }
+    prediction.likely_tau_steps.reset();
+    if (config.likely_quantile)
+      prediction.likely_tau_steps = LikelyDelay(topology, config, k, flow, cdfs, links, prediction);
     prediction.age_steps.assign(static_cast<std::size_t>(horizon), 0);
-    const int held = state.held_sent_step(static_cast<int>(f));
+    const int held = state.held_sent_step(flow);
     for (int l = 0; l < horizon; ++l) {
       int newest = held;
       for (const auto& [sent, arrival] : known) {

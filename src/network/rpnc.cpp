@@ -44,7 +44,8 @@ void RpncNetwork::Plan(int k, const std::vector<NodePosition>& positions) {
   positions_ = positions;
   planned_step_ = k;
   CreatePackets(state_, config_, k);
-  Schedule(k, ComputeRepetitions());
+  const std::vector<LinkForecast> forecasts = Forecasts();
+  Schedule(k, ComputeRepetitions(forecasts), forecasts);
   StartBestEffortHops(state_, topology_, k);
   CheckCapacity(state_, topology_, k);
   state_.step_stats.back().plan_ms =
@@ -74,7 +75,17 @@ void RpncNetwork::Step(int k, const std::vector<NodePosition>& positions) {
   Send(k, {});
 }
 
-RepetitionTable RpncNetwork::ComputeRepetitions() const {
+std::vector<LinkForecast> RpncNetwork::Forecasts() const {
+  std::vector<LinkForecast> forecasts;
+  forecasts.reserve(topology_.links().size());
+  for (std::size_t j = 0; j < topology_.links().size(); ++j) {
+    const int link = static_cast<int>(j);
+    forecasts.push_back({ScaleSuccess(channel_.chain(), SuccessFactor(link)), channel_.KnownDistribution(link)});
+  }
+  return forecasts;
+}
+
+RepetitionTable RpncNetwork::ComputeRepetitions(const std::vector<LinkForecast>& forecasts) const {
   const int horizon = config_.horizon_steps;
   RepetitionTable table(topology_.links().size(), std::vector<int>(static_cast<std::size_t>(horizon), 0));
   // phi is the end-to-end reliability of a delivery. A path through a base
@@ -85,8 +96,8 @@ RepetitionTable RpncNetwork::ComputeRepetitions() const {
     const Link& link = topology_.links()[j];
     const bool touches_base_station = IsBaseStation(topology_, link.from) || IsBaseStation(topology_, link.to);
     const double phi_hop = touches_base_station ? phi_via_base_station : config_.phi;
-    const Dtmc chain = ScaleSuccess(channel_.chain(), SuccessFactor(static_cast<int>(j)));
-    Eigen::RowVectorXd pi = channel_.KnownDistribution(static_cast<int>(j));
+    const Dtmc& chain = forecasts[j].chain;
+    Eigen::RowVectorXd pi = forecasts[j].distribution;
     for (int t = 0; t < horizon; ++t) {
       // r_{k+t}^j with pi_{k+t} = pi_k P^t (docs/method.md 1.2, 1.3); a hop
       // must end within the horizon.
@@ -114,7 +125,7 @@ std::vector<int> FlowOfColumns(const ScheduleMilp& milp, const std::vector<PlanP
 
 }  // namespace
 
-void RpncNetwork::Schedule(int k, const RepetitionTable& reps) {
+void RpncNetwork::Schedule(int k, const RepetitionTable& reps, const std::vector<LinkForecast>& forecasts) {
   const std::vector<PlanPacket> plan = CollectPlan(topology_, config_, state_, k);
   const ScheduleMilp milp =
       BuildScheduleMilp(topology_, config_, state_, k, reps, plan, Occupancy(topology_, config_, state_, k));
@@ -139,7 +150,7 @@ void RpncNetwork::Schedule(int k, const RepetitionTable& reps) {
   stats.solve_ms = result.solve_time_s * 1e3;
   state_.step_stats.push_back(stats);
   ApplySchedule(state_, config_, k, plan, milp, result);
-  PublishPredictions(state_, config_, k);
+  PublishPredictions(state_, topology_, config_, k, forecasts);
 }
 
 std::vector<Delivery> RpncNetwork::Transmit(int k) {

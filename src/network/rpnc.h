@@ -8,6 +8,7 @@
 #include "core/message.h"
 #include "network/channel.h"
 #include "network/milp.h"
+#include "network/path_arrival.h"
 #include "network/rpnc_config.h"
 #include "network/rpnc_state.h"
 #include "network/schedule.h"
@@ -54,8 +55,10 @@ class RpncNetwork {
   const RpncCounters& counters() const { return state_.counters; }
 
  private:
-  RepetitionTable ComputeRepetitions() const;
-  void Schedule(int k, const RepetitionTable& reps);
+  // Each link's chain, with this step's path loss, and its state now.
+  std::vector<LinkForecast> Forecasts() const;
+  RepetitionTable ComputeRepetitions(const std::vector<LinkForecast>& forecasts) const;
+  void Schedule(int k, const RepetitionTable& reps, const std::vector<LinkForecast>& forecasts);
   std::vector<Delivery> Transmit(int k);
   double SuccessFactor(int link) const;
 

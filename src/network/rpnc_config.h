@@ -31,8 +31,21 @@ struct ForcedDelayConfig {
   int delay_steps{};
 };
 
+// How phi is met over a path through a base station (docs/method.md 1.3 and
+// 1.6a). Either way the schedule reserves sqrt(phi) on each of its hops.
+enum class ReliabilitySplit {
+  kPerHop,  // the paper's: a packet is promised by the end of its reserved hops
+  kPath,    // Tandem's extension: promised by the step it reaches with probability phi over the whole path,
+            // its retransmissions shared across both hops (network/path_arrival.h); never later than kPerHop
+};
+
 struct RpncConfig {
   double phi{0.99};
+  ReliabilitySplit reliability_split{ReliabilitySplit::kPerHop};
+  // If set, R-PNC also publishes the likely delay of each packet: the step
+  // by which it arrives with this probability over its path
+  // (DelayPrediction::likely_tau_steps, docs/method.md 1.6a).
+  std::optional<double> likely_quantile;
   int horizon_steps{10};
   int tau_bar_steps{4};
   Dtmc chain;

@@ -29,6 +29,9 @@ struct PacketRecord {
   std::optional<int> predicted_arrival_step;  // the first promise
   std::optional<int> current_promise_step;    // the promise now (later only after a failure or relaxation)
   std::optional<int> arrival_step;            // the step from which the receiver holds it
+  // Under ReliabilitySplit::kPath: the arrival published at the sending step,
+  // phi-reliable over the whole path (docs/method.md 1.6a).
+  std::optional<int> path_deadline_step;
   PacketOutcome outcome{PacketOutcome::kPending};
   int failures{};     // hops whose every reserved attempt failed
   int relaxations{};  // promises that a worsened channel made impossible

@@ -74,6 +74,20 @@ struct CostWeights {
 
 enum class PredecessorState { kMessage, kMeasured };
 
+// Tandem's extension of the paper's method, the method `codesign`
+// (docs/method.md 2.6a): each mechanism switchable alone, for ablation.
+struct CodesignConfig {
+  enum class Commitment { kLikely, kReliable, kNone };
+  // What a codesign vehicle commits to with zero boxes: the steps before
+  // its packet's likely arrival (default), the paper's phi-reliable ones, or none.
+  Commitment commitment{Commitment::kLikely};
+  // The probability of arrival that defines the likely delay.
+  double likely_quantile{0.5};
+  // R-PNC publishes phi-reliable path deadlines in a codesign run
+  // (network.reliability_split: path) whatever the scenario's split.
+  bool path_deadlines{true};
+};
+
 struct ControlConfig {
   int horizon_steps{5};
   double desired_gap_m{10.0};  // bumper-to-bumper gap that followers track
@@ -92,6 +106,7 @@ struct ControlConfig {
   // kMeasured (an extension, docs/method.md 2.3a) measures it on board, as
   // an ACC radar does, and keeps only the message's plan and boxes.
   PredecessorState predecessor_state{PredecessorState::kMessage};
+  CodesignConfig codesign;
 };
 
 // One step of a piecewise-constant input reference: from `step` on, the
@@ -181,8 +196,13 @@ struct ForcedDelay {
   int delay_steps{1};
 };
 
+// docs/method.md 1.3 and 1.6a: what R-PNC promises for a path through a
+// base station.
+enum class ReliabilitySplit { kPerHop, kPath };
+
 struct NetworkConfig {
   double phi{0.99};
+  ReliabilitySplit reliability_split{ReliabilitySplit::kPerHop};
   int tau_bar_steps{4};
   int horizon_steps{10};
   bool v2v_links{false};

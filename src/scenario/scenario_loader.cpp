@@ -150,6 +150,20 @@ ReferenceProfile ReadReference(MapReader reader, const Scenario& scenario, const
   return reference;
 }
 
+CodesignConfig ReadCodesign(MapReader& reader) {
+  CodesignConfig codesign;
+  const std::string commitment = reader.Choice("commitment", {"likely", "reliable", "none"}, "likely");
+  codesign.commitment = commitment == "reliable" ? CodesignConfig::Commitment::kReliable
+                        : commitment == "none"   ? CodesignConfig::Commitment::kNone
+                                                 : CodesignConfig::Commitment::kLikely;
+  codesign.likely_quantile = reader.Number("likely_quantile", codesign.likely_quantile);
+  reader.Check(codesign.likely_quantile > 0.0 && codesign.likely_quantile < 1.0, "likely_quantile",
+               "a probability strictly between 0 and 1");
+  codesign.path_deadlines = reader.Boolean("path_deadlines", codesign.path_deadlines);
+  reader.Finish();
+  return codesign;
+}
+
 ControlConfig ReadControl(std::optional<MapReader> maybe_reader) {
   ControlConfig control;
   if (!maybe_reader) return control;
@@ -166,6 +180,7 @@ ControlConfig ReadControl(std::optional<MapReader> maybe_reader) {
   control.predecessor_state = reader.Choice("predecessor_state", {"message", "measured"}, "message") == "measured"
                                   ? PredecessorState::kMeasured
                                   : PredecessorState::kMessage;
+  if (auto codesign = reader.Child("codesign")) control.codesign = ReadCodesign(*codesign);
   control.leader_box_mps2 = reader.Number("leader_box_mps2", control.leader_box_mps2);
   reader.Check(control.leader_box_mps2 >= 0.0, "leader_box_mps2", "a half-width >= 0");
   if (auto bounds = reader.Child("input_bounds")) {
@@ -284,6 +299,9 @@ NetworkConfig ReadNetwork(std::optional<MapReader> maybe_reader, const Scenario&
   MapReader& reader = *maybe_reader;
   network.phi = reader.Number("phi", network.phi);
   reader.Check(network.phi > 0.0 && network.phi < 1.0, "phi", "a reliability strictly between 0 and 1");
+  network.reliability_split = reader.Choice("reliability_split", {"per_hop", "path"}, "per_hop") == "path"
+                                  ? ReliabilitySplit::kPath
+                                  : ReliabilitySplit::kPerHop;
   network.tau_bar_steps = reader.Integer("tau_bar_steps", network.tau_bar_steps);
   reader.Check(network.tau_bar_steps >= 1, "tau_bar_steps", "a delay bound >= 1 step");
   network.horizon_steps = reader.Integer("horizon_steps", network.horizon_steps);

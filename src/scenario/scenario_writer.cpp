@@ -55,6 +55,15 @@ void PutControl(YAML::Emitter& out, const ControlConfig& c) {
   Put(out, "predecessor_state",
       std::string(c.predecessor_state == PredecessorState::kMeasured ? "measured" : "message"));
   Put(out, "leader_box_mps2", c.leader_box_mps2);
+  out << YAML::Key << "codesign" << YAML::Value << YAML::BeginMap;
+  const auto commitment = c.codesign.commitment;
+  Put(out, "commitment",
+      std::string(commitment == CodesignConfig::Commitment::kReliable ? "reliable"
+                  : commitment == CodesignConfig::Commitment::kNone   ? "none"
+                                                                      : "likely"));
+  Put(out, "likely_quantile", c.codesign.likely_quantile);
+  Put(out, "path_deadlines", c.codesign.path_deadlines);
+  out << YAML::EndMap;
   out << YAML::Key << "input_bounds" << YAML::Value << YAML::BeginMap;
   Put(out, "min_mps2", c.input_bounds.min_mps2);
   Put(out, "max_mps2", c.input_bounds.max_mps2);
@@ -141,6 +150,7 @@ void PutChannel(YAML::Emitter& out, const ChannelConfig& c) {
 void PutNetwork(YAML::Emitter& out, const NetworkConfig& n) {
   out << YAML::Key << "network" << YAML::Value << YAML::BeginMap;
   Put(out, "phi", n.phi);
+  Put(out, "reliability_split", std::string(n.reliability_split == ReliabilitySplit::kPath ? "path" : "per_hop"));
   Put(out, "tau_bar_steps", n.tau_bar_steps);
   Put(out, "horizon_steps", n.horizon_steps);
   Put(out, "v2v_links", n.v2v_links);

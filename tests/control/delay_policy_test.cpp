@@ -23,7 +23,7 @@ TEST(DelayPolicy, LatestUsesTheNewestAtItsTrueAgeAndTheWorstCaseAfter) {
   EXPECT_EQ(used.ages, (std::vector<int>{2, 3, 4, 4, 4}));
   EXPECT_FALSE(used.prediction_failed);
   EXPECT_FALSE(SpecOf(Method::kLatest).runs_stage2);
-  EXPECT_EQ(DelayPolicy::OutgoingDelay(SpecOf(Method::kLatest).information, nullptr, 4), 0);
+  EXPECT_EQ(DelayPolicy::OutgoingDelay(SpecOf(Method::kLatest).commitment, CodesignCommitment::kLikely, nullptr, 4), 0);
 }
 
 TEST(DelayPolicy, LatestCountsAnAgeBeyondTheWorstCase) {
@@ -42,11 +42,13 @@ TEST(DelayPolicy, WorstCaseUsesTheNewestDeliveredOneAsOldAsTheWorstCase) {
 
 TEST(DelayPolicy, PredictedUsesTheNewestAndThePublishedAges) {
   DelayPolicy predicted(SpecOf(Method::kPredicted).information, 5, 4);
-  DelayPrediction prediction{2, {2, 1, 2, 3, 1}};
+  DelayPrediction prediction{2, {2, 1, 2, 3, 1}, std::nullopt};
   const InformationUsed used = predicted.Choose(20, Holding(), &prediction);
   EXPECT_EQ(used.message->sent_step, 18);
   EXPECT_EQ(used.ages, (std::vector<int>{2, 1, 2, 3, 1}));
-  EXPECT_EQ(DelayPolicy::OutgoingDelay(SpecOf(Method::kPredicted).information, &prediction, 4), 2);
+  EXPECT_EQ(
+      DelayPolicy::OutgoingDelay(SpecOf(Method::kPredicted).commitment, CodesignCommitment::kLikely, &prediction, 4),
+      2);
 }
 
 TEST(DelayPolicy, RejectsTheCaccMethods) {

@@ -6,54 +6,11 @@
 #include <cmath>
 #include <set>
 
+#include "control/robust_check.h"
 #include "core/rng.h"
 
 namespace tandem::control {
 namespace {
-
-// The follower's closed loop over the horizon for one realisation of the
-// predecessor's deviations du (one per PredecessorUncertainty entry): the
-// largest excess over the relative-state box, the input bounds and its own
-// promised boxes. This is the exact model, not SUMO.
-double WorstExcess(const DmpcParams& p, const FollowerInputs& in, const DmpcDecision& d,
-                   const std::vector<Uncertainty>& u, const std::vector<double>& du) {
-  const double t = p.step_length_s;
-  const Message& msg = in.predecessor;
-  auto delta_at = [&](int step) {
-    for (std::size_t i = 0; i < u.size(); ++i) {
-      if (u[i].step == step) return du[i];
-    }
-    return 0.0;
-  };
-  auto nominal_at = [&](int step) {
-    const int index = step - msg.sent_step;
-    return index < static_cast<int>(msg.plan.size()) ? msg.plan[static_cast<std::size_t>(index)] : 0.0;
-  };
-  double pj = msg.position_m, vj = msg.speed_mps;
-  for (int step = msg.sent_step; step < in.k; ++step) {
-    const double a = nominal_at(step) + delta_at(step);
-    pj += vj * t + 0.5 * t * t * a;
-    vj += t * a;
-  }
-  double pi = in.position_m, vi = in.speed_mps;
-  double excess = 0.0;
-  for (int m = 0; m < p.horizon_steps; ++m) {
-    double ui = d.plan[static_cast<std::size_t>(m)];
-    for (const auto& g : d.feedback) {
-      if (g.m == m) ui += g.value * delta_at(g.step);
-    }
-    excess = std::max({excess, ui - p.input_max_mps2, p.input_min_mps2 - ui,
-                       std::abs(ui - d.plan[static_cast<std::size_t>(m)]) - d.box[static_cast<std::size_t>(m)]});
-    const double aj = nominal_at(in.k + m) + delta_at(in.k + m);
-    pj += vj * t + 0.5 * t * t * aj;
-    vj += t * aj;
-    pi += vi * t + 0.5 * t * t * ui;
-    vi += t * ui;
-    const double ep = pj - in.predecessor_length_m - p.desired_gap_m - p.time_headway_s * vi - pi;
-    excess = std::max({excess, std::abs(ep) - p.box_position_m, std::abs(vj - vi) - p.box_speed_mps});
-  }
-  return excess;
-}
 
 FollowerInputs RandomFollower(Rng& rng, const DmpcParams& p) {
   FollowerInputs in;

@@ -51,7 +51,7 @@ class Checked : public Controllers {
 template <typename Check>
 void ClosedLoop(const Scenario& scenario, control::Method method, Check check) {
   const std::vector<Member> members = PlatoonMembers(scenario);
-  const std::unique_ptr<Network> network = MakeNetwork(control::SpecOf(method).network, scenario, members);
+  const std::unique_ptr<Network> network = MakeNetwork(control::SpecOf(method), scenario, members);
   DmpcPlatoon platoon(scenario, members, method, control::QpBackend::kClp);
   Checked<Check> checked(platoon, check);
   ModelPlant plant(scenario, members);

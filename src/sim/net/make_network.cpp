@@ -6,14 +6,34 @@
 #include "sim/net/same_step_link.h"
 
 namespace tandem::sim {
+namespace {
 
-std::unique_ptr<Network> MakeNetwork(control::NetworkKind kind, const Scenario& scenario,
+// The scenario's cell, with what codesign asks of R-PNC (docs/method.md 2.6a):
+// the likely delays, and path deadlines unless switched off.
+NetworkSetup SetupFor(const control::MethodSpec& method, const Scenario& scenario) {
+  NetworkSetup setup = BuildNetworkSetup(scenario);
+  switch (method.commitment) {
+    case control::Commitment::kNone:
+    case control::Commitment::kReliable: break;
+    case control::Commitment::kCodesign: {
+      const CodesignConfig& codesign = scenario.control.codesign;
+      setup.config.likely_quantile = codesign.likely_quantile;
+      if (codesign.path_deadlines) setup.config.reliability_split = network::ReliabilitySplit::kPath;
+      break;
+    }
+  }
+  return setup;
+}
+
+}  // namespace
+
+std::unique_ptr<Network> MakeNetwork(const control::MethodSpec& method, const Scenario& scenario,
                                      const std::vector<Member>& members) {
-  switch (kind) {
-    case control::NetworkKind::kCell: return std::make_unique<RpncCell>(scenario, BuildNetworkSetup(scenario), members);
+  switch (method.network) {
+    case control::NetworkKind::kCell: return std::make_unique<RpncCell>(scenario, SetupFor(method, scenario), members);
     case control::NetworkKind::kCellAndSameStepLink:
       return std::make_unique<SameStepLink>(members,
-                                            std::make_unique<RpncCell>(scenario, BuildNetworkSetup(scenario), members));
+                                            std::make_unique<RpncCell>(scenario, SetupFor(method, scenario), members));
     case control::NetworkKind::kIdeal: return std::make_unique<IdealNetwork>(members);
     case control::NetworkKind::kSameStepLink: return std::make_unique<SameStepLink>(members);
   }

@@ -10,9 +10,10 @@
 
 namespace tandem::sim {
 
-// The network a method's row names (control/method.cpp). Throws InputError
-// where the scenario's network cannot carry its flows (BuildNetworkSetup).
-std::unique_ptr<Network> MakeNetwork(control::NetworkKind kind, const Scenario& scenario,
+// The network a method's row names (control/method.cpp), publishing what
+// its commitment reads. Throws InputError where the scenario's network
+// cannot carry its flows (BuildNetworkSetup).
+std::unique_ptr<Network> MakeNetwork(const control::MethodSpec& method, const Scenario& scenario,
                                      const std::vector<Member>& members);
 
 }  // namespace tandem::sim

@@ -43,7 +43,7 @@ void WriteTopologyJson(const std::filesystem::path& path, const network::Topolog
   WriteJson(path, {{"nodes", nodes}, {"links", links}, {"groups", groups}});
 }
 
-std::vector<std::optional<bool>> OnTime(const network::RpncNetwork& network) {
+std::vector<std::optional<bool>> OnTime(const network::RpncNetwork& network, bool against_schedule) {
   // Per flow: sent step -> arrival step of every delivered packet.
   std::map<int, std::map<int, int>> arrivals;
   for (const auto& p : network.packets()) {
@@ -55,20 +55,31 @@ std::vector<std::optional<bool>> OnTime(const network::RpncNetwork& network) {
       on_time.emplace_back();
       continue;
     }
+    // The first promise the controllers were told: the path deadline where
+    // R-PNC published one (docs/method.md 1.6a), else the schedule's.
+    const int promised = p.path_deadline_step && !against_schedule
+                             ? std::min(*p.path_deadline_step, *p.predicted_arrival_step)
+                             : *p.predicted_arrival_step;
     bool met = false;
     const auto& flow = arrivals[p.flow];
     for (auto it = flow.lower_bound(p.sent_step); it != flow.end() && !met; ++it) {
-      met = it->second <= *p.predicted_arrival_step;
+      met = it->second <= promised;
     }
     on_time.emplace_back(met);
   }
   return on_time;
 }
 
-void WritePacketsCsv(const std::filesystem::path& path, const network::RpncNetwork& network) {
-  CsvWriter csv(path,
-                {"packet_id", "flow", "origin", "destination", "sent_step", "predicted_arrival_step", "arrival_step",
-                 "delay_steps", "on_time", "outcome", "forced", "pinned", "failures", "relaxations"});
+void WritePacketsCsv(const std::filesystem::path& path_of_file, const network::RpncNetwork& network) {
+  // The path deadline is a column only where R-PNC publishes it, so that
+  // the paper's per-hop runs keep their files.
+  const bool path = network.config().reliability_split == network::ReliabilitySplit::kPath;
+  std::vector<std::string> columns = {
+      "packet_id",    "flow",        "origin",  "destination", "sent_step", "predicted_arrival_step",
+      "arrival_step", "delay_steps", "on_time", "outcome",     "forced",    "pinned",
+      "failures",     "relaxations"};
+  if (path) columns.insert(columns.begin() + 6, "path_deadline_step");
+  CsvWriter csv(path_of_file, columns);
   const auto& nodes = network.topology().nodes();
   const auto on_time = OnTime(network);
   for (std::size_t i = 0; i < network.packets().size(); ++i) {
@@ -78,6 +89,7 @@ void WritePacketsCsv(const std::filesystem::path& path, const network::RpncNetwo
     row.Add(nodes[static_cast<std::size_t>(p.origin)].id).Add(nodes[static_cast<std::size_t>(p.destination)].id);
     row.Add(p.sent_step);
     AddOptional(row, p.predicted_arrival_step);
+    if (path) AddOptional(row, p.path_deadline_step);
     AddOptional(row, p.arrival_step);
     AddOptional(row, p.arrival_step ? std::optional<int>(*p.arrival_step - p.sent_step) : std::nullopt);
     on_time[i] ? row.Add(*on_time[i] ? 1 : 0) : row.AddEmpty();
@@ -104,8 +116,9 @@ void WriteHopsCsv(const std::filesystem::path& path, const network::RpncNetwork&
 }
 
 nlohmann::ordered_json NetworkSummary(const network::RpncNetwork& network) {
-  int sent = 0, delivered = 0, promised = 0, met = 0, scheduled = 0;
+  int sent = 0, delivered = 0, promised = 0, met = 0, scheduled = 0, met_schedule = 0;
   const auto on_time = OnTime(network);
+  const auto on_time_schedule = OnTime(network, true);
   for (std::size_t i = 0; i < network.packets().size(); ++i) {
     const auto& p = network.packets()[i];
     ++sent;
@@ -114,6 +127,7 @@ nlohmann::ordered_json NetworkSummary(const network::RpncNetwork& network) {
     if (on_time[i]) {
       ++promised;
       met += *on_time[i] ? 1 : 0;
+      met_schedule += *on_time_schedule[i] ? 1 : 0;
     }
   }
   std::vector<double> solve_ms;
@@ -125,7 +139,8 @@ nlohmann::ordered_json NetworkSummary(const network::RpncNetwork& network) {
     by_flow += s.by_flow ? 1 : 0;
   }
   const auto& c = network.counters();
-  return {
+  const bool path = network.config().reliability_split == network::ReliabilitySplit::kPath;
+  nlohmann::ordered_json summary = {
       {"packets",
        {{"sent", sent},
         {"scheduled", scheduled},
@@ -148,6 +163,15 @@ nlohmann::ordered_json NetworkSummary(const network::RpncNetwork& network) {
         {"steps", network.step_stats().size()}}},
       {"solve_ms", {{"median", Median(solve_ms)}, {"p95", Quantile(solve_ms, 0.95)}, {"max", Quantile(solve_ms, 1.0)}}},
   };
+  if (path) {
+    // Published by the path deadline; the schedule's own promise beside it.
+    auto& packets = summary["packets"];
+    packets["reliability_split"] = "path";
+    packets["on_time_by_schedule"] = met_schedule;
+    packets["on_time_by_schedule_fraction"] =
+        promised > 0 ? nlohmann::ordered_json(static_cast<double>(met_schedule) / promised) : nlohmann::ordered_json();
+  }
+  return summary;
 }
 
 }  // namespace tandem::sim

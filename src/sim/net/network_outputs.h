@@ -20,6 +20,9 @@ nlohmann::ordered_json NetworkSummary(const network::RpncNetwork& network);
 // Whether information at least as new as each packet reached its destination
 // by the packet's first promised step (docs/method.md 1.5: only the newest
 // information of a flow matters); nothing for a packet never promised.
-std::vector<std::optional<bool>> OnTime(const network::RpncNetwork& network);
+// Per packet: whether information at least as new reached the receiver by
+// its first promise (the path deadline where published, docs/method.md 1.6a;
+// against_schedule: the schedule's promise); nothing for an unpromised one.
+std::vector<std::optional<bool>> OnTime(const network::RpncNetwork& network, bool against_schedule = false);
 
 }  // namespace tandem::sim

@@ -25,6 +25,8 @@ NetworkSetup BuildNetworkSetup(const Scenario& scenario) {
 
   network::RpncConfig& config = setup.config;
   config.phi = net.phi;
+  config.reliability_split = net.reliability_split == ReliabilitySplit::kPath ? network::ReliabilitySplit::kPath
+                                                                              : network::ReliabilitySplit::kPerHop;
   config.horizon_steps = net.horizon_steps;
   config.tau_bar_steps = net.tau_bar_steps;
   const ChannelConfig& ch = net.channel;

@@ -27,6 +27,15 @@ control::DmpcParams DmpcParamsOf(const Scenario& scenario) {
 
 namespace {
 
+control::CodesignCommitment CodesignCommitmentOf(const Scenario& scenario) {
+  switch (scenario.control.codesign.commitment) {
+    case CodesignConfig::Commitment::kLikely: return control::CodesignCommitment::kLikely;
+    case CodesignConfig::Commitment::kReliable: return control::CodesignCommitment::kReliable;
+    case CodesignConfig::Commitment::kNone: return control::CodesignCommitment::kNone;
+  }
+  return control::CodesignCommitment::kLikely;
+}
+
 // What the network published for `flow`, if it published anything.
 const DelayPrediction* PredictionOf(const std::vector<DelayPrediction>& predictions,
                                     const std::optional<std::size_t>& flow) {
@@ -53,6 +62,7 @@ DmpcPlatoon::DmpcPlatoon(const Scenario& scenario, const std::vector<Member>& me
     : scenario_(scenario),
       members_(members),
       method_(control::SpecOf(method)),
+      codesign_commitment_(CodesignCommitmentOf(scenario)),
       params_(DmpcParamsOf(scenario)),
       solver_(std::move(solver)),
       mail_(members, InitialKnowledge(members, params_.horizon_steps, scenario.step_length_s)),
@@ -83,10 +93,10 @@ int DmpcPlatoon::SetThreads(int threads) {
 DmpcTrace DmpcPlatoon::DecideOne(int k, std::size_t i, const std::vector<VehicleObservation>& observed,
                                  const std::vector<DelayPrediction>& predictions) {
   const Member& m = members_[i];
-  const int tau_out =
-      m.flow_out ? control::DelayPolicy::OutgoingDelay(method_.information, PredictionOf(predictions, m.flow_out),
-                                                       scenario_.network.tau_bar_steps)
-                 : 0;
+  const int tau_out = m.flow_out ? control::DelayPolicy::OutgoingDelay(method_.commitment, codesign_commitment_,
+                                                                       PredictionOf(predictions, m.flow_out),
+                                                                       scenario_.network.tau_bar_steps)
+                                 : 0;
   return m.is_leader() ? DecideLeader(k, i, observed[i], tau_out)
                        : DecideFollower(k, i, observed, tau_out, predictions);
 }

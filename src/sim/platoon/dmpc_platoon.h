@@ -54,6 +54,7 @@ class DmpcPlatoon : public Controllers {
   const Scenario& scenario_;
   const std::vector<Member>& members_;
   const control::MethodSpec& method_;
+  control::CodesignCommitment codesign_commitment_;
   control::DmpcParams params_;
   std::unique_ptr<control::QpSolver> solver_;
   std::unique_ptr<ThreadPool> pool_;  // the vehicles of a step decide at once (see Decide)

@@ -1,0 +1,148 @@
+// codesign, Tandem's extension of the paper's method (docs/method.md 2.6a),
+// in closed loop on the exact vehicle model (the plant in these tests is the
+// model, not SUMO), with the scenario's R-PNC network publishing path
+// deadlines and likely delays.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "control/qp/qp_solver.h"
+#include "control/robust_check.h"
+#include "scenario/scenario_loader.h"
+#include "sim/cosim_loop.h"
+#include "sim/model_plant.h"
+#include "sim/net/make_network.h"
+#include "sim/parts/platoon_members.h"
+#include "sim/platoon/dmpc_platoon.h"
+#include "sim/record/recorder.h"
+#include "sim/run.h"
+
+namespace tandem::sim {
+namespace {
+
+// paper.yaml over the third cell of scenarios/campaigns/codesign.yaml, where
+// delays vary: likely and reliable delays differ there.
+Scenario VariableCell() {
+  Scenario scenario = LoadScenario(std::filesystem::path(TANDEM_SOURCE_DIR) / "scenarios/paper.yaml");
+  ChannelConfig& channel = scenario.network.channel;
+  channel.p_success_good = 0.97;
+  channel.p_success_bad = 0.5;
+  channel.p_good_to_bad = 0.04;
+  channel.p_bad_to_good = 0.3;
+  return scenario;
+}
+
+// Every step's decisions and sent messages of one closed-loop run.
+struct Record {
+  std::vector<std::vector<DmpcTrace>> traces;  // [k][vehicle]
+  std::vector<std::vector<Message>> sent;      // [k][vehicle]
+};
+
+class Recording : public Controllers {
+ public:
+  Recording(Controllers& inner, Record& record) : inner_(inner), record_(record) {}
+  std::vector<VehicleCommand> Decide(int k, const std::vector<VehicleObservation>& observed,
+                                     Network& network) override {
+    std::vector<VehicleCommand> commands = inner_.Decide(k, observed, network);
+    record_.traces.emplace_back();
+    for (const VehicleCommand& c : commands) record_.traces.back().push_back(*c.dmpc);
+    return commands;
+  }
+  std::vector<Message> Sent() const override {
+    std::vector<Message> sent = inner_.Sent();
+    record_.sent.push_back(sent);
+    return sent;
+  }
+  void Receive(const std::vector<Arrival>& arrivals) override { inner_.Receive(arrivals); }
+
+ private:
+  Controllers& inner_;
+  Record& record_;
+};
+
+Record RunClosedLoop(const Scenario& scenario, control::Method method, std::uint64_t seed) {
+  Scenario seeded = scenario;
+  seeded.seed = seed;
+  const std::vector<Member> members = PlatoonMembers(seeded);
+  const std::unique_ptr<Network> network = MakeNetwork(control::SpecOf(method), seeded, members);
+  DmpcPlatoon platoon(seeded, members, method, control::QpBackend::kDense);
+  Record record;
+  Recording recording(platoon, record);
+  ModelPlant plant(seeded, members);
+  const auto out = std::filesystem::temp_directory_path() /
+                   ("tandem_codesign_" + std::to_string(::getpid()) + "_" + control::MethodName(method));
+  std::filesystem::create_directories(out);
+  Recorder recorder(seeded, members, out, control::MethodName(method), plant.kind(), SpacingOf(seeded, method));
+  RunLoop({plant, recording, *network, recorder}, seeded.steps, "", false);
+  std::filesystem::remove_all(out);
+  return record;
+}
+
+// A follower plans with the newest message it holds, never an older one: an
+// older message's promise is released once a newer one has arrived. And the
+// promise it relies on holds: the predecessor's applied inputs lie in the
+// boxes of that message, at every step it covers.
+TEST(Codesign, AFollowerReliesOnlyOnTheNewestMessageAndThatPromiseHolds) {
+  int relied = 0, committed_short = 0;
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const Record record = RunClosedLoop(VariableCell(), control::Method::kCodesign, seed);
+    const int steps = static_cast<int>(record.traces.size());
+    for (int k = 0; k < steps; ++k) {
+      const auto& leader = record.traces[static_cast<std::size_t>(k)][0];
+      committed_short += leader.tau_out_steps < 4 ? 1 : 0;
+      for (std::size_t v = 1; v < record.traces[static_cast<std::size_t>(k)].size(); ++v) {
+        const DmpcTrace& trace = record.traces[static_cast<std::size_t>(k)][v];
+        ASSERT_EQ(trace.info_age_used, trace.newest_age) << "seed " << seed << " k " << k << " vehicle " << v;
+        const int s = k - trace.info_age_used;
+        if (s < 0) continue;  // the common initial knowledge: no inputs promised
+        const Message& used = record.sent[static_cast<std::size_t>(s)][v - 1];
+        for (std::size_t l = 0; l < used.plan.size() && s + static_cast<int>(l) < steps; ++l) {
+          const double applied = record.traces[static_cast<std::size_t>(s) + l][v - 1].decision.input_mps2;
+          ASSERT_LE(std::abs(applied - used.plan[l]), used.box[l] + 1e-7)
+              << "seed " << seed << " k " << k << " vehicle " << v << " relies on step " << s << " + " << l;
+          ++relied;
+        }
+      }
+    }
+  }
+  EXPECT_GT(relied, 1500);
+  EXPECT_GT(committed_short, 30) << "the leader commits for its likely delay, below the reliable 4, on many steps";
+}
+
+// The robust rows hold at every vertex of the boxes codesign's leader
+// actually published (zero for its likely delay, b_lead after), for its
+// follower planning with them at their likely arrival and the ages a path
+// deadline gives.
+TEST(Codesign, TheRobustRowsHoldAtTheVerticesOfTheBoxesItPublishes) {
+  const Scenario scenario = VariableCell();
+  const Record record = RunClosedLoop(scenario, control::Method::kCodesign, 1);
+  const control::DmpcParams params = DmpcParamsOf(scenario);
+  const auto solver = control::MakeQpSolver(control::QpBackend::kClp);
+  int checked = 0, with_zero_boxes = 0;
+  for (std::size_t s = 5; s + 2 < record.sent.size(); ++s) {
+    const Message& leader = record.sent[s][0];
+    control::FollowerInputs in;
+    in.k = static_cast<int>(s) + 2;
+    const Message& follower_now = record.sent[s + 2][1];
+    in.position_m = follower_now.position_m;
+    in.speed_mps = follower_now.speed_mps;
+    in.predecessor = leader;
+    in.ages = {2, 3, 3, 3, 3};
+    in.has_follower = true;
+    in.tau_out_steps = 1;
+    const control::DmpcDecision d = control::SolveFollower(params, in, *solver);
+    if (d.stage1 != control::StageStatus::kSolved) continue;
+    ASSERT_LE(control::WorstExcessAtTheVertices(params, in, d), 1e-6) << "message of step " << s;
+    ++checked;
+    with_zero_boxes += leader.box.size() > 2 && leader.box[1] == 0.0 && leader.box[2] == 0.0 ? 1 : 0;
+  }
+  EXPECT_GT(checked, 40);
+  EXPECT_GT(with_zero_boxes, 20);
+}
+
+}  // namespace
+}  // namespace tandem::sim
