@@ -1,6 +1,7 @@
 #include "app/commands.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -154,6 +155,16 @@ int RunCommand(const RunFlags& flags) {
       [&](int signal) { sim::WriteSummaryAfterCrash(scenario, options, signal); });
 }
 
+namespace {
+
+// The on-time share that n promised packets, each on time with probability
+// phi, stay above but for a 3-sigma fluctuation (binomial).
+double PhiLessThreeSigma(double phi, int promised) {
+  return promised > 0 ? phi - 3.0 * std::sqrt(phi * (1.0 - phi) / promised) : phi;
+}
+
+}  // namespace
+
 int NetworkCommand(const RunFlags& flags) {
   const Scenario scenario = LoadWithOverrides(flags);
   sim::NetworkRunOptions options;
@@ -165,10 +176,23 @@ int NetworkCommand(const RunFlags& flags) {
         const sim::RunSummary summary = sim::RunNetworkOnly(scenario, options);
         if (flags.quiet) return kExitOk;
         const auto& packets = summary.network->at("packets");
+        auto shown = [&](const char* key, int digits) {
+          return packets.contains(key) && packets.at(key).is_number()
+                     ? FormatFixed(packets.at(key).get<double>(), digits)
+                     : std::string("-");
+        };
         std::cout << scenario.name << " / network alone: " << summary.steps_done << " steps, " << packets.at("promised")
-                  << " packets promised, on time " << FormatFixed(packets.at("on_time_fraction").get<double>(), 4)
-                  << " (phi " << scenario.network.phi << "), " << FormatFixed(summary.wall_s, 3) << " s\n"
-                  << "outputs: " << options.out_dir.string()
+                  << " packets promised, published delay " << shown("published_delay_mean_steps", 3)
+                  << " steps on average, on time " << shown("on_time_fraction", 4) << " (phi " << scenario.network.phi
+                  << ", phi - 3 sigma "
+                  << FormatFixed(PhiLessThreeSigma(scenario.network.phi, packets.at("promised")), 4) << "), "
+                  << FormatFixed(summary.wall_s, 3) << " s\n";
+        if (packets.contains("reliability_split")) {
+          std::cout << "path deadlines (network.reliability_split: path); by the schedule's own promises: delay "
+                    << shown("schedule_delay_mean_steps", 3) << " steps, on time "
+                    << shown("on_time_by_schedule_fraction", 4) << "\n";
+        }
+        std::cout << "outputs: " << options.out_dir.string()
                   << "/{topology.json, packets.csv, hops.csv, steps.csv, summary.json}\n";
         return kExitOk;
       },

@@ -207,7 +207,7 @@ CampaignReport BuildReport(const std::filesystem::path& out_dir, const std::opti
     const std::string value = values[static_cast<std::size_t>(by_column - paths.begin())];
     const auto known = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.second[0] == value; });
     if (known == groups.end()) {
-      groups.push_back({*by + "=" + value, {value}});
+      groups.push_back({"pooled", {value}});
       members.push_back({variant});
     } else {
       members[static_cast<std::size_t>(known - groups.begin())].insert(variant);

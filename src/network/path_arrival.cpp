@@ -7,7 +7,7 @@ namespace {
 
 // success[t]: the probability that a hop whose first attempt is at relative
 // step `start` first succeeds at step t, for t < horizon.
-std::vector<double> FirstSuccess(const LinkForecast& link, int start, int horizon) {
+std::vector<double> FirstSuccess(const LinkForecast& link, int start, int horizon, const std::vector<bool>* usable) {
   std::vector<double> success(static_cast<std::size_t>(horizon), 0.0);
   if (start >= horizon) return success;
   const Eigen::RowVectorXd fail =
@@ -15,6 +15,10 @@ std::vector<double> FirstSuccess(const LinkForecast& link, int start, int horizo
   // P(state at t, every attempt so far failed), entering step t.
   Eigen::RowVectorXd alive = PredictDistribution(link.chain, link.distribution, start);
   for (int t = start; t < horizon; ++t) {
+    if (usable && !(*usable)[static_cast<std::size_t>(t)]) {
+      alive = alive * link.chain.transition;  // no attempt: the channel moves on
+      continue;
+    }
     const Eigen::RowVectorXd failed = alive.cwiseProduct(fail);
     success[static_cast<std::size_t>(t)] = alive.sum() - failed.sum();
     alive = failed * link.chain.transition;
@@ -24,17 +28,25 @@ std::vector<double> FirstSuccess(const LinkForecast& link, int start, int horizo
 
 }  // namespace
 
-std::vector<double> PathArrivalCdf(const std::vector<LinkForecast>& hops, int first_start, int horizon) {
+std::vector<double> PathArrivalCdf(const std::vector<LinkForecast>& hops, int first_start, int horizon,
+                                   const std::vector<std::vector<bool>>& usable) {
   if (hops.empty()) throw std::invalid_argument("path arrival: expected at least one hop");
   if (first_start < 0) throw std::invalid_argument("path arrival: expected a start step >= 0");
+  if (!usable.empty() && usable.size() != hops.size())
+    throw std::invalid_argument("path arrival: expected a usable mask per hop");
+  for (const auto& mask : usable) {
+    if (mask.size() < static_cast<std::size_t>(horizon))
+      throw std::invalid_argument("path arrival: expected a usable mask over the horizon");
+  }
+  auto mask_of = [&](std::size_t h) { return usable.empty() ? nullptr : &usable[h]; };
   // done[t]: the probability that the hops so far end with a success at t.
-  std::vector<double> done = FirstSuccess(hops.front(), first_start, horizon);
+  std::vector<double> done = FirstSuccess(hops.front(), first_start, horizon, mask_of(0));
   for (std::size_t h = 1; h < hops.size(); ++h) {
     std::vector<double> next(static_cast<std::size_t>(horizon), 0.0);
     for (int t = 0; t + 1 < horizon; ++t) {
       const double reached = done[static_cast<std::size_t>(t)];
       if (reached == 0.0) continue;
-      const std::vector<double> hop = FirstSuccess(hops[h], t + 1, horizon);
+      const std::vector<double> hop = FirstSuccess(hops[h], t + 1, horizon, mask_of(h));
       for (int u = t + 1; u < horizon; ++u)
         next[static_cast<std::size_t>(u)] += reached * hop[static_cast<std::size_t>(u)];
     }

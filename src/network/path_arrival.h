@@ -24,8 +24,11 @@ struct LinkForecast {
 // cdf[T], T = 0..horizon: the probability that the receiver holds the packet
 // from relative step T on (a success at step t is held from t + 1), when the
 // first hop starts at relative step `first_start` and `hops` are the path's
-// links in order. Attempts end with the horizon.
-std::vector<double> PathArrivalCdf(const std::vector<LinkForecast>& hops, int first_start, int horizon);
+// links in order. Attempts end with the horizon. `usable[h][t]`, where given,
+// says whether hop h may attempt at relative step t (its own reservation, or
+// room its link's groups have left); a step it may not use is waited out.
+std::vector<double> PathArrivalCdf(const std::vector<LinkForecast>& hops, int first_start, int horizon,
+                                   const std::vector<std::vector<bool>>& usable = {});
 
 // The smallest T with cdf[T] >= probability, or nothing within the horizon.
 std::optional<int> ArrivalQuantile(const std::vector<double>& cdf, double probability);

@@ -9,11 +9,62 @@ namespace {
 
 using FlowSent = std::pair<int, int>;
 
+using GroupUse = std::vector<std::vector<int>>;  // [group][relative step]
+
+// Adds a hop's reservation, [start, start + steps) in absolute steps, to the
+// use of its link's groups over the horizon from k.
+void Reserve(GroupUse& use, const Topology& topology, int link, int start, int steps, int k, int sign = 1) {
+  for (int g : topology.links()[static_cast<std::size_t>(link)].groups) {
+    auto& row = use[static_cast<std::size_t>(g)];
+    for (int t = std::max(start, k); t < start + steps && t - k < static_cast<int>(row.size()); ++t) {
+      row[static_cast<std::size_t>(t - k)] += sign;
+    }
+  }
+}
+
+// What the last solve planned and what is under way, per group and step.
+GroupUse PlannedUse(const RpncState& state, const Topology& topology, const RpncConfig& config, int k) {
+  GroupUse use(topology.groups().size(), std::vector<int>(static_cast<std::size_t>(config.horizon_steps), 0));
+  for (const auto& [key, planned] : state.committed) {
+    for (const PlannedHop& hop : planned) Reserve(use, topology, hop.link, hop.start_step, hop.reps, k);
+  }
+  // Hops started at k are among the committed ones already.
+  for (const InFlight& hop : state.in_flight) {
+    if (hop.start_step < k) Reserve(use, topology, hop.link, hop.start_step, hop.reserved_steps, k);
+  }
+  return use;
+}
+
+// Where each hop of `hops` may attempt: in its own reservation, or where the
+// plan leaves its groups room (docs/method.md 1.6a). Other packets' planned
+// hops keep theirs.
+std::vector<std::vector<bool>> UsableSteps(const std::vector<PlannedHop>& hops, GroupUse use, const Topology& topology,
+                                           int k, int horizon) {
+  for (const PlannedHop& hop : hops) Reserve(use, topology, hop.link, hop.start_step, hop.reps, k, -1);
+  std::vector<std::vector<bool>> usable;
+  for (const PlannedHop& hop : hops) {
+    std::vector<bool> mask(static_cast<std::size_t>(horizon), true);
+    for (int t = 0; t < horizon; ++t) {
+      const bool own = k + t >= hop.start_step && k + t < hop.start_step + hop.reps;
+      if (own) continue;
+      for (int g : topology.links()[static_cast<std::size_t>(hop.link)].groups) {
+        if (use[static_cast<std::size_t>(g)][static_cast<std::size_t>(t)] >=
+            topology.groups()[static_cast<std::size_t>(g)].capacity)
+          mask[static_cast<std::size_t>(t)] = false;
+      }
+    }
+    usable.push_back(std::move(mask));
+  }
+  return usable;
+}
+
 // The arrival distribution of every packet sent at k or planned for later,
 // along the hops the last solve committed for it (docs/method.md 1.6a).
-std::map<FlowSent, std::vector<double>> PathCdfs(const RpncState& state, const RpncConfig& config, int k,
+std::map<FlowSent, std::vector<double>> PathCdfs(const RpncState& state, const Topology& topology,
+                                                 const RpncConfig& config, int k,
                                                  const std::vector<LinkForecast>& links) {
   std::map<FlowSent, std::vector<double>> cdfs;
+  const GroupUse use = PlannedUse(state, topology, config, k);
   for (const auto& [key, planned] : state.committed) {
     if (key.second < k || planned.empty()) continue;
     std::vector<PlannedHop> hops = planned;
@@ -21,7 +72,8 @@ std::map<FlowSent, std::vector<double>> PathCdfs(const RpncState& state, const R
               [](const PlannedHop& a, const PlannedHop& b) { return a.start_step < b.start_step; });
     std::vector<LinkForecast> path;
     for (const PlannedHop& hop : hops) path.push_back(links.at(static_cast<std::size_t>(hop.link)));
-    cdfs[key] = PathArrivalCdf(path, hops.front().start_step - k, config.horizon_steps);
+    cdfs[key] = PathArrivalCdf(path, hops.front().start_step - k, config.horizon_steps,
+                               UsableSteps(hops, use, topology, k, config.horizon_steps));
   }
   return cdfs;
 }
@@ -122,8 +174,8 @@ bool NeedsPathForecasts(const RpncConfig& config) {
 void PublishPredictions(RpncState& state, const Topology& topology, const RpncConfig& config, int k,
                         const std::vector<LinkForecast>& links) {
   const int horizon = config.horizon_steps;
-  const auto cdfs =
-      NeedsPathForecasts(config) ? PathCdfs(state, config, k, links) : std::map<FlowSent, std::vector<double>>{};
+  const auto cdfs = NeedsPathForecasts(config) ? PathCdfs(state, topology, config, k, links)
+                                               : std::map<FlowSent, std::vector<double>>{};
   if (config.reliability_split == ReliabilitySplit::kPath) SetPathDeadlines(state, config, k, cdfs);
   for (std::size_t f = 0; f < config.flows.size(); ++f) {
     const int flow = static_cast<int>(f);

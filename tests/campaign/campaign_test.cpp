@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <map>
 #include <set>
 #include <thread>
 
@@ -280,6 +281,44 @@ TEST(Campaign, ABrokenCampaignFileGivesExit2WithItsLine) {
   EXPECT_NE(method.output.find("campaign.yaml:3: field 'methods' has value 'telepathy'; expected one of:"),
             std::string::npos)
       << method.output;
+}
+
+// --by pools the variants by one grid path: a row per value and method, and
+// a last group over all of them; each run against its own variant's and
+// seed's baselines (docs/campaigns.md).
+TEST(Campaign, AReportByAGridPathPoolsItsVariantsAndEndsWithAll) {
+  const auto dir = FreshDir("campaign_report_by");
+  std::string text = "name: by\nscenario: ";
+  text += (SourceDir() / "scenarios/paper.yaml").string();
+  text += "\nmethods: [codesign, worst-case, latest]\nseeds: {first: 1, count: 2}\nmax_steps: 20\n";
+  text += "grid:\n  control.weights.input: [0.1, 1]\n  control.codesign.commitment: [likely, none]\n";
+  const auto file = WriteCampaign(dir, text);
+  const auto out = dir / "out";
+  const auto ran = RunCommand(kTandem + " campaign " + file.string() + " --quiet --format png --out " + out.string());
+  ASSERT_EQ(ran.exit_code, 0) << ran.output;
+  const auto report =
+      RunCommand(kTandem + " campaign report " + out.string() + " --format png --by control.codesign.commitment");
+  ASSERT_EQ(report.exit_code, 0) << report.output;
+  EXPECT_NE(report.output.find("/ latest"), std::string::npos) << report.output;
+  const auto rows = testing::ReadCsv(out / "report_by.csv");
+  ASSERT_EQ(rows.size(), 9u) << "likely, none and all, three methods each";
+  std::map<std::string, int> runs_of_group;
+  for (const auto& row : rows) {
+    runs_of_group[row.at("control.codesign.commitment")] += std::stoi(row.at("runs"));
+    if (row.at("method") == "latest") {
+      EXPECT_EQ(std::stod(row.at("ratio_to_latest_median")), 1.0);
+    }
+    if (row.at("method") == "worst-case") {
+      EXPECT_EQ(std::stod(row.at("ratio_to_worst_case_median")), 1.0);
+    }
+  }
+  EXPECT_EQ(runs_of_group["likely"], 12) << "2 weights x 2 seeds x 3 methods";
+  EXPECT_EQ(runs_of_group["none"], 12);
+  EXPECT_EQ(runs_of_group["all"], 24);
+  const auto unknown = RunCommand(kTandem + " campaign report " + out.string() + " --format png --by control.nothing");
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
+  EXPECT_NE(unknown.output.find("'control.nothing' is not a grid path"), std::string::npos) << unknown.output;
+  EXPECT_NE(unknown.output.find("control.codesign.commitment"), std::string::npos) << unknown.output;
 }
 
 }  // namespace

@@ -84,6 +84,17 @@ TEST(PathArrival, MatchesAMonteCarloOfTwoGilbertElliottLinks) {
   }
 }
 
+// A hop waits out the steps its link's groups have no room at: with sure
+// links and the downlink busy at steps 1 and 2, the packet is held from 4.
+TEST(PathArrival, AHopWaitsWhereItsLinkHasNoRoom) {
+  std::vector<std::vector<bool>> usable(2, std::vector<bool>(6, true));
+  usable[1][1] = usable[1][2] = false;
+  const auto cdf = PathArrivalCdf({Iid(1.0), Iid(1.0)}, 0, 6, usable);
+  EXPECT_EQ(ArrivalQuantile(cdf, 0.99), 4);
+  EXPECT_EQ(ArrivalQuantile(PathArrivalCdf({Iid(1.0), Iid(1.0)}, 0, 6), 0.99), 2);
+  EXPECT_THROW(PathArrivalCdf({Iid(1.0), Iid(1.0)}, 0, 6, {usable[0]}), std::invalid_argument);
+}
+
 TEST(PathArrival, RefusesAnEmptyPath) { EXPECT_THROW(PathArrivalCdf({}, 0, 5), std::invalid_argument); }
 
 }  // namespace

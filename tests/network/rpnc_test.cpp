@@ -175,6 +175,46 @@ TEST(Rpnc, DeliversByThePromiseWithReliabilityPhi) {
       network.counters().consistency_relaxations, searched, kSteps);
 }
 
+// The path split (docs/method.md 1.6a): the deadline published for a packet
+// through the base station is the step it reaches with probability phi over
+// both hops, its retransmissions shared; it is met as often as phi asks, and
+// it is earlier than the schedule's own promise for many packets.
+TEST(Rpnc, PathDeadlinesAreMetWithReliabilityPhi) {
+  const Topology topology = BuildCellular({"v1", "v2", "v3"}, {{"cn4", 2, 2}}, false);
+  const std::vector<NodePosition> positions{{0, 0}, {-15, 0}, {-30, 0}, {100, 50}};
+  RpncConfig config;
+  config.chain = GilbertElliott(0.9, 0.4, 0.05, 0.2);
+  config.flows = {{"v1->v2", 0, 1, 1, std::nullopt}, {"v2->v3", 1, 2, 1, std::nullopt}};
+  config.phi = 0.95;
+  config.reliability_split = ReliabilitySplit::kPath;
+  RpncNetwork network(topology, config, 7);
+  constexpr int kSteps = 3000;
+  for (int k = 0; k < kSteps; ++k) network.Step(k, positions);
+  std::map<int, std::map<int, int>> arrivals;  // flow -> sent -> arrival
+  for (const PacketRecord& p : network.packets()) {
+    if (p.arrival_step) arrivals[p.flow][p.sent_step] = *p.arrival_step;
+  }
+  int promised = 0, on_time = 0, earlier = 0;
+  for (const PacketRecord& p : network.packets()) {
+    if (!p.predicted_arrival_step || *p.predicted_arrival_step >= kSteps - 1) continue;
+    ++promised;
+    const int deadline = std::min(*p.predicted_arrival_step, p.path_deadline_step.value_or(*p.predicted_arrival_step));
+    earlier += deadline < *p.predicted_arrival_step ? 1 : 0;
+    bool met = false;
+    for (auto it = arrivals[p.flow].lower_bound(p.sent_step); it != arrivals[p.flow].end() && !met; ++it) {
+      met = it->second <= deadline;
+    }
+    on_time += met ? 1 : 0;
+  }
+  ASSERT_GE(promised, 3000);
+  const double share = static_cast<double>(on_time) / promised;
+  EXPECT_GE(share, config.phi - 3.0 * std::sqrt(config.phi * (1.0 - config.phi) / promised))
+      << on_time << " of " << promised;
+  EXPECT_GT(earlier, promised / 5) << "the path deadline is earlier than the per-hop one for many packets";
+  std::printf("path deadlines: on time %d of %d (%.4f, phi %.2f); earlier than the schedule's for %d\n", on_time,
+              promised, share, config.phi, earlier);
+}
+
 }  // namespace
 }  // namespace tandem::network
 

@@ -117,6 +117,8 @@ void WriteHopsCsv(const std::filesystem::path& path, const network::RpncNetwork&
 
 nlohmann::ordered_json NetworkSummary(const network::RpncNetwork& network) {
   int sent = 0, delivered = 0, promised = 0, met = 0, scheduled = 0, met_schedule = 0;
+  // Sums of the first published and the schedule's promised delays.
+  double published_delay = 0.0, schedule_delay = 0.0;
   const auto on_time = OnTime(network);
   const auto on_time_schedule = OnTime(network, true);
   for (std::size_t i = 0; i < network.packets().size(); ++i) {
@@ -128,6 +130,9 @@ nlohmann::ordered_json NetworkSummary(const network::RpncNetwork& network) {
       ++promised;
       met += *on_time[i] ? 1 : 0;
       met_schedule += *on_time_schedule[i] ? 1 : 0;
+      const int schedule = *p.predicted_arrival_step - p.sent_step;
+      schedule_delay += schedule;
+      published_delay += p.path_deadline_step ? std::min(schedule, *p.path_deadline_step - p.sent_step) : schedule;
     }
   }
   std::vector<double> solve_ms;
@@ -150,6 +155,8 @@ nlohmann::ordered_json NetworkSummary(const network::RpncNetwork& network) {
         {"on_time_fraction",
          promised > 0 ? nlohmann::ordered_json(static_cast<double>(met) / promised) : nlohmann::ordered_json()},
         {"phi", network.config().phi},
+        {"published_delay_mean_steps",
+         promised > 0 ? nlohmann::ordered_json(published_delay / promised) : nlohmann::ordered_json()},
         {"consistency_deactivations", c.consistency_deactivations},
         {"consistency_relaxations", c.consistency_relaxations},
         {"superseded", c.superseded},
@@ -170,6 +177,8 @@ nlohmann::ordered_json NetworkSummary(const network::RpncNetwork& network) {
     packets["on_time_by_schedule"] = met_schedule;
     packets["on_time_by_schedule_fraction"] =
         promised > 0 ? nlohmann::ordered_json(static_cast<double>(met_schedule) / promised) : nlohmann::ordered_json();
+    packets["schedule_delay_mean_steps"] =
+        promised > 0 ? nlohmann::ordered_json(schedule_delay / promised) : nlohmann::ordered_json();
   }
   return summary;
 }
