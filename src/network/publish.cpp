@@ -9,7 +9,8 @@ namespace {
 
 using FlowSent = std::pair<int, int>;
 
-using GroupUse = std::vector<std::vector<int>>;  // [group][relative step]
+using GroupUse = std::vector<std::vector<int>>;      // [group][relative step]
+using UsableMasks = std::vector<std::vector<bool>>;  // [hop][relative step]
 
 // Adds a hop's reservation, [start, start + steps) in absolute steps, to the
 // use of its link's groups over the horizon from k.
@@ -36,12 +37,17 @@ GroupUse PlannedUse(const RpncState& state, const Topology& topology, const Rpnc
 }
 
 // Where each hop of `hops` may attempt: in its own reservation, or where the
-// plan leaves its groups room (docs/method.md 1.6a). Other packets' planned
-// hops keep theirs.
-std::vector<std::vector<bool>> UsableSteps(const std::vector<PlannedHop>& hops, GroupUse use, const Topology& topology,
-                                           int k, int horizon) {
-  for (const PlannedHop& hop : hops) Reserve(use, topology, hop.link, hop.start_step, hop.reps, k, -1);
-  std::vector<std::vector<bool>> usable;
+// plan leaves its groups room (docs/method.md 1.6a). The hops of its own
+// flow's newer packets leave room too: a newer packet delivered in that slot
+// keeps this packet's promise (information at least as new, 1.5); older
+// packets and other flows keep their slots.
+UsableMasks UsableSteps(const FlowSent& packet, const std::vector<PlannedHop>& hops, GroupUse use,
+                        const RpncState& state, const Topology& topology, int k, int horizon) {
+  for (const auto& [key, planned] : state.committed) {
+    if (key.first != packet.first || key.second < packet.second) continue;
+    for (const PlannedHop& hop : planned) Reserve(use, topology, hop.link, hop.start_step, hop.reps, k, -1);
+  }
+  UsableMasks usable;
   for (const PlannedHop& hop : hops) {
     std::vector<bool> mask(static_cast<std::size_t>(horizon), true);
     for (int t = 0; t < horizon; ++t) {
@@ -59,12 +65,15 @@ std::vector<std::vector<bool>> UsableSteps(const std::vector<PlannedHop>& hops, 
 }
 
 // The arrival distribution of every packet sent at k or planned for later,
-// along the hops the last solve committed for it (docs/method.md 1.6a).
+// along the hops the last solve committed for it (docs/method.md 1.6a). A
+// deadline (with_room) lets a hop attempt only where the plan leaves room;
+// the likely delay does not: the reservations in its way are mostly freed
+// by an early success.
 std::map<FlowSent, std::vector<double>> PathCdfs(const RpncState& state, const Topology& topology,
                                                  const RpncConfig& config, int k,
-                                                 const std::vector<LinkForecast>& links) {
+                                                 const std::vector<LinkForecast>& links, bool with_room) {
   std::map<FlowSent, std::vector<double>> cdfs;
-  const GroupUse use = PlannedUse(state, topology, config, k);
+  const GroupUse use = with_room ? PlannedUse(state, topology, config, k) : GroupUse{};
   for (const auto& [key, planned] : state.committed) {
     if (key.second < k || planned.empty()) continue;
     std::vector<PlannedHop> hops = planned;
@@ -72,8 +81,9 @@ std::map<FlowSent, std::vector<double>> PathCdfs(const RpncState& state, const T
               [](const PlannedHop& a, const PlannedHop& b) { return a.start_step < b.start_step; });
     std::vector<LinkForecast> path;
     for (const PlannedHop& hop : hops) path.push_back(links.at(static_cast<std::size_t>(hop.link)));
-    cdfs[key] = PathArrivalCdf(path, hops.front().start_step - k, config.horizon_steps,
-                               UsableSteps(hops, use, topology, k, config.horizon_steps));
+    cdfs[key] = PathArrivalCdf(
+        path, hops.front().start_step - k, config.horizon_steps,
+        with_room ? UsableSteps(key, hops, use, state, topology, k, config.horizon_steps) : UsableMasks{});
   }
   return cdfs;
 }
@@ -167,19 +177,17 @@ std::optional<int> LikelyDelay(const Topology& topology, const RpncConfig& confi
 
 }  // namespace
 
-bool NeedsPathForecasts(const RpncConfig& config) {
-  return config.reliability_split == ReliabilitySplit::kPath || config.likely_quantile.has_value();
-}
-
 void PublishPredictions(RpncState& state, const Topology& topology, const RpncConfig& config, int k,
                         const std::vector<LinkForecast>& links) {
   const int horizon = config.horizon_steps;
-  const auto cdfs = NeedsPathForecasts(config) ? PathCdfs(state, topology, config, k, links)
-                                               : std::map<FlowSent, std::vector<double>>{};
-  if (config.reliability_split == ReliabilitySplit::kPath) SetPathDeadlines(state, config, k, cdfs);
+  const bool path = config.reliability_split == ReliabilitySplit::kPath;
+  const std::map<FlowSent, std::vector<double>> none;
+  const auto deadline_cdfs = path ? PathCdfs(state, topology, config, k, links, true) : none;
+  const auto likely_cdfs = config.likely_quantile ? PathCdfs(state, topology, config, k, links, false) : none;
+  if (path) SetPathDeadlines(state, config, k, deadline_cdfs);
   for (std::size_t f = 0; f < config.flows.size(); ++f) {
     const int flow = static_cast<int>(f);
-    const auto known = KnownArrivals(state, config, k, flow, cdfs);
+    const auto known = KnownArrivals(state, config, k, flow, deadline_cdfs);
     DelayPrediction& prediction = state.predictions[f];
     prediction.tau_steps.reset();
     for (const auto& [sent, arrival] : known) {
@@ -187,7 +195,7 @@ void PublishPredictions(RpncState& state, const Topology& topology, const RpncCo
     }
     prediction.likely_tau_steps.reset();
     if (config.likely_quantile)
-      prediction.likely_tau_steps = LikelyDelay(topology, config, k, flow, cdfs, links, prediction);
+      prediction.likely_tau_steps = LikelyDelay(topology, config, k, flow, likely_cdfs, links, prediction);
     prediction.age_steps.assign(static_cast<std::size_t>(horizon), 0);
     const int held = state.held_sent_step(flow);
     for (int l = 0; l < horizon; ++l) {

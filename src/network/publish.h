@@ -17,7 +17,4 @@ namespace tandem::network {
 void PublishPredictions(RpncState& state, const Topology& topology, const RpncConfig& config, int k,
                         const std::vector<LinkForecast>& links);
 
-// Whether PublishPredictions reads the links' forecasts.
-bool NeedsPathForecasts(const RpncConfig& config);
-
 }  // namespace tandem::network
