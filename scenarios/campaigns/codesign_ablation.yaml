@@ -2,8 +2,9 @@
 # 2.6a): the full method, the paper's phi-reliable commitment instead of the
 # likely one, no commitment at all, and the paper's per-hop deadlines instead
 # of the path's; on paper.yaml over the five cells of codesign.yaml and the
-# three input weights, 10 seeds, against latest and worst-case. Read it with
-#   tandem campaign report DIR --by control.codesign.commitment
+# three input weights, 10 seeds, against latest and worst-case. Its report
+# has a row per variant; docs/results.md pools them per mechanism and cell
+# from runs.csv (python/tandem_results, docs/python.md).
 name: codesign_ablation
 description: paper.yaml, codesign with one mechanism off at a time, five channel cells x input weight {0.01, 0.1, 1}, 10 seeds.
 scenario: ../paper.yaml

@@ -14,11 +14,11 @@ using UsableMasks = std::vector<std::vector<bool>>;  // [hop][relative step]
 
 // Adds a hop's reservation, [start, start + steps) in absolute steps, to the
 // use of its link's groups over the horizon from k.
-void Reserve(GroupUse& use, const Topology& topology, int link, int start, int steps, int k, int sign = 1) {
+void Reserve(GroupUse& use, const Topology& topology, int link, int start, int steps, int k) {
   for (int g : topology.links()[static_cast<std::size_t>(link)].groups) {
     auto& row = use[static_cast<std::size_t>(g)];
     for (int t = std::max(start, k); t < start + steps && t - k < static_cast<int>(row.size()); ++t) {
-      row[static_cast<std::size_t>(t - k)] += sign;
+      ++row[static_cast<std::size_t>(t - k)];
     }
   }
 }
@@ -41,11 +41,26 @@ GroupUse PlannedUse(const RpncState& state, const Topology& topology, const Rpnc
 // flow's newer packets leave room too: a newer packet delivered in that slot
 // keeps this packet's promise (information at least as new, 1.5); older
 // packets and other flows keep their slots.
-UsableMasks UsableSteps(const FlowSent& packet, const std::vector<PlannedHop>& hops, GroupUse use,
+UsableMasks UsableSteps(const FlowSent& packet, const std::vector<PlannedHop>& hops, const GroupUse& use,
                         const RpncState& state, const Topology& topology, int k, int horizon) {
-  for (const auto& [key, planned] : state.committed) {
-    if (key.first != packet.first || key.second < packet.second) continue;
-    for (const PlannedHop& hop : planned) Reserve(use, topology, hop.link, hop.start_step, hop.reps, k, -1);
+  // The use of the groups these hops occupy, less this packet's and its
+  // flow's newer packets' (the map is ordered by flow, then sending step).
+  std::map<int, std::vector<int>> others;
+  for (const PlannedHop& hop : hops) {
+    for (int g : topology.links()[static_cast<std::size_t>(hop.link)].groups)
+      others.emplace(g, use[static_cast<std::size_t>(g)]);
+  }
+  const auto last = state.committed.lower_bound({packet.first + 1, kInitialKnowledgeSentStep});
+  for (auto it = state.committed.lower_bound(packet); it != last; ++it) {
+    for (const PlannedHop& hop : it->second) {
+      for (int g : topology.links()[static_cast<std::size_t>(hop.link)].groups) {
+        const auto row = others.find(g);
+        if (row == others.end()) continue;
+        for (int t = std::max(hop.start_step, k); t < hop.start_step + hop.reps && t - k < horizon; ++t) {
+          --row->second[static_cast<std::size_t>(t - k)];
+        }
+      }
+    }
   }
   UsableMasks usable;
   for (const PlannedHop& hop : hops) {
@@ -54,8 +69,7 @@ UsableMasks UsableSteps(const FlowSent& packet, const std::vector<PlannedHop>& h
       const bool own = k + t >= hop.start_step && k + t < hop.start_step + hop.reps;
       if (own) continue;
       for (int g : topology.links()[static_cast<std::size_t>(hop.link)].groups) {
-        if (use[static_cast<std::size_t>(g)][static_cast<std::size_t>(t)] >=
-            topology.groups()[static_cast<std::size_t>(g)].capacity)
+        if (others.at(g)[static_cast<std::size_t>(t)] >= topology.groups()[static_cast<std::size_t>(g)].capacity)
           mask[static_cast<std::size_t>(t)] = false;
       }
     }
