@@ -76,7 +76,6 @@ struct MethodSpec {
   bool runs_stage2;  // the DMPC's stage 2 (docs/method.md 2.5); false for the CACCs
   NetworkKind network;
   Commitment commitment;
-  bool extension;  // Tandem's own method, not the paper's or a baseline (docs/method.md 2.6a)
 };
 
 // The row of `method`.

@@ -80,16 +80,17 @@ UsableMasks UsableSteps(const FlowSent& packet, const std::vector<PlannedHop>& h
 
 // The arrival distribution of every packet sent at k or planned for later,
 // along the hops the last solve committed for it (docs/method.md 1.6a). A
-// deadline (with_room) lets a hop attempt only where the plan leaves room;
-// the likely delay does not: the reservations in its way are mostly freed
-// by an early success.
+// deadline (with_room) lets a hop attempt only where the plan leaves room,
+// and is needed for the planned packets too; the likely delay is needed for
+// the packets sent now only, and counts on every slot: the reservations in
+// its way are mostly freed by an early success.
 std::map<FlowSent, std::vector<double>> PathCdfs(const RpncState& state, const Topology& topology,
                                                  const RpncConfig& config, int k,
                                                  const std::vector<LinkForecast>& links, bool with_room) {
   std::map<FlowSent, std::vector<double>> cdfs;
   const GroupUse use = with_room ? PlannedUse(state, topology, config, k) : GroupUse{};
   for (const auto& [key, planned] : state.committed) {
-    if (key.second < k || planned.empty()) continue;
+    if (key.second < k || (!with_room && key.second != k) || planned.empty()) continue;
     std::vector<PlannedHop> hops = planned;
     std::sort(hops.begin(), hops.end(),
               [](const PlannedHop& a, const PlannedHop& b) { return a.start_step < b.start_step; });
@@ -165,12 +166,15 @@ std::optional<int> LikelyOverAnyPath(const Topology& topology, const RpncConfig&
     if (t && (!best || *t < *best)) best = t;
   };
   const auto& all = topology.links();
+  std::vector<std::size_t> into_destination;  // downlinks from a base station
+  for (std::size_t b = 0; b < all.size(); ++b) {
+    if (all[b].to == flow.destination && IsBaseStation(topology, all[b].from)) into_destination.push_back(b);
+  }
   for (std::size_t a = 0; a < all.size(); ++a) {
     if (all[a].from != flow.origin) continue;
     if (all[a].to == flow.destination) consider({links.at(a)});
-    for (std::size_t b = 0; b < all.size(); ++b) {
-      if (all[b].from == all[a].to && all[b].to == flow.destination && IsBaseStation(topology, all[a].to))
-        consider({links.at(a), links.at(b)});
+    for (std::size_t b : into_destination) {
+      if (all[b].from == all[a].to) consider({links.at(a), links.at(b)});
     }
   }
   return best;
