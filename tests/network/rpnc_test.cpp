@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <memory>
 #include <tuple>
@@ -125,53 +126,70 @@ TEST(Rpnc, ForcedDelaysHoldThePacketAndShowInTheAge) {
   EXPECT_EQ(network.predictions()[0].age_steps[0], 2);
 }
 
-// Over many packets on a lossy channel, the share whose information arrives
-// by its first promised step is at least phi. Tolerance: with n promised
-// packets the standard error of the share is sqrt(phi (1 - phi) / n); we
-// allow three of them below phi (one-sided, ~0.1 % false alarm).
-TEST(Rpnc, DeliversByThePromiseWithReliabilityPhi) {
-  // Two scheduled flows through a base station with room for two hops each
-  // way, so that most packets get a promise.
-  const Topology topology = BuildCellular({"v1", "v2", "v3"}, {{"cn4", 2, 2}}, false);
+// The cell of the reliability tests: two scheduled flows through a base
+// station with room for two hops each way, so that most packets get a
+// promise; phi 0.95, run for `steps`.
+constexpr double kCellPhi = 0.95;
+RpncNetwork RunReliabilityCell(ReliabilitySplit split, int steps) {
   const std::vector<NodePosition> positions{{0, 0}, {-15, 0}, {-30, 0}, {100, 50}};
   RpncConfig config;
   config.chain = GilbertElliott(0.9, 0.4, 0.05, 0.2);
   config.flows = {{"v1->v2", 0, 1, 1, std::nullopt}, {"v2->v3", 1, 2, 1, std::nullopt}};
-  config.phi = 0.95;
-  RpncNetwork network(topology, config, 7);
-  constexpr int kSteps = 14000;
-  for (int k = 0; k < kSteps; ++k) network.Step(k, positions);
+  config.phi = kCellPhi;
+  config.reliability_split = split;
+  RpncNetwork network(BuildCellular({"v1", "v2", "v3"}, {{"cn4", 2, 2}}, false), config, 7);
+  for (int k = 0; k < steps; ++k) network.Step(k, positions);
+  return network;
+}
 
-  // A promise is met when information at least as new as the packet's
-  // reaches the destination by the promised step (docs/method.md 1.5: only the
-  // newest information of a flow matters).
-  std::map<int, std::map<int, int>> first_arrival_of_newer;  // flow -> sent -> arrival
+// The packets promised to arrive before the run's last step, and how many
+// kept `deadline_of` their promise: information at least as new as the
+// packet's reached the destination by then (docs/method.md 1.5: only the
+// newest information of a flow matters).
+struct OnTimeCount {
+  int promised{};
+  int on_time{};
+  double share() const { return static_cast<double>(on_time) / promised; }
+};
+OnTimeCount CountOnTime(const RpncNetwork& network, int steps,
+                        const std::function<int(const PacketRecord&)>& deadline_of) {
+  std::map<int, std::map<int, int>> arrivals;  // flow -> sent -> arrival
   for (const PacketRecord& p : network.packets()) {
-    if (p.arrival_step) first_arrival_of_newer[p.flow][p.sent_step] = *p.arrival_step;
+    if (p.arrival_step) arrivals[p.flow][p.sent_step] = *p.arrival_step;
   }
-  int promised = 0;
-  int on_time = 0;
+  OnTimeCount count;
   for (const PacketRecord& p : network.packets()) {
-    if (!p.predicted_arrival_step || *p.predicted_arrival_step >= kSteps - 1) continue;
-    ++promised;
-    const auto& arrivals = first_arrival_of_newer[p.flow];
+    if (!p.predicted_arrival_step || *p.predicted_arrival_step >= steps - 1) continue;
+    ++count.promised;
+    const int deadline = deadline_of(p);
+    const auto& flow = arrivals[p.flow];
     bool met = false;
-    for (auto it = arrivals.lower_bound(p.sent_step); it != arrivals.end() && !met; ++it) {
-      met = it->second <= *p.predicted_arrival_step;
-    }
-    on_time += met ? 1 : 0;
+    for (auto it = flow.lower_bound(p.sent_step); it != flow.end() && !met; ++it) met = it->second <= deadline;
+    count.on_time += met ? 1 : 0;
   }
-  EXPECT_GE(promised, 10000);
-  const double share = static_cast<double>(on_time) / promised;
-  const double tolerance = 3.0 * std::sqrt(config.phi * (1.0 - config.phi) / promised);
-  EXPECT_GE(share, config.phi - tolerance) << on_time << " of " << promised;
+  return count;
+}
+
+// Three standard errors of the share of n packets below phi (one-sided,
+// ~0.1 % false alarm).
+double ThreeSigmaBelow(double phi, int n) { return phi - 3.0 * std::sqrt(phi * (1.0 - phi) / n); }
+
+// Over many packets on a lossy channel, the share whose information arrives
+// by its first promised step is at least phi, within three standard errors.
+TEST(Rpnc, DeliversByThePromiseWithReliabilityPhi) {
+  constexpr int kSteps = 14000;
+  const RpncNetwork network = RunReliabilityCell(ReliabilitySplit::kPerHop, kSteps);
+  const OnTimeCount count =
+      CountOnTime(network, kSteps, [](const PacketRecord& p) { return *p.predicted_arrival_step; });
+  EXPECT_GE(count.promised, 10000);
+  EXPECT_GE(count.share(), ThreeSigmaBelow(kCellPhi, count.promised)) << count.on_time << " of " << count.promised;
   EXPECT_EQ(network.counters().capacity_violations, 0);
   int searched = 0;
   for (const auto& s : network.step_stats()) searched += s.branch_and_bound ? 1 : 0;
   std::printf(
       "on time %d of %d promised packets (%.4f, phi %.2f); deactivations %d, relaxations %d; "
       "branch and bound in %d of %d steps\n",
-      on_time, promised, share, config.phi, network.counters().consistency_deactivations,
+      count.on_time, count.promised, count.share(), kCellPhi, network.counters().consistency_deactivations,
       network.counters().consistency_relaxations, searched, kSteps);
 }
 
@@ -180,39 +198,19 @@ TEST(Rpnc, DeliversByThePromiseWithReliabilityPhi) {
 // both hops, its retransmissions shared; it is met as often as phi asks, and
 // it is earlier than the schedule's own promise for many packets.
 TEST(Rpnc, PathDeadlinesAreMetWithReliabilityPhi) {
-  const Topology topology = BuildCellular({"v1", "v2", "v3"}, {{"cn4", 2, 2}}, false);
-  const std::vector<NodePosition> positions{{0, 0}, {-15, 0}, {-30, 0}, {100, 50}};
-  RpncConfig config;
-  config.chain = GilbertElliott(0.9, 0.4, 0.05, 0.2);
-  config.flows = {{"v1->v2", 0, 1, 1, std::nullopt}, {"v2->v3", 1, 2, 1, std::nullopt}};
-  config.phi = 0.95;
-  config.reliability_split = ReliabilitySplit::kPath;
-  RpncNetwork network(topology, config, 7);
   constexpr int kSteps = 3000;
-  for (int k = 0; k < kSteps; ++k) network.Step(k, positions);
-  std::map<int, std::map<int, int>> arrivals;  // flow -> sent -> arrival
-  for (const PacketRecord& p : network.packets()) {
-    if (p.arrival_step) arrivals[p.flow][p.sent_step] = *p.arrival_step;
-  }
-  int promised = 0, on_time = 0, earlier = 0;
-  for (const PacketRecord& p : network.packets()) {
-    if (!p.predicted_arrival_step || *p.predicted_arrival_step >= kSteps - 1) continue;
-    ++promised;
+  const RpncNetwork network = RunReliabilityCell(ReliabilitySplit::kPath, kSteps);
+  int earlier = 0;
+  const OnTimeCount count = CountOnTime(network, kSteps, [&](const PacketRecord& p) {
     const int deadline = std::min(*p.predicted_arrival_step, p.path_deadline_step.value_or(*p.predicted_arrival_step));
     earlier += deadline < *p.predicted_arrival_step ? 1 : 0;
-    bool met = false;
-    for (auto it = arrivals[p.flow].lower_bound(p.sent_step); it != arrivals[p.flow].end() && !met; ++it) {
-      met = it->second <= deadline;
-    }
-    on_time += met ? 1 : 0;
-  }
-  ASSERT_GE(promised, 3000);
-  const double share = static_cast<double>(on_time) / promised;
-  EXPECT_GE(share, config.phi - 3.0 * std::sqrt(config.phi * (1.0 - config.phi) / promised))
-      << on_time << " of " << promised;
-  EXPECT_GT(earlier, promised / 5) << "the path deadline is earlier than the per-hop one for many packets";
-  std::printf("path deadlines: on time %d of %d (%.4f, phi %.2f); earlier than the schedule's for %d\n", on_time,
-              promised, share, config.phi, earlier);
+    return deadline;
+  });
+  ASSERT_GE(count.promised, 3000);
+  EXPECT_GE(count.share(), ThreeSigmaBelow(kCellPhi, count.promised)) << count.on_time << " of " << count.promised;
+  EXPECT_GT(earlier, count.promised / 5) << "the path deadline is earlier than the per-hop one for many packets";
+  std::printf("path deadlines: on time %d of %d (%.4f, phi %.2f); earlier than the schedule's for %d\n", count.on_time,
+              count.promised, count.share(), kCellPhi, earlier);
 }
 
 }  // namespace

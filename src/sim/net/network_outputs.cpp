@@ -119,8 +119,10 @@ nlohmann::ordered_json NetworkSummary(const network::RpncNetwork& network) {
   int sent = 0, delivered = 0, promised = 0, met = 0, scheduled = 0, met_schedule = 0;
   // Sums of the first published and the schedule's promised delays.
   double published_delay = 0.0, schedule_delay = 0.0;
+  const bool path = network.config().reliability_split == network::ReliabilitySplit::kPath;
   const auto on_time = OnTime(network);
-  const auto on_time_schedule = OnTime(network, true);
+  // Without path deadlines the published promise is the schedule's.
+  const auto on_time_schedule = path ? OnTime(network, true) : on_time;
   for (std::size_t i = 0; i < network.packets().size(); ++i) {
     const auto& p = network.packets()[i];
     ++sent;
@@ -144,7 +146,6 @@ nlohmann::ordered_json NetworkSummary(const network::RpncNetwork& network) {
     by_flow += s.by_flow ? 1 : 0;
   }
   const auto& c = network.counters();
-  const bool path = network.config().reliability_split == network::ReliabilitySplit::kPath;
   nlohmann::ordered_json summary = {
       {"packets",
        {{"sent", sent},
