@@ -32,10 +32,18 @@ void PrintRunReport(std::ostream& out, const sim::RunSummary& summary, const std
   out << std::left << std::setw(12) << "total" << std::right << std::setw(12) << total << '\n';
   out << "collisions: " << summary.collisions.size() << ", speed clamps: " << summary.health.speed_clamps
       << ", real-time factor: " << std::setprecision(1) << summary.real_time_factor << "x\n";
+  const bool cells = summary.network && summary.network->contains("cells");
+  if (cells) {
+    const auto& c = summary.network->at("cells");
+    out << "cells: " << c.at("cells").get<int>() << ", handovers: " << c.at("handovers").get<int>()
+        << ", vehicle-steps without radio (handover interruptions): " << c.at("interrupted_vehicle_steps").get<long>()
+        << '\n';
+  }
   out << "outputs: " << out_dir.string()
       << "/{steps.csv, timing.csv, summary.json, provenance.json, scenario.resolved.yaml"
       << (summary.plant == "model" ? "" : ", fcd.xml, sumo.log, run.sumocfg")
-      << (summary.network ? ", packets.csv, hops.csv, rpnc_timing.csv" : "") << "}\n";
+      << (summary.network ? ", packets.csv, hops.csv, rpnc_timing.csv" : "")
+      << (cells ? ", handovers.csv, cells.csv" : "") << "}\n";
   out.unsetf(std::ios::floatfield);
 }
 

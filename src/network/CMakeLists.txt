@@ -13,6 +13,7 @@ add_library(tandem_network
   schedule_apply.cpp
   schedule_milp.cpp
   schedule_plan.cpp
+  serving_cells.cpp
   topology.cpp
   traffic.cpp)
 tandem_expose_headers(tandem_network)

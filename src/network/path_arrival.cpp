@@ -10,12 +10,18 @@ namespace {
 std::vector<double> FirstSuccess(const LinkForecast& link, int start, int horizon, const std::vector<bool>* usable) {
   std::vector<double> success(static_cast<std::size_t>(horizon), 0.0);
   if (start >= horizon) return success;
+  if (link.latency_steps > 0) {  // a wired hop: certain, after its latency
+    const int end = start + link.latency_steps - 1;
+    if (end < horizon) success[static_cast<std::size_t>(end)] = 1.0;
+    return success;
+  }
   const Eigen::RowVectorXd fail =
       (Eigen::VectorXd::Ones(link.chain.states()) - link.chain.success_probability).transpose();
   // P(state at t, every attempt so far failed), entering step t.
   Eigen::RowVectorXd alive = PredictDistribution(link.chain, link.distribution, start);
   for (int t = start; t < horizon; ++t) {
-    if (usable && !(*usable)[static_cast<std::size_t>(t)]) {
+    const bool exists = link.available.empty() || link.available[static_cast<std::size_t>(t)];
+    if (!exists || (usable && !(*usable)[static_cast<std::size_t>(t)])) {
       alive = alive * link.chain.transition;  // no attempt: the channel moves on
       continue;
     }

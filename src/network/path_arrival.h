@@ -19,6 +19,10 @@ namespace tandem::network {
 struct LinkForecast {
   Dtmc chain;
   Eigen::RowVectorXd distribution;
+  // available[t]: whether the link exists at relative step t (a vehicle's
+  // serving cell, docs/method.md 1.7); empty: at every step.
+  std::vector<bool> available;
+  int latency_steps{0};  // a wired link: it delivers this many steps after its hop starts
 };
 
 // cdf[T], T = 0..horizon: the probability that the receiver holds the packet

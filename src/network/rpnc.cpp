@@ -31,7 +31,11 @@ double RpncNetwork::SuccessFactor(int link) const {
   return config_.path_loss.Factor(std::hypot(a.x_m - b.x_m, a.y_m - b.y_m));
 }
 
-void RpncNetwork::Plan(int k, const std::vector<NodePosition>& positions) {
+bool RpncNetwork::AvailableNow(int link) const {
+  return availability_.empty() || availability_[static_cast<std::size_t>(link)].front();
+}
+
+void RpncNetwork::Plan(int k, const std::vector<NodePosition>& positions, LinkAvailability availability) {
   if (positions.size() != topology_.nodes().size()) {
     throw std::invalid_argument("R-PNC positions: expected " + std::to_string(topology_.nodes().size()) + ", got " +
                                 std::to_string(positions.size()));
@@ -40,13 +44,25 @@ void RpncNetwork::Plan(int k, const std::vector<NodePosition>& positions) {
     throw std::logic_error("R-PNC Plan: expected step " + std::to_string(planned_step_ + 1) + ", got " +
                            std::to_string(k));
   }
+  if (!availability.empty()) {
+    const bool shaped = availability.size() == topology_.links().size() &&
+                        std::all_of(availability.begin(), availability.end(), [&](const std::vector<bool>& row) {
+                          return row.size() == static_cast<std::size_t>(config_.horizon_steps);
+                        });
+    if (!shaped) throw std::invalid_argument("R-PNC availability: expected a row per link over the horizon");
+  }
   const auto start = std::chrono::steady_clock::now();
   positions_ = positions;
+  availability_ = std::move(availability);
   planned_step_ = k;
   CreatePackets(state_, config_, k);
   const std::vector<LinkForecast> forecasts = Forecasts();
   Schedule(k, ComputeRepetitions(forecasts), forecasts);
-  StartBestEffortHops(state_, topology_, k);
+  std::vector<bool> available_now;
+  if (!availability_.empty()) {
+    for (std::size_t j = 0; j < availability_.size(); ++j) available_now.push_back(AvailableNow(static_cast<int>(j)));
+  }
+  StartBestEffortHops(state_, topology_, k, available_now);
   CheckCapacity(state_, topology_, k);
   state_.step_stats.back().plan_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -80,7 +96,9 @@ std::vector<LinkForecast> RpncNetwork::Forecasts() const {
   forecasts.reserve(topology_.links().size());
   for (std::size_t j = 0; j < topology_.links().size(); ++j) {
     const int link = static_cast<int>(j);
-    forecasts.push_back({ScaleSuccess(channel_.chain(), SuccessFactor(link)), channel_.KnownDistribution(link)});
+    const Link& l = topology_.links()[j];
+    forecasts.push_back({ScaleSuccess(channel_.chain(), SuccessFactor(link)), channel_.KnownDistribution(link),
+                         availability_.empty() ? std::vector<bool>{} : availability_[j], l.latency_steps});
   }
   return forecasts;
 }
@@ -96,14 +114,29 @@ RepetitionTable RpncNetwork::ComputeRepetitions(const std::vector<LinkForecast>&
     const Link& link = topology_.links()[j];
     const bool touches_base_station = IsBaseStation(topology_, link.from) || IsBaseStation(topology_, link.to);
     const double phi_hop = touches_base_station ? phi_via_base_station : config_.phi;
-    const Dtmc& chain = forecasts[j].chain;
-    Eigen::RowVectorXd pi = forecasts[j].distribution;
+    const LinkForecast& forecast = forecasts[j];
+    // The steps from t on that the link exists for: a hop must end within
+    // the horizon and before its link is gone (docs/method.md 1.7).
+    std::vector<int> window(static_cast<std::size_t>(horizon) + 1, 0);
+    for (int t = horizon - 1; t >= 0; --t) {
+      const bool exists = forecast.available.empty() || forecast.available[static_cast<std::size_t>(t)];
+      window[static_cast<std::size_t>(t)] = exists ? window[static_cast<std::size_t>(t) + 1] + 1 : 0;
+    }
+    if (link.wired()) {  // certain after its latency
+      for (int t = 0; t < horizon; ++t) {
+        if (window[static_cast<std::size_t>(t)] >= link.latency_steps)
+          table[j][static_cast<std::size_t>(t)] = link.latency_steps;
+      }
+      continue;
+    }
+    Eigen::RowVectorXd pi = forecast.distribution;
     for (int t = 0; t < horizon; ++t) {
-      // r_{k+t}^j with pi_{k+t} = pi_k P^t (docs/method.md 1.2, 1.3); a hop
-      // must end within the horizon.
-      const auto r = Repetitions(chain, pi, phi_hop, horizon - t);
-      table[j][static_cast<std::size_t>(t)] = r.value_or(0);
-      pi = PredictDistribution(chain, pi, 1);
+      // r_{k+t}^j with pi_{k+t} = pi_k P^t (docs/method.md 1.2, 1.3).
+      const int attempts = window[static_cast<std::size_t>(t)];
+      if (attempts > 0) {
+        table[j][static_cast<std::size_t>(t)] = Repetitions(forecast.chain, pi, phi_hop, attempts).value_or(0);
+      }
+      pi = PredictDistribution(forecast.chain, pi, 1);
     }
   }
   return table;
@@ -164,14 +197,21 @@ std::vector<Delivery> RpncNetwork::Transmit(int k) {
     const Link& link = topology_.links()[static_cast<std::size_t>(hop.link)];
     HopRecord& hop_record = state_.hops[static_cast<std::size_t>(hop.hop_record)];
     PacketRecord& record = state_.packet(hop.packet);
-    hop_record.attempts = ++hop.attempts;
-    if (channel_.AttemptSucceeds(hop.link, SuccessFactor(hop.link))) {
+    // A radio hop whose link is gone (its vehicle was handed over sooner
+    // than its plans said) ends unsent: its reservation is freed, and its
+    // promise, if any, is broken (docs/method.md 1.7).
+    const bool gone = !link.wired() && !AvailableNow(hop.link);
+    if (!gone) hop_record.attempts = ++hop.attempts;
+    // A wired hop delivers at the end of its latency.
+    const bool success = !gone && (link.wired() ? hop.attempts == hop.reserved_steps
+                                                : channel_.AttemptSucceeds(hop.link, SuccessFactor(hop.link)));
+    if (success) {
       hop_record.success_step = k;
       record.node = link.to;
       if (link.to == record.destination) deliver(record);
       continue;
     }
-    if (hop.attempts < hop.reserved_steps) {
+    if (!gone && hop.attempts < hop.reserved_steps) {
       still_flying.push_back(hop);
     } else if (!hop.best_effort) {
       // Every reserved attempt failed (probability <= 1 - phi): the promise

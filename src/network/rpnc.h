@@ -27,6 +27,12 @@ struct Delivery {
   Message payload;
 };
 
+// Which links exist at each relative step of the horizon, [link][t]: a
+// vehicle's radio links to cells other than its serving one do not, nor
+// any of its radio links while a handover interrupts it (docs/method.md
+// 1.7). Empty: every link at every step.
+using LinkAvailability = std::vector<std::vector<bool>>;
+
 class RpncNetwork {
  public:
   RpncNetwork(Topology topology, RpncConfig config, std::uint64_t seed,
@@ -35,8 +41,10 @@ class RpncNetwork {
   // The first half of step k, for k = 0, 1, 2, ... in order: creates the
   // packets that the flows send at k, schedules them and publishes the
   // predictions. Positions are the nodes' at k, in topology order; they set
-  // each link's distance for this step.
-  void Plan(int k, const std::vector<NodePosition>& positions);
+  // each link's distance for this step. `availability` is the topology
+  // over the horizon: a hop is planned only where its link exists for all
+  // its repetitions, and an attempt on a link that does not exist now fails.
+  void Plan(int k, const std::vector<NodePosition>& positions, LinkAvailability availability = {});
   // The second half of step k: each flow's sender hands its message of step
   // k to the packet it sends now (outbox[f] for flow f; an empty outbox
   // sends empty messages), then the hops of k make their attempts. Returns
@@ -61,6 +69,7 @@ class RpncNetwork {
   void Schedule(int k, const RepetitionTable& reps, const std::vector<LinkForecast>& forecasts);
   std::vector<Delivery> Transmit(int k);
   double SuccessFactor(int link) const;
+  bool AvailableNow(int link) const;
 
   Topology topology_;
   RpncConfig config_;
@@ -72,6 +81,7 @@ class RpncNetwork {
   int by_flow_backoff_{1};
   RpncState state_;
   std::vector<NodePosition> positions_;  // the nodes' positions at the step under way
+  LinkAvailability availability_;        // the topology ahead, from the step under way
   int planned_step_{-1};                 // the step whose Plan ran last; Send must follow it
 };
 

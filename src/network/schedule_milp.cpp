@@ -47,17 +47,63 @@ int CommittedRepetitions(const MilpContext& c, const PlanPacket& p, int link, in
   return reps;
 }
 
+bool EverUsable(const RepetitionTable& reps, std::size_t link) {
+  return std::any_of(reps[link].begin(), reps[link].end(), [](int r) { return r > 0; });
+}
+
+// The links each flow may use, in link order: its sender's links out, its
+// receiver's links in, and the backhaul links from a base station the
+// flow's packets can be at to one from which the receiver can be reached
+// within the horizon (docs/method.md 1.7); the others could carry nothing
+// to the receiver in time.
+std::vector<std::vector<std::size_t>> Carriers(const MilpContext& c, const RepetitionTable& reps) {
+  const auto& links = c.topology.links();
+  std::vector<std::vector<std::size_t>> out(c.topology.nodes().size());
+  std::vector<std::vector<std::size_t>> in(c.topology.nodes().size());
+  std::vector<std::size_t> backhaul;
+  for (std::size_t j = 0; j < links.size(); ++j) {
+    out[static_cast<std::size_t>(links[j].from)].push_back(j);
+    in[static_cast<std::size_t>(links[j].to)].push_back(j);
+    if (links[j].wired()) backhaul.push_back(j);
+  }
+  std::vector<std::vector<int>> packet_nodes(c.config.flows.size());
+  if (!backhaul.empty()) {
+    for (const PlanPacket& p : c.plan) packet_nodes[static_cast<std::size_t>(p.flow)].push_back(p.node);
+  }
+  std::vector<std::vector<std::size_t>> carriers(c.config.flows.size());
+  for (std::size_t f = 0; f < c.config.flows.size(); ++f) {
+    const FlowConfig& flow = c.config.flows[f];
+    std::vector<std::size_t>& mine = carriers[f];
+    for (std::size_t j : out[static_cast<std::size_t>(flow.origin)]) {
+      if (!links[j].wired() && MayCarry(c.topology, flow, links[j])) mine.push_back(j);
+    }
+    for (std::size_t j : in[static_cast<std::size_t>(flow.destination)]) {
+      if (!links[j].wired() && links[j].from != flow.origin && MayCarry(c.topology, flow, links[j])) mine.push_back(j);
+    }
+    if (!backhaul.empty()) {
+      std::vector<bool> entry(c.topology.nodes().size(), false);
+      std::vector<bool> exit(c.topology.nodes().size(), false);
+      for (std::size_t j : out[static_cast<std::size_t>(flow.origin)]) {
+        if (EverUsable(reps, j)) entry[static_cast<std::size_t>(links[j].to)] = true;
+      }
+      for (int node : packet_nodes[f]) entry[static_cast<std::size_t>(node)] = true;
+      for (std::size_t j : in[static_cast<std::size_t>(flow.destination)]) {
+        if (EverUsable(reps, j)) exit[static_cast<std::size_t>(links[j].from)] = true;
+      }
+      for (std::size_t j : backhaul) {
+        if (entry[static_cast<std::size_t>(links[j].from)] && exit[static_cast<std::size_t>(links[j].to)])
+          mine.push_back(j);
+      }
+    }
+    std::sort(mine.begin(), mine.end());
+  }
+  return carriers;
+}
+
 void AddHopVariables(const MilpContext& c, const RepetitionTable& reps, ScheduleMilp& milp) {
   const int horizon = c.config.horizon_steps;
   const auto& links = c.topology.links();
-  // The links each flow may use, in link order: asked once per flow, not
-  // once per packet and link.
-  std::vector<std::vector<std::size_t>> carriers(c.config.flows.size());
-  for (std::size_t f = 0; f < c.config.flows.size(); ++f) {
-    for (std::size_t j = 0; j < links.size(); ++j) {
-      if (MayCarry(c.topology, c.config.flows[f], links[j])) carriers[f].push_back(j);
-    }
-  }
+  const std::vector<std::vector<std::size_t>> carriers = Carriers(c, reps);
   for (std::size_t i = 0; i < c.plan.size(); ++i) {
     const PlanPacket& p = c.plan[i];
     if (p.fixed_arrival) continue;

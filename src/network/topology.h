@@ -19,6 +19,11 @@ struct Link {
   int from{};
   int to{};
   std::vector<int> groups;  // the conflict groups it occupies
+  // 0: a radio link, its attempts as lucky as its channel. A wired link (a
+  // backhaul between base stations) always delivers, this many steps after
+  // its hop starts (docs/method.md 1.7).
+  int latency_steps{0};
+  bool wired() const { return latency_steps > 0; }
 };
 
 // A set of links that share one resource; at most `capacity` of them may be
@@ -33,8 +38,8 @@ class Topology {
  public:
   int AddNode(const std::string& id, NodeKind kind);
   int AddGroup(const std::string& id, int capacity);
-  // Adds link from -> to, occupying `groups`.
-  int AddLink(int from, int to, const std::vector<int>& groups);
+  // Adds link from -> to, occupying `groups`; wired where latency_steps > 0.
+  int AddLink(int from, int to, const std::vector<int>& groups, int latency_steps = 0);
 
   const std::vector<Node>& nodes() const { return nodes_; }
   const std::vector<Link>& links() const { return links_; }
@@ -66,5 +71,22 @@ struct BaseStationSpec {
 // vehicles, in the sender's transmitter and the receiver's receiver group.
 Topology BuildCellular(const std::vector<std::string>& vehicle_ids, const std::vector<BaseStationSpec>& base_stations,
                        bool v2v_links);
+
+// Wired links between base stations (docs/method.md 1.7): each direction of
+// a pair is its own link and group, carrying `capacity` packets at once,
+// each `latency_steps` after it enters.
+struct BackhaulSpec {
+  int capacity{8};
+  int latency_steps{1};
+  bool all_pairs{false};  // false: each base station to the next in list order, both ways
+};
+
+// A corridor of cells (docs/method.md 1.7): as BuildCellular without v2v,
+// but a vehicle has radio links only to the base stations in its reach
+// (reach[v], indices into base_stations; a link out of range is never
+// built), and the base stations are joined by backhaul. Node order: the
+// vehicles, then the base stations.
+Topology BuildCorridor(const std::vector<std::string>& vehicle_ids, const std::vector<BaseStationSpec>& base_stations,
+                       const std::vector<std::vector<int>>& reach, const BackhaulSpec& backhaul);
 
 }  // namespace tandem::network

@@ -25,12 +25,14 @@ void SkipStale(RpncState& state, const RpncConfig& config) {
 
 // The link a best-effort attempt from `at` takes: the hop into the
 // destination if it is free, else any free hop to a base station; -1 if none.
-int FreeLink(const Topology& topology, const PacketRecord& record, int at, const std::vector<int>& load) {
+int FreeLink(const Topology& topology, const PacketRecord& record, int at, const std::vector<int>& load,
+             const std::vector<bool>& available_now) {
   const auto& links = topology.links();
   int best = -1;
   for (std::size_t j = 0; j < links.size(); ++j) {
     const Link& link = links[j];
-    if (link.from != at || link.to == record.origin) continue;
+    if (link.from != at || link.to == record.origin || link.wired()) continue;
+    if (!available_now.empty() && !available_now[j]) continue;
     if (link.to != record.destination && !IsBaseStation(topology, link.to)) continue;
     const bool free = std::all_of(link.groups.begin(), link.groups.end(), [&](int g) {
       return load[static_cast<std::size_t>(g)] < topology.groups()[static_cast<std::size_t>(g)].capacity;
@@ -74,7 +76,7 @@ void CreatePackets(RpncState& state, const RpncConfig& config, int k) {
   SkipStale(state, config);
 }
 
-void StartBestEffortHops(RpncState& state, const Topology& topology, int k) {
+void StartBestEffortHops(RpncState& state, const Topology& topology, int k, const std::vector<bool>& available_now) {
   const auto& links = topology.links();
   std::vector<int> load(topology.groups().size(), 0);
   std::vector<bool> busy_packet(state.packets.size(), false);
@@ -89,7 +91,7 @@ void StartBestEffortHops(RpncState& state, const Topology& topology, int k) {
   for (int id : order) {
     const PacketRecord& record = state.packet(id);
     if (!record.scheduled() || busy_packet[static_cast<std::size_t>(id)] || record.holds_active_promise()) continue;
-    const int best = FreeLink(topology, record, record.node, load);
+    const int best = FreeLink(topology, record, record.node, load, available_now);
     if (best < 0) continue;
     for (int g : links[static_cast<std::size_t>(best)].groups) ++load[static_cast<std::size_t>(g)];
     state.hops.push_back({record.id, best, k, 1, 0, std::nullopt, true});

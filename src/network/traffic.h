@@ -19,7 +19,10 @@ void CreatePackets(RpncState& state, const RpncConfig& config, int k);
 // move now, stalest flow first and newest first within a flow, may then try
 // one attempt on a link whose groups are all free this step. It makes no
 // promise, and so breaks none; a success only makes information fresher.
-void StartBestEffortHops(RpncState& state, const Topology& topology, int k);
+// Radio links only, and only those that exist now (available_now[link];
+// empty: every link).
+void StartBestEffortHops(RpncState& state, const Topology& topology, int k,
+                         const std::vector<bool>& available_now = {});
 
 // Counts the groups loaded beyond their capacity at k (must stay 0).
 void CheckCapacity(RpncState& state, const Topology& topology, int k);

@@ -1,4 +1,5 @@
 add_library(tandem_scenario
+  cells_section.cpp
   control_section.cpp
   scenario_loader.cpp
   sumo_net.cpp

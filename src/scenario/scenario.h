@@ -200,6 +200,26 @@ struct ForcedDelay {
 // base station.
 enum class ReliabilitySplit { kPerHop, kPath };
 
+// Serving cells and handover (docs/method.md 1.7, Tandem's extension): a
+// vehicle's radio links go to its serving base station only, chosen by an
+// A3-like rule over the path-loss curve's received quality.
+struct CellsConfig {
+  double hysteresis_db{3.0};
+  int time_to_trigger_steps{2};
+  int interruption_steps{1};
+  // Radio links are built only to base stations within this distance of
+  // the stretch of route a vehicle can reach in the run; unset: the
+  // path-loss curve's midpoint + 5 widths (a factor below 0.7 %).
+  std::optional<double> range_m;
+};
+
+// Wired links between base stations (docs/method.md 1.7).
+struct BackhaulConfig {
+  int capacity{8};  // packets each direction of a link carries at once
+  int latency_steps{1};
+  bool all_pairs{false};  // false: each base station to the next in network.base_stations, both ways
+};
+
 struct NetworkConfig {
   double phi{0.99};
   ReliabilitySplit reliability_split{ReliabilitySplit::kPerHop};
@@ -207,6 +227,8 @@ struct NetworkConfig {
   int horizon_steps{10};
   bool v2v_links{false};
   std::vector<BaseStation> base_stations;
+  std::optional<CellsConfig> cells;  // unset: every vehicle reaches every base station at every step
+  BackhaulConfig backhaul;           // used with cells only
   ChannelConfig channel;
   std::vector<FlowSpec> flows;  // defaults to predecessor -> follower in every platoon
   std::vector<ForcedDelay> forced_delays;

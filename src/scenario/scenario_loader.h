@@ -39,4 +39,8 @@ Scenario LoadScenario(const std::filesystem::path& file, const ScenarioLoadOptio
 // The vehicle ids of all platoons, in platoon order.
 std::vector<std::string> VehicleIds(const Scenario& scenario);
 
+// How far from a base station its radio links reach under network.cells:
+// range_m, or the path-loss curve's midpoint + 5 widths.
+double CellRange(const NetworkConfig& network);
+
 }  // namespace tandem

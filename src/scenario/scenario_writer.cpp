@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/number_format.h"
+#include "scenario/scenario_loader.h"
 
 namespace tandem {
 namespace {
@@ -168,6 +169,19 @@ void PutNetwork(YAML::Emitter& out, const NetworkConfig& n) {
     out << YAML::EndSeq;
   }
   PutChannel(out, n.channel);
+  if (n.cells) {
+    out << YAML::Key << "cells" << YAML::Value << YAML::BeginMap;
+    Put(out, "hysteresis_db", n.cells->hysteresis_db);
+    Put(out, "time_to_trigger_steps", n.cells->time_to_trigger_steps);
+    Put(out, "interruption_steps", n.cells->interruption_steps);
+    Put(out, "range_m", CellRange(n));
+    out << YAML::EndMap;
+    out << YAML::Key << "backhaul" << YAML::Value << YAML::BeginMap;
+    Put(out, "capacity", n.backhaul.capacity);
+    Put(out, "latency_steps", n.backhaul.latency_steps);
+    Put(out, "links", std::string(n.backhaul.all_pairs ? "all_pairs" : "neighbours"));
+    out << YAML::EndMap;
+  }
   if (!n.flows.empty()) {
     out << YAML::Key << "flows" << YAML::Value << YAML::BeginSeq;
     for (const FlowSpec& f : n.flows) {

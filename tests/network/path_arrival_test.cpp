@@ -10,12 +10,12 @@
 namespace tandem::network {
 namespace {
 
-LinkForecast Iid(double p) { return {IndependentChannel(p), Eigen::RowVectorXd::Ones(1)}; }
+LinkForecast Iid(double p) { return {IndependentChannel(p), Eigen::RowVectorXd::Ones(1), {}, 0}; }
 
 LinkForecast KnownState(const Dtmc& chain, int state) {
   Eigen::RowVectorXd pi = Eigen::RowVectorXd::Zero(chain.states());
   pi(state) = 1.0;
-  return {chain, pi};
+  return {chain, pi, {}, 0};
 }
 
 // Two hops over independent attempts, each step one attempt: the packet is

@@ -1,6 +1,8 @@
 # The networks behind sim/parts/network.h: R-PNC's cell, Plexe's ideal
 # network, the same-step link; and the cell's own files.
 add_library(tandem_sim_net
+  cell_attachments.cpp
+  cell_reach.cpp
   ideal_network.cpp
   make_network.cpp
   network_outputs.cpp

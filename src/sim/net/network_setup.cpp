@@ -2,6 +2,7 @@
 
 #include "core/errors.h"
 #include "scenario/scenario_loader.h"
+#include "sim/net/cell_reach.h"
 
 namespace tandem::sim {
 
@@ -21,7 +22,14 @@ NetworkSetup BuildNetworkSetup(const Scenario& scenario) {
                      ": field 'network.base_stations' is empty and 'network.v2v_links' is false; expected a base "
                      "station or direct links, so that scheduled flows can move");
   }
-  setup.topology = network::BuildCellular(setup.vehicle_ids, stations, net.v2v_links);
+  if (net.cells) {
+    setup.reach = CellReach(scenario, setup.base_station_positions);
+    const BackhaulConfig& b = net.backhaul;
+    setup.topology =
+        network::BuildCorridor(setup.vehicle_ids, stations, setup.reach, {b.capacity, b.latency_steps, b.all_pairs});
+  } else {
+    setup.topology = network::BuildCellular(setup.vehicle_ids, stations, net.v2v_links);
+  }
 
   network::RpncConfig& config = setup.config;
   config.phi = net.phi;

@@ -16,6 +16,9 @@ struct NetworkSetup {
   network::RpncConfig config;
   std::vector<std::string> vehicle_ids;
   std::vector<network::NodePosition> base_station_positions;
+  // Under network.cells (docs/method.md 1.7): per vehicle, the base stations
+  // its radio links go to; empty otherwise (every vehicle to every station).
+  std::vector<std::vector<int>> reach;
 };
 
 // Throws InputError when the scenario has flows but no base station and no

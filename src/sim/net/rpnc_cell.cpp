@@ -16,6 +16,7 @@ RpncCell::RpncCell(const Scenario& scenario, const NetworkSetup& setup, const st
     flow_senders_.push_back(sender);
     flow_receivers_.push_back(receiver);
   }
+  if (scenario.network.cells) cells_.emplace(scenario, setup);
 }
 
 void RpncCell::Plan(int k, const std::vector<VehicleObservation>& observed) {
@@ -23,12 +24,14 @@ void RpncCell::Plan(int k, const std::vector<VehicleObservation>& observed) {
   positions.reserve(observed.size() + base_stations_.size());
   for (const VehicleObservation& o : observed) positions.push_back({o.x_m, o.y_m});
   positions.insert(positions.end(), base_stations_.begin(), base_stations_.end());
-  rpnc_.Plan(k, positions);
+  rpnc_.Plan(k, positions,
+             cells_ ? cells_->Plan(k, observed, last_sent_, rpnc_.topology()) : network::LinkAvailability{});
 }
 
 std::optional<double> RpncCell::plan_ms() const { return rpnc_.step_stats().back().plan_ms; }
 
 std::vector<Arrival> RpncCell::Send(int k, const std::vector<Message>& sent) {
+  if (cells_) last_sent_ = sent;
   std::vector<Message> outbox;
   if (!sent.empty()) {
     for (const std::optional<std::size_t>& sender : flow_senders_) outbox.push_back(sender ? sent[*sender] : Message{});
@@ -46,8 +49,13 @@ std::vector<Arrival> RpncCell::Send(int k, const std::vector<Message>& sent) {
 void RpncCell::WriteFiles(const std::filesystem::path& out_dir) const {
   WritePacketsCsv(out_dir / "packets.csv", rpnc_);
   WriteHopsCsv(out_dir / "hops.csv", rpnc_);
+  if (cells_) cells_->WriteFiles(out_dir, rpnc_.topology());
 }
 
-std::optional<nlohmann::ordered_json> RpncCell::Summary() const { return NetworkSummary(rpnc_); }
+std::optional<nlohmann::ordered_json> RpncCell::Summary() const {
+  nlohmann::ordered_json summary = NetworkSummary(rpnc_);
+  if (cells_) summary["cells"] = cells_->Summary();
+  return summary;
+}
 
 }  // namespace tandem::sim

@@ -131,6 +131,8 @@ void WriteSummaryJson(const std::filesystem::path& path, const RunSummary& s) {
   for (const char* part : {"packets", "schedule", "solve_ms"}) {
     summary[std::string("network_") + part] = s.network ? s.network->at(part) : Json();
   }
+  // A corridor's serving cells (docs/method.md 1.7); null for one cell.
+  summary["network_cells"] = s.network && s.network->contains("cells") ? s.network->at("cells") : Json();
   summary["timing"] = {{"dmpc_ms", Stats(s.dmpc_ms)},
                        {"leader_dmpc_ms", Stats(s.leader_dmpc_ms)},
                        {"rpnc_ms", Stats(s.rpnc_ms)},

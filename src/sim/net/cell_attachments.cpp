@@ -1,0 +1,113 @@
+#include "sim/net/cell_attachments.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/csv_writer.h"
+
+namespace tandem::sim {
+namespace {
+
+network::HandoverConfig HandoverOf(const CellsConfig& cells) {
+  return {cells.hysteresis_db, cells.time_to_trigger_steps, cells.interruption_steps};
+}
+
+// The cell is chosen by its signal, whether or not path loss scales the
+// channel's success (docs/method.md 1.7).
+network::PathLoss SignalCurve(const ChannelConfig& channel) {
+  return {true, channel.path_loss.midpoint_m, channel.path_loss.width_m};
+}
+
+}  // namespace
+
+CellAttachments::CellAttachments(const Scenario& scenario, const NetworkSetup& setup)
+    : cells_(setup.base_station_positions, setup.reach, SignalCurve(scenario.network.channel),
+             HandoverOf(*scenario.network.cells)),
+      horizon_steps_(setup.config.horizon_steps),
+      step_length_s_(scenario.step_length_s),
+      vehicles_(setup.vehicle_ids.size()) {}
+
+std::vector<std::vector<network::NodePosition>> CellAttachments::Ahead(int k,
+                                                                       const std::vector<VehicleObservation>& observed,
+                                                                       const std::vector<Message>& last_sent) const {
+  std::vector<std::vector<network::NodePosition>> ahead(static_cast<std::size_t>(horizon_steps_));
+  for (std::size_t v = 0; v < observed.size(); ++v) {
+    const VehicleObservation& o = observed[v];
+    // SUMO's angle: 0 is north, clockwise.
+    const double heading = o.angle_deg * std::numbers::pi / 180.0;
+    double speed = o.speed_mps;
+    double along = 0.0;
+    for (int t = 0; t < horizon_steps_; ++t) {
+      ahead[static_cast<std::size_t>(t)].push_back(
+          {o.x_m + std::sin(heading) * along, o.y_m + std::cos(heading) * along});
+      double accel = 0.0;
+      if (v < last_sent.size()) {
+        if (const auto entry = EntryAt(last_sent[v], k + t)) accel = entry->input_mps2;
+      }
+      const double next = std::max(0.0, speed + accel * step_length_s_);
+      along += 0.5 * (speed + next) * step_length_s_;
+      speed = next;
+    }
+  }
+  return ahead;
+}
+
+network::LinkAvailability CellAttachments::Plan(int k, const std::vector<VehicleObservation>& observed,
+                                                const std::vector<Message>& last_sent,
+                                                const network::Topology& topology) {
+  std::vector<network::NodePosition> now;
+  for (const VehicleObservation& o : observed) now.push_back({o.x_m, o.y_m});
+  for (const network::Handover& h : cells_.Update(k, now)) handovers_.push_back(h);
+  const std::vector<std::vector<int>> serving = cells_.Forecast(k, Ahead(k, observed, last_sent));
+  std::vector<int> current;
+  std::vector<bool> down;
+  for (const network::CellAttachment& a : cells_.attachments()) {
+    current.push_back(a.serving);
+    down.push_back(a.interrupted(k));
+  }
+  serving_.push_back(std::move(current));
+  interrupted_.push_back(std::move(down));
+  return network::AvailabilityAhead(topology, serving);
+}
+
+void CellAttachments::WriteFiles(const std::filesystem::path& out_dir, const network::Topology& topology) const {
+  auto station = [&](int b) { return topology.nodes()[vehicles_ + static_cast<std::size_t>(b)].id; };
+  CsvWriter handovers(out_dir / "handovers.csv", {"step", "vehicle", "from", "to"});
+  for (const network::Handover& h : handovers_) {
+    handovers.Write(CsvWriter::Row()
+                        .Add(h.step)
+                        .Add(topology.nodes()[static_cast<std::size_t>(h.vehicle)].id)
+                        .Add(station(h.from))
+                        .Add(station(h.to)));
+  }
+  // The load of each cell over time: the vehicles it serves, and those
+  // handed over to it whose radio is still down.
+  const std::size_t stations = cells_.stations().size();
+  CsvWriter cells(out_dir / "cells.csv", {"step", "cell", "attached", "interrupted"});
+  for (std::size_t k = 0; k < serving_.size(); ++k) {
+    std::vector<int> attached(stations, 0);
+    std::vector<int> interrupted(stations, 0);
+    for (std::size_t v = 0; v < vehicles_; ++v) {
+      const int cell = serving_[k][v];
+      if (cell >= 0) ++(interrupted_[k][v] ? interrupted : attached)[static_cast<std::size_t>(cell)];
+    }
+    for (std::size_t b = 0; b < stations; ++b) {
+      cells.Write(CsvWriter::Row()
+                      .Add(static_cast<int>(k))
+                      .Add(station(static_cast<int>(b)))
+                      .Add(attached[b])
+                      .Add(interrupted[b]));
+    }
+  }
+}
+
+nlohmann::ordered_json CellAttachments::Summary() const {
+  long interrupted = 0;
+  for (const auto& row : interrupted_) interrupted += std::count(row.begin(), row.end(), true);
+  return {{"cells", cells_.stations().size()},
+          {"handovers", handovers_.size()},
+          {"interrupted_vehicle_steps", interrupted}};
+}
+
+}  // namespace tandem::sim
