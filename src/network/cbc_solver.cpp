@@ -55,7 +55,9 @@ std::optional<MilpResult> SolveIntegralRelaxation(const MilpProblem& problem, co
   Clp_loadProblem(lp, problem.columns(), problem.rows(), matrix.start.data(), matrix.row.data(), matrix.value.data(),
                   problem.lower.data(), problem.upper.data(), problem.objective.data(), problem.row_lower.data(),
                   problem.row_upper.data());
-  if (problem.columns() > options.primal_above_columns) {
+  if (!options.presolve) {
+    Clp_dual(lp, 0);
+  } else if (problem.columns() > options.primal_above_columns) {
     Clp_initialPrimalSolve(lp);
   } else {
     Clp_initialSolve(lp);

@@ -57,6 +57,10 @@ struct MilpOptions {
   // (docs/benchmarks.md, "R-PNC step"). The optimum is the same; among tied
   // schedules the two may pick different ones.
   int primal_above_columns{5000};
+  // Clp's presolve before the relaxation. Off, its dual simplex starts at
+  // once: half the time on a corridor's many small per-flow blocks
+  // (docs/benchmarks.md, "Corridor"); tied schedules may differ.
+  bool presolve{true};
 };
 
 class MilpSolver {

@@ -166,8 +166,12 @@ void RpncNetwork::Schedule(int k, const RepetitionTable& reps, const std::vector
   // blocks' time is lost: after a failure, wait 1, 2, 4 ... up to 32 steps
   // before trying again. Either way the schedule is the whole problem's.
   BlockSolve solve;
-  if (config_.solve_by_flow && k >= by_flow_retry_step_) {
-    solve = SolveByBlocks(milp.problem, FlowOfColumns(milp, plan), *solver_);
+  if (config_.solve_by_flow && config_.merge_contended_flows) {
+    solve = SolveByBlocks(milp.problem, FlowOfColumns(milp, plan), *solver_, Contention::kMergeBlocks,
+                          config_.solve_threads);
+  } else if (config_.solve_by_flow && k >= by_flow_retry_step_) {
+    solve = SolveByBlocks(milp.problem, FlowOfColumns(milp, plan), *solver_, Contention::kSolveWhole,
+                          config_.solve_threads);
     by_flow_backoff_ = solve.by_blocks || solve.blocks <= 1 ? 1 : std::min(2 * by_flow_backoff_, kMaxByFlowBackoff);
     if (!solve.by_blocks && solve.blocks > 1) by_flow_retry_step_ = k + by_flow_backoff_;
   } else {

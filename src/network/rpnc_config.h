@@ -70,6 +70,12 @@ struct RpncConfig {
   // Solve the MILP flow by flow first, and whole only where the flows
   // contend (network/milp_blocks.h); false always solves it whole.
   bool solve_by_flow{true};
+  // Where flows solved alone contend: false solves the whole MILP; true
+  // merges only the flows that broke a shared row and solves those again,
+  // so that a corridor solves each contended cell alone (docs/method.md 1.7).
+  bool merge_contended_flows{false};
+  // Threads the flows' blocks are solved on; the schedule does not depend on it.
+  int solve_threads{1};
 
   // Whether the packet that `flow` sends at `sent_step` has a forced delay.
   const ForcedDelayConfig* ForcedDelayOf(int flow, int sent_step) const;

@@ -10,8 +10,9 @@ namespace {
 
 // The scenario's cell, with what codesign asks of R-PNC (docs/method.md 2.6a):
 // the likely delays, and path deadlines unless switched off.
-NetworkSetup SetupFor(const control::MethodSpec& method, const Scenario& scenario) {
+NetworkSetup SetupFor(const control::MethodSpec& method, const Scenario& scenario, int solve_threads) {
   NetworkSetup setup = BuildNetworkSetup(scenario);
+  setup.config.solve_threads = solve_threads;
   switch (method.commitment) {
     case control::Commitment::kNone:
     case control::Commitment::kReliable: break;
@@ -28,12 +29,13 @@ NetworkSetup SetupFor(const control::MethodSpec& method, const Scenario& scenari
 }  // namespace
 
 std::unique_ptr<Network> MakeNetwork(const control::MethodSpec& method, const Scenario& scenario,
-                                     const std::vector<Member>& members) {
+                                     const std::vector<Member>& members, int solve_threads) {
   switch (method.network) {
-    case control::NetworkKind::kCell: return std::make_unique<RpncCell>(scenario, SetupFor(method, scenario), members);
+    case control::NetworkKind::kCell:
+      return std::make_unique<RpncCell>(scenario, SetupFor(method, scenario, solve_threads), members);
     case control::NetworkKind::kCellAndSameStepLink:
-      return std::make_unique<SameStepLink>(members,
-                                            std::make_unique<RpncCell>(scenario, SetupFor(method, scenario), members));
+      return std::make_unique<SameStepLink>(
+          members, std::make_unique<RpncCell>(scenario, SetupFor(method, scenario, solve_threads), members));
     case control::NetworkKind::kIdeal: return std::make_unique<IdealNetwork>(members);
     case control::NetworkKind::kSameStepLink: return std::make_unique<SameStepLink>(members);
   }

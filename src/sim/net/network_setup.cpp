@@ -27,6 +27,10 @@ NetworkSetup BuildNetworkSetup(const Scenario& scenario) {
     const BackhaulConfig& b = net.backhaul;
     setup.topology =
         network::BuildCorridor(setup.vehicle_ids, stations, setup.reach, {b.capacity, b.latency_steps, b.all_pairs});
+    // Many small per-flow blocks, and contention within a cell, not across
+    // the corridor (docs/method.md 1.7, docs/benchmarks.md "Corridor").
+    setup.config.merge_contended_flows = true;
+    setup.config.milp.presolve = false;
   } else {
     setup.topology = network::BuildCellular(setup.vehicle_ids, stations, net.v2v_links);
   }

@@ -5,7 +5,8 @@
 namespace tandem::sim {
 
 RpncCell::RpncCell(const Scenario& scenario, const NetworkSetup& setup, const std::vector<Member>& members)
-    : rpnc_(setup.topology, setup.config, scenario.seed), base_stations_(setup.base_station_positions) {
+    : rpnc_(setup.topology, setup.config, scenario.seed, network::MakeCbcSolver(setup.config.milp)),
+      base_stations_(setup.base_station_positions) {
   const std::vector<FlowSpec>& flows = scenario.network.flows;
   for (std::size_t f = 0; f < flows.size(); ++f) {
     std::optional<std::size_t> sender, receiver;
