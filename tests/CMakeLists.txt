@@ -46,6 +46,7 @@ add_executable(tandem_integration_tests
   sim/cc_peer_test.cpp
   sim/baselines_test.cpp
   sim/string_test.cpp
+  sim/corridor_run_test.cpp
   sim/method_table_test.cpp
   app/cli_test.cpp
   app/reliability_test.cpp

@@ -30,6 +30,15 @@ inline std::vector<std::string> ShippedScenarioFiles() {
   return files;
 }
 
+// The shipped scenarios that a test may run whole: all but the 1000-vehicle
+// corridor, which `make bench` runs (bench/corridor_bench.cpp) and whose
+// small sibling corridor_small.yaml runs in tests/sim/corridor_run_test.cpp.
+inline std::vector<std::string> RunnableScenarioFiles() {
+  std::vector<std::string> files = ShippedScenarioFiles();
+  std::erase(files, std::string("corridor.yaml"));
+  return files;
+}
+
 // A fresh, empty folder for one test's outputs, of this process alone: two
 // test runs on one machine (parallel ctest, a second clone) never share one.
 inline std::filesystem::path FreshDir(const std::string& name) {

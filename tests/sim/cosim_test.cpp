@@ -62,7 +62,7 @@ TEST_P(EveryScenario, HasNoCollisionUnderPredicted) {
   EXPECT_TRUE(summary.collisions.empty()) << summary.collisions.size() << " collisions";
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, EveryScenario, ::testing::ValuesIn(testing::ShippedScenarioFiles()),
+INSTANTIATE_TEST_SUITE_P(Scenarios, EveryScenario, ::testing::ValuesIn(testing::RunnableScenarioFiles()),
                          [](const ::testing::TestParamInfo<std::string>& param_info) {
                            return param_info.param.substr(0, param_info.param.find('.'));
                          });

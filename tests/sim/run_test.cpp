@@ -96,7 +96,7 @@ TEST_P(ShippedScenario, StepsCsvMatchesSumosFcdOutput) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedScenario, ::testing::ValuesIn(testing::ShippedScenarioFiles()),
+INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedScenario, ::testing::ValuesIn(testing::RunnableScenarioFiles()),
                          [](const ::testing::TestParamInfo<std::string>& param_info) {
                            std::string name = param_info.param.substr(0, param_info.param.find('.'));
                            std::replace(name.begin(), name.end(), '-', '_');
