@@ -51,29 +51,29 @@ TEST_P(CorridorRun, KeepsItsCellsAndItsPromises) {
   EXPECT_EQ(cells.at("cells"), 3);
   EXPECT_EQ(json.at("network_schedule").at("capacity_violations"), 0);
 
-  std::map<std::string, std::vector<HandoverRow>> handovers;  // vehicle -> its handovers, in order
-  const auto handover_rows = testing::ReadCsv(options.out_dir / "handovers.csv");
-  for (const auto& row : handover_rows)
-    handovers[row.at("vehicle")].push_back({std::stoi(row.at("step")), row.at("from"), row.at("to")});
-  EXPECT_EQ(cells.at("handovers").get<std::size_t>(), handover_rows.size());
-  EXPECT_GE(handover_rows.size(), 50u) << "most vehicles cross a cell border";
-
+  // Each vehicle's first attachment (from empty), then its handovers.
+  std::map<std::string, std::vector<HandoverRow>> attachments;
+  std::size_t handover_count = 0;
+  for (const auto& row : testing::ReadCsv(options.out_dir / "handovers.csv")) {
+    attachments[row.at("vehicle")].push_back({std::stoi(row.at("step")), row.at("from"), row.at("to")});
+    handover_count += row.at("from").empty() ? 0 : 1;
+  }
   const std::vector<std::string> ids = VehicleIds(scenario);
   const std::set<std::string> vehicles(ids.begin(), ids.end());
+  EXPECT_EQ(attachments.size(), vehicles.size()) << "every vehicle attaches";
+  EXPECT_EQ(cells.at("handovers").get<std::size_t>(), handover_count);
+  EXPECT_GE(handover_count, 50u) << "most vehicles cross a cell border";
+
   const int interruption = scenario.network.cells->interruption_steps;
-  // The cell serving `vehicle` at `step` by its handovers ("" where it never
-  // handed over: then all its radio hops must use one cell), and whether its
-  // radio was down then.
+  // The cell serving `vehicle` at `step`, and whether a handover had its
+  // radio down then.
   auto serving = [&](const std::string& vehicle, int step) -> std::pair<std::string, bool> {
-    const auto found = handovers.find(vehicle);
-    if (found == handovers.end()) return {"", false};
-    std::pair<std::string, bool> at{found->second.front().from, false};
-    for (const HandoverRow& h : found->second) {
-      if (h.step <= step) at = {h.to, step < h.step + interruption};
+    std::pair<std::string, bool> at{"", false};
+    for (const HandoverRow& h : attachments.at(vehicle)) {
+      if (h.step <= step) at = {h.to, !h.from.empty() && step < h.step + interruption};
     }
     return at;
   };
-  std::map<std::string, std::set<std::string>> cells_of_unmoved;
   int radio_attempts = 0;
   for (const auto& hop : testing::ReadCsv(options.out_dir / "hops.csv")) {
     const std::string& link = hop.at("link");
@@ -87,16 +87,11 @@ TEST_P(CorridorRun, KeepsItsCellsAndItsPromises) {
     for (int step = start; step < start + std::stoi(hop.at("attempts")); ++step) {
       ++radio_attempts;
       const auto [cell, down] = serving(vehicle, step);
-      if (cell.empty()) {
-        cells_of_unmoved[vehicle].insert(station);
-        continue;
-      }
       EXPECT_EQ(station, cell) << link << " attempted at step " << step;
       EXPECT_FALSE(down) << link << " attempted at step " << step << " with the radio down";
     }
   }
   EXPECT_GT(radio_attempts, 10000);
-  for (const auto& [vehicle, stations] : cells_of_unmoved) EXPECT_EQ(stations.size(), 1u) << vehicle;
 
   const auto& packets = json.at("network_packets");
   const double phi = packets.at("phi");

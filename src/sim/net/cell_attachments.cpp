@@ -58,7 +58,13 @@ network::LinkAvailability CellAttachments::Plan(int k, const std::vector<Vehicle
                                                 const network::Topology& topology) {
   std::vector<network::NodePosition> now;
   for (const VehicleObservation& o : observed) now.push_back({o.x_m, o.y_m});
+  std::vector<int> before;
+  for (const network::CellAttachment& a : cells_.attachments()) before.push_back(a.serving);
   for (const network::Handover& h : cells_.Update(k, now)) handovers_.push_back(h);
+  for (std::size_t v = 0; v < before.size(); ++v) {
+    const int serving = cells_.attachments()[v].serving;
+    if (before[v] < 0 && serving >= 0) first_attachments_.push_back({k, static_cast<int>(v), -1, serving});
+  }
   const std::vector<std::vector<int>> serving = cells_.Forecast(k, Ahead(k, observed, last_sent));
   std::vector<int> current;
   std::vector<bool> down;
@@ -72,9 +78,17 @@ network::LinkAvailability CellAttachments::Plan(int k, const std::vector<Vehicle
 }
 
 void CellAttachments::WriteFiles(const std::filesystem::path& out_dir, const network::Topology& topology) const {
-  auto station = [&](int b) { return topology.nodes()[vehicles_ + static_cast<std::size_t>(b)].id; };
+  auto station = [&](int b) {
+    return b < 0 ? std::string() : topology.nodes()[vehicles_ + static_cast<std::size_t>(b)].id;
+  };
+  // Each vehicle's first attachment (an empty `from`), then the handovers,
+  // in order of step: the serving cell of every vehicle at every step.
+  std::vector<network::Handover> rows = first_attachments_;
+  rows.insert(rows.end(), handovers_.begin(), handovers_.end());
+  std::stable_sort(rows.begin(), rows.end(),
+                   [](const network::Handover& a, const network::Handover& b) { return a.step < b.step; });
   CsvWriter handovers(out_dir / "handovers.csv", {"step", "vehicle", "from", "to"});
-  for (const network::Handover& h : handovers_) {
+  for (const network::Handover& h : rows) {
     handovers.Write(CsvWriter::Row()
                         .Add(h.step)
                         .Add(topology.nodes()[static_cast<std::size_t>(h.vehicle)].id)

@@ -47,6 +47,7 @@ class CellAttachments {
   std::vector<std::vector<int>> serving_;  // [step][vehicle]
   std::vector<std::vector<bool>> interrupted_;
   std::vector<network::Handover> handovers_;
+  std::vector<network::Handover> first_attachments_;  // from = -1
 };
 
 }  // namespace tandem::sim
