@@ -3,6 +3,7 @@
 # DejaVu Sans. Reads only files; depends on core for its error types.
 add_library(tandem_render
   campaign_plots.cpp
+  cell_plots.cpp
   chart.cpp
   figure_file.cpp
   fonts.cpp

@@ -26,6 +26,11 @@ std::optional<Canvas> PlotSchedule(const RunData& run);
 // the platoon, and that peak over the one ahead, one line per run (and per
 // platoon). Nothing when no platoon has three followers.
 std::optional<Canvas> PlotString(const std::vector<RunData>& runs);
+// A corridor's cells (cell_plots.cpp): the vehicles each cell serves and
+// the radio hops it carries over time; the handovers on a distance-time
+// diagram. Nothing for a run without serving cells.
+std::optional<Canvas> PlotCellLoad(const RunData& run);
+std::optional<Canvas> PlotHandovers(const RunData& run);
 // The results table (render/results_table.h), with the paper's rows where
 // the comparison has them.
 Canvas PlotTable(const ResultsTable& table);

@@ -59,6 +59,8 @@ void NetworkPlots(const RunData& run, const Figures& figures, const std::string&
   steps.Say("delays and schedule of " + run.method);
   figures.Save(PlotDelays(run), prefix + "delays");
   figures.Save(PlotSchedule(run), prefix + "schedule");
+  figures.Save(PlotCellLoad(run), prefix + "cells");
+  figures.Save(PlotHandovers(run), prefix + "handovers");
 }
 
 void SpeedAndGap(const RunData& run, const Figures& figures, const std::string& prefix, const Steps& steps) {

@@ -69,6 +69,9 @@ void ReadSummary(const std::filesystem::path& dir, RunData& run) {
           {c.value("step", 0), c.value("collider", std::string()), c.value("victim", std::string())});
     }
   }
+  if (summary.contains("network_cells") && summary.at("network_cells").is_object()) {
+    run.interruption_steps = summary.at("network_cells").value("interruption_steps", 0);
+  }
   if (summary.contains("base_stations")) {
     const nlohmann::ordered_json& stations = summary.at("base_stations");
     for (auto it = stations.begin(); it != stations.end(); ++it) {
@@ -83,6 +86,8 @@ void ReadSteps(const std::filesystem::path& dir, RunData& run) {
                     c_time = steps.Column("time_s"), c_speed = steps.Column("speed_mps"),
                     c_accel = steps.Column("accel_mps2"), c_gap = steps.Column("gap_m"), c_x = steps.Column("x_m"),
                     c_y = steps.Column("y_m"), c_angle = steps.Column("angle_deg");
+  const bool has_position = steps.HasColumn("position_m");
+  const std::size_t c_position = has_position ? steps.Column("position_m") : 0;
   // Schema 1 (before the split of tracking_error and the _steps suffixes)
   // is still read, so that old run folders can be drawn again.
   const bool schema1 = steps.HasColumn("tracking_error");
@@ -119,6 +124,29 @@ void ReadSteps(const std::filesystem::path& dir, RunData& run) {
     t.x_m.push_back(steps.Number(r, c_x));
     t.y_m.push_back(steps.Number(r, c_y));
     t.angle_deg.push_back(steps.Number(r, c_angle));
+    t.position_m.push_back(has_position ? steps.Number(r, c_position) : Nan());
+  }
+}
+
+void ReadCellFiles(const std::filesystem::path& dir, RunData& run) {
+  if (std::filesystem::exists(dir / "handovers.csv")) {
+    const TableFile table = TableFile::Read(dir / "handovers.csv");
+    const std::size_t c_step = table.Column("step"), c_vehicle = table.Column("vehicle"), c_from = table.Column("from"),
+                      c_to = table.Column("to");
+    for (std::size_t r = 0; r < table.rows(); ++r) {
+      run.attachments.push_back({static_cast<int>(table.Number(r, c_step)), table.Text(r, c_vehicle),
+                                 table.Text(r, c_from), table.Text(r, c_to)});
+    }
+  }
+  if (std::filesystem::exists(dir / "cells.csv")) {
+    const TableFile table = TableFile::Read(dir / "cells.csv");
+    const std::size_t c_step = table.Column("step"), c_cell = table.Column("cell"),
+                      c_attached = table.Column("attached"), c_interrupted = table.Column("interrupted");
+    for (std::size_t r = 0; r < table.rows(); ++r) {
+      run.cell_loads.push_back({static_cast<int>(table.Number(r, c_step)), table.Text(r, c_cell),
+                                static_cast<int>(table.Number(r, c_attached)),
+                                static_cast<int>(table.Number(r, c_interrupted))});
+    }
   }
 }
 
@@ -161,6 +189,7 @@ RunData ReadRun(const std::filesystem::path& dir) {
   ReadSummary(dir, run);
   ReadSteps(dir, run);
   ReadNetworkFiles(dir, run);
+  ReadCellFiles(dir, run);
   return run;
 }
 

@@ -16,7 +16,23 @@ struct VehicleTrace {
   double length_m{5.0};
   // error_m: a follower's gap minus its desired gap, a leader's position
   // minus its reference position (gap_error_m / reference_error_m).
-  std::vector<double> time_s, speed_mps, accel_mps2, gap_m, desired_gap_m, error_m, info_age, x_m, y_m, angle_deg;
+  std::vector<double> time_s, speed_mps, accel_mps2, gap_m, desired_gap_m, error_m, info_age, x_m, y_m, angle_deg,
+      position_m;
+};
+
+// A corridor's serving cells (handovers.csv, cells.csv; docs/outputs.md).
+struct AttachmentRow {
+  int step{};
+  std::string vehicle;
+  std::string from;  // empty: the vehicle's first attachment
+  std::string to;
+};
+
+struct CellLoadRow {
+  int step{};
+  std::string cell;
+  int attached{};
+  int interrupted{};
 };
 
 struct PacketRow {
@@ -52,6 +68,9 @@ struct RunData {
   std::vector<PacketRow> packets;      // empty for cacc
   std::vector<HopRow> hops;
   std::vector<BaseStationPosition> base_stations;
+  std::vector<AttachmentRow> attachments;  // empty unless the run had serving cells
+  std::vector<CellLoadRow> cell_loads;
+  int interruption_steps{};  // network_cells: a handover's radio down time, where known
   struct Cost {
     std::string id;
     double cost{};
@@ -72,8 +91,8 @@ struct RunData {
   std::vector<Collision> collisions;  // summary.json's collision_events
 };
 
-// Reads steps.csv and summary.json, and packets.csv and hops.csv where the
-// run has them. Throws InputError naming the file and the column.
+// Reads steps.csv and summary.json, and packets.csv, hops.csv,
+// handovers.csv and cells.csv where the run has them. Throws InputError naming the file and the column.
 RunData ReadRun(const std::filesystem::path& dir);
 
 struct ComparisonData {

@@ -66,8 +66,12 @@ void DrawVehicle(cv::Mat& frame, const View& view, const VehicleTrace& t, std::s
   PutText(frame, t.id, {static_cast<int>(label.x) - 10, static_cast<int>(label.y) - 14}, 0.5, kInk, 1);
 }
 
+// At most this many vehicles in the table; the rest are counted.
+constexpr int kHudRows = 16;
+
 void DrawHud(cv::Mat& frame, const RunData& run, std::size_t k) {
-  const int rows = static_cast<int>(run.vehicles.size());
+  const int vehicles = static_cast<int>(run.vehicles.size());
+  const int rows = std::min(vehicles, kHudRows) + (vehicles > kHudRows ? 1 : 0);
   cv::rectangle(frame, {10, 10}, {400, 84 + 22 * rows}, {255, 255, 255}, cv::FILLED);
   cv::rectangle(frame, {10, 10}, {400, 84 + 22 * rows}, {120, 120, 120}, 1);
   PutText(frame, run.scenario + " / " + run.method, {20, 32}, 0.55, kInk, 1);
@@ -75,7 +79,11 @@ void DrawHud(cv::Mat& frame, const RunData& run, std::size_t k) {
   PutText(frame, Format("t = %6.1f s", t) + "   k = " + std::to_string(k) + " / " + std::to_string(run.steps), {20, 54},
           0.5, kInk, 1);
   PutText(frame, "vehicle  speed [m/s]   gap [m]   age [steps]", {20, 76}, 0.45, {90, 90, 90}, 1);
-  for (int v = 0; v < rows; ++v) {
+  if (vehicles > kHudRows) {
+    PutText(frame, "... and " + std::to_string(vehicles - kHudRows) + " more", {20, 98 + 22 * kHudRows}, 0.45,
+            {90, 90, 90}, 1);
+  }
+  for (int v = 0; v < std::min(vehicles, kHudRows); ++v) {
     const VehicleTrace& tr = run.vehicles[static_cast<std::size_t>(v)];
     std::string line = tr.id;
     line.resize(8, ' ');
@@ -177,13 +185,17 @@ void DrawHops(cv::Mat& frame, const RunData& run, std::size_t k, const std::map<
 
 void DrawBaseStations(cv::Mat& frame, const View& view, const RunData& run,
                       const std::map<std::string, cv::Point2d>& drawn) {
+  std::size_t index = 0;
   for (const BaseStationPosition& bs : run.base_stations) {
+    const std::size_t cell = index++;
     const cv::Point2d s = view.ToScreen(bs.x_m, bs.y_m);
     const bool visible = s.x >= 20 && s.x <= kWidth - 20 && s.y >= 20 && s.y <= kHeight - 20;
     const cv::Point2d at = drawn.at(bs.id);
     const cv::Point p(static_cast<int>(at.x), static_cast<int>(at.y));
     const std::vector<cv::Point> mast = {{p.x, p.y - 16}, {p.x - 11, p.y + 10}, {p.x + 11, p.y + 10}};
-    cv::fillConvexPoly(frame, mast, visible ? cv::Scalar(80, 80, 80) : cv::Scalar(160, 160, 160), cv::LINE_AA);
+    // Under serving cells, in its cell's colour: the colour of the vehicles it serves.
+    const cv::Scalar ink = run.attachments.empty() ? cv::Scalar(80, 80, 80) : PaletteColor(cell);
+    cv::fillConvexPoly(frame, mast, visible ? ink : ink * 0.5 + cv::Scalar(160, 160, 160) * 0.5, cv::LINE_AA);
     const double km = std::hypot(bs.x_m - view.centre_x, bs.y_m - view.centre_y) / 1000.0;
     const std::string label = bs.id + (visible ? "" : Format(" (%.1f km away)", km));
     cv::rectangle(frame, {p.x + 13, p.y - 10}, {p.x + 17 + 9 * static_cast<int>(label.size()), p.y + 9}, kGrass,
@@ -192,7 +204,38 @@ void DrawBaseStations(cv::Mat& frame, const View& view, const RunData& run,
   }
 }
 
-cv::Mat DrawFrame(const RunData& run, View view, std::size_t k) {
+// Each vehicle's serving cell over the run (handovers.csv): its first
+// attachment, then each handover, as (step, cell) in order.
+using ServingCells = std::map<std::string, std::vector<std::pair<int, std::string>>>;
+
+ServingCells ServingCellsOf(const RunData& run) {
+  ServingCells serving;
+  for (const AttachmentRow& row : run.attachments) serving[row.vehicle].push_back({row.step, row.to});
+  return serving;
+}
+
+// The colour of the cell serving `vehicle` at step k; grey while a
+// handover has its radio down; nothing without serving cells.
+std::optional<cv::Scalar> CellColour(const RunData& run, const ServingCells& serving, const std::string& vehicle,
+                                     std::size_t k) {
+  const auto found = serving.find(vehicle);
+  if (found == serving.end()) return std::nullopt;
+  const int step = static_cast<int>(k);
+  const std::pair<int, std::string>* now = nullptr;
+  for (const auto& change : found->second) {
+    if (change.first <= step) now = &change;
+  }
+  if (now == nullptr) return std::nullopt;
+  if (now != &found->second.front() && step < now->first + run.interruption_steps) return cv::Scalar(150, 150, 150);
+  std::size_t index = 0;
+  for (const BaseStationPosition& bs : run.base_stations) {
+    if (bs.id == now->second) return PaletteColor(index);
+    ++index;
+  }
+  return std::nullopt;
+}
+
+cv::Mat DrawFrame(const RunData& run, const ServingCells& serving, View view, std::size_t k) {
   double cx = 0.0, cy = 0.0;
   for (const VehicleTrace& t : run.vehicles) {
     cx += t.x_m[k];
@@ -212,10 +255,24 @@ cv::Mat DrawFrame(const RunData& run, View view, std::size_t k) {
   }
   DrawHops(frame, run, k, drawn);
   DrawBaseStations(frame, view, run, drawn);
-  for (std::size_t v = 0; v < run.vehicles.size(); ++v) DrawVehicle(frame, view, run.vehicles[v], k, PaletteColor(v));
+  // Under serving cells a vehicle takes its cell's colour (and the base
+  // station's label says which cell is which).
+  for (std::size_t v = 0; v < run.vehicles.size(); ++v) {
+    const VehicleTrace& t = run.vehicles[v];
+    const std::optional<cv::Scalar> cell = CellColour(run, serving, t.id, k);
+    DrawVehicle(frame, view, t, k, cell.value_or(PaletteColor(v)));
+    // A disc in the cell's colour, seen at any zoom.
+    if (cell) {
+      const cv::Point2d at = view.ToScreen(t.x_m[k], t.y_m[k]);
+      cv::circle(frame, at, 6, *cell, cv::FILLED, cv::LINE_AA);
+      cv::circle(frame, at, 6, kInk, 1, cv::LINE_AA);
+    }
+  }
   DrawHud(frame, run, k);
   DrawStripChart(frame, run, k);
-  PutText(frame, "packets: orange link = hop active, green ring = delivered, red x = failed attempt",
+  PutText(frame,
+          std::string("packets: orange link = hop active, green ring = delivered, red x = failed attempt") +
+              (serving.empty() ? "" : "; vehicle colour = its serving cell (grey: handing over)"),
           {10, kHeight - 14}, 0.45, kInk, 1);
   const int bar = static_cast<int>(10.0 * view.scale);
   cv::line(frame, {10, kHeight - 40}, {10 + bar, kHeight - 40}, kInk, 3);
@@ -248,8 +305,9 @@ std::string RenderVideo(const RunData& run, const std::filesystem::path& file,
   View view;
   view.scale = std::clamp((kWidth - 260.0) / (PlatoonExtent(run) + 60.0), 1.5, 12.0);
   const std::size_t frames = run.vehicles.front().x_m.size();
+  const ServingCells serving = ServingCellsOf(run);
   for (std::size_t k = 0; k < frames; ++k) {
-    writer.write(DrawFrame(run, view, k));
+    writer.write(DrawFrame(run, serving, view, k));
     if (progress) progress(k + 1, frames);
   }
   writer.release();

@@ -26,7 +26,8 @@ CellAttachments::CellAttachments(const Scenario& scenario, const NetworkSetup& s
              HandoverOf(*scenario.network.cells)),
       horizon_steps_(setup.config.horizon_steps),
       step_length_s_(scenario.step_length_s),
-      vehicles_(setup.vehicle_ids.size()) {}
+      vehicles_(setup.vehicle_ids.size()),
+      interruption_steps_(scenario.network.cells->interruption_steps) {}
 
 std::vector<std::vector<network::NodePosition>> CellAttachments::Ahead(int k,
                                                                        const std::vector<VehicleObservation>& observed,
@@ -121,6 +122,7 @@ nlohmann::ordered_json CellAttachments::Summary() const {
   for (const auto& row : interrupted_) interrupted += std::count(row.begin(), row.end(), true);
   return {{"cells", cells_.stations().size()},
           {"handovers", handovers_.size()},
+          {"interruption_steps", interruption_steps_},
           {"interrupted_vehicle_steps", interrupted}};
 }
 

@@ -44,6 +44,7 @@ class CellAttachments {
   int horizon_steps_{};
   double step_length_s_{};
   std::size_t vehicles_{};
+  int interruption_steps_{};
   std::vector<std::vector<int>> serving_;  // [step][vehicle]
   std::vector<std::vector<bool>> interrupted_;
   std::vector<network::Handover> handovers_;
