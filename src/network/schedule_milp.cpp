@@ -128,31 +128,45 @@ void AddHopVariables(const MilpContext& c, const RepetitionTable& reps, Schedule
 }
 
 // Processability: a packet departs a node by t at most as often as it has
-// arrived there by t (or starts there).
+// arrived there by t (or starts there). A packet's hops are contiguous in
+// milp.hops (AddHopVariables adds them packet by packet), so its rows are
+// built from its own hops alone, node by node in ascending order.
 void AddProcessability(const MilpContext& c, ScheduleMilp& milp) {
   const auto& links = c.topology.links();
-  std::map<std::pair<int, int>, std::vector<const HopVariable*>> departures;  // (plan packet, node)
-  std::map<std::pair<int, int>, std::vector<const HopVariable*>> arrivals;
-  for (const HopVariable& h : milp.hops) {
-    departures[{h.plan_packet, links[static_cast<std::size_t>(h.link)].from}].push_back(&h);
-    arrivals[{h.plan_packet, links[static_cast<std::size_t>(h.link)].to}].push_back(&h);
-  }
-  for (const auto& [key, leaving] : departures) {
-    const PlanPacket& p = c.plan[static_cast<std::size_t>(key.first)];
-    std::vector<int> starts;
-    for (const HopVariable* h : leaving) starts.push_back(h->start);
-    std::sort(starts.begin(), starts.end());
-    starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
-    for (int t : starts) {
-      const double initially_here = (p.node == key.second && p.available <= t) ? 1.0 : 0.0;
-      const int row = milp.problem.AddRow(-kMilpInfinity, initially_here);
-      for (const HopVariable* h : leaving) {
-        if (h->start <= t) milp.problem.Add(row, h->column, 1.0);
+  std::size_t first = 0;
+  while (first < milp.hops.size()) {
+    const int packet = milp.hops[first].plan_packet;
+    std::size_t last = first;
+    while (last < milp.hops.size() && milp.hops[last].plan_packet == packet) ++last;
+    std::vector<int> nodes;
+    for (std::size_t h = first; h < last; ++h) nodes.push_back(links[static_cast<std::size_t>(milp.hops[h].link)].from);
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    const PlanPacket& p = c.plan[static_cast<std::size_t>(packet)];
+    for (int node : nodes) {
+      std::vector<const HopVariable*> leaving;
+      std::vector<const HopVariable*> arriving;
+      for (std::size_t h = first; h < last; ++h) {
+        const Link& link = links[static_cast<std::size_t>(milp.hops[h].link)];
+        if (link.from == node) leaving.push_back(&milp.hops[h]);
+        if (link.to == node) arriving.push_back(&milp.hops[h]);
       }
-      for (const HopVariable* h : arrivals[key]) {
-        if (h->end() <= t) milp.problem.Add(row, h->column, -1.0);
+      std::vector<int> starts;
+      for (const HopVariable* h : leaving) starts.push_back(h->start);
+      std::sort(starts.begin(), starts.end());
+      starts.erase(std::unique(starts.begin(), starts.end()), starts.end());
+      for (int t : starts) {
+        const double initially_here = (p.node == node && p.available <= t) ? 1.0 : 0.0;
+        const int row = milp.problem.AddRow(-kMilpInfinity, initially_here);
+        for (const HopVariable* h : leaving) {
+          if (h->start <= t) milp.problem.Add(row, h->column, 1.0);
+        }
+        for (const HopVariable* h : arriving) {
+          if (h->end() <= t) milp.problem.Add(row, h->column, -1.0);
+        }
       }
     }
+    first = last;
   }
 }
 
@@ -183,18 +197,34 @@ void AddConstituency(const MilpContext& c, const std::vector<std::vector<int>>& 
   }
 }
 
+// Each flow's plan packets and active records, in order: what the
+// consistency rows of a flow look at.
+struct ByFlow {
+  std::vector<std::vector<const PlanPacket*>> plan;
+  std::vector<std::vector<const PacketRecord*>> active;
+};
+
+ByFlow IndexByFlow(const MilpContext& c) {
+  ByFlow index{std::vector<std::vector<const PlanPacket*>>(c.config.flows.size()),
+               std::vector<std::vector<const PacketRecord*>>(c.config.flows.size())};
+  for (const PlanPacket& p : c.plan) index.plan[static_cast<std::size_t>(p.flow)].push_back(&p);
+  for (int id : c.state.active) {
+    const PacketRecord& record = c.state.packet(id);
+    index.active[static_cast<std::size_t>(record.flow)].push_back(&record);
+  }
+  return index;
+}
+
 // Whether information at least as new as `p` reaches its destination by
 // its promise whatever the solve decides: a hop under way, or a pinned or
 // forced packet.
-bool PromiseAlreadyMet(const MilpContext& c, const PlanPacket& p) {
-  for (const PlanPacket& newer : c.plan) {
-    if (newer.flow != p.flow || newer.sent_step < p.sent_step) continue;
-    if (newer.fixed_arrival && *newer.fixed_arrival <= *p.promise) return true;
+bool PromiseAlreadyMet(const MilpContext& c, const ByFlow& index, const PlanPacket& p) {
+  for (const PlanPacket* newer : index.plan[static_cast<std::size_t>(p.flow)]) {
+    if (newer->sent_step < p.sent_step) continue;
+    if (newer->fixed_arrival && *newer->fixed_arrival <= *p.promise) return true;
   }
-  for (int id : c.state.active) {
-    const PacketRecord& record = c.state.packet(id);
-    if (record.flow == p.flow && record.sent_step >= p.sent_step && !record.scheduled() &&
-        *record.current_promise_step - c.k <= *p.promise) {
+  for (const PacketRecord* record : index.active[static_cast<std::size_t>(p.flow)]) {
+    if (record->sent_step >= p.sent_step && !record->scheduled() && *record->current_promise_step - c.k <= *p.promise) {
       return true;
     }
   }
@@ -205,15 +235,18 @@ bool PromiseAlreadyMet(const MilpContext& c, const PlanPacket& p) {
 // reach its destination by the promised step; a penalised slack keeps the
 // problem solvable when a worsened channel makes that impossible.
 void AddConsistency(const MilpContext& c, ScheduleMilp& milp) {
-  std::map<int, std::vector<const HopVariable*>> deliveries;  // flow -> its hops into the destination, in hop order
+  // flow -> its hops into the destination, in hop order
+  std::vector<std::vector<const HopVariable*>> deliveries(c.config.flows.size());
   for (const HopVariable& h : milp.hops) {
-    if (h.into_destination) deliveries[c.plan[static_cast<std::size_t>(h.plan_packet)].flow].push_back(&h);
+    if (h.into_destination)
+      deliveries[static_cast<std::size_t>(c.plan[static_cast<std::size_t>(h.plan_packet)].flow)].push_back(&h);
   }
+  const ByFlow index = IndexByFlow(c);
   for (std::size_t i = 0; i < c.plan.size(); ++i) {
     const PlanPacket& p = c.plan[i];
-    if (!p.promise || *p.promise < 1 || PromiseAlreadyMet(c, p)) continue;
+    if (!p.promise || *p.promise < 1 || PromiseAlreadyMet(c, index, p)) continue;
     std::vector<int> columns;
-    for (const HopVariable* h : deliveries[p.flow]) {
+    for (const HopVariable* h : deliveries[static_cast<std::size_t>(p.flow)]) {
       const PlanPacket& newer = c.plan[static_cast<std::size_t>(h->plan_packet)];
       if (newer.sent_step >= p.sent_step && h->end() <= *p.promise) columns.push_back(h->column);
     }

@@ -1,5 +1,6 @@
 #include "sim/cosim_loop.h"
 
+#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <optional>
@@ -14,6 +15,19 @@ namespace {
 // 1e-6 m/s^2 over a step is a speed below zero of about 1e-7 m/s.
 constexpr double kClampToleranceMps2 = 1e-6;
 
+// Adds the wall time since the last lap to a phase's total.
+class PhaseClock {
+ public:
+  void Lap(double& total_ms) {
+    const auto now = std::chrono::steady_clock::now();
+    total_ms += std::chrono::duration<double, std::milli>(now - last_).count();
+    last_ = now;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_{std::chrono::steady_clock::now()};
+};
+
 }  // namespace
 
 void RunLoop(LoopParts parts, int steps, const std::string& progress_label, bool show_progress) {
@@ -22,14 +36,20 @@ void RunLoop(LoopParts parts, int steps, const std::string& progress_label, bool
   // go above the bar, never into it.
   std::optional<StreamLines> above_bar;
   if (show_progress) above_bar.emplace(std::cerr, [&](const std::string& line) { progress.PrintAbove(line); });
+  RunSummary::PhaseTotals& phases = parts.recorder.phases();
   for (int k = 0; k < steps; ++k) {
+    PhaseClock clock;
     const double state_time_s = parts.plant.state_time_s();
     const std::vector<VehicleObservation> observed = parts.plant.Observe();
     parts.recorder.NoteContacts(k, parts.plant.Contacts());
+    clock.Lap(phases.observe_ms);
 
     parts.network.Plan(k, observed);
+    clock.Lap(phases.plan_ms);
     const std::vector<VehicleCommand> commands = parts.controllers.Decide(k, observed, parts.network);
+    clock.Lap(phases.decide_ms);
     parts.controllers.Receive(parts.network.Send(k, parts.controllers.Sent()));
+    clock.Lap(phases.send_ms);
 
     std::vector<double> applied(commands.size());
     for (std::size_t i = 0; i < commands.size(); ++i) {
@@ -39,7 +59,9 @@ void RunLoop(LoopParts parts, int steps, const std::string& progress_label, bool
       if (std::abs(applied[i] - commands[i].input_mps2) > kClampToleranceMps2) parts.recorder.NoteSpeedClamp();
     }
     parts.recorder.Record(k, state_time_s, observed, commands, applied, parts.network.plan_ms());
+    clock.Lap(phases.record_ms);
     parts.plant.Advance();
+    clock.Lap(phases.advance_ms);
     progress.Update(k + 1);
     if (!parts.recorder.NoteEvents(k + 1, parts.plant.TakeEvents())) {
       // A member's route ended: the run ends with it, complete.

@@ -49,6 +49,7 @@ class Recorder {
               const std::vector<VehicleCommand>& commands, const std::vector<double>& applied,
               std::optional<double> rpnc_ms);
   void NoteSpeedClamp() { ++summary_.health.speed_clamps; }
+  RunSummary::PhaseTotals& phases() { return summary_.phases; }
   // What the plant did since the last step (arrived at step k); false when
   // a member has left the simulation: the run ends there.
   bool NoteEvents(int k, const PlantEvents& events);

@@ -136,6 +136,13 @@ void WriteSummaryJson(const std::filesystem::path& path, const RunSummary& s) {
   summary["timing"] = {{"dmpc_ms", Stats(s.dmpc_ms)},
                        {"leader_dmpc_ms", Stats(s.leader_dmpc_ms)},
                        {"rpnc_ms", Stats(s.rpnc_ms)},
+                       {"phases_ms",
+                        {{"observe", s.phases.observe_ms},
+                         {"plan", s.phases.plan_ms},
+                         {"decide", s.phases.decide_ms},
+                         {"send", s.phases.send_ms},
+                         {"record", s.phases.record_ms},
+                         {"advance", s.phases.advance_ms}}},
                        {"wall_s", s.wall_s},
                        {"real_time_factor", Number(s.real_time_factor)}};
   WriteJsonFile(path, summary);

@@ -53,9 +53,19 @@ struct RunSummary {
   std::map<control::QpStatus, int> fallbacks_by_reason{{control::QpStatus::kInfeasible, 0},
                                                        {control::QpStatus::kIterationLimit, 0},
                                                        {control::QpStatus::kNumericalError, 0}};
-  std::vector<double> dmpc_ms;                    // per follower per step, both stages
-  std::vector<double> leader_dmpc_ms;             // per leader per step (its QP and the closed-form stage 2)
-  std::vector<double> rpnc_ms;                    // per step
+  std::vector<double> dmpc_ms;         // per follower per step, both stages
+  std::vector<double> leader_dmpc_ms;  // per leader per step (its QP and the closed-form stage 2)
+  std::vector<double> rpnc_ms;         // per step
+  // Wall time of each phase of the loop (docs/architecture.md), summed over
+  // the steps, in ms: where a run's time goes (docs/benchmarks.md).
+  struct PhaseTotals {
+    double observe_ms{};  // the plant's state and contacts
+    double plan_ms{};     // the network's Plan (R-PNC)
+    double decide_ms{};   // the controllers (the DMPCs)
+    double send_ms{};     // the network's Send and the deliveries
+    double record_ms{};   // commands and the recorder's rows
+    double advance_ms{};  // the plant's step (SUMO)
+  } phases;
   std::optional<nlohmann::ordered_json> network;  // NetworkSummary, where a network ran
   bool completed{false};
   std::string failure;  // why the run stopped early, when it did
