@@ -41,6 +41,7 @@ test: build
 bench: build
 	@mkdir -p bench/results
 	@$(BUILD_DIR)/bench/tandem_bench_cosim --benchmark_out=bench/results/cosim.json --benchmark_out_format=json
+	@$(BUILD_DIR)/bench/tandem_bench_corridor --benchmark_out=bench/results/corridor.json --benchmark_out_format=json
 	@$(BUILD_DIR)/bench/tandem_bench_rpnc --benchmark_out=bench/results/rpnc.json --benchmark_out_format=json
 	@$(BUILD_DIR)/bench/tandem_bench_dmpc --benchmark_out=bench/results/dmpc.json --benchmark_out_format=json
 	@bench/campaign_speedup.sh $(BUILD_DIR)

@@ -4,6 +4,14 @@ add_executable(tandem_bench_cosim cosim_bench.cpp)
 target_link_libraries(tandem_bench_cosim PRIVATE tandem_scenario tandem_sim tandem_warnings benchmark::benchmark)
 target_compile_definitions(tandem_bench_cosim PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+add_executable(tandem_bench_corridor corridor_bench.cpp)
+target_link_libraries(tandem_bench_corridor PRIVATE tandem_scenario tandem_sim tandem_warnings benchmark::benchmark)
+target_compile_definitions(tandem_bench_corridor PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Not a benchmark: the corridor bench's scaling figure, from its JSON.
+add_executable(tandem_plot_corridor_scaling plot_scaling.cpp)
+target_link_libraries(tandem_plot_corridor_scaling PRIVATE tandem_render tandem_warnings nlohmann_json::nlohmann_json)
+
 add_executable(tandem_bench_rpnc rpnc_bench.cpp)
 target_link_libraries(tandem_bench_rpnc PRIVATE tandem_network tandem_warnings benchmark::benchmark)
 

@@ -44,6 +44,9 @@ _PACKETS_TYPES = {
     "pinned": "boolean",
 }
 _HOPS_TYPES = {"link": "string", "groups": "string", "success_step": "Int64", "best_effort": "boolean"}
+# A corridor of cells (docs/outputs.md): `from` is empty on a first attachment.
+_HANDOVERS_TYPES = {"step": "int64", "vehicle": "string", "from": "string", "to": "string"}
+_CELLS_TYPES = {"step": "int64", "cell": "string", "attached": "int64", "interrupted": "int64"}
 
 
 def _folder(path: PathLike, what: str, marker: str) -> Path:
@@ -79,6 +82,8 @@ class Run:
     timing: Optional[pd.DataFrame] = None
     packets: Optional[pd.DataFrame] = None
     hops: Optional[pd.DataFrame] = None
+    handovers: Optional[pd.DataFrame] = None  # a corridor of cells only
+    cells: Optional[pd.DataFrame] = None
 
     @property
     def method(self) -> str:
@@ -102,6 +107,8 @@ def load_run(path: PathLike) -> Run:
         timing=_optional_csv(folder / "timing.csv", {"k": "int64", "vehicle": "string"}),
         packets=_optional_csv(folder / "packets.csv", _PACKETS_TYPES),
         hops=_optional_csv(folder / "hops.csv", _HOPS_TYPES),
+        handovers=_optional_csv(folder / "handovers.csv", _HANDOVERS_TYPES),
+        cells=_optional_csv(folder / "cells.csv", _CELLS_TYPES),
     )
 
 

@@ -58,8 +58,8 @@ void AddRunFlags(CLI::App& command, RunFlags& flags) {
 void AddThreadsOption(CLI::App& command, RunFlags& flags) {
   command
       .add_option("--threads", flags.threads,
-                  "Vehicles that decide at once (default 0: the machine's cores; with the dense QP solver, the "
-                  "default; outputs byte-identical to one thread's)")
+                  "Vehicles that decide at once, and R-PNC's flows solved at once (default 0: the machine's "
+                  "cores; with the dense QP solver, the default; outputs byte-identical to one thread's)")
       ->check(CLI::Range(0, 256));
 }
 

@@ -28,6 +28,8 @@ def tandem(*args):
 def outputs(tmp_path_factory):
     root = tmp_path_factory.mktemp("tandem_results")
     tandem("run", SCENARIOS / "quickstart.yaml", "--quiet", "--no-render", "--out", root / "run")
+    tandem("run", SCENARIOS / "corridor_small.yaml", "--quiet", "--no-render", "--max-steps", "60", "--out",
+           root / "corridor")
     tandem("compare", SCENARIOS / "quickstart.yaml", "--methods", "predicted,latest,cacc", "--quiet", "--no-render",
            "--out", root / "compare")
     tandem("campaign", SCENARIOS / "campaigns" / "quickstart_seeds.yaml", "--quiet", "--jobs", "2", "--out",
@@ -59,6 +61,21 @@ def test_a_run_loads_with_typed_columns(outputs):
     assert leader["gap_m"].isna().all(), "a leader has no gap"
     assert run.packets is not None and run.packets["on_time"].dtype == "boolean"
     assert list(run.vehicles["id"]) == ["v1", "v2", "v3"]
+
+
+def test_a_corridor_run_loads_its_handovers_and_cells(outputs):
+    run = t.load_run(outputs / "corridor")
+    assert run.handovers is not None and run.cells is not None
+    first = run.handovers[run.handovers["from"].isna()]
+    assert len(first) == 100 and (first["step"] == 0).all(), "every vehicle's first attachment, at step 0"
+    handed = run.handovers[run.handovers["from"].notna()]
+    assert len(handed) == run.summary["network_cells"]["handovers"] > 0
+    assert (handed["from"] != handed["to"]).all()
+    per_step = run.cells.groupby("step")[["attached", "interrupted"]].sum().sum(axis=1)
+    assert (per_step == 100).all(), "each vehicle is served by one cell at every step"
+    assert run.cells["step"].nunique() == 60
+    quickstart = t.load_run(outputs / "run")
+    assert quickstart.handovers is None and "network_cells" not in quickstart.summary
 
 
 def test_a_compare_loads_every_method(outputs):

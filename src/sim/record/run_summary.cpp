@@ -131,8 +131,9 @@ void WriteSummaryJson(const std::filesystem::path& path, const RunSummary& s) {
   for (const char* part : {"packets", "schedule", "solve_ms"}) {
     summary[std::string("network_") + part] = s.network ? s.network->at(part) : Json();
   }
-  // A corridor's serving cells (docs/method.md 1.7); null for one cell.
-  summary["network_cells"] = s.network && s.network->contains("cells") ? s.network->at("cells") : Json();
+  // A corridor's serving cells (docs/method.md 1.7); absent for one cell,
+  // whose summary stays as it was.
+  if (s.network && s.network->contains("cells")) summary["network_cells"] = s.network->at("cells");
   summary["timing"] = {{"dmpc_ms", Stats(s.dmpc_ms)},
                        {"leader_dmpc_ms", Stats(s.leader_dmpc_ms)},
                        {"rpnc_ms", Stats(s.rpnc_ms)},
