@@ -1,8 +1,11 @@
 # Benchmarks print figures and assert nothing about time. Results of record
 # go into docs/benchmarks.md with the machine and the command.
 add_executable(tandem_bench_cosim cosim_bench.cpp)
-target_link_libraries(tandem_bench_cosim PRIVATE tandem_scenario tandem_sim tandem_warnings benchmark::benchmark)
-target_compile_definitions(tandem_bench_cosim PRIVATE TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(tandem_bench_cosim PRIVATE
+  tandem_scenario tandem_sim tandem_warnings benchmark::benchmark nlohmann_json::nlohmann_json)
+target_compile_definitions(tandem_bench_cosim PRIVATE
+  TANDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TANDEM_EXECUTABLE="$<TARGET_FILE:tandem>")
+add_dependencies(tandem_bench_cosim tandem)
 
 add_executable(tandem_bench_corridor corridor_bench.cpp)
 target_link_libraries(tandem_bench_corridor PRIVATE tandem_scenario tandem_sim tandem_warnings benchmark::benchmark)

@@ -4,7 +4,12 @@
 // platoons of five sharing one cell).
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "core/stats.h"
 #include "scenario/scenario_loader.h"
@@ -58,6 +63,25 @@ void Run(benchmark::State& state, const tandem::Scenario& scenario, Method metho
 void BM_Paper(benchmark::State& state, QpBackend backend) {
   Run(state, Load("paper.yaml"), Method::kPredicted, backend);
 }
+// What a user sees: `tandem run scenarios/paper.yaml` as a process of its
+// own (a fresh process per run: SUMO, CBC and the code pages cold), its
+// figure read from the summary.json it wrote. BM_Paper's runs share one warm
+// process; its figure is a little higher.
+void BM_PaperAsAUserRunsIt(benchmark::State& state) {
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "tandem_bench_paper_process";
+  const std::string command = std::string(TANDEM_EXECUTABLE) + " run " + TANDEM_SOURCE_DIR +
+                              "/scenarios/paper.yaml --no-render --quiet --force --out " + out.string();
+  std::vector<double> factors;
+  for (auto _ : state) {
+    if (std::system(command.c_str()) != 0) {
+      state.SkipWithError("tandem run failed");
+      return;
+    }
+    std::ifstream in(out / "summary.json");
+    factors.push_back(nlohmann::json::parse(in).at("real_time_factor").get<double>());
+  }
+  state.counters["real_time_factor"] = tandem::Median(factors);
+}
 void BM_Twenty(benchmark::State& state, QpBackend backend) { Run(state, LongPlatoon(20), Method::kPredicted, backend); }
 void BM_Hundred(benchmark::State& state, QpBackend backend) {
   Run(state, LongPlatoon(100), Method::kPredicted, backend);
@@ -68,6 +92,7 @@ void BM_TenPlatoons(benchmark::State& state, QpBackend backend) {
 
 BENCHMARK_CAPTURE(BM_Paper, clp, QpBackend::kClp)->Unit(benchmark::kMillisecond)->Iterations(10);
 BENCHMARK_CAPTURE(BM_Paper, dense, QpBackend::kDense)->Unit(benchmark::kMillisecond)->Iterations(10);
+BENCHMARK(BM_PaperAsAUserRunsIt)->Unit(benchmark::kMillisecond)->Iterations(10);
 BENCHMARK_CAPTURE(BM_Twenty, clp, QpBackend::kClp)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(BM_Twenty, dense, QpBackend::kDense)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(BM_Hundred, clp, QpBackend::kClp)->Unit(benchmark::kMillisecond)->Iterations(1);
