@@ -13,7 +13,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   openmpi-bin libopenmpi-dev libsqlite3-dev sqlite3
   ffmpeg xvfb
-  clang-format python3 python3-pandas python3-pytest
+  clang-format python3 python3-pandas python3-pytest python3-yaml
   chromium fonts-dejavu-core libxml2-utils
 )
 
