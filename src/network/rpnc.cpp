@@ -91,6 +91,61 @@ void RpncNetwork::Step(int k, const std::vector<NodePosition>& positions) {
   Send(k, {});
 }
 
+RetiredPacket RpncNetwork::Judged(const PacketRecord& record) const {
+  RetiredPacket judged{record, std::nullopt, std::nullopt};
+  if (!record.predicted_arrival_step) return judged;
+  // Information at least as new reached the receiver by the promise: it held
+  // a sending step at least as late then (docs/method.md 1.5).
+  const int schedule = *record.predicted_arrival_step;
+  const int published = record.path_deadline_step ? std::min(*record.path_deadline_step, schedule) : schedule;
+  judged.on_time = state_.held_at(record.flow, published) >= record.sent_step;
+  judged.on_time_by_schedule = state_.held_at(record.flow, schedule) >= record.sent_step;
+  return judged;
+}
+
+Retired RpncNetwork::Take(std::size_t packets, std::size_t hops) {
+  Retired retired;
+  for (std::size_t i = 0; i < packets; ++i) {
+    retired.packets.push_back(Judged(state_.packets.front()));
+    state_.packets.pop_front();
+    ++state_.first_packet_id;
+  }
+  for (std::size_t i = 0; i < hops; ++i) {
+    retired.hops.push_back(state_.hops.front());
+    state_.hops.pop_front();
+    ++state_.first_hop;
+  }
+  // A flow's later questions are about steps from the oldest packet kept on
+  // (a promise is never before its sending step): older changes are moot.
+  const int oldest = state_.packets.empty() ? planned_step_ + 1 : state_.packets.front().sent_step;
+  for (auto& changes : state_.held_since) {
+    while (changes.size() >= 2 && changes[1].first <= oldest) changes.pop_front();
+  }
+  return retired;
+}
+
+Retired RpncNetwork::Retire(int k) {
+  if (k != planned_step_) throw std::logic_error("R-PNC Retire: expected step " + std::to_string(planned_step_));
+  std::size_t packets = 0;
+  for (const PacketRecord& p : state_.packets) {
+    // Every delivery up to k + 1 is known after Send(k).
+    const bool judged = !p.predicted_arrival_step || *p.predicted_arrival_step <= k + 1;
+    if (p.outcome == PacketOutcome::kPending || !judged) break;
+    ++packets;
+  }
+  int oldest_under_way = state_.next_hop();
+  for (const InFlight& hop : state_.in_flight) oldest_under_way = std::min(oldest_under_way, hop.hop_record);
+  return Take(packets, static_cast<std::size_t>(oldest_under_way - state_.first_hop));
+}
+
+Retired RpncNetwork::RetireAll() { return Take(state_.packets.size(), state_.hops.size()); }
+
+std::vector<RetiredPacket> RpncNetwork::Unretired() const {
+  std::vector<RetiredPacket> left;
+  for (const PacketRecord& p : state_.packets) left.push_back(Judged(p));
+  return left;
+}
+
 std::vector<LinkForecast> RpncNetwork::Forecasts() const {
   std::vector<LinkForecast> forecasts;
   forecasts.reserve(topology_.links().size());
@@ -199,7 +254,7 @@ std::vector<Delivery> RpncNetwork::Transmit(int k) {
   std::vector<InFlight> still_flying;
   for (InFlight& hop : state_.in_flight) {
     const Link& link = topology_.links()[static_cast<std::size_t>(hop.link)];
-    HopRecord& hop_record = state_.hops[static_cast<std::size_t>(hop.hop_record)];
+    HopRecord& hop_record = state_.hop(hop.hop_record);
     PacketRecord& record = state_.packet(hop.packet);
     // A radio hop whose link is gone (its vehicle was handed over sooner
     // than its plans said) ends unsent: its reservation is freed, and its

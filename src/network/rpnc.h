@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -25,6 +26,22 @@ struct Delivery {
   int receiver{};  // node index
   int arrival_step{};
   Message payload;
+};
+
+// A packet whose record can no longer change, with whether information at
+// least as new reached its receiver by the first promise it was published
+// with (the path deadline where one was, docs/method.md 1.6a) and by the
+// schedule's own (1.5); nothing for a packet never promised.
+struct RetiredPacket {
+  PacketRecord record;
+  std::optional<bool> on_time;
+  std::optional<bool> on_time_by_schedule;
+};
+
+// What Retire hands over: packets in id order, hops in the order they started.
+struct Retired {
+  std::vector<RetiredPacket> packets;
+  std::vector<HopRecord> hops;
 };
 
 // Which links exist at each relative step of the horizon, [link][t]: a
@@ -52,13 +69,23 @@ class RpncNetwork {
   std::vector<Delivery> Send(int k, const std::vector<Message>& outbox);
   // Both halves, with empty messages: the network alone (tandem network).
   void Step(int k, const std::vector<NodePosition>& positions);
+  // After Send(k): hands over and forgets the oldest packets that are done
+  // and whose promise has passed (so that whether they were on time is
+  // known), and the hops older than every hop under way; memory then stays
+  // flat with the run's length. Without it every record is kept.
+  Retired Retire(int k);
+  // Everything left, at the end of a run.
+  Retired RetireAll();
+  // What RetireAll would hand over now, without forgetting it.
+  std::vector<RetiredPacket> Unretired() const;
 
   const Topology& topology() const { return topology_; }
   const RpncConfig& config() const { return config_; }
   // Published at the last Plan, one per flow.
   const std::vector<DelayPrediction>& predictions() const { return state_.predictions; }
-  const std::vector<PacketRecord>& packets() const { return state_.packets; }
-  const std::vector<HopRecord>& hops() const { return state_.hops; }
+  // The records not yet retired (all of them, where Retire is never called).
+  const std::deque<PacketRecord>& packets() const { return state_.packets; }
+  const std::deque<HopRecord>& hops() const { return state_.hops; }
   const std::vector<RpncStepStats>& step_stats() const { return state_.step_stats; }
   const RpncCounters& counters() const { return state_.counters; }
 
@@ -70,6 +97,8 @@ class RpncNetwork {
   std::vector<Delivery> Transmit(int k);
   double SuccessFactor(int link) const;
   bool AvailableNow(int link) const;
+  RetiredPacket Judged(const PacketRecord& record) const;
+  Retired Take(std::size_t packets, std::size_t hops);
 
   Topology topology_;
   RpncConfig config_;

@@ -1,6 +1,7 @@
 #include "network/rpnc_state.h"
 
 #include <algorithm>
+#include <iterator>
 
 #include "network/rpnc_config.h"
 
@@ -20,6 +21,14 @@ void RpncState::ForgetFinished() {
   active.erase(std::remove_if(active.begin(), active.end(),
                               [&](int id) { return packet(id).outcome != PacketOutcome::kPending; }),
                active.end());
+}
+
+int RpncState::held_at(int flow, int step) const {
+  const auto& changes = held_since[static_cast<std::size_t>(flow)];
+  // The last change at or before `step`; the changes are in order of step.
+  const auto after = std::upper_bound(changes.begin(), changes.end(), step,
+                                      [](int s, const std::pair<int, int>& change) { return s < change.first; });
+  return after == changes.begin() ? kInitialKnowledgeSentStep : std::prev(after)->second;
 }
 
 bool IsBaseStation(const Topology& topology, int node) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <deque>
 #include <map>
 #include <optional>
 #include <string>
@@ -97,10 +98,17 @@ struct RpncCounters {
 };
 
 struct RpncState {
-  std::vector<PacketRecord> packets;  // every packet ever created, by id
-  std::vector<int> active;            // ids of the packets still in the network
+  // The packets not yet retired (RpncNetwork::Retire), by id from
+  // first_packet_id on; without retiring, every packet ever created.
+  std::deque<PacketRecord> packets;
+  int first_packet_id{0};
+  std::vector<int> active;  // ids of the packets still in the network
   std::vector<InFlight> in_flight;
-  std::vector<HopRecord> hops;
+  std::deque<HopRecord> hops;  // by index from first_hop on, as packets
+  int first_hop{0};
+  // Per flow: (step, sent step) each time the newest information its
+  // receiver holds changed, oldest first; pruned as packets retire.
+  std::vector<std::deque<std::pair<int, int>>> held_since;
   std::vector<DelayPrediction> predictions;          // per flow, published at the last step
   std::vector<std::optional<int>> newest_delivered;  // per flow: the sending step the receiver holds
   std::vector<RpncStepStats> step_stats;
@@ -111,10 +119,17 @@ struct RpncState {
   // The hops the last solve planned for each packet it promised, by (flow, sent step).
   std::map<std::pair<int, int>, std::vector<PlannedHop>> committed;
 
-  explicit RpncState(std::size_t flows = 0) : predictions(flows), newest_delivered(flows), planned_future(flows) {}
+  explicit RpncState(std::size_t flows = 0)
+      : held_since(flows), predictions(flows), newest_delivered(flows), planned_future(flows) {}
 
-  PacketRecord& packet(int id) { return packets[static_cast<std::size_t>(id)]; }
-  const PacketRecord& packet(int id) const { return packets[static_cast<std::size_t>(id)]; }
+  PacketRecord& packet(int id) { return packets[static_cast<std::size_t>(id - first_packet_id)]; }
+  const PacketRecord& packet(int id) const { return packets[static_cast<std::size_t>(id - first_packet_id)]; }
+  HopRecord& hop(int index) { return hops[static_cast<std::size_t>(index - first_hop)]; }
+  int next_packet_id() const { return first_packet_id + static_cast<int>(packets.size()); }
+  int next_hop() const { return first_hop + static_cast<int>(hops.size()); }
+  // The sending step of the newest information the flow's receiver held at
+  // `step` (kInitialKnowledgeSentStep before any delivery).
+  int held_at(int flow, int step) const;
   // The sending step of the newest information the flow's receiver holds:
   // the common initial knowledge before the first delivery.
   int held_sent_step(int flow) const {

@@ -78,8 +78,7 @@ void ApplySchedule(RpncState& state, const RpncConfig& config, int k, const std:
     const PlanPacket& p = plan[static_cast<std::size_t>(h->plan_packet)];
     // A hop that starts now is a real packet's: future packets are not sent yet.
     state.hops.push_back({p.record.value(), h->link, k, h->reps, 0, std::nullopt, false});
-    state.in_flight.push_back(
-        {p.record.value(), static_cast<int>(state.hops.size()) - 1, h->link, k, h->reps, 0, false});
+    state.in_flight.push_back({p.record.value(), state.next_hop() - 1, h->link, k, h->reps, 0, false});
   }
 }
 

@@ -50,7 +50,7 @@ void CreatePackets(RpncState& state, const RpncConfig& config, int k) {
     const FlowConfig& flow = config.flows[f];
     if (k % flow.period_steps != 0) continue;
     PacketRecord record;
-    record.id = static_cast<int>(state.packets.size());
+    record.id = state.next_packet_id();
     record.flow = static_cast<int>(f);
     record.origin = flow.origin;
     record.destination = flow.destination;
@@ -79,9 +79,10 @@ void CreatePackets(RpncState& state, const RpncConfig& config, int k) {
 void StartBestEffortHops(RpncState& state, const Topology& topology, int k, const std::vector<bool>& available_now) {
   const auto& links = topology.links();
   std::vector<int> load(topology.groups().size(), 0);
-  std::vector<bool> busy_packet(state.packets.size(), false);
+  std::vector<bool> busy_packet(state.packets.size(), false);  // by id - first_packet_id
+  auto busy = [&](int id) { return busy_packet[static_cast<std::size_t>(id - state.first_packet_id)]; };
   for (const InFlight& hop : state.in_flight) {
-    busy_packet[static_cast<std::size_t>(hop.packet)] = true;
+    busy_packet[static_cast<std::size_t>(hop.packet - state.first_packet_id)] = true;
     if (k >= hop.end_step()) continue;
     for (int g : links[static_cast<std::size_t>(hop.link)].groups) ++load[static_cast<std::size_t>(g)];
   }
@@ -90,12 +91,12 @@ void StartBestEffortHops(RpncState& state, const Topology& topology, int k, cons
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return staleness(a) > staleness(b); });
   for (int id : order) {
     const PacketRecord& record = state.packet(id);
-    if (!record.scheduled() || busy_packet[static_cast<std::size_t>(id)] || record.holds_active_promise()) continue;
+    if (!record.scheduled() || busy(id) || record.holds_active_promise()) continue;
     const int best = FreeLink(topology, record, record.node, load, available_now);
     if (best < 0) continue;
     for (int g : links[static_cast<std::size_t>(best)].groups) ++load[static_cast<std::size_t>(g)];
     state.hops.push_back({record.id, best, k, 1, 0, std::nullopt, true});
-    state.in_flight.push_back({record.id, static_cast<int>(state.hops.size()) - 1, best, k, 1, 0, true});
+    state.in_flight.push_back({record.id, state.next_hop() - 1, best, k, 1, 0, true});
     ++state.counters.best_effort_hops;
   }
 }
@@ -115,6 +116,8 @@ void Deliver(RpncState& state, PacketRecord& record, int arrival_step) {
   record.arrival_step = arrival_step;
   record.outcome = PacketOutcome::kDelivered;
   auto& newest = state.newest_delivered[static_cast<std::size_t>(record.flow)];
+  if (!newest || record.sent_step > *newest)
+    state.held_since[static_cast<std::size_t>(record.flow)].push_back({arrival_step, record.sent_step});
   newest = std::max(newest.value_or(record.sent_step), record.sent_step);
 }
 

@@ -17,7 +17,7 @@ RunSummary RunNetworkOnly(const Scenario& scenario, const NetworkRunOptions& opt
   const RunFolder folder(options.out_dir, RunFolderOptions{options.force, {}, ProtectedPaths(scenario), "network"});
   const std::vector<Member> members = PlatoonMembers(scenario);
   const NetworkSetup setup = BuildNetworkSetup(scenario);
-  RpncCell cell(scenario, setup, members);
+  RpncCell cell(scenario, setup, members, options.out_dir);
   ModelPlant plant(scenario, members);
   Cruise cruise(members.size());
   Recorder recorder(scenario, members, options.out_dir, "network", plant.kind(),

@@ -84,8 +84,9 @@ RunSummary RunScenario(const Scenario& scenario, const RunOptions& options) {
   const RunFolder folder(options.out_dir, folder_options);
   const std::vector<Member> members = PlatoonMembers(scenario);
   const std::unique_ptr<Controllers> controllers = MakeControllers(scenario, members, options);
-  const std::unique_ptr<Network> network = MakeNetwork(control::SpecOf(options.method), scenario, members,
-                                                       options.threads == 0 ? DefaultThreads() : options.threads);
+  const std::unique_ptr<Network> network =
+      MakeNetwork(control::SpecOf(options.method), scenario, members,
+                  options.threads == 0 ? DefaultThreads() : options.threads, options.out_dir);
   Recorder recorder(scenario, members, options.out_dir, control::MethodName(options.method),
                     PlantKindName(options.plant), SpacingOf(scenario, options.method));
   try {

@@ -20,7 +20,7 @@ class IdealNetwork : public Network {
   std::optional<double> plan_ms() const override { return std::nullopt; }
   std::vector<Arrival> Hand(int, std::size_t, const Message&) override { return {}; }
   std::vector<Arrival> Send(int k, const std::vector<Message>& sent) override;
-  void WriteFiles(const std::filesystem::path&) const override {}
+  void WriteFiles(const std::filesystem::path&) override {}
   std::optional<nlohmann::ordered_json> Summary() const override { return std::nullopt; }
 
  private:

@@ -29,13 +29,15 @@ NetworkSetup SetupFor(const control::MethodSpec& method, const Scenario& scenari
 }  // namespace
 
 std::unique_ptr<Network> MakeNetwork(const control::MethodSpec& method, const Scenario& scenario,
-                                     const std::vector<Member>& members, int solve_threads) {
+                                     const std::vector<Member>& members, int solve_threads,
+                                     const std::optional<std::filesystem::path>& stream_dir) {
   switch (method.network) {
     case control::NetworkKind::kCell:
-      return std::make_unique<RpncCell>(scenario, SetupFor(method, scenario, solve_threads), members);
+      return std::make_unique<RpncCell>(scenario, SetupFor(method, scenario, solve_threads), members, stream_dir);
     case control::NetworkKind::kCellAndSameStepLink:
       return std::make_unique<SameStepLink>(
-          members, std::make_unique<RpncCell>(scenario, SetupFor(method, scenario, solve_threads), members));
+          members,
+          std::make_unique<RpncCell>(scenario, SetupFor(method, scenario, solve_threads), members, stream_dir));
     case control::NetworkKind::kIdeal: return std::make_unique<IdealNetwork>(members);
     case control::NetworkKind::kSameStepLink: return std::make_unique<SameStepLink>(members);
   }

@@ -43,67 +43,62 @@ void WriteTopologyJson(const std::filesystem::path& path, const network::Topolog
   WriteJson(path, {{"nodes", nodes}, {"links", links}, {"groups", groups}});
 }
 
-std::vector<std::optional<bool>> OnTime(const network::RpncNetwork& network, bool against_schedule) {
-  // Per flow: sent step -> arrival step of every delivered packet.
-  std::map<int, std::map<int, int>> arrivals;
-  for (const auto& p : network.packets()) {
-    if (p.arrival_step) arrivals[p.flow][p.sent_step] = *p.arrival_step;
-  }
-  std::vector<std::optional<bool>> on_time;
-  for (const auto& p : network.packets()) {
-    if (!p.predicted_arrival_step) {
-      on_time.emplace_back();
-      continue;
-    }
-    // The first promise the controllers were told: the path deadline where
-    // R-PNC published one (docs/method.md 1.6a), else the schedule's.
-    const int promised = p.path_deadline_step && !against_schedule
-                             ? std::min(*p.path_deadline_step, *p.predicted_arrival_step)
-                             : *p.predicted_arrival_step;
-    bool met = false;
-    const auto& flow = arrivals[p.flow];
-    for (auto it = flow.lower_bound(p.sent_step); it != flow.end() && !met; ++it) {
-      met = it->second <= promised;
-    }
-    on_time.emplace_back(met);
-  }
-  return on_time;
+void PacketTotals::Add(const network::RetiredPacket& packet) {
+  const network::PacketRecord& p = packet.record;
+  ++sent;
+  delivered += p.arrival_step ? 1 : 0;
+  scheduled += (p.pinned || p.forced) ? 0 : 1;
+  if (!packet.on_time) return;
+  ++promised;
+  on_time += *packet.on_time ? 1 : 0;
+  on_time_by_schedule += *packet.on_time_by_schedule ? 1 : 0;
+  const int schedule = *p.predicted_arrival_step - p.sent_step;
+  schedule_delay += schedule;
+  published_delay += p.path_deadline_step ? std::min(schedule, *p.path_deadline_step - p.sent_step) : schedule;
 }
 
-void WritePacketsCsv(const std::filesystem::path& path_of_file, const network::RpncNetwork& network) {
-  // The path deadline is a column only where R-PNC publishes it, so that
-  // the paper's per-hop runs keep their files.
-  const bool path = network.config().reliability_split == network::ReliabilitySplit::kPath;
+namespace {
+
+// The path deadline is a column only where R-PNC publishes it, so that the
+// paper's per-hop runs keep their files.
+std::vector<std::string> PacketColumns(bool path_deadlines) {
   std::vector<std::string> columns = {
       "packet_id",    "flow",        "origin",  "destination", "sent_step", "predicted_arrival_step",
       "arrival_step", "delay_steps", "on_time", "outcome",     "forced",    "pinned",
       "failures",     "relaxations"};
-  if (path) columns.insert(columns.begin() + 6, "path_deadline_step");
-  CsvWriter csv(path_of_file, columns);
-  const auto& nodes = network.topology().nodes();
-  const auto on_time = OnTime(network);
-  for (std::size_t i = 0; i < network.packets().size(); ++i) {
-    const auto& p = network.packets()[i];
+  if (path_deadlines) columns.insert(columns.begin() + 6, "path_deadline_step");
+  return columns;
+}
+
+}  // namespace
+
+NetworkFiles::NetworkFiles(const std::filesystem::path& dir, const network::RpncNetwork& network)
+    : network_(network),
+      path_deadlines_(network.config().reliability_split == network::ReliabilitySplit::kPath),
+      packets_(dir / "packets.csv", PacketColumns(path_deadlines_)),
+      hops_(dir / "hops.csv", {"packet_id", "link", "groups", "start_step", "reserved_steps", "attempts",
+                               "success_step", "best_effort"}) {}
+
+void NetworkFiles::Write(const network::Retired& retired) {
+  const auto& nodes = network_.topology().nodes();
+  for (const network::RetiredPacket& packet : retired.packets) {
+    const network::PacketRecord& p = packet.record;
+    totals_.Add(packet);
     CsvWriter::Row row;
-    row.Add(p.id).Add(network.config().flows[static_cast<std::size_t>(p.flow)].name);
+    row.Add(p.id).Add(network_.config().flows[static_cast<std::size_t>(p.flow)].name);
     row.Add(nodes[static_cast<std::size_t>(p.origin)].id).Add(nodes[static_cast<std::size_t>(p.destination)].id);
     row.Add(p.sent_step);
     AddOptional(row, p.predicted_arrival_step);
-    if (path) AddOptional(row, p.path_deadline_step);
+    if (path_deadlines_) AddOptional(row, p.path_deadline_step);
     AddOptional(row, p.arrival_step);
     AddOptional(row, p.arrival_step ? std::optional<int>(*p.arrival_step - p.sent_step) : std::nullopt);
-    on_time[i] ? row.Add(*on_time[i] ? 1 : 0) : row.AddEmpty();
+    packet.on_time ? row.Add(*packet.on_time ? 1 : 0) : row.AddEmpty();
     row.Add(network::PacketOutcomeName(p.outcome)).Add(p.forced ? 1 : 0).Add(p.pinned ? 1 : 0);
     row.Add(p.failures).Add(p.relaxations);
-    csv.Write(row);
+    packets_.Write(row);
   }
-}
-
-void WriteHopsCsv(const std::filesystem::path& path, const network::RpncNetwork& network) {
-  CsvWriter csv(
-      path, {"packet_id", "link", "groups", "start_step", "reserved_steps", "attempts", "success_step", "best_effort"});
-  const auto& topology = network.topology();
-  for (const auto& hop : network.hops()) {
+  const auto& topology = network_.topology();
+  for (const network::HopRecord& hop : retired.hops) {
     const auto& link = topology.links()[static_cast<std::size_t>(hop.link)];
     std::string groups;
     for (int g : link.groups) groups += (groups.empty() ? "" : ";") + topology.groups()[static_cast<std::size_t>(g)].id;
@@ -111,32 +106,17 @@ void WriteHopsCsv(const std::filesystem::path& path, const network::RpncNetwork&
     row.Add(hop.packet_id).Add(link.id).Add(groups).Add(hop.start_step).Add(hop.reserved_steps).Add(hop.attempts);
     AddOptional(row, hop.success_step);
     row.Add(hop.best_effort ? 1 : 0);
-    csv.Write(row);
+    hops_.Write(row);
   }
 }
 
-nlohmann::ordered_json NetworkSummary(const network::RpncNetwork& network) {
-  int sent = 0, delivered = 0, promised = 0, met = 0, scheduled = 0, met_schedule = 0;
-  // Sums of the first published and the schedule's promised delays.
-  double published_delay = 0.0, schedule_delay = 0.0;
+nlohmann::ordered_json NetworkSummary(const network::RpncNetwork& network, const PacketTotals& t) {
   const bool path = network.config().reliability_split == network::ReliabilitySplit::kPath;
-  const auto on_time = OnTime(network);
-  // Without path deadlines the published promise is the schedule's.
-  const auto on_time_schedule = path ? OnTime(network, true) : on_time;
-  for (std::size_t i = 0; i < network.packets().size(); ++i) {
-    const auto& p = network.packets()[i];
-    ++sent;
-    delivered += p.arrival_step ? 1 : 0;
-    scheduled += (p.pinned || p.forced) ? 0 : 1;
-    if (on_time[i]) {
-      ++promised;
-      met += *on_time[i] ? 1 : 0;
-      met_schedule += *on_time_schedule[i] ? 1 : 0;
-      const int schedule = *p.predicted_arrival_step - p.sent_step;
-      schedule_delay += schedule;
-      published_delay += p.path_deadline_step ? std::min(schedule, *p.path_deadline_step - p.sent_step) : schedule;
-    }
-  }
+  const int promised = t.promised;
+  const int met = t.on_time;
+  const int met_schedule = t.on_time_by_schedule;
+  const double published_delay = t.published_delay;
+  const double schedule_delay = t.schedule_delay;
   std::vector<double> solve_ms;
   int searched = 0;
   int by_flow = 0;
@@ -148,9 +128,9 @@ nlohmann::ordered_json NetworkSummary(const network::RpncNetwork& network) {
   const auto& c = network.counters();
   nlohmann::ordered_json summary = {
       {"packets",
-       {{"sent", sent},
-        {"scheduled", scheduled},
-        {"delivered", delivered},
+       {{"sent", t.sent},
+        {"scheduled", t.scheduled},
+        {"delivered", t.delivered},
         {"promised", promised},
         {"on_time", met},
         {"on_time_fraction",

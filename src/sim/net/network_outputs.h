@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "core/csv_writer.h"
 #include "network/rpnc.h"
 
 // The communication realm's files (docs/outputs.md): topology.json,
@@ -10,19 +11,33 @@
 namespace tandem::sim {
 
 void WriteTopologyJson(const std::filesystem::path& path, const network::Topology& topology);
-void WritePacketsCsv(const std::filesystem::path& path, const network::RpncNetwork& network);
-void WriteHopsCsv(const std::filesystem::path& path, const network::RpncNetwork& network);
 
-// packets: {sent, delivered, promised, on_time, on_time_fraction, phi, ...},
-// counters, and solve-time statistics in milliseconds.
-nlohmann::ordered_json NetworkSummary(const network::RpncNetwork& network);
+// summary.json's packet counts, packet by packet as R-PNC retires them.
+struct PacketTotals {
+  int sent{}, scheduled{}, delivered{}, promised{}, on_time{}, on_time_by_schedule{};
+  double published_delay{}, schedule_delay{};  // sums over the promised packets, in steps
+  void Add(const network::RetiredPacket& packet);
+};
 
-// Whether information at least as new as each packet reached its destination
-// by the packet's first promised step (docs/method.md 1.5: only the newest
-// information of a flow matters); nothing for a packet never promised.
-// Per packet: whether information at least as new reached the receiver by
-// its first promise (the path deadline where published, docs/method.md 1.6a;
-// against_schedule: the schedule's promise); nothing for an unpromised one.
-std::vector<std::optional<bool>> OnTime(const network::RpncNetwork& network, bool against_schedule = false);
+// packets.csv and hops.csv, a row per retired record (RpncNetwork::Retire),
+// each row flushed: a run that stops keeps what it wrote, and nothing of a
+// finished packet stays in memory.
+class NetworkFiles {
+ public:
+  NetworkFiles(const std::filesystem::path& dir, const network::RpncNetwork& network);
+  void Write(const network::Retired& retired);
+  const PacketTotals& totals() const { return totals_; }
+
+ private:
+  const network::RpncNetwork& network_;
+  bool path_deadlines_;
+  CsvWriter packets_;
+  CsvWriter hops_;
+  PacketTotals totals_;
+};
+
+// packets: {sent, delivered, promised, on_time, on_time_fraction, phi, ...}
+// from the totals, counters, and solve-time statistics in milliseconds.
+nlohmann::ordered_json NetworkSummary(const network::RpncNetwork& network, const PacketTotals& totals);
 
 }  // namespace tandem::sim

@@ -4,7 +4,8 @@
 
 namespace tandem::sim {
 
-RpncCell::RpncCell(const Scenario& scenario, const NetworkSetup& setup, const std::vector<Member>& members)
+RpncCell::RpncCell(const Scenario& scenario, const NetworkSetup& setup, const std::vector<Member>& members,
+                   const std::optional<std::filesystem::path>& stream_dir)
     : rpnc_(setup.topology, setup.config, scenario.seed, network::MakeCbcSolver(setup.config.milp)),
       base_stations_(setup.base_station_positions) {
   const std::vector<FlowSpec>& flows = scenario.network.flows;
@@ -18,6 +19,7 @@ RpncCell::RpncCell(const Scenario& scenario, const NetworkSetup& setup, const st
     flow_receivers_.push_back(receiver);
   }
   if (scenario.network.cells) cells_.emplace(scenario, setup);
+  if (stream_dir) files_.emplace(*stream_dir, rpnc_);
 }
 
 void RpncCell::Plan(int k, const std::vector<VehicleObservation>& observed) {
@@ -38,7 +40,9 @@ std::vector<Arrival> RpncCell::Send(int k, const std::vector<Message>& sent) {
     for (const std::optional<std::size_t>& sender : flow_senders_) outbox.push_back(sender ? sent[*sender] : Message{});
   }
   std::vector<Arrival> arrivals;
-  for (network::Delivery& delivery : rpnc_.Send(k, outbox)) {
+  std::vector<network::Delivery> deliveries = rpnc_.Send(k, outbox);
+  if (files_) files_->Write(rpnc_.Retire(k));
+  for (network::Delivery& delivery : deliveries) {
     const std::optional<std::size_t>& receiver = flow_receivers_[static_cast<std::size_t>(delivery.flow)];
     if (!receiver) continue;  // a flow between members that are not neighbours feeds no controller
     arrivals.push_back(
@@ -47,14 +51,17 @@ std::vector<Arrival> RpncCell::Send(int k, const std::vector<Message>& sent) {
   return arrivals;
 }
 
-void RpncCell::WriteFiles(const std::filesystem::path& out_dir) const {
-  WritePacketsCsv(out_dir / "packets.csv", rpnc_);
-  WriteHopsCsv(out_dir / "hops.csv", rpnc_);
+void RpncCell::WriteFiles(const std::filesystem::path& out_dir) {
+  if (!files_) files_.emplace(out_dir, rpnc_);
+  files_->Write(rpnc_.RetireAll());
   if (cells_) cells_->WriteFiles(out_dir, rpnc_.topology());
 }
 
 std::optional<nlohmann::ordered_json> RpncCell::Summary() const {
-  nlohmann::ordered_json summary = NetworkSummary(rpnc_);
+  // What was written, and what is left (nothing once WriteFiles ran).
+  PacketTotals totals = files_ ? files_->totals() : PacketTotals{};
+  for (const network::RetiredPacket& packet : rpnc_.Unretired()) totals.Add(packet);
+  nlohmann::ordered_json summary = NetworkSummary(rpnc_, totals);
   if (cells_) summary["cells"] = cells_->Summary();
   return summary;
 }

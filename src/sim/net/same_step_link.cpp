@@ -22,7 +22,7 @@ std::vector<Arrival> SameStepLink::Send(int k, const std::vector<Message>& sent)
   return beside_ ? beside_->Send(k, sent) : std::vector<Arrival>{};
 }
 
-void SameStepLink::WriteFiles(const std::filesystem::path& out_dir) const {
+void SameStepLink::WriteFiles(const std::filesystem::path& out_dir) {
   if (beside_) beside_->WriteFiles(out_dir);
 }
 

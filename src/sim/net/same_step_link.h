@@ -24,7 +24,7 @@ class SameStepLink : public Network {
   std::optional<double> plan_ms() const override;
   std::vector<Arrival> Hand(int k, std::size_t sender, const Message& message) override;
   std::vector<Arrival> Send(int k, const std::vector<Message>& sent) override;
-  void WriteFiles(const std::filesystem::path& out_dir) const override;
+  void WriteFiles(const std::filesystem::path& out_dir) override;
   std::optional<nlohmann::ordered_json> Summary() const override;
 
  private:

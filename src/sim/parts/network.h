@@ -44,7 +44,9 @@ class Network {
   virtual std::vector<Arrival> Send(int k, const std::vector<Message>& sent) = 0;
   // The network's own files (packets.csv, hops.csv) into out_dir, and its
   // block of summary.json; neither for a network that keeps no record.
-  virtual void WriteFiles(const std::filesystem::path& out_dir) const = 0;
+  // WriteFiles ends the network's records: what it has not written yet as
+  // the run went is written now.
+  virtual void WriteFiles(const std::filesystem::path& out_dir) = 0;
   virtual std::optional<nlohmann::ordered_json> Summary() const = 0;
 };
 

@@ -219,7 +219,7 @@ void Recorder::NoteTauBar(std::size_t i, const std::optional<int>& age) {
   if (breach_counters_[i] && age && *age > breach_guarantees_[i]) ++*breach_counters_[i];
 }
 
-const RunSummary& Recorder::Finish(const Network& network, const std::string& failure) {
+const RunSummary& Recorder::Finish(Network& network, const std::string& failure) {
   summary_.vehicles = metrics_.Finish();
   const std::vector<VehicleMetrics> at_scenario_gap = scenario_gap_metrics_.Finish();
   for (std::size_t i = 0; i < summary_.vehicles.size(); ++i)

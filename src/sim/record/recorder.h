@@ -55,7 +55,7 @@ class Recorder {
   bool NoteEvents(int k, const PlantEvents& events);
   // Writes the network's files (where it keeps any) and summary.json;
   // `failure` is empty for a run that completed.
-  const RunSummary& Finish(const Network& network, const std::string& failure);
+  const RunSummary& Finish(Network& network, const std::string& failure);
 
  private:
   StepRecord RowOf(int k, double state_time_s, std::size_t i, const std::vector<VehicleObservation>& observed,
