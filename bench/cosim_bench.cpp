@@ -49,8 +49,8 @@ void Run(benchmark::State& state, const tandem::Scenario& scenario, Method metho
     simulated_s += summary.steps_done * summary.step_length_s;
     wall_s += summary.wall_s;
     steps += summary.steps_done;
-    rpnc_ms = summary.rpnc_ms.empty() ? 0.0 : tandem::Median(summary.rpnc_ms);
-    dmpc_ms = summary.dmpc_ms.empty() ? 0.0 : tandem::Median(summary.dmpc_ms);
+    rpnc_ms = summary.rpnc_ms.Quantile(0.5);
+    dmpc_ms = summary.dmpc_ms.Quantile(0.5);
   }
   // Includes SUMO's start-up and the output files, as a user's run does.
   state.counters["vehicles"] = static_cast<double>(tandem::VehicleIds(scenario).size());

@@ -29,6 +29,11 @@ Mailbox::Mailbox(Message initial) {
 
 void Mailbox::Receive(const Message& message) { held_.insert_or_assign(message.sent_step, message); }
 
+void Mailbox::ForgetBefore(int step) {
+  const auto kept = std::prev(held_.upper_bound(std::max(step, kInitialKnowledgeSentStep)));
+  held_.erase(held_.begin(), kept);
+}
+
 const Message& Mailbox::NewestSentBy(int step) const {
   const auto it = held_.upper_bound(std::max(step, kInitialKnowledgeSentStep));
   return std::prev(it)->second;

@@ -26,6 +26,10 @@ class Mailbox {
   // The newest message sent at or before `step`; the initial knowledge if
   // nothing that old has been delivered.
   const Message& NewestSentBy(int step) const;
+  // Lets go of every message older than NewestSentBy(step): a receiver that
+  // will never ask about steps before `step` holds the same answers, and a
+  // long run's memory stays flat.
+  void ForgetBefore(int step);
 
  private:
   std::map<int, Message> held_;  // sending step -> message

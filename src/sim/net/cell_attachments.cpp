@@ -67,14 +67,16 @@ network::LinkAvailability CellAttachments::Plan(int k, const std::vector<Vehicle
     if (before[v] < 0 && serving >= 0) first_attachments_.push_back({k, static_cast<int>(v), -1, serving});
   }
   const std::vector<std::vector<int>> serving = cells_.Forecast(k, Ahead(k, observed, last_sent));
-  std::vector<int> current;
-  std::vector<bool> down;
+  // The load of each cell now (cells.csv): a row per cell and step, not per vehicle.
+  std::vector<CellLoad> load(cells_.stations().size());
   for (const network::CellAttachment& a : cells_.attachments()) {
-    current.push_back(a.serving);
-    down.push_back(a.interrupted(k));
+    if (a.serving < 0) continue;
+    const bool down = a.interrupted(k);
+    ++(down ? load[static_cast<std::size_t>(a.serving)].interrupted
+            : load[static_cast<std::size_t>(a.serving)].attached);
+    interrupted_vehicle_steps_ += down ? 1 : 0;
   }
-  serving_.push_back(std::move(current));
-  interrupted_.push_back(std::move(down));
+  loads_.push_back(std::move(load));
   return network::AvailabilityAhead(topology, serving);
 }
 
@@ -100,30 +102,22 @@ void CellAttachments::WriteFiles(const std::filesystem::path& out_dir, const net
   // handed over to it whose radio is still down.
   const std::size_t stations = cells_.stations().size();
   CsvWriter cells(out_dir / "cells.csv", {"step", "cell", "attached", "interrupted"});
-  for (std::size_t k = 0; k < serving_.size(); ++k) {
-    std::vector<int> attached(stations, 0);
-    std::vector<int> interrupted(stations, 0);
-    for (std::size_t v = 0; v < vehicles_; ++v) {
-      const int cell = serving_[k][v];
-      if (cell >= 0) ++(interrupted_[k][v] ? interrupted : attached)[static_cast<std::size_t>(cell)];
-    }
+  for (std::size_t k = 0; k < loads_.size(); ++k) {
     for (std::size_t b = 0; b < stations; ++b) {
       cells.Write(CsvWriter::Row()
                       .Add(static_cast<int>(k))
                       .Add(station(static_cast<int>(b)))
-                      .Add(attached[b])
-                      .Add(interrupted[b]));
+                      .Add(loads_[k][b].attached)
+                      .Add(loads_[k][b].interrupted));
     }
   }
 }
 
 nlohmann::ordered_json CellAttachments::Summary() const {
-  long interrupted = 0;
-  for (const auto& row : interrupted_) interrupted += std::count(row.begin(), row.end(), true);
   return {{"cells", cells_.stations().size()},
           {"handovers", handovers_.size()},
           {"interruption_steps", interruption_steps_},
-          {"interrupted_vehicle_steps", interrupted}};
+          {"interrupted_vehicle_steps", interrupted_vehicle_steps_}};
 }
 
 }  // namespace tandem::sim

@@ -25,10 +25,6 @@ class CellAttachments {
   network::LinkAvailability Plan(int k, const std::vector<VehicleObservation>& observed,
                                  const std::vector<Message>& last_sent, const network::Topology& topology);
 
-  // [step][vehicle]: the serving station (-1 before any) and whether a
-  // handover had its radio down then.
-  const std::vector<std::vector<int>>& serving_history() const { return serving_; }
-  const std::vector<std::vector<bool>>& interrupted_history() const { return interrupted_; }
   const std::vector<network::Handover>& handovers() const { return handovers_; }
 
   void WriteFiles(const std::filesystem::path& out_dir, const network::Topology& topology) const;
@@ -45,8 +41,12 @@ class CellAttachments {
   double step_length_s_{};
   std::size_t vehicles_{};
   int interruption_steps_{};
-  std::vector<std::vector<int>> serving_;  // [step][vehicle]
-  std::vector<std::vector<bool>> interrupted_;
+  struct CellLoad {
+    int attached{};
+    int interrupted{};
+  };
+  std::vector<std::vector<CellLoad>> loads_;  // [step][cell]: cells x steps, a few bytes each
+  long interrupted_vehicle_steps_{0};
   std::vector<network::Handover> handovers_;
   std::vector<network::Handover> first_attachments_;  // from = -1
 };

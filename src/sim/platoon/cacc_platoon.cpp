@@ -136,6 +136,7 @@ std::vector<VehicleCommand> CaccPlatoon::Decide(int k, const std::vector<Vehicle
   }
   for (std::size_t i = 0; i < members_.size(); ++i) mail_.Sent(i, std::move(sent[i]));
   for (std::size_t i = 0; i < members_.size(); ++i) last_command_[i] = commands[i].input_mps2;
+  mail_.ForgetBefore(k + 1);  // a CACC reads only the newest beacon
   return commands;
 }
 

@@ -79,6 +79,7 @@ DmpcPlatoon::DmpcPlatoon(const Scenario& scenario, const std::vector<Member>& me
     const FlowSpec& flow = scenario.network.flows[*m.flow_in];
     const int worst_age = flow.fixed_delay_steps.value_or(scenario.network.tau_bar_steps);
     policies_.emplace_back(control::DelayPolicy(method_.information, params_.horizon_steps, worst_age));
+    longest_look_back_ = std::max(longest_look_back_, worst_age);
   }
 }
 
@@ -137,6 +138,9 @@ std::vector<VehicleCommand> DmpcPlatoon::Decide(int k, const std::vector<Vehicle
     const std::optional<TrafficReference> moved = trace.traffic_reference;
     commands[i] = {trace.decision.input_mps2, std::move(trace), age, newest, capped, moved};
   }
+  // From k + 1 on a policy asks for nothing sent before k + 1 - its worst
+  // age (control/delay_policy.cpp).
+  mail_.ForgetBefore(k + 1 - longest_look_back_);
   return commands;
 }
 

@@ -61,6 +61,7 @@ class DmpcPlatoon : public Controllers {
   PlatoonMail mail_;                  // a member's last message is its promise to nest the next one in
   TrafficRules traffic_;              // leaders' references and followers' radar mode among SUMO's traffic
   std::vector<std::optional<control::DelayPolicy>> policies_;  // followers only
+  int longest_look_back_{0};  // the oldest age a policy may ask for: its worst age (tau_bar or a pinned delay)
 };
 
 }  // namespace tandem::sim

@@ -18,4 +18,9 @@ void PlatoonMail::Receive(const std::vector<Arrival>& arrivals) {
   }
 }
 
+void PlatoonMail::ForgetBefore(int step) {
+  for (control::Mailbox& mailbox : mailboxes_) mailbox.ForgetBefore(step);
+  for (control::Mailbox& mailbox : leader_mailboxes_) mailbox.ForgetBefore(step);
+}
+
 }  // namespace tandem::sim

@@ -27,6 +27,9 @@ class PlatoonMail {
 
   // Arrivals from anyone but the member's predecessor or leader are dropped.
   void Receive(const std::vector<Arrival>& arrivals);
+  // Every mailbox lets go of what no question about a step from `step` on
+  // needs (Mailbox::ForgetBefore).
+  void ForgetBefore(int step);
 
  private:
   const std::vector<Member>& members_;

@@ -84,7 +84,7 @@ void Recorder::Record(int k, double state_time_s, const std::vector<VehicleObser
                       const std::vector<VehicleCommand>& commands, const std::vector<double>& applied,
                       std::optional<double> rpnc_ms) {
   if (rpnc_ms) {
-    summary_.rpnc_ms.push_back(*rpnc_ms);
+    summary_.rpnc_ms.Add(*rpnc_ms);
     if (!rpnc_timing_csv_) rpnc_timing_csv_.emplace(out_dir_ / "rpnc_timing.csv");
     rpnc_timing_csv_->Write(k, *rpnc_ms);
   }
@@ -207,7 +207,7 @@ void Recorder::NoteDmpc(int k, std::size_t i, const DmpcTrace& trace, StepRecord
     row.prediction_failed = trace.prediction_failed ? 1 : 0;
   }
   timing_csv_.Write(k, row.vehicle, d.stage1_ms, d.stage2_ms);
-  (members_[i].is_leader() ? summary_.leader_dmpc_ms : summary_.dmpc_ms).push_back(d.stage1_ms + d.stage2_ms);
+  (members_[i].is_leader() ? summary_.leader_dmpc_ms : summary_.dmpc_ms).Add(d.stage1_ms + d.stage2_ms);
   if (d.stage1 != control::StageStatus::kSolved) {
     ++summary_.fallbacks;
     ++summary_.fallbacks_by_reason[d.fallback_cause.value_or(control::QpStatus::kNumericalError)];

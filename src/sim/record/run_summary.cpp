@@ -58,11 +58,9 @@ Json CostsJson(const std::vector<VehicleMetrics>& vehicles) {
   return list;
 }
 
-Json Stats(const std::vector<double>& samples) {
+Json Stats(const TimingSketch& samples) {
   if (samples.empty()) return Json();
-  return Json{{"median", Median(samples)},
-              {"p95", Quantile(samples, 0.95)},
-              {"max", *std::max_element(samples.begin(), samples.end())}};
+  return Json{{"median", samples.Quantile(0.5)}, {"p95", samples.Quantile(0.95)}, {"max", samples.Max()}};
 }
 
 Json CollisionsJson(const std::vector<CollisionEvent>& collisions) {

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "control/qp/qp_problem.h"
+#include "core/stats.h"
 #include "scenario/scenario.h"
 #include "sim/record/metrics.h"
 #include "sim/record/run_health.h"
@@ -53,9 +54,10 @@ struct RunSummary {
   std::map<control::QpStatus, int> fallbacks_by_reason{{control::QpStatus::kInfeasible, 0},
                                                        {control::QpStatus::kIterationLimit, 0},
                                                        {control::QpStatus::kNumericalError, 0}};
-  std::vector<double> dmpc_ms;         // per follower per step, both stages
-  std::vector<double> leader_dmpc_ms;  // per leader per step (its QP and the closed-form stage 2)
-  std::vector<double> rpnc_ms;         // per step
+  // Timings in fixed memory (core/stats.h), however long the run:
+  TimingSketch dmpc_ms;         // per follower per step, both stages
+  TimingSketch leader_dmpc_ms;  // per leader per step (its QP and the closed-form stage 2)
+  TimingSketch rpnc_ms;         // per step
   // Wall time of each phase of the loop (docs/architecture.md), summed over
   // the steps, in ms: where a run's time goes (docs/benchmarks.md).
   struct PhaseTotals {
