@@ -22,6 +22,7 @@ add_executable(tandem_unit_tests
   network/path_arrival_test.cpp
   network/rpnc_test.cpp
   network/corridor_test.cpp
+  network/retire_test.cpp
   network/milp_test.cpp
   sim/metrics_test.cpp
   sim/reference_signal_test.cpp

@@ -3,6 +3,7 @@
 #include "scenario/scenario_loader.h"
 
 namespace tandem::scenario_detail {
+namespace {
 
 CellsConfig ReadCells(MapReader& reader) {
   CellsConfig cells;
@@ -29,6 +30,21 @@ BackhaulConfig ReadBackhaul(MapReader& reader) {
   backhaul.all_pairs = reader.Choice("links", {"neighbours", "all_pairs"}, "neighbours") == "all_pairs";
   reader.Finish();
   return backhaul;
+}
+
+}  // namespace
+
+void ReadCorridor(MapReader& reader, NetworkConfig& network) {
+  if (auto cells = reader.Child("cells")) {
+    reader.Check(!network.base_stations.empty(), "cells", "network.base_stations to serve the vehicles");
+    reader.Check(!network.v2v_links, "cells",
+                 "network.v2v_links: false (a corridor has radio links to its cells only)");
+    network.cells = ReadCells(*cells);
+  }
+  if (auto backhaul = reader.Child("backhaul")) {
+    reader.Check(network.cells.has_value(), "backhaul", "network.cells as well: a backhaul joins serving cells");
+    network.backhaul = ReadBackhaul(*backhaul);
+  }
 }
 
 }  // namespace tandem::scenario_detail

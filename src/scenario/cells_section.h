@@ -7,7 +7,8 @@
 // corridor of cells, docs/scenario.md). Internal to the scenario loader.
 namespace tandem::scenario_detail {
 
-CellsConfig ReadCells(MapReader& reader);
-BackhaulConfig ReadBackhaul(MapReader& reader);
+// network.cells and network.backhaul into `network`, whose base stations
+// and v2v_links are read already.
+void ReadCorridor(MapReader& network_reader, NetworkConfig& network);
 
 }  // namespace tandem::scenario_detail

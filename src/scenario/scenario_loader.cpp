@@ -227,16 +227,7 @@ NetworkConfig ReadNetwork(std::optional<MapReader> maybe_reader, const Scenario&
     network.base_stations.push_back(bs);
   }
   if (auto channel = reader.Child("channel")) network.channel = ReadChannel(*channel);
-  if (auto cells = reader.Child("cells")) {
-    reader.Check(!network.base_stations.empty(), "cells", "network.base_stations to serve the vehicles");
-    reader.Check(!network.v2v_links, "cells",
-                 "network.v2v_links: false (a corridor has radio links to its cells only)");
-    network.cells = scenario_detail::ReadCells(*cells);
-  }
-  if (auto backhaul = reader.Child("backhaul")) {
-    reader.Check(network.cells.has_value(), "backhaul", "network.cells as well: a backhaul joins serving cells");
-    network.backhaul = scenario_detail::ReadBackhaul(*backhaul);
-  }
+  scenario_detail::ReadCorridor(reader, network);
 
   auto read_endpoint = [&](MapReader& r, const std::string& key) {
     const std::string id = r.Text(key);

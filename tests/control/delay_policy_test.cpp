@@ -55,5 +55,34 @@ TEST(DelayPolicy, RejectsTheCaccMethods) {
   EXPECT_THROW(DelayPolicy(SpecOf(Method::kCacc).information, 5, 4), std::invalid_argument);
 }
 
+// A mailbox that lets go of what no question from a step on can need gives
+// every such question the same answer as one that kept everything, also for
+// a message that arrives late, after newer ones.
+TEST(Mailbox, ForgettingKeepsEveryAnswerFromItsStepOn) {
+  Mailbox kept(CommonInitialKnowledge(0.0, 25.0, 5, 0.3));
+  Mailbox pruned(CommonInitialKnowledge(0.0, 25.0, 5, 0.3));
+  auto message = [](int sent) { return Message{sent, 10.0 * sent, 25.0, {0.1 * sent}, {0.0}, std::nullopt}; };
+  int checked = 0;
+  for (int k = 0; k < 60; ++k) {
+    // Messages sent at k - 2 arrive, and every fifth one late, at k + 3.
+    if (k >= 2 && (k - 2) % 5 != 0) {
+      kept.Receive(message(k - 2));
+      pruned.Receive(message(k - 2));
+    }
+    if (k >= 5 && (k - 5) % 5 == 0) {
+      kept.Receive(message(k - 5));
+      pruned.Receive(message(k - 5));
+    }
+    pruned.ForgetBefore(k + 1 - 4);
+    for (int step = k + 1 - 4; step <= k + 1; ++step) {
+      EXPECT_EQ(pruned.NewestSentBy(step).sent_step, kept.NewestSentBy(step).sent_step) << k << " " << step;
+      ++checked;
+    }
+    EXPECT_EQ(pruned.Newest().sent_step, kept.Newest().sent_step);
+  }
+  EXPECT_EQ(checked, 300);
+  EXPECT_GE(kept.NewestSentBy(100).sent_step, 50);
+}
+
 }  // namespace
 }  // namespace tandem::control
