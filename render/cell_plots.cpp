@@ -11,6 +11,18 @@
 namespace tandem::render {
 namespace {
 
+// The cells in the scenario's order (bs1, bs2, ..., bs10, not as text sorts).
+template <typename Value>
+std::vector<std::pair<std::string, Value>> InCellOrder(const std::map<std::string, Value>& by_name,
+                                                       const std::map<std::string, std::size_t>& index) {
+  std::vector<std::pair<std::string, Value>> ordered(by_name.begin(), by_name.end());
+  std::sort(ordered.begin(), ordered.end(), [&](const auto& a, const auto& b) {
+    const auto ia = index.find(a.first), ib = index.find(b.first);
+    return (ia == index.end() ? index.size() : ia->second) < (ib == index.end() ? index.size() : ib->second);
+  });
+  return ordered;
+}
+
 // The index of each base station, for its colour.
 std::map<std::string, std::size_t> CellIndex(const RunData& run) {
   std::map<std::string, std::size_t> index;
@@ -60,7 +72,7 @@ std::optional<Canvas> PlotCellLoad(const RunData& run) {
   vehicles.x_label = "time [s]";
   vehicles.y_label = "vehicles";
   vehicles.legend = false;
-  for (auto& [cell, s] : attached) {
+  for (auto& [cell, s] : InCellOrder(attached, cells)) {
     legend.push_back(s);
     vehicles.series.push_back(std::move(s));
   }
@@ -69,7 +81,7 @@ std::optional<Canvas> PlotCellLoad(const RunData& run) {
   hops.x_label = "time [s]";
   hops.y_label = "hops per step";
   hops.legend = false;
-  for (const auto& [cell, row] : RadioHopsPerCell(run, cells)) {
+  for (const auto& [cell, row] : InCellOrder(RadioHopsPerCell(run, cells), cells)) {
     Series s{cell, PaletteColor(cells.at(cell)), {}, {}};
     s.steps = true;
     s.thickness = 1;
@@ -121,7 +133,7 @@ std::optional<Canvas> PlotHandovers(const RunData& run) {
     s.y.push_back(found->second->position_m[static_cast<std::size_t>(row.step)] / 1000.0);
   }
   std::vector<Series> legend;
-  for (auto& [cell, s] : to_cell) {
+  for (auto& [cell, s] : InCellOrder(to_cell, cells)) {
     legend.push_back(s);
     panel.series.push_back(std::move(s));
   }

@@ -259,6 +259,10 @@ cv::Mat DrawFrame(const RunData& run, const ServingCells& serving, View view, st
   // station's label says which cell is which).
   for (std::size_t v = 0; v < run.vehicles.size(); ++v) {
     const VehicleTrace& t = run.vehicles[v];
+    // Off screen, nothing to draw: a corridor's thousand labels would cost
+    // most of the video's time.
+    const cv::Point2d on_screen = view.ToScreen(t.x_m[k], t.y_m[k]);
+    if (on_screen.x < -60 || on_screen.x > kWidth + 60 || on_screen.y < -60 || on_screen.y > kHeight + 60) continue;
     const std::optional<cv::Scalar> cell = CellColour(run, serving, t.id, k);
     DrawVehicle(frame, view, t, k, cell.value_or(PaletteColor(v)));
     // A disc in the cell's colour, seen at any zoom.
