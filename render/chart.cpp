@@ -394,26 +394,41 @@ cv::Rect DrawPanel(Canvas& canvas, const Panel& panel) {
 
 void DrawFigureLegend(Canvas& canvas, const std::vector<Series>& series) {
   std::vector<const Series*> entries;
+  std::set<std::string> seen;
   for (const Series& s : series) {
-    const bool seen = std::any_of(entries.begin(), entries.end(), [&](const Series* e) { return e->label == s.label; });
-    if (!s.label.empty() && !seen) entries.push_back(&s);
+    if (!s.label.empty() && seen.insert(s.label).second) entries.push_back(&s);
   }
   if (entries.empty()) return;
   constexpr int kGap = 28, kSample = 34;
   double scale = 0.55;
-  auto width_at = [&](double at) {
+  // Each entry's width at a scale, measured once: a corridor's thousand
+  // vehicles made measuring them again for every entry dropped take minutes.
+  std::vector<int> widths;
+  auto measure = [&](double at) {
+    widths.clear();
     int width = 0;
-    for (const Series* e : entries) width += kSample + TextSize(e->label, at).width + kGap;
+    for (const Series* e : entries) {
+      widths.push_back(kSample + TextSize(e->label, at).width + kGap);
+      width += widths.back();
+      // Beyond the canvas the rest cannot fit; no need to measure them.
+      if (width > 4 * canvas.width()) break;
+    }
     return width - kGap;
   };
-  while (scale > 0.35 && width_at(scale) > canvas.width() - 40) scale -= 0.05;
+  int width = measure(scale);
+  while (scale > 0.35 && width > canvas.width() - 40) width = measure(scale -= 0.05);
   // A long platoon's hundred vehicles do not fit one row: the first ones
   // that do, and how many more there are.
   const std::size_t all = entries.size();
-  while (entries.size() > 1 && width_at(scale) > canvas.width() - 160) entries.pop_back();
+  entries.resize(widths.size());
+  while (entries.size() > 1 && width > canvas.width() - 160) {
+    width -= widths.back();
+    widths.pop_back();
+    entries.pop_back();
+  }
   const std::string more = entries.size() < all ? "and " + std::to_string(all - entries.size()) + " more" : "";
   const int more_width = more.empty() ? 0 : kGap + TextSize(more, scale).width;
-  int x = std::max(20, (canvas.width() - width_at(scale) - more_width) / 2);
+  int x = std::max(20, (canvas.width() - width - more_width) / 2);
   const int y = kFigureLegendTop + kFigureLegendHeight / 2;
   for (const Series* e : entries) {
     DrawSample(canvas, *e, x, y);
