@@ -116,6 +116,7 @@ std::optional<MilpResult> Combine(const MilpProblem& problem, const std::vector<
   return combined;
 }
 
+// The root of a's set in a union-find forest, halving the path on the way.
 int Find(std::vector<int>& parent, int a) {
   while (parent[static_cast<std::size_t>(a)] != a)
     a = parent[static_cast<std::size_t>(a)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(a)])];

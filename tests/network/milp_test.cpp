@@ -106,6 +106,31 @@ TEST(MilpBlocks, ASharedRowTheBlocksBreakSendsTheWholeProblemToTheSolver) {
   EXPECT_EQ(tight.result.x, (std::vector<double>{0, 1, 1, 0}));
 }
 
+// In a corridor (Contention::kMergeBlocks) only the blocks that break a
+// shared row are merged and solved again: {a, b} and {c, d} contend, {e, f}
+// does not and keeps its own solve. The result is the whole problem's
+// optimum, the same on two threads as on one.
+TEST(MilpBlocks, MergingSolvesOnlyTheContendingBlocksTogether) {
+  MilpProblem p = TwoBlocks(1.0);
+  const int e = p.AddColumn(-4.0, 0.0, 1.0, true);
+  const int f = p.AddColumn(-1.5, 0.0, 1.0, true);
+  const int own = p.AddRow(-kMilpInfinity, 1.0);
+  p.Add(own, e, 1.0);
+  p.Add(own, f, 1.0);
+  const auto solver = MakeCbcSolver();
+  const BlockSolve merged = SolveByBlocks(p, {0, 0, 1, 1, 2, 2}, *solver, Contention::kMergeBlocks);
+  EXPECT_TRUE(merged.by_blocks);
+  EXPECT_EQ(merged.blocks, 3);
+  EXPECT_EQ(merged.merged_blocks, 2) << "{a, b} with {c, d}, and {e, f} alone";
+  ASSERT_EQ(merged.result.status, MilpStatus::kOptimal);
+  EXPECT_NEAR(merged.result.objective, solver->Solve(p).objective, 1e-9);
+  EXPECT_EQ(merged.result.x, (std::vector<double>{0, 1, 1, 0, 1, 0}));
+  const BlockSolve threaded = SolveByBlocks(p, {0, 0, 1, 1, 2, 2}, *solver, Contention::kMergeBlocks, 2);
+  EXPECT_EQ(threaded.result.x, merged.result.x);
+  // The paper's cell solves the whole problem instead.
+  EXPECT_FALSE(SolveByBlocks(p, {0, 0, 1, 1, 2, 2}, *solver).by_blocks);
+}
+
 TEST(MilpBlocks, RejectsAColumnWithoutABlock) {
   const auto solver = MakeCbcSolver();
   EXPECT_THROW(SolveByBlocks(TwoBlocks(1.0), {0, 0, 1}, *solver), std::invalid_argument);
