@@ -7,7 +7,7 @@
 #   tandem campaign report DIR --by network.channel.p_success_good
 name: codesign_shared_cell
 description: shared_cell.yaml, five channel cells x input weight {0.01, 0.1, 1}, 20 seeds; codesign against predicted, worst-case, zero-delay and latest.
-scenario: ../shared_cell.yaml
+scenario: ../../scenarios/shared_cell.yaml
 methods: [codesign, predicted, worst-case, zero-delay, latest]
 seeds: {first: 1, count: 20}
 grid:

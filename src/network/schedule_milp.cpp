@@ -58,12 +58,9 @@ bool EverUsable(const RepetitionTable& reps, std::size_t link) {
 // to the receiver in time.
 std::vector<std::vector<std::size_t>> Carriers(const MilpContext& c, const RepetitionTable& reps) {
   const auto& links = c.topology.links();
-  std::vector<std::vector<std::size_t>> out(c.topology.nodes().size());
-  std::vector<std::vector<std::size_t>> in(c.topology.nodes().size());
+  const Topology& t = c.topology;
   std::vector<std::size_t> backhaul;
   for (std::size_t j = 0; j < links.size(); ++j) {
-    out[static_cast<std::size_t>(links[j].from)].push_back(j);
-    in[static_cast<std::size_t>(links[j].to)].push_back(j);
     if (links[j].wired()) backhaul.push_back(j);
   }
   std::vector<std::vector<int>> packet_nodes(c.config.flows.size());
@@ -74,20 +71,20 @@ std::vector<std::vector<std::size_t>> Carriers(const MilpContext& c, const Repet
   for (std::size_t f = 0; f < c.config.flows.size(); ++f) {
     const FlowConfig& flow = c.config.flows[f];
     std::vector<std::size_t>& mine = carriers[f];
-    for (std::size_t j : out[static_cast<std::size_t>(flow.origin)]) {
+    for (const std::size_t j : t.LinksFrom(flow.origin)) {
       if (!links[j].wired() && MayCarry(c.topology, flow, links[j])) mine.push_back(j);
     }
-    for (std::size_t j : in[static_cast<std::size_t>(flow.destination)]) {
+    for (const std::size_t j : t.LinksInto(flow.destination)) {
       if (!links[j].wired() && links[j].from != flow.origin && MayCarry(c.topology, flow, links[j])) mine.push_back(j);
     }
     if (!backhaul.empty()) {
       std::vector<bool> entry(c.topology.nodes().size(), false);
       std::vector<bool> exit(c.topology.nodes().size(), false);
-      for (std::size_t j : out[static_cast<std::size_t>(flow.origin)]) {
+      for (const std::size_t j : t.LinksFrom(flow.origin)) {
         if (EverUsable(reps, j)) entry[static_cast<std::size_t>(links[j].to)] = true;
       }
       for (int node : packet_nodes[f]) entry[static_cast<std::size_t>(node)] = true;
-      for (std::size_t j : in[static_cast<std::size_t>(flow.destination)]) {
+      for (const std::size_t j : t.LinksInto(flow.destination)) {
         if (EverUsable(reps, j)) exit[static_cast<std::size_t>(links[j].from)] = true;
       }
       for (std::size_t j : backhaul) {

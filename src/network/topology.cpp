@@ -6,6 +6,8 @@ namespace tandem::network {
 
 int Topology::AddNode(const std::string& id, NodeKind kind) {
   nodes_.push_back({id, kind});
+  out_.emplace_back();
+  in_.emplace_back();
   return static_cast<int>(nodes_.size()) - 1;
 }
 
@@ -27,6 +29,8 @@ int Topology::AddLink(int from, int to, const std::vector<int>& groups, int late
   links_.push_back({nodes_[static_cast<std::size_t>(from)].id + "->" + nodes_[static_cast<std::size_t>(to)].id, from,
                     to, groups, latency_steps});
   for (int g : groups) groups_.at(static_cast<std::size_t>(g)).links.push_back(link);
+  out_[static_cast<std::size_t>(from)].push_back(link);
+  in_[static_cast<std::size_t>(to)].push_back(link);
   return link;
 }
 

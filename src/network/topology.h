@@ -44,6 +44,9 @@ class Topology {
   const std::vector<Node>& nodes() const { return nodes_; }
   const std::vector<Link>& links() const { return links_; }
   const std::vector<ConflictGroup>& groups() const { return groups_; }
+  // The links out of and into a node, in link order.
+  const std::vector<int>& LinksFrom(int node) const { return out_[static_cast<std::size_t>(node)]; }
+  const std::vector<int>& LinksInto(int node) const { return in_[static_cast<std::size_t>(node)]; }
   int NodeIndex(const std::string& id) const;  // throws std::invalid_argument if unknown
 
   // R: +1 in the row of b and -1 in the row of a, per link column.
@@ -55,6 +58,8 @@ class Topology {
   std::vector<Node> nodes_;
   std::vector<Link> links_;
   std::vector<ConflictGroup> groups_;
+  std::vector<std::vector<int>> out_;  // per node
+  std::vector<std::vector<int>> in_;
 };
 
 struct BaseStationSpec {

@@ -29,16 +29,16 @@ int FreeLink(const Topology& topology, const PacketRecord& record, int at, const
              const std::vector<bool>& available_now) {
   const auto& links = topology.links();
   int best = -1;
-  for (std::size_t j = 0; j < links.size(); ++j) {
-    const Link& link = links[j];
-    if (link.from != at || link.to == record.origin || link.wired()) continue;
-    if (!available_now.empty() && !available_now[j]) continue;
+  for (const int j : topology.LinksFrom(at)) {
+    const Link& link = links[static_cast<std::size_t>(j)];
+    if (link.to == record.origin || link.wired()) continue;
+    if (!available_now.empty() && !available_now[static_cast<std::size_t>(j)]) continue;
     if (link.to != record.destination && !IsBaseStation(topology, link.to)) continue;
     const bool free = std::all_of(link.groups.begin(), link.groups.end(), [&](int g) {
       return load[static_cast<std::size_t>(g)] < topology.groups()[static_cast<std::size_t>(g)].capacity;
     });
     if (!free) continue;
-    if (best < 0 || link.to == record.destination) best = static_cast<int>(j);
+    if (best < 0 || link.to == record.destination) best = j;
   }
   return best;
 }

@@ -59,12 +59,14 @@ network::LinkAvailability CellAttachments::Plan(int k, const std::vector<Vehicle
                                                 const network::Topology& topology) {
   std::vector<network::NodePosition> now;
   for (const VehicleObservation& o : observed) now.push_back({o.x_m, o.y_m});
-  std::vector<int> before;
-  for (const network::CellAttachment& a : cells_.attachments()) before.push_back(a.serving);
   for (const network::Handover& h : cells_.Update(k, now)) handovers_.push_back(h);
-  for (std::size_t v = 0; v < before.size(); ++v) {
-    const int serving = cells_.attachments()[v].serving;
-    if (before[v] < 0 && serving >= 0) first_attachments_.push_back({k, static_cast<int>(v), -1, serving});
+  // Every vehicle with a station in reach attaches at the first step
+  // (ServingCells::Update), and only then.
+  if (k == 0) {
+    for (std::size_t v = 0; v < cells_.attachments().size(); ++v) {
+      const int serving = cells_.attachments()[v].serving;
+      if (serving >= 0) first_attachments_.push_back({k, static_cast<int>(v), -1, serving});
+    }
   }
   const std::vector<std::vector<int>> serving = cells_.Forecast(k, Ahead(k, observed, last_sent));
   // The load of each cell now (cells.csv): a row per cell and step, not per vehicle.
