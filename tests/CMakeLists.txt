@@ -30,7 +30,8 @@ add_executable(tandem_unit_tests
   sim/codesign_test.cpp
   sim/threads_test.cpp
   sim/defaults_test.cpp
-  campaign/campaign_file_test.cpp)
+  campaign/campaign_file_test.cpp
+  campaign/results_db_test.cpp)
 target_link_libraries(tandem_unit_tests PRIVATE
   tandem_core tandem_scenario tandem_control tandem_network tandem_sim tandem_campaign tandem_warnings GTest::gtest_main
   nlohmann_json::nlohmann_json)

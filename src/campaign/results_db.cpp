@@ -2,7 +2,9 @@
 
 #include <sqlite3.h>
 
+#include <chrono>
 #include <memory>
+#include <thread>
 
 #include "core/errors.h"
 
@@ -36,12 +38,32 @@ ResultsDb::ResultsDb(const std::filesystem::path& file) : file_(file) {
     throw RuntimeFailure(file.string() + ": cannot open the campaign database (" + why + ")");
   }
   // Another reader (the sqlite3 shell, pandas) may hold the file a moment.
-  sqlite3_busy_timeout(db_, 10000);
-  Execute("PRAGMA journal_mode=WAL");
-  Execute("PRAGMA synchronous=FULL");
+  sqlite3_busy_timeout(db_, static_cast<int>(kBusyTimeout.count()));
+  try {
+    SwitchToWal();
+    Execute("PRAGMA synchronous=FULL");
+  } catch (...) {
+    sqlite3_close(db_);
+    throw;
+  }
 }
 
 ResultsDb::~ResultsDb() { sqlite3_close(db_); }
+
+void ResultsDb::SwitchToWal() {
+  // Two connections switching a new file to WAL at once each hold a shared
+  // lock and want the exclusive one: SQLite answers one of them "locked" at
+  // once, without its busy handler (the deadlock it avoids). That one lets go
+  // and retries, within the same timeout as every other wait.
+  const auto deadline = std::chrono::steady_clock::now() + kBusyTimeout;
+  while (true) {
+    const int code = sqlite3_exec(db_, "PRAGMA journal_mode=WAL", nullptr, nullptr, nullptr);
+    if (code == SQLITE_OK) return;
+    if ((code & 0xff) != SQLITE_BUSY || std::chrono::steady_clock::now() >= deadline)
+      Fail("cannot switch to write-ahead logging");
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
 
 void ResultsDb::Fail(const std::string& what) const {
   throw RuntimeFailure(file_.string() + ": " + what + " (" + sqlite3_errmsg(db_) + ")");

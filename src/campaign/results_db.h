@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <set>
@@ -43,6 +44,9 @@ class ResultsDb {
   void Execute(const std::string& sql);
 
  private:
+  // How long any statement waits for another connection's lock.
+  static constexpr std::chrono::milliseconds kBusyTimeout{10000};
+  void SwitchToWal();
   [[noreturn]] void Fail(const std::string& what) const;
   sqlite3* db_{nullptr};
   std::filesystem::path file_;

@@ -203,14 +203,17 @@ TEST(Campaign, AScenarioEditedMidCampaignMixesNoRows) {
     ::_exit(127);
   }
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  int status = 0;
+  bool exited = false;  // early, by itself: its log says why
   while (CountRows(out / "campaign.sqlite") < 2 && std::chrono::steady_clock::now() < deadline) {
+    exited = ::waitpid(pid, &status, WNOHANG) == pid;
+    if (exited) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   std::string edited = scenario;
   edited.replace(edited.find("{step: 10, accel_mps2: 1.5"), 26, "{step: 10, accel_mps2: 2.5");  // other costs
   std::ofstream(dir / "paper.yaml") << edited;
-  int status = 0;
-  ::waitpid(pid, &status, 0);
+  if (!exited) ::waitpid(pid, &status, 0);
   const std::string log = testing::ReadFile(dir / "edited.log");
   ASSERT_TRUE(WIFEXITED(status));
   const int rows = CountRows(out / "campaign.sqlite");
