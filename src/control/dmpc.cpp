@@ -66,6 +66,12 @@ std::string StageStatusName(StageStatus status) {
   return "skipped";
 }
 
+PlannedEntry BeyondHorizon(const DmpcParams& params, const Message& message) {
+  const double nominal = params.hold_beyond_horizon && !message.plan.empty() ? message.plan.back() : 0.0;
+  // At a nominal of 0 this is full_range_mps2(), the paper's box.
+  return {nominal, std::max(params.input_max_mps2 - nominal, nominal - params.input_min_mps2)};
+}
+
 std::vector<Uncertainty> PredecessorUncertainty(const DmpcParams& params, const Message& message, int k) {
   std::vector<Uncertainty> list;
   for (int step = message.sent_step + 1; step <= k + params.horizon_steps - 1; ++step) {
@@ -75,7 +81,9 @@ std::vector<Uncertainty> PredecessorUncertainty(const DmpcParams& params, const 
       u.nominal_mps2 = entry->input_mps2;
       u.half_width_mps2 = entry->half_width_mps2;
     } else {
-      u.half_width_mps2 = params.full_range_mps2();
+      const PlannedEntry beyond = BeyondHorizon(params, message);
+      u.nominal_mps2 = beyond.input_mps2;
+      u.half_width_mps2 = beyond.half_width_mps2;
     }
     list.push_back(u);
   }

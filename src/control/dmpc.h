@@ -31,6 +31,10 @@ struct DmpcParams {
   double leader_box_mps2{1.5};      // b_lead
   double slack_penalty{1e4};        // fallback's quadratic penalty on box slack (docs/method.md 2.5a)
   bool disturbance_feedback{true};  // false: K = 0, an ablation
+  // Beyond the horizon of the message a follower plans with, its
+  // predecessor's nominal input is the message's last planned one (an
+  // extension, docs/method.md 2.6a); false: 0, the paper's reading.
+  bool hold_beyond_horizon{false};
   double full_range_mps2() const { return std::max(-input_min_mps2, input_max_mps2); }
 };
 
@@ -122,6 +126,12 @@ struct LeaderInputs : OwnInputs {
 };
 
 DmpcDecision SolveLeader(const DmpcParams& params, const LeaderInputs& inputs, const QpSolver& solver);
+
+// What a follower assumes of its predecessor's input at a step beyond the
+// horizon of `message`: the nominal (0, or its last planned input when
+// params.hold_beyond_horizon) and a half-width that covers the whole input
+// range around it, so that the robust rows stay sound (docs/method.md 2.3, 2.6a).
+PlannedEntry BeyondHorizon(const DmpcParams& params, const Message& message);
 
 // The follower's uncertainty: the predecessor's inputs t = s+1 .. k+H-1,
 // with the half-width it may deviate by (message box, or the full input

@@ -26,7 +26,7 @@ const std::vector<MethodSpec> kMethods = {
      NetworkKind::kCell, Commitment::kNone},
     {Method::kPloegIdeal, "ploeg-ideal", "ideal, 1 step old", Controller::kPloeg, Information::kPlexeIdeal, false,
      NetworkKind::kIdeal, Commitment::kNone},
-    {Method::kCodesign, "codesign", "R-PNC cell, path deadlines, likely commitment", Controller::kDmpc,
+    {Method::kCodesign, "codesign", "R-PNC cell, path deadlines, likely commitment, held plans", Controller::kDmpc,
      Information::kPredicted, true, NetworkKind::kCell, Commitment::kCodesign},
 };
 

@@ -17,6 +17,7 @@ CodesignConfig ReadCodesign(MapReader& reader) {
   reader.Check(codesign.likely_quantile > 0.0 && codesign.likely_quantile < 1.0, "likely_quantile",
                "a probability strictly between 0 and 1");
   codesign.path_deadlines = reader.Boolean("path_deadlines", codesign.path_deadlines);
+  codesign.hold_beyond_horizon = reader.Boolean("hold_beyond_horizon", codesign.hold_beyond_horizon);
   reader.Finish();
   return codesign;
 }
@@ -39,6 +40,8 @@ ControlConfig ReadControl(std::optional<MapReader> maybe_reader) {
   control.predecessor_state = reader.Choice("predecessor_state", {"message", "measured"}, "message") == "measured"
                                   ? PredecessorState::kMeasured
                                   : PredecessorState::kMessage;
+  control.beyond_horizon =
+      reader.Choice("beyond_horizon", {"zero", "hold"}, "zero") == "hold" ? BeyondHorizon::kHold : BeyondHorizon::kZero;
   if (auto codesign = reader.Child("codesign")) control.codesign = ReadCodesign(*codesign);
   control.leader_box_mps2 = reader.Number("leader_box_mps2", control.leader_box_mps2);
   reader.Check(control.leader_box_mps2 >= 0.0, "leader_box_mps2", "a half-width >= 0");

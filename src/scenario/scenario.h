@@ -74,6 +74,11 @@ struct CostWeights {
 
 enum class PredecessorState { kMessage, kMeasured };
 
+// What a follower assumes of its predecessor's input beyond the horizon of
+// the message it plans with: 0 (the paper's reading) or the message's last
+// planned input, held (an extension, docs/method.md 2.6a).
+enum class BeyondHorizon { kZero, kHold };
+
 // Tandem's extension of the paper's method, the method `codesign`
 // (docs/method.md 2.6a): each mechanism switchable alone, for ablation.
 struct CodesignConfig {
@@ -86,6 +91,9 @@ struct CodesignConfig {
   // R-PNC publishes phi-reliable path deadlines in a codesign run
   // (network.reliability_split: path) whatever the scenario's split.
   bool path_deadlines{true};
+  // A codesign follower holds its predecessor's last planned input beyond
+  // the message's horizon whatever control.beyond_horizon says.
+  bool hold_beyond_horizon{true};
 };
 
 struct ControlConfig {
@@ -106,6 +114,8 @@ struct ControlConfig {
   // kMeasured (an extension, docs/method.md 2.3a) measures it on board, as
   // an ACC radar does, and keeps only the message's plan and boxes.
   PredecessorState predecessor_state{PredecessorState::kMessage};
+  // For every DMPC method (codesign holds unless its own switch is off).
+  BeyondHorizon beyond_horizon{BeyondHorizon::kZero};
   CodesignConfig codesign;
 };
 

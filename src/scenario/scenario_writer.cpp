@@ -55,6 +55,7 @@ void PutControl(YAML::Emitter& out, const ControlConfig& c) {
   Put(out, "disturbance_feedback", c.disturbance_feedback);
   Put(out, "predecessor_state",
       std::string(c.predecessor_state == PredecessorState::kMeasured ? "measured" : "message"));
+  Put(out, "beyond_horizon", std::string(c.beyond_horizon == BeyondHorizon::kHold ? "hold" : "zero"));
   Put(out, "leader_box_mps2", c.leader_box_mps2);
   out << YAML::Key << "codesign" << YAML::Value << YAML::BeginMap;
   const auto commitment = c.codesign.commitment;
@@ -64,6 +65,7 @@ void PutControl(YAML::Emitter& out, const ControlConfig& c) {
                                                                       : "likely"));
   Put(out, "likely_quantile", c.codesign.likely_quantile);
   Put(out, "path_deadlines", c.codesign.path_deadlines);
+  Put(out, "hold_beyond_horizon", c.codesign.hold_beyond_horizon);
   out << YAML::EndMap;
   out << YAML::Key << "input_bounds" << YAML::Value << YAML::BeginMap;
   Put(out, "min_mps2", c.input_bounds.min_mps2);

@@ -36,6 +36,18 @@ control::CodesignCommitment CodesignCommitmentOf(const Scenario& scenario) {
   return control::CodesignCommitment::kLikely;
 }
 
+// Whether the method's followers hold their predecessor's last planned
+// input beyond a message's horizon (docs/method.md 2.6a).
+bool HoldsBeyondHorizon(const control::MethodSpec& method, const Scenario& scenario) {
+  const bool asked = scenario.control.beyond_horizon == BeyondHorizon::kHold;
+  switch (method.commitment) {
+    case control::Commitment::kNone:
+    case control::Commitment::kReliable: return asked;
+    case control::Commitment::kCodesign: return asked || scenario.control.codesign.hold_beyond_horizon;
+  }
+  return asked;
+}
+
 // What the network published for `flow`, if it published anything.
 const DelayPrediction* PredictionOf(const std::vector<DelayPrediction>& predictions,
                                     const std::optional<std::size_t>& flow) {
@@ -67,6 +79,7 @@ DmpcPlatoon::DmpcPlatoon(const Scenario& scenario, const std::vector<Member>& me
       solver_(std::move(solver)),
       mail_(members, InitialKnowledge(members, params_.horizon_steps, scenario.step_length_s)),
       traffic_(scenario, members) {
+  params_.hold_beyond_horizon = HoldsBeyondHorizon(method_, scenario);
   for (const Member& m : members) {
     if (m.is_leader()) {
       policies_.emplace_back();
