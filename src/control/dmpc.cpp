@@ -66,8 +66,10 @@ std::string StageStatusName(StageStatus status) {
   return "skipped";
 }
 
-PlannedEntry BeyondHorizon(const DmpcParams& params, const Message& message) {
-  const double nominal = params.hold_beyond_horizon && !message.plan.empty() ? message.plan.back() : 0.0;
+PlannedEntry BeyondHorizon(const DmpcParams& params, const Message& message, int step) {
+  const int plan_end = message.sent_step + static_cast<int>(message.plan.size());  // the first step it does not plan
+  const bool held = params.hold_beyond_horizon && !message.plan.empty() && step < plan_end + params.horizon_steps;
+  const double nominal = held ? message.plan.back() : 0.0;
   // At a nominal of 0 this is full_range_mps2(), the paper's box.
   return {nominal, std::max(params.input_max_mps2 - nominal, nominal - params.input_min_mps2)};
 }
@@ -81,7 +83,7 @@ std::vector<Uncertainty> PredecessorUncertainty(const DmpcParams& params, const 
       u.nominal_mps2 = entry->input_mps2;
       u.half_width_mps2 = entry->half_width_mps2;
     } else {
-      const PlannedEntry beyond = BeyondHorizon(params, message);
+      const PlannedEntry beyond = BeyondHorizon(params, message, step);
       u.nominal_mps2 = beyond.input_mps2;
       u.half_width_mps2 = beyond.half_width_mps2;
     }

@@ -127,11 +127,12 @@ struct LeaderInputs : OwnInputs {
 
 DmpcDecision SolveLeader(const DmpcParams& params, const LeaderInputs& inputs, const QpSolver& solver);
 
-// What a follower assumes of its predecessor's input at a step beyond the
-// horizon of `message`: the nominal (0, or its last planned input when
-// params.hold_beyond_horizon) and a half-width that covers the whole input
-// range around it, so that the robust rows stay sound (docs/method.md 2.3, 2.6a).
-PlannedEntry BeyondHorizon(const DmpcParams& params, const Message& message);
+// What a follower assumes of its predecessor's input at `step`, beyond the
+// horizon of `message`: the nominal (0; with params.hold_beyond_horizon its
+// last planned input, for one more horizon) and a half-width that covers the
+// whole input range around it, so that the robust rows stay sound
+// (docs/method.md 2.3, 2.6a).
+PlannedEntry BeyondHorizon(const DmpcParams& params, const Message& message, int step);
 
 // The follower's uncertainty: the predecessor's inputs t = s+1 .. k+H-1,
 // with the half-width it may deviate by (message box, or the full input

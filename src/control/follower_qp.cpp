@@ -27,7 +27,7 @@ NominalError Nominal(const DmpcParams& p, const FollowerInputs& in) {
   const Message& msg = in.predecessor;
   auto nominal_input = [&](int step) {
     const auto entry = EntryAt(msg, step);
-    return entry ? entry->input_mps2 : BeyondHorizon(p, msg).input_mps2;
+    return entry ? entry->input_mps2 : BeyondHorizon(p, msg, step).input_mps2;
   };
   NominalError e;
   for (int l = 0; l <= h; ++l) {
@@ -269,7 +269,7 @@ FollowerModel BuildFollowerModel(const DmpcParams& p, const FollowerInputs& in) 
     double width = 0.0;
     if (step > msg.sent_step) {
       const auto entry = EntryAt(msg, step);
-      width = entry ? entry->half_width_mps2 : BeyondHorizon(p, msg).half_width_mps2;
+      width = entry ? entry->half_width_mps2 : BeyondHorizon(p, msg, step).half_width_mps2;
     }
     model.incoming_width.push_back(width);
   }
