@@ -97,6 +97,25 @@ TEST(Dmpc, RobustConstraintsHoldWithATimeHeadway) {
   ExpectRobustAtEveryVertexAndInside(p);
 }
 
+// The held plan of docs/method.md 2.6a moves the nominal beyond a message's
+// horizon, not what the box covers: the robust rows still hold at every
+// vertex, and every input the predecessor may apply there lies in the box.
+TEST(Dmpc, RobustConstraintsHoldWhenTheLastPlannedInputIsHeld) {
+  DmpcParams p;
+  p.hold_beyond_horizon = true;
+  ExpectRobustAtEveryVertexAndInside(p);
+  const Message message{10, 0.0, 25.0, {0.5, 1.0, 1.5, 1.5, 1.5}, {0, 0, 0.5, 1, 1}, std::nullopt};
+  for (int step = 15; step < 25; ++step) {
+    const PlannedEntry beyond = BeyondHorizon(p, message, step);
+    EXPECT_DOUBLE_EQ(beyond.input_mps2, step < 20 ? 1.5 : 0.0) << "held for one horizon, then 0; step " << step;
+    EXPECT_LE(beyond.input_mps2 - beyond.half_width_mps2, p.input_min_mps2) << step;
+    EXPECT_GE(beyond.input_mps2 + beyond.half_width_mps2, p.input_max_mps2) << step;
+  }
+  p.hold_beyond_horizon = false;
+  EXPECT_EQ(BeyondHorizon(p, message, 15).input_mps2, 0.0);
+  EXPECT_EQ(BeyondHorizon(p, message, 15).half_width_mps2, p.full_range_mps2()) << "the paper's box, to the bit";
+}
+
 // A predecessor that applied its plan exactly: rebased on the measurement
 // of its state (docs/method.md 2.3a), the message predicts the same
 // relative errors, and only the inputs from k on stay uncertain.

@@ -24,7 +24,13 @@ inline double WorstExcess(const DmpcParams& p, const FollowerInputs& in, const D
     }
     return 0.0;
   };
+  // The nominal the uncertainty is centred on (beyond the message's horizon
+  // 0, or the held last input, docs/method.md 2.6a); the message's own entry
+  // where the list has none (up to its sending step).
   auto nominal_at = [&](int step) {
+    for (const Uncertainty& x : u) {
+      if (x.step == step) return x.nominal_mps2;
+    }
     const int index = step - msg.sent_step;
     return index < static_cast<int>(msg.plan.size()) ? msg.plan[static_cast<std::size_t>(index)] : 0.0;
   };

@@ -124,6 +124,12 @@ TEST_F(ScenarioFile, RejectsANonNumericWeight) {
       << message;
 }
 
+TEST_F(ScenarioFile, RejectsAnUnknownReadingBeyondTheHorizon) {
+  const std::string message = ErrorFor(Replace(ValidText(), "control:\n", "control:\n  beyond_horizon: extrapolate\n"));
+  EXPECT_NE(message.find("field 'control.beyond_horizon' has value 'extrapolate'"), std::string::npos) << message;
+  EXPECT_NE(message.find("zero"), std::string::npos) << "names what it expected: " << message;
+}
+
 TEST_F(ScenarioFile, RejectsAReferenceOnAVehicleThatDoesNotExist) {
   const std::string message = ErrorFor(Replace(ValidText(), "  - vehicle: v1\n", "  - vehicle: v9\n"));
   EXPECT_NE(message.find(":16: field 'references[0].vehicle' has value 'v9'; expected the id of a vehicle"),

@@ -51,6 +51,18 @@ TEST(ResolvedScenario, CarriesOverridesAndTheSeed) {
   EXPECT_NE(resolved.find("seed: 42"), std::string::npos) << resolved;
 }
 
+TEST(ResolvedScenario, CarriesTheHeldPlanSwitches) {
+  ScenarioLoadOptions options;
+  options.overrides.push_back(ParseSetFlag("control.beyond_horizon=hold"));
+  options.overrides.push_back(ParseSetFlag("control.codesign.hold_beyond_horizon=false"));
+  const Scenario scenario = LoadScenario(testing::SourceDir() / "scenarios" / "paper.yaml", options);
+  EXPECT_EQ(scenario.control.beyond_horizon, BeyondHorizon::kHold);
+  EXPECT_FALSE(scenario.control.codesign.hold_beyond_horizon);
+  const std::string resolved = ResolvedThroughAFile(scenario, "resolved_held");
+  EXPECT_NE(resolved.find("beyond_horizon: \"hold\""), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("hold_beyond_horizon: false"), std::string::npos) << resolved;
+}
+
 class SumoSection : public ::testing::Test {
  protected:
   // The quickstart scenario with its sumo section's extra lines.
