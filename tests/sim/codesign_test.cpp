@@ -120,7 +120,8 @@ TEST(Codesign, AFollowerReliesOnlyOnTheNewestMessageAndThatPromiseHolds) {
 TEST(Codesign, TheRobustRowsHoldAtTheVerticesOfTheBoxesItPublishes) {
   const Scenario scenario = VariableCell();
   const Record record = RunClosedLoop(scenario, control::Method::kCodesign, 1);
-  const control::DmpcParams params = DmpcParamsOf(scenario);
+  control::DmpcParams params = DmpcParamsOf(scenario);
+  params.hold_beyond_horizon = true;  // as codesign's followers plan (docs/method.md 2.6a)
   const auto solver = control::MakeQpSolver(control::QpBackend::kClp);
   int checked = 0, with_zero_boxes = 0;
   for (std::size_t s = 5; s + 2 < record.sent.size(); ++s) {
@@ -142,6 +143,30 @@ TEST(Codesign, TheRobustRowsHoldAtTheVerticesOfTheBoxesItPublishes) {
   }
   EXPECT_GT(checked, 40);
   EXPECT_GT(with_zero_boxes, 20);
+}
+
+// The held plan lasts one more horizon (docs/method.md 2.6a): on the worst
+// cell of codesign.yaml, seed 18, the first follower goes 20 steps without a
+// packet while its leader stops accelerating; held without end it kept the
+// old acceleration and hit the leader. Here the gap stays open.
+TEST(Codesign, AFollowerInALongOutageStopsHoldingItsLeadersOldPlan) {
+  Scenario scenario = LoadScenario(std::filesystem::path(TANDEM_SOURCE_DIR) / "scenarios/paper.yaml");
+  ChannelConfig& channel = scenario.network.channel;
+  channel.p_success_good = 0.90;
+  channel.p_success_bad = 0.20;
+  channel.p_good_to_bad = 0.10;
+  channel.p_bad_to_good = 0.15;
+  const Record record = RunClosedLoop(scenario, control::Method::kCodesign, 18);
+  const double length_m = PlatoonMembers(scenario)[0].spec->length_m;
+  const int horizon = scenario.control.horizon_steps;
+  int oldest_age = 0;
+  double smallest_gap_m = 1e9;
+  for (std::size_t k = 0; k < record.sent.size(); ++k) {
+    oldest_age = std::max(oldest_age, record.traces[k][1].info_age_used);
+    smallest_gap_m = std::min(smallest_gap_m, record.sent[k][0].position_m - length_m - record.sent[k][1].position_m);
+  }
+  EXPECT_GT(oldest_age, 2 * horizon) << "an outage longer than the held plan: the case this test is for";
+  EXPECT_GT(smallest_gap_m, 2.0);
 }
 
 }  // namespace
