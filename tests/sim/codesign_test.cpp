@@ -24,17 +24,19 @@
 namespace tandem::sim {
 namespace {
 
-// paper.yaml over the third cell of scenarios/campaigns/codesign.yaml, where
-// delays vary: likely and reliable delays differ there.
-Scenario VariableCell() {
+// paper.yaml over one Gilbert-Elliott cell of scenarios/campaigns/codesign.yaml.
+Scenario PaperOnCell(double success_good, double success_bad, double good_to_bad, double bad_to_good) {
   Scenario scenario = LoadScenario(std::filesystem::path(TANDEM_SOURCE_DIR) / "scenarios/paper.yaml");
   ChannelConfig& channel = scenario.network.channel;
-  channel.p_success_good = 0.97;
-  channel.p_success_bad = 0.5;
-  channel.p_good_to_bad = 0.04;
-  channel.p_bad_to_good = 0.3;
+  channel.p_success_good = success_good;
+  channel.p_success_bad = success_bad;
+  channel.p_good_to_bad = good_to_bad;
+  channel.p_bad_to_good = bad_to_good;
   return scenario;
 }
+
+// The third cell, where delays vary: likely and reliable delays differ there.
+Scenario VariableCell() { return PaperOnCell(0.97, 0.5, 0.04, 0.3); }
 
 // Every step's decisions and sent messages of one closed-loop run.
 struct Record {
@@ -150,12 +152,7 @@ TEST(Codesign, TheRobustRowsHoldAtTheVerticesOfTheBoxesItPublishes) {
 // packet while its leader stops accelerating; held without end it kept the
 // old acceleration and hit the leader. Here the gap stays open.
 TEST(Codesign, AFollowerInALongOutageStopsHoldingItsLeadersOldPlan) {
-  Scenario scenario = LoadScenario(std::filesystem::path(TANDEM_SOURCE_DIR) / "scenarios/paper.yaml");
-  ChannelConfig& channel = scenario.network.channel;
-  channel.p_success_good = 0.90;
-  channel.p_success_bad = 0.20;
-  channel.p_good_to_bad = 0.10;
-  channel.p_bad_to_good = 0.15;
+  const Scenario scenario = PaperOnCell(0.90, 0.20, 0.10, 0.15);  // the worst cell
   const Record record = RunClosedLoop(scenario, control::Method::kCodesign, 18);
   const double length_m = PlatoonMembers(scenario)[0].spec->length_m;
   const int horizon = scenario.control.horizon_steps;
