@@ -1,6 +1,7 @@
 #include "campaign/results_db.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <filesystem>
@@ -16,7 +17,8 @@ namespace {
 // once, and SQLite answers one of them "locked" without waiting. Neither may
 // fail for it.
 TEST(ResultsDb, ConnectionsOpeningANewFileTogetherAllOpen) {
-  const auto dir = std::filesystem::temp_directory_path() / "tandem_test_results_db_race";
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("tandem_test_results_db_race_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   std::atomic<int> failures{0};
