@@ -107,10 +107,10 @@ struct RpncState {
   std::deque<HopRecord> hops;  // by index from first_hop on, as packets
   int first_hop{0};
   // Per flow: (step, sent step) each time the newest information its
-  // receiver holds changed, oldest first; pruned as packets retire.
+  // receiver holds changed, oldest first; pruned as packets retire, never
+  // below the newest change.
   std::vector<std::deque<std::pair<int, int>>> held_since;
-  std::vector<DelayPrediction> predictions;          // per flow, published at the last step
-  std::vector<std::optional<int>> newest_delivered;  // per flow: the sending step the receiver holds
+  std::vector<DelayPrediction> predictions;  // per flow, published at the last step
   std::vector<RpncStepStats> step_stats;
   RpncCounters counters;
   // Planned arrivals (absolute steps) of the packets that flows will send in
@@ -119,8 +119,7 @@ struct RpncState {
   // The hops the last solve planned for each packet it promised, by (flow, sent step).
   std::map<std::pair<int, int>, std::vector<PlannedHop>> committed;
 
-  explicit RpncState(std::size_t flows = 0)
-      : held_since(flows), predictions(flows), newest_delivered(flows), planned_future(flows) {}
+  explicit RpncState(std::size_t flows = 0) : held_since(flows), predictions(flows), planned_future(flows) {}
 
   PacketRecord& packet(int id) { return packets[static_cast<std::size_t>(id - first_packet_id)]; }
   const PacketRecord& packet(int id) const { return packets[static_cast<std::size_t>(id - first_packet_id)]; }
@@ -132,8 +131,11 @@ struct RpncState {
   int held_at(int flow, int step) const;
   // The sending step of the newest information the flow's receiver holds:
   // the common initial knowledge before the first delivery.
-  int held_sent_step(int flow) const {
-    return newest_delivered[static_cast<std::size_t>(flow)].value_or(kInitialKnowledgeSentStep);
+  int held_sent_step(int flow) const { return newest_delivered(flow).value_or(kInitialKnowledgeSentStep); }
+  // The sending step of the newest packet delivered on the flow; nothing before the first.
+  std::optional<int> newest_delivered(int flow) const {
+    const auto& changes = held_since[static_cast<std::size_t>(flow)];
+    return changes.empty() ? std::nullopt : std::optional<int>(changes.back().second);
   }
   // Drops the ids of packets that are no longer pending from `active`.
   void ForgetFinished();

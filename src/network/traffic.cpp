@@ -115,16 +115,15 @@ void CheckCapacity(RpncState& state, const Topology& topology, int k) {
 void Deliver(RpncState& state, PacketRecord& record, int arrival_step) {
   record.arrival_step = arrival_step;
   record.outcome = PacketOutcome::kDelivered;
-  auto& newest = state.newest_delivered[static_cast<std::size_t>(record.flow)];
+  const std::optional<int> newest = state.newest_delivered(record.flow);
   if (!newest || record.sent_step > *newest)
     state.held_since[static_cast<std::size_t>(record.flow)].push_back({arrival_step, record.sent_step});
-  newest = std::max(newest.value_or(record.sent_step), record.sent_step);
 }
 
 void DropObsolete(RpncState& state) {
   for (int id : state.active) {
     PacketRecord& record = state.packet(id);
-    const auto& newest = state.newest_delivered[static_cast<std::size_t>(record.flow)];
+    const std::optional<int> newest = state.newest_delivered(record.flow);
     if (newest && *newest > record.sent_step) {
       record.outcome = PacketOutcome::kSuperseded;
       ++state.counters.superseded;
