@@ -8,6 +8,7 @@ add_library(tandem_control
   method.cpp
   path_cacc.cpp
   ploeg_cacc.cpp
+  safety_brake.cpp
   traffic_cap.cpp
   qp/clp_qp_solver.cpp
   qp/abs_presolve.cpp

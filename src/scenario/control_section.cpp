@@ -7,6 +7,11 @@
 namespace tandem::scenario_detail {
 namespace {
 
+SafetyBrake ReadSafetyBrake(MapReader& reader, const std::string& fallback) {
+  const std::string brake = reader.Choice("safety_brake", {"off", "emergency", "sound"}, fallback);
+  return brake == "emergency" ? SafetyBrake::kEmergency : brake == "sound" ? SafetyBrake::kSound : SafetyBrake::kOff;
+}
+
 CodesignConfig ReadCodesign(MapReader& reader) {
   CodesignConfig codesign;
   const std::string commitment = reader.Choice("commitment", {"likely", "reliable", "none"}, "likely");
@@ -18,6 +23,7 @@ CodesignConfig ReadCodesign(MapReader& reader) {
                "a probability strictly between 0 and 1");
   codesign.path_deadlines = reader.Boolean("path_deadlines", codesign.path_deadlines);
   codesign.hold_beyond_horizon = reader.Boolean("hold_beyond_horizon", codesign.hold_beyond_horizon);
+  codesign.safety_brake = ReadSafetyBrake(reader, "emergency");
   reader.Finish();
   return codesign;
 }
@@ -42,6 +48,7 @@ ControlConfig ReadControl(std::optional<MapReader> maybe_reader) {
                                   : PredecessorState::kMessage;
   control.beyond_horizon =
       reader.Choice("beyond_horizon", {"zero", "hold"}, "zero") == "hold" ? BeyondHorizon::kHold : BeyondHorizon::kZero;
+  control.safety_brake = ReadSafetyBrake(reader, "off");
   if (auto codesign = reader.Child("codesign")) control.codesign = ReadCodesign(*codesign);
   control.leader_box_mps2 = reader.Number("leader_box_mps2", control.leader_box_mps2);
   reader.Check(control.leader_box_mps2 >= 0.0, "leader_box_mps2", "a half-width >= 0");

@@ -79,6 +79,12 @@ enum class PredecessorState { kMessage, kMeasured };
 // planned input, held (an extension, docs/method.md 2.6a).
 enum class BeyondHorizon { kZero, kHold };
 
+// A follower's last check before it applies its plan (an extension,
+// docs/method.md 2.6b): none (the paper), or the safety brake on its radar
+// and its predecessor's promises, counting beyond them on the predecessor
+// braking no harder than it is seen to (kEmergency) or at its limit (kSound).
+enum class SafetyBrake { kOff, kEmergency, kSound };
+
 // Tandem's extension of the paper's method, the method `codesign`
 // (docs/method.md 2.6a): each mechanism switchable alone, for ablation.
 struct CodesignConfig {
@@ -94,6 +100,8 @@ struct CodesignConfig {
   // A codesign follower holds its predecessor's last planned input beyond
   // the message's horizon whatever control.beyond_horizon says.
   bool hold_beyond_horizon{true};
+  // A codesign follower's safety brake where control.safety_brake is off.
+  SafetyBrake safety_brake{SafetyBrake::kEmergency};
 };
 
 struct ControlConfig {
@@ -116,6 +124,7 @@ struct ControlConfig {
   PredecessorState predecessor_state{PredecessorState::kMessage};
   // For every DMPC method (codesign holds unless its own switch is off).
   BeyondHorizon beyond_horizon{BeyondHorizon::kZero};
+  SafetyBrake safety_brake{SafetyBrake::kOff};  // every DMPC method's, where not off
   CodesignConfig codesign;
 };
 

@@ -47,6 +47,15 @@ void PutSumo(YAML::Emitter& out, const SumoSetup& sumo) {
   out << YAML::EndMap << YAML::EndMap;
 }
 
+std::string SafetyBrakeName(SafetyBrake brake) {
+  switch (brake) {
+    case SafetyBrake::kOff: return "off";
+    case SafetyBrake::kEmergency: return "emergency";
+    case SafetyBrake::kSound: return "sound";
+  }
+  return "off";
+}
+
 void PutControl(YAML::Emitter& out, const ControlConfig& c) {
   out << YAML::Key << "control" << YAML::Value << YAML::BeginMap;
   Put(out, "horizon_steps", c.horizon_steps);
@@ -56,6 +65,7 @@ void PutControl(YAML::Emitter& out, const ControlConfig& c) {
   Put(out, "predecessor_state",
       std::string(c.predecessor_state == PredecessorState::kMeasured ? "measured" : "message"));
   Put(out, "beyond_horizon", std::string(c.beyond_horizon == BeyondHorizon::kHold ? "hold" : "zero"));
+  Put(out, "safety_brake", SafetyBrakeName(c.safety_brake));
   Put(out, "leader_box_mps2", c.leader_box_mps2);
   out << YAML::Key << "codesign" << YAML::Value << YAML::BeginMap;
   const auto commitment = c.codesign.commitment;
@@ -66,6 +76,7 @@ void PutControl(YAML::Emitter& out, const ControlConfig& c) {
   Put(out, "likely_quantile", c.codesign.likely_quantile);
   Put(out, "path_deadlines", c.codesign.path_deadlines);
   Put(out, "hold_beyond_horizon", c.codesign.hold_beyond_horizon);
+  Put(out, "safety_brake", SafetyBrakeName(c.codesign.safety_brake));
   out << YAML::EndMap;
   out << YAML::Key << "input_bounds" << YAML::Value << YAML::BeginMap;
   Put(out, "min_mps2", c.input_bounds.min_mps2);

@@ -21,12 +21,13 @@ struct TrafficReference {
 // What a DMPC vehicle decided at one step, with what it used.
 struct DmpcTrace {
   control::DmpcDecision decision;
-  int info_age_used{};                                // k minus the sending step of the message it used; 0 for a leader
-  int newest_age{};                                   // k minus the sending step of the newest message it holds
-  int predicted_age_head{};                           // d_{k+1} it planned with
-  int tau_out_steps{};                                // predicted delay of its own message
-  bool prediction_failed{false};                      // it held older information than the method counts on
-  bool traffic_capped{false};                         // a leader whose reference traffic lowered (docs/method.md 2.8)
+  int info_age_used{};            // k minus the sending step of the message it used; 0 for a leader
+  int newest_age{};               // k minus the sending step of the newest message it holds
+  int predicted_age_head{};       // d_{k+1} it planned with
+  int tau_out_steps{};            // predicted delay of its own message
+  bool prediction_failed{false};  // it held older information than the method counts on
+  bool traffic_capped{false};     // a leader whose reference traffic lowered (docs/method.md 2.8)
+  bool safety_braked{false};      // a follower whose safety brake lowered its input (docs/method.md 2.6b)
   std::optional<TrafficReference> traffic_reference;  // a leader's, where traffic moved its reference
 };
 

@@ -1,5 +1,6 @@
 #include "sim/platoon/dmpc_platoon.h"
 
+#include "control/safety_brake.h"
 #include "core/errors.h"
 #include "sim/parts/reference_signal.h"
 
@@ -48,6 +49,15 @@ bool HoldsBeyondHorizon(const control::MethodSpec& method, const Scenario& scena
   return asked;
 }
 
+// The safety brake the method's followers check their plan with before
+// they apply it (docs/method.md 2.6b): control.safety_brake where a
+// scenario sets it, else none, and codesign's own otherwise.
+SafetyBrake SafetyBrakeFor(const control::MethodSpec& method, const Scenario& scenario) {
+  const SafetyBrake asked = scenario.control.safety_brake;
+  if (asked != SafetyBrake::kOff || method.commitment != control::Commitment::kCodesign) return asked;
+  return scenario.control.codesign.safety_brake;
+}
+
 // What the network published for `flow`, if it published anything.
 const DelayPrediction* PredictionOf(const std::vector<DelayPrediction>& predictions,
                                     const std::optional<std::size_t>& flow) {
@@ -80,6 +90,7 @@ DmpcPlatoon::DmpcPlatoon(const Scenario& scenario, const std::vector<Member>& me
       mail_(members, InitialKnowledge(members, params_.horizon_steps, scenario.step_length_s)),
       traffic_(scenario, members) {
   params_.hold_beyond_horizon = HoldsBeyondHorizon(method_, scenario);
+  safety_brake_ = SafetyBrakeFor(method_, scenario);
   for (const Member& m : members) {
     if (m.is_leader()) {
       policies_.emplace_back();
@@ -138,6 +149,13 @@ std::vector<VehicleCommand> DmpcPlatoon::Decide(int k, const std::vector<Vehicle
       trace.decision.plan = std::move(*lowered);
       trace.decision.input_mps2 = trace.decision.plan.front();
     }
+    if (!m.is_leader() && safety_brake_ != SafetyBrake::kOff) {
+      if (const std::optional<double> braked = SafetyBrakeOf(k, i, observed, trace.decision.input_mps2)) {
+        trace.decision.plan.front() = *braked;
+        trace.decision.input_mps2 = *braked;
+        trace.safety_braked = true;
+      }
+    }
     mail_.Sent(
         i, {k, observed[i].position_m, observed[i].speed_mps, trace.decision.plan, trace.decision.box, std::nullopt});
     // A same-step link delivers it before the follower decides (zero-delay).
@@ -155,6 +173,24 @@ std::vector<VehicleCommand> DmpcPlatoon::Decide(int k, const std::vector<Vehicle
   // age (control/delay_policy.cpp).
   mail_.ForgetBefore(k + 1 - longest_look_back_);
   return commands;
+}
+
+std::optional<double> DmpcPlatoon::SafetyBrakeOf(int k, std::size_t i, const std::vector<VehicleObservation>& observed,
+                                                 double planned_mps2) const {
+  const std::size_t pred = *members_[i].predecessor;
+  const VehicleObservation& ahead = observed[pred];
+  control::PredecessorOutlook outlook = control::OutlookOf(
+      mail_.mailbox(i).Newest(), k, ahead.accel_mps2, params_.input_min_mps2, safety_brake_ == SafetyBrake::kSound);
+  control::SafetyView view;
+  view.gap_m = ahead.position_m - members_[pred].spec->length_m - observed[i].position_m;
+  view.own_speed_mps = observed[i].speed_mps;
+  view.predecessor_speed_mps = ahead.speed_mps;
+  view.predecessor_lowest_mps2 = std::move(outlook.lowest_mps2);
+  view.predecessor_beyond_mps2 = outlook.beyond_mps2;
+  control::SafetyBrakeParams brake;
+  brake.step_s = params_.step_length_s;
+  brake.input_min_mps2 = params_.input_min_mps2;
+  return control::SafetyBrake(view, planned_mps2, brake);
 }
 
 control::OwnInputs DmpcPlatoon::OwnOf(int k, std::size_t i, const VehicleObservation& observed, int tau_out) const {

@@ -46,6 +46,9 @@ class DmpcPlatoon : public Controllers {
  private:
   DmpcTrace DecideOne(int k, std::size_t i, const std::vector<VehicleObservation>& observed,
                       const std::vector<DelayPrediction>& predictions);
+  // The safety brake's input for follower i, where it lowers the planned one (docs/method.md 2.6b).
+  std::optional<double> SafetyBrakeOf(int k, std::size_t i, const std::vector<VehicleObservation>& observed,
+                                      double planned_mps2) const;
   control::OwnInputs OwnOf(int k, std::size_t i, const VehicleObservation& observed, int tau_out) const;
   DmpcTrace DecideLeader(int k, std::size_t i, const VehicleObservation& observed, int tau_out);
   DmpcTrace DecideFollower(int k, std::size_t i, const std::vector<VehicleObservation>& observed, int tau_out,
@@ -61,6 +64,7 @@ class DmpcPlatoon : public Controllers {
   PlatoonMail mail_;                  // a member's last message is its promise to nest the next one in
   TrafficRules traffic_;              // leaders' references and followers' radar mode among SUMO's traffic
   std::vector<std::optional<control::DelayPolicy>> policies_;  // followers only
+  SafetyBrake safety_brake_{SafetyBrake::kOff};                // the followers' last check before they apply their plan
   int longest_look_back_{0};  // the oldest age a policy may ask for: its worst age (tau_bar or a pinned delay)
 };
 

@@ -1,0 +1,62 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "core/message.h"
+
+namespace tandem::control {
+
+// The safety brake (docs/method.md 2.6b, Tandem's extension): a follower's
+// last check before it applies its plan, on what its radar measures now and
+// what its predecessor promised.
+
+// Kept, at the least, between a follower and its predecessor when both
+// have braked to rest.
+constexpr double kSafetyMarginM = 2.0;
+
+struct SafetyBrakeParams {
+  double step_s{0.3};
+  double input_min_mps2{-4.0};  // every vehicle brakes this hard at most, and the follower can
+  double margin_m{kSafetyMarginM};
+};
+
+// What the follower measures at step k, its gap (bumper to bumper), its own
+// speed and its predecessor's, and what it counts on of its predecessor's
+// inputs from k on (OutlookOf).
+struct SafetyView {
+  double gap_m{};
+  double own_speed_mps{};
+  double predecessor_speed_mps{};
+  std::vector<double> predecessor_lowest_mps2;  // k, k+1, ...: the lowest it may apply, as far as promises hold
+  double predecessor_beyond_mps2{};             // the lowest after them
+};
+
+struct PredecessorOutlook {
+  std::vector<double> lowest_mps2;
+  double beyond_mps2{};
+};
+
+// The predecessor's lowest inputs from step k on by the newest message its
+// follower holds: the lower ends of the boxes, ū − b (never below the input
+// bound), while it is seen keeping them (`measured_accel_mps2`, what it
+// applied over the last step, within the box it promised for that step).
+// Beyond them, or from now once it broke a promise: `sound`, the input
+// bound (it may brake at its limit); otherwise no harder than it is seen
+// braking now (none when it is not braking), as an emergency brake
+// assumes, a harder brake showing on the radar a step later.
+PredecessorOutlook OutlookOf(const Message& message, int k, double measured_accel_mps2, double input_min_mps2,
+                             bool sound);
+
+// The smallest gap, over every later moment, when the follower applies
+// `input_mps2` for this step and brakes at its limit from the next step on,
+// while its predecessor applies its lowest inputs; both stay at rest once
+// there.
+double SmallestGapAhead(const SafetyView& view, double input_mps2, const SafetyBrakeParams& params);
+
+// The largest input not above `planned_mps2` after which SmallestGapAhead
+// keeps the margin; nothing when the planned input already does, the input
+// bound when no input does (the hardest the vehicle can brake).
+std::optional<double> SafetyBrake(const SafetyView& view, double planned_mps2, const SafetyBrakeParams& params);
+
+}  // namespace tandem::control
