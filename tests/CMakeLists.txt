@@ -17,6 +17,7 @@ add_executable(tandem_unit_tests
   control/qp_catalogue_test.cpp
   control/dmpc_test.cpp
   control/traffic_cap_test.cpp
+  control/safety_brake_test.cpp
   control/delay_policy_test.cpp
   network/reliability_test.cpp
   network/path_arrival_test.cpp
@@ -47,6 +48,7 @@ add_executable(tandem_integration_tests
   sim/cosim_test.cpp
   sim/cc_peer_test.cpp
   sim/baselines_test.cpp
+  sim/safety_test.cpp
   sim/string_test.cpp
   sim/corridor_run_test.cpp
   sim/method_table_test.cpp

@@ -62,6 +62,7 @@ const std::vector<Column> kTail = {{"collisions", "INTEGER"},
                                    {"fallbacks", "INTEGER"},
                                    {"bound_violations", "INTEGER"},
                                    {"prediction_failures", "INTEGER"},
+                                   {"safety_brakes", "INTEGER"},
                                    {"tau_bar_exceeded", "INTEGER"},
                                    {"peak_spacing_error_m", "REAL"},
                                    {"on_time_fraction", "REAL"},
@@ -261,7 +262,7 @@ Row RunRow(const CampaignTables& tables, const Variant& variant, const RunSpec& 
     }
     if (peak >= 0.0) cells["peak_spacing_error_m"] = peak;
   }
-  for (const char* key : {"collisions", "fallbacks", "bound_violations", "prediction_failures"})
+  for (const char* key : {"collisions", "fallbacks", "bound_violations", "prediction_failures", "safety_brakes"})
     cells[key] = NumberOf(summary, key);
   if (summary.contains("health") && summary.at("health").is_object()) {
     const auto& health = summary.at("health");

@@ -205,6 +205,7 @@ void Recorder::NoteDmpc(int k, std::size_t i, const DmpcTrace& trace, StepRecord
     row.info_age_used = trace.info_age_used;
     row.predicted_age_head = trace.predicted_age_head;
     row.prediction_failed = trace.prediction_failed ? 1 : 0;
+    row.safety_braked = trace.safety_braked ? 1 : 0;
   }
   timing_csv_.Write(k, row.vehicle, d.stage1_ms, d.stage2_ms);
   (members_[i].is_leader() ? summary_.leader_dmpc_ms : summary_.dmpc_ms).Add(d.stage1_ms + d.stage2_ms);
@@ -213,6 +214,7 @@ void Recorder::NoteDmpc(int k, std::size_t i, const DmpcTrace& trace, StepRecord
     ++summary_.fallbacks_by_reason[d.fallback_cause.value_or(control::QpStatus::kNumericalError)];
   }
   if (trace.prediction_failed) ++summary_.prediction_failures;
+  if (trace.safety_braked) ++summary_.safety_brakes;
 }
 
 void Recorder::NoteTauBar(std::size_t i, const std::optional<int>& age) {

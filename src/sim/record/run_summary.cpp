@@ -120,6 +120,7 @@ void WriteSummaryJson(const std::filesystem::path& path, const RunSummary& s) {
       {"bound_violations", s.bound_violations},
       {"max_violation", s.max_violation},
       {"prediction_failures", s.prediction_failures},
+      {"safety_brakes", s.safety_brakes},
       {"tau_bar_exceeded", s.tau_bar_exceeded},
       {"wall_s", s.wall_s},
       {"real_time_factor", Number(s.real_time_factor)},
@@ -159,6 +160,7 @@ Json ComparisonEntryJson(const RunSummary& r) {
           {"fallbacks", r.fallbacks},
           {"fallbacks_by_reason", FallbacksJson(r.fallbacks_by_reason)},
           {"prediction_failures", r.prediction_failures},
+          {"safety_brakes", r.safety_brakes},
           {"tau_bar_exceeded", r.tau_bar_exceeded},
           {"total_state_cost", r.total_state_cost()},
           {"timing", {{"dmpc_ms", Stats(r.dmpc_ms)}, {"leader_dmpc_ms", Stats(r.leader_dmpc_ms)}}}};

@@ -45,6 +45,7 @@ struct RunSummary {
   int bound_violations{};  // follower-steps outside the relative-state box
   double max_violation{};
   int prediction_failures{};  // follower-steps holding older information than counted on
+  int safety_brakes{};        // follower-steps whose safety brake lowered the planned input (docs/method.md 2.6b)
   // Per flow ("from->to"): follower-steps whose newest information from its
   // predecessor was older than the flow's guarantee (tau_bar, or the pinned
   // delay): the paper's assumption d <= tau_bar broken (docs/method.md 1.6).

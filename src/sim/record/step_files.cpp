@@ -39,7 +39,8 @@ StepsCsv::StepsCsv(const std::filesystem::path& path)
                      "stage2_status",
                      "prediction_failed",
                      "desired_gap_m",
-                     "cut_in_gap_m"}) {}
+                     "cut_in_gap_m",
+                     "safety_braked"}) {}
 
 void StepsCsv::Write(const StepRecord& r) {
   CsvWriter::Row row;
@@ -59,6 +60,7 @@ void StepsCsv::Write(const StepRecord& r) {
   r.prediction_failed ? row.Add(*r.prediction_failed) : row.AddEmpty();
   AddOptional(row, r.desired_gap_m);
   AddOptional(row, r.cut_in_gap_m);
+  r.safety_braked ? row.Add(*r.safety_braked) : row.AddEmpty();
   writer_.Write(row);
 }
 

@@ -42,6 +42,7 @@ struct StepRecord {
   std::string stage1_status;
   std::string stage2_status;
   std::optional<int> prediction_failed;  // 1: it held older information than it had counted on
+  std::optional<int> safety_braked;      // 1: its safety brake lowered the planned input (docs/method.md 2.6b)
   double desired_gap_m{std::numeric_limits<double>::quiet_NaN()};  // followers: the gap its controller tracks
   // followers: the radar's gap to a vehicle that cut in ahead of it (docs/method.md 2.8)
   double cut_in_gap_m{std::numeric_limits<double>::quiet_NaN()};
