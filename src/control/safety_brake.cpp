@@ -34,15 +34,21 @@ struct Motion {
 PredecessorOutlook OutlookOf(const Message& message, int k, double measured_accel_mps2, double input_min_mps2,
                              bool sound) {
   PredecessorOutlook outlook;
-  outlook.beyond_mps2 = sound ? input_min_mps2 : std::max(input_min_mps2, std::min(0.0, measured_accel_mps2));
+  outlook.beyond_mps2 = input_min_mps2;
   auto lowest_at = [&](int step) {
     const std::size_t l = static_cast<std::size_t>(step - message.sent_step);
     return std::max(input_min_mps2, message.plan[l] - (l < message.box.size() ? message.box[l] : 0.0));
   };
   const int last = message.sent_step + static_cast<int>(message.plan.size()) - 1;
   const bool covers_last_step = k - 1 >= message.sent_step && k - 1 <= last;
-  if (covers_last_step && measured_accel_mps2 < lowest_at(k - 1) - kPromiseToleranceMps2) return outlook;
-  for (int step = std::max(k, message.sent_step); step <= last; ++step) outlook.lowest_mps2.push_back(lowest_at(step));
+  const bool kept = !covers_last_step || measured_accel_mps2 >= lowest_at(k - 1) - kPromiseToleranceMps2;
+  if (kept) {
+    for (int step = std::max(k, message.sent_step); step <= last; ++step)
+      outlook.lowest_mps2.push_back(lowest_at(step));
+  }
+  // The first step nothing holds: a brake the predecessor starts there
+  // shows on the radar a step later.
+  if (!sound) outlook.lowest_mps2.push_back(std::max(input_min_mps2, std::min(0.0, measured_accel_mps2)));
   return outlook;
 }
 

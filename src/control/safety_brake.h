@@ -41,10 +41,11 @@ struct PredecessorOutlook {
 // follower holds: the lower ends of the boxes, ū − b (never below the input
 // bound), while it is seen keeping them (`measured_accel_mps2`, what it
 // applied over the last step, within the box it promised for that step).
-// Beyond them, or from now once it broke a promise: `sound`, the input
-// bound (it may brake at its limit); otherwise no harder than it is seen
-// braking now (none when it is not braking), as an emergency brake
-// assumes, a harder brake showing on the radar a step later.
+// Where they end, or from k once it broke a promise, it may brake at its
+// limit; but not under `sound`, for the first such step it is counted on to
+// brake no harder than it is seen braking now (not at all when it is not
+// braking): a brake it starts there shows on the radar and in its brake
+// lights a step later, and the follower answers it then.
 PredecessorOutlook OutlookOf(const Message& message, int k, double measured_accel_mps2, double input_min_mps2,
                              bool sound);
 

@@ -50,15 +50,18 @@ TEST(SafetyBrake, ThePredecessorsPromisesCountWhileItKeepsThem) {
   const Message m = Promise(10, {0.0, 1.0, 1.0, 1.0, -4.5}, 0.5);
   // At step 12 it was seen applying 0.6 over step 11, inside its box [0.5, 1.5].
   const PredecessorOutlook kept = OutlookOf(m, 12, 0.6, kUMin, false);
-  EXPECT_EQ(kept.lowest_mps2, (std::vector<double>{0.5, 0.5, kUMin})) << "steps 12..14, never below the bound";
-  EXPECT_EQ(kept.beyond_mps2, 0.0) << "not braking now: beyond its promises it is counted on to brake no harder";
-  EXPECT_EQ(OutlookOf(m, 12, 0.6, kUMin, true).beyond_mps2, kUMin) << "sound: it may brake at its limit";
+  EXPECT_EQ(kept.lowest_mps2, (std::vector<double>{0.5, 0.5, kUMin, 0.0}))
+      << "steps 12..14, never below the bound; then a step no harder than it brakes now (not at all)";
+  EXPECT_EQ(kept.beyond_mps2, kUMin) << "and its limit after that";
+  EXPECT_EQ(OutlookOf(m, 12, 0.6, kUMin, true).lowest_mps2, (std::vector<double>{0.5, 0.5, kUMin}))
+      << "sound: its limit right where the promises end";
   // Seen braking at -2 over step 11: it broke its promise, so none of them counts.
   const PredecessorOutlook broken = OutlookOf(m, 12, -2.0, kUMin, false);
-  EXPECT_TRUE(broken.lowest_mps2.empty());
-  EXPECT_EQ(broken.beyond_mps2, -2.0) << "an emergency brake counts on it braking as hard as it is seen to";
-  EXPECT_EQ(OutlookOf(m, 12, -2.0, kUMin, true).beyond_mps2, kUMin);
-  EXPECT_TRUE(OutlookOf(m, 20, 0.0, kUMin, false).lowest_mps2.empty()) << "a message past its horizon promises nothing";
+  EXPECT_EQ(broken.lowest_mps2, (std::vector<double>{-2.0})) << "as hard as it is seen braking, for a step";
+  EXPECT_EQ(broken.beyond_mps2, kUMin);
+  EXPECT_TRUE(OutlookOf(m, 12, -2.0, kUMin, true).lowest_mps2.empty());
+  EXPECT_EQ(OutlookOf(m, 20, 0.0, kUMin, false).lowest_mps2, (std::vector<double>{0.0}))
+      << "a message past its horizon promises nothing";
 }
 
 TEST(SafetyBrake, APlanThatKeepsTheMarginIsLeftAlone) {
@@ -84,15 +87,19 @@ TEST(SafetyBrake, AFollowerClosingOnABrakingPredecessorBrakesJustEnough) {
 
 TEST(SafetyBrake, InAnOutageTheSoundReadingAllowsNoClosingInOnATightGap) {
   // Nothing promised, the predecessor not braking: 25 m/s, 10 m apart.
-  const SafetyView emergency = View(10.0, 25.0, 25.0, {{}, 0.0});
-  const SafetyView sound = View(10.0, 25.0, 25.0, {{}, kUMin});
-  EXPECT_FALSE(SafetyBrake(emergency, 1.5, Params()).has_value());
+  const Message old = Promise(0, {0, 0, 0, 0, 0}, 0.0);
+  const SafetyView emergency = View(10.0, 25.0, 25.0, OutlookOf(old, 20, 0.0, kUMin, false));
+  const SafetyView sound = View(10.0, 25.0, 25.0, OutlookOf(old, 20, 0.0, kUMin, true));
+  EXPECT_FALSE(SafetyBrake(emergency, 1.5, Params()).has_value())
+      << "counted on to brake from the next step at the earliest, as the follower can";
   const std::optional<double> braked = SafetyBrake(sound, 1.5, Params());
   ASSERT_TRUE(braked.has_value());
   // A step at 25 m/s drives 7.5 m before the follower can answer a brake at
   // the limit: 10 m leave room for a quarter of a m/s^2 more, no more.
   EXPECT_GT(*braked, 0.0);
   EXPECT_LT(*braked, 0.3);
+  // Under either reading a follower 2 m/s faster is held back.
+  EXPECT_TRUE(SafetyBrake(View(10.0, 27.0, 25.0, OutlookOf(old, 20, 0.0, kUMin, false)), 1.5, Params()).has_value());
 }
 
 // The sound reading's guarantee: a follower that starts with room to brake
