@@ -31,10 +31,9 @@ struct Motion {
 
 }  // namespace
 
-PredecessorOutlook OutlookOf(const Message& message, int k, double measured_accel_mps2, double input_min_mps2,
-                             bool sound) {
-  PredecessorOutlook outlook;
-  outlook.beyond_mps2 = input_min_mps2;
+std::vector<double> PredecessorLowestInputs(const Message& message, int k, double measured_accel_mps2,
+                                            double input_min_mps2, bool sound) {
+  std::vector<double> lowest;
   auto lowest_at = [&](int step) {
     const std::size_t l = static_cast<std::size_t>(step - message.sent_step);
     return std::max(input_min_mps2, message.plan[l] - (l < message.box.size() ? message.box[l] : 0.0));
@@ -43,13 +42,12 @@ PredecessorOutlook OutlookOf(const Message& message, int k, double measured_acce
   const bool covers_last_step = k - 1 >= message.sent_step && k - 1 <= last;
   const bool kept = !covers_last_step || measured_accel_mps2 >= lowest_at(k - 1) - kPromiseToleranceMps2;
   if (kept) {
-    for (int step = std::max(k, message.sent_step); step <= last; ++step)
-      outlook.lowest_mps2.push_back(lowest_at(step));
+    for (int step = std::max(k, message.sent_step); step <= last; ++step) lowest.push_back(lowest_at(step));
   }
   // The first step nothing holds: a brake the predecessor starts there
   // shows on the radar a step later.
-  if (!sound) outlook.lowest_mps2.push_back(std::max(input_min_mps2, std::min(0.0, measured_accel_mps2)));
-  return outlook;
+  if (!sound) lowest.push_back(std::max(input_min_mps2, std::min(0.0, measured_accel_mps2)));
+  return lowest;
 }
 
 double SmallestGapAhead(const SafetyView& view, double input_mps2, const SafetyBrakeParams& params) {
@@ -60,14 +58,13 @@ double SmallestGapAhead(const SafetyView& view, double input_mps2, const SafetyB
   const std::size_t promised = view.predecessor_lowest_mps2.size();
   for (std::size_t n = 0; n < kMaxSteps; ++n) {
     const double own_accel = n == 0 ? input_mps2 : brake;
-    const double ahead_accel = n < promised ? view.predecessor_lowest_mps2[n] : view.predecessor_beyond_mps2;
+    const double ahead_accel = n < promised ? view.predecessor_lowest_mps2[n] : brake;
     for (int part = 0; part < kPartsPerStep; ++part) {
       gap += ahead.Drive(ahead_accel, dt) - own.Drive(own_accel, dt);
       smallest = std::min(smallest, gap);
     }
-    // From here the follower brakes at its limit, the predecessor no
-    // harder: the gap only shrinks while the follower is the faster, and
-    // stops shrinking once it rests.
+    // From here both brake at their limit: the gap only shrinks while the
+    // follower is the faster, and stops shrinking once it rests.
     const bool both_settled = n + 1 >= promised;
     if (both_settled && (own.speed_mps == 0.0 || own.speed_mps <= ahead.speed_mps)) break;
   }

@@ -22,19 +22,14 @@ struct SafetyBrakeParams {
 };
 
 // What the follower measures at step k, its gap (bumper to bumper), its own
-// speed and its predecessor's, and what it counts on of its predecessor's
-// inputs from k on (OutlookOf).
+// speed and its predecessor's, and the lowest inputs it counts on its
+// predecessor to apply from k on (PredecessorLowestInputs); after them the
+// predecessor may brake at its limit.
 struct SafetyView {
   double gap_m{};
   double own_speed_mps{};
   double predecessor_speed_mps{};
-  std::vector<double> predecessor_lowest_mps2;  // k, k+1, ...: the lowest it may apply, as far as promises hold
-  double predecessor_beyond_mps2{};             // the lowest after them
-};
-
-struct PredecessorOutlook {
-  std::vector<double> lowest_mps2;
-  double beyond_mps2{};
+  std::vector<double> predecessor_lowest_mps2;  // k, k+1, ...
 };
 
 // The predecessor's lowest inputs from step k on by the newest message its
@@ -46,13 +41,13 @@ struct PredecessorOutlook {
 // brake no harder than it is seen braking now (not at all when it is not
 // braking): a brake it starts there shows on the radar and in its brake
 // lights a step later, and the follower answers it then.
-PredecessorOutlook OutlookOf(const Message& message, int k, double measured_accel_mps2, double input_min_mps2,
-                             bool sound);
+std::vector<double> PredecessorLowestInputs(const Message& message, int k, double measured_accel_mps2,
+                                            double input_min_mps2, bool sound);
 
 // The smallest gap, over every later moment, when the follower applies
 // `input_mps2` for this step and brakes at its limit from the next step on,
-// while its predecessor applies its lowest inputs; both stay at rest once
-// there.
+// while its predecessor applies its lowest inputs and then brakes at its
+// limit; both stay at rest once there.
 double SmallestGapAhead(const SafetyView& view, double input_mps2, const SafetyBrakeParams& params);
 
 // The largest input not above `planned_mps2` after which SmallestGapAhead

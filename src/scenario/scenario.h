@@ -81,8 +81,9 @@ enum class BeyondHorizon { kZero, kHold };
 
 // A follower's last check before it applies its plan (an extension,
 // docs/method.md 2.6b): none (the paper), or the safety brake on its radar
-// and its predecessor's promises, counting beyond them on the predecessor
-// braking no harder than it is seen to (kEmergency) or at its limit (kSound).
+// and its predecessor's promises, counting where they end on the
+// predecessor braking at its limit from a step later (kEmergency: a brake
+// shows on the radar a step late) or at once (kSound).
 enum class SafetyBrake { kOff, kEmergency, kSound };
 
 // Tandem's extension of the paper's method, the method `codesign`

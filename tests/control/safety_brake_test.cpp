@@ -28,8 +28,8 @@ Message Promise(int sent, std::vector<double> plan, double box) {
   return m;
 }
 
-SafetyView View(double gap, double own, double ahead, const PredecessorOutlook& outlook) {
-  return {gap, own, ahead, outlook.lowest_mps2, outlook.beyond_mps2};
+SafetyView View(double gap, double own, double ahead, std::vector<double> lowest) {
+  return {gap, own, ahead, std::move(lowest)};
 }
 
 // One step of the plant: the exact model, at rest once at rest.
@@ -49,23 +49,23 @@ struct Car {
 TEST(SafetyBrake, ThePredecessorsPromisesCountWhileItKeepsThem) {
   const Message m = Promise(10, {0.0, 1.0, 1.0, 1.0, -4.5}, 0.5);
   // At step 12 it was seen applying 0.6 over step 11, inside its box [0.5, 1.5].
-  const PredecessorOutlook kept = OutlookOf(m, 12, 0.6, kUMin, false);
-  EXPECT_EQ(kept.lowest_mps2, (std::vector<double>{0.5, 0.5, kUMin, 0.0}))
-      << "steps 12..14, never below the bound; then a step no harder than it brakes now (not at all)";
-  EXPECT_EQ(kept.beyond_mps2, kUMin) << "and its limit after that";
-  EXPECT_EQ(OutlookOf(m, 12, 0.6, kUMin, true).lowest_mps2, (std::vector<double>{0.5, 0.5, kUMin}))
+  const std::vector<double> kept = PredecessorLowestInputs(m, 12, 0.6, kUMin, false);
+  EXPECT_EQ(kept, (std::vector<double>{0.5, 0.5, kUMin, 0.0}))
+      << "steps 12..14, never below the bound; then a step no harder than it brakes now (not at all), "
+         "its limit after that";
+  EXPECT_EQ(PredecessorLowestInputs(m, 12, 0.6, kUMin, true), (std::vector<double>{0.5, 0.5, kUMin}))
       << "sound: its limit right where the promises end";
   // Seen braking at -2 over step 11: it broke its promise, so none of them counts.
-  const PredecessorOutlook broken = OutlookOf(m, 12, -2.0, kUMin, false);
-  EXPECT_EQ(broken.lowest_mps2, (std::vector<double>{-2.0})) << "as hard as it is seen braking, for a step";
-  EXPECT_EQ(broken.beyond_mps2, kUMin);
-  EXPECT_TRUE(OutlookOf(m, 12, -2.0, kUMin, true).lowest_mps2.empty());
-  EXPECT_EQ(OutlookOf(m, 20, 0.0, kUMin, false).lowest_mps2, (std::vector<double>{0.0}))
+  const std::vector<double> broken = PredecessorLowestInputs(m, 12, -2.0, kUMin, false);
+  EXPECT_EQ(broken, (std::vector<double>{-2.0})) << "as hard as it is seen braking, for a step";
+  EXPECT_TRUE(PredecessorLowestInputs(m, 12, -2.0, kUMin, true).empty());
+  EXPECT_EQ(PredecessorLowestInputs(m, 20, 0.0, kUMin, false), (std::vector<double>{0.0}))
       << "a message past its horizon promises nothing";
 }
 
 TEST(SafetyBrake, APlanThatKeepsTheMarginIsLeftAlone) {
-  const PredecessorOutlook cruising = OutlookOf(Promise(10, {0, 0, 0, 0, 0}, 0.0), 12, 0.0, kUMin, false);
+  const std::vector<double> cruising =
+      PredecessorLowestInputs(Promise(10, {0, 0, 0, 0, 0}, 0.0), 12, 0.0, kUMin, false);
   EXPECT_FALSE(SafetyBrake(View(10.0, 25.0, 25.0, cruising), 1.5, Params()).has_value());
   EXPECT_FALSE(SafetyBrake(View(10.0, 25.0, 25.0, cruising), kUMin, Params()).has_value())
       << "the hardest braking is never lowered";
@@ -75,21 +75,21 @@ TEST(SafetyBrake, AFollowerClosingOnABrakingPredecessorBrakesJustEnough) {
   // 25 m/s behind 20 m/s that brakes at -4 (seen, and nothing promised),
   // 34 m apart: braking at the limit from now leaves 5.9 m at rest, a step
   // more at 25 m/s would leave none.
-  const SafetyView view = View(34.0, 25.0, 20.0, {{}, -4.0});
+  const SafetyView view = View(34.0, 25.0, 20.0, {});
   const std::optional<double> braked = SafetyBrake(view, 0.0, Params());
   ASSERT_TRUE(braked.has_value());
   EXPECT_LT(*braked, 0.0);
   EXPECT_GT(*braked, kUMin) << "this one can still be met without braking at the limit";
   EXPECT_NEAR(SmallestGapAhead(view, *braked, Params()), kSafetyMarginM, 1e-3) << "the largest input that keeps it";
-  EXPECT_EQ(SafetyBrake(View(3.0, 25.0, 15.0, {{}, -4.0}), 0.0, Params()), kUMin)
+  EXPECT_EQ(SafetyBrake(View(3.0, 25.0, 15.0, {}), 0.0, Params()), kUMin)
       << "where nothing keeps the margin it brakes as hard as it can";
 }
 
 TEST(SafetyBrake, InAnOutageTheSoundReadingAllowsNoClosingInOnATightGap) {
   // Nothing promised, the predecessor not braking: 25 m/s, 10 m apart.
   const Message old = Promise(0, {0, 0, 0, 0, 0}, 0.0);
-  const SafetyView emergency = View(10.0, 25.0, 25.0, OutlookOf(old, 20, 0.0, kUMin, false));
-  const SafetyView sound = View(10.0, 25.0, 25.0, OutlookOf(old, 20, 0.0, kUMin, true));
+  const SafetyView emergency = View(10.0, 25.0, 25.0, PredecessorLowestInputs(old, 20, 0.0, kUMin, false));
+  const SafetyView sound = View(10.0, 25.0, 25.0, PredecessorLowestInputs(old, 20, 0.0, kUMin, true));
   EXPECT_FALSE(SafetyBrake(emergency, 1.5, Params()).has_value())
       << "counted on to brake from the next step at the earliest, as the follower can";
   const std::optional<double> braked = SafetyBrake(sound, 1.5, Params());
@@ -99,7 +99,8 @@ TEST(SafetyBrake, InAnOutageTheSoundReadingAllowsNoClosingInOnATightGap) {
   EXPECT_GT(*braked, 0.0);
   EXPECT_LT(*braked, 0.3);
   // Under either reading a follower 2 m/s faster is held back.
-  EXPECT_TRUE(SafetyBrake(View(10.0, 27.0, 25.0, OutlookOf(old, 20, 0.0, kUMin, false)), 1.5, Params()).has_value());
+  EXPECT_TRUE(SafetyBrake(View(10.0, 27.0, 25.0, PredecessorLowestInputs(old, 20, 0.0, kUMin, false)), 1.5, Params())
+                  .has_value());
 }
 
 // The sound reading's guarantee: a follower that starts with room to brake
@@ -125,7 +126,7 @@ TEST(SafetyBrake, TheSoundReadingKeepsTheMarginAgainstAnyPredecessorThatKeepsIts
         for (int l = 0; l < 5; ++l) plan.push_back(rng.Uniform(kUMin, kUMax));
         newest = Promise(k - 2, plan, rng.Uniform(0.0, 2.0));
       }
-      const PredecessorOutlook outlook = OutlookOf(newest, k, accel_seen, kUMin, true);
+      const std::vector<double> outlook = PredecessorLowestInputs(newest, k, accel_seen, kUMin, true);
       const SafetyView view = View(ahead.position - own.position, own.speed, ahead.speed, outlook);
       if (!started) {
         if (SmallestGapAhead(view, kUMin, Params()) < kSafetyMarginM) break;  // no room to start from

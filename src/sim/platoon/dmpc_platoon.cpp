@@ -179,14 +179,12 @@ std::optional<double> DmpcPlatoon::SafetyBrakeOf(int k, std::size_t i, const std
                                                  double planned_mps2) const {
   const std::size_t pred = *members_[i].predecessor;
   const VehicleObservation& ahead = observed[pred];
-  control::PredecessorOutlook outlook = control::OutlookOf(
-      mail_.mailbox(i).Newest(), k, ahead.accel_mps2, params_.input_min_mps2, safety_brake_ == SafetyBrake::kSound);
   control::SafetyView view;
   view.gap_m = ahead.position_m - members_[pred].spec->length_m - observed[i].position_m;
   view.own_speed_mps = observed[i].speed_mps;
   view.predecessor_speed_mps = ahead.speed_mps;
-  view.predecessor_lowest_mps2 = std::move(outlook.lowest_mps2);
-  view.predecessor_beyond_mps2 = outlook.beyond_mps2;
+  view.predecessor_lowest_mps2 = control::PredecessorLowestInputs(
+      mail_.mailbox(i).Newest(), k, ahead.accel_mps2, params_.input_min_mps2, safety_brake_ == SafetyBrake::kSound);
   control::SafetyBrakeParams brake;
   brake.step_s = params_.step_length_s;
   brake.input_min_mps2 = params_.input_min_mps2;
