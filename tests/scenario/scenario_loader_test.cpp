@@ -130,6 +130,15 @@ TEST_F(ScenarioFile, RejectsAnUnknownReadingBeyondTheHorizon) {
   EXPECT_NE(message.find("zero"), std::string::npos) << "names what it expected: " << message;
 }
 
+TEST_F(ScenarioFile, RejectsAnUnknownSafetyBrake) {
+  const std::string message = ErrorFor(Replace(ValidText(), "control:\n", "control:\n  safety_brake: always\n"));
+  EXPECT_NE(message.find("field 'control.safety_brake' has value 'always'"), std::string::npos) << message;
+  EXPECT_NE(message.find("emergency"), std::string::npos) << "names what it expected: " << message;
+  const std::string codesign =
+      ErrorFor(Replace(ValidText(), "control:\n", "control:\n  codesign: {safety_brake: true}\n"));
+  EXPECT_NE(codesign.find("field 'control.codesign.safety_brake' has value 'true'"), std::string::npos) << codesign;
+}
+
 TEST_F(ScenarioFile, RejectsAReferenceOnAVehicleThatDoesNotExist) {
   const std::string message = ErrorFor(Replace(ValidText(), "  - vehicle: v1\n", "  - vehicle: v9\n"));
   EXPECT_NE(message.find(":16: field 'references[0].vehicle' has value 'v9'; expected the id of a vehicle"),

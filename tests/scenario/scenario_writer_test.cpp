@@ -63,6 +63,21 @@ TEST(ResolvedScenario, CarriesTheHeldPlanSwitches) {
   EXPECT_NE(resolved.find("hold_beyond_horizon: false"), std::string::npos) << resolved;
 }
 
+TEST(ResolvedScenario, CarriesTheSafetyBrakes) {
+  ScenarioLoadOptions options;
+  options.overrides.push_back(ParseSetFlag("control.safety_brake=sound"));
+  options.overrides.push_back(ParseSetFlag("control.codesign.safety_brake=off"));
+  const Scenario scenario = LoadScenario(testing::SourceDir() / "scenarios" / "paper.yaml", options);
+  EXPECT_EQ(scenario.control.safety_brake, SafetyBrake::kSound);
+  EXPECT_EQ(scenario.control.codesign.safety_brake, SafetyBrake::kOff);
+  const std::string resolved = ResolvedThroughAFile(scenario, "resolved_brakes");
+  EXPECT_NE(resolved.find("safety_brake: \"sound\""), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("safety_brake: \"off\""), std::string::npos) << resolved;
+  const Scenario defaults = LoadScenario(testing::SourceDir() / "scenarios" / "paper.yaml");
+  EXPECT_EQ(defaults.control.safety_brake, SafetyBrake::kOff) << "the paper's methods brake by nothing";
+  EXPECT_EQ(defaults.control.codesign.safety_brake, SafetyBrake::kEmergency);
+}
+
 class SumoSection : public ::testing::Test {
  protected:
   // The quickstart scenario with its sumo section's extra lines.
