@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "control/dmpc.h"
+#include "control/safety_brake.h"
 #include "core/stats.h"
 
 namespace {
@@ -81,6 +82,30 @@ void BM_SoftFallback(benchmark::State& state, QpBackend backend) {
   state.counters["both_p95_ms"] = tandem::Quantile(both, 0.95);
   state.counters["soft_share"] = static_cast<double>(soft) / static_cast<double>(both.size());
 }
+
+// The safety brake's check (docs/method.md 2.6b), per follower-step: a
+// follower at 25 m/s 10 m behind its predecessor, whose newest message is
+// two steps old. range(0) 0: the plan keeps the margin (one check); 1: the
+// predecessor brakes at -3 with nothing promised and the brake bisects.
+void BM_SafetyBrake(benchmark::State& state) {
+  const bool braking = state.range(0) == 1;
+  Message promise;
+  promise.sent_step = 28;
+  promise.plan = {0.0, 0.5, 0.5, 0.5, 0.5};
+  promise.box = {0.0, 1.0, 1.0, 1.0, 1.0};
+  if (braking) promise.sent_step = 10;  // long past its horizon
+  const double seen = braking ? -3.0 : 0.5;
+  SafetyView view{10.0, 25.0, braking ? 23.0 : 25.0, PredecessorLowestInputs(promise, 30, seen, -4.0, false)};
+  const SafetyBrakeParams params;
+  int acted = 0;
+  for (auto _ : state) {
+    const auto braked = SafetyBrake(view, 1.0, params);
+    acted += braked ? 1 : 0;
+    benchmark::DoNotOptimize(braked);
+  }
+  state.counters["acted_share"] = static_cast<double>(acted) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_SafetyBrake)->Arg(0)->Arg(1)->ArgName("braking")->Unit(benchmark::kMicrosecond);
 
 // Iterations per horizon: enough steps for a steady median where a step is
 // short, few where it is long.

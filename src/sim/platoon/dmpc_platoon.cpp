@@ -50,8 +50,9 @@ bool HoldsBeyondHorizon(const control::MethodSpec& method, const Scenario& scena
 }
 
 // The safety brake the method's followers check their plan with before
-// they apply it (docs/method.md 2.6b): control.safety_brake where a
-// scenario sets it, else none, and codesign's own otherwise.
+// they apply it (docs/method.md 2.6b): control.safety_brake where it is not
+// off; otherwise codesign's own (control.codesign.safety_brake), and none
+// for the other methods.
 SafetyBrake SafetyBrakeFor(const control::MethodSpec& method, const Scenario& scenario) {
   const SafetyBrake asked = scenario.control.safety_brake;
   if (asked != SafetyBrake::kOff || method.commitment != control::Commitment::kCodesign) return asked;
