@@ -18,7 +18,7 @@ constexpr double kUMax = 4.0;
 
 SafetyBrakeParams Params() { return {kStep, kUMin, kSafetyMarginM}; }
 
-// A plan of five inputs sent at `sent`, each with the same box.
+// A plan sent at `sent`, each input but the first (applied as it is sent) in the same box.
 Message Promise(int sent, std::vector<double> plan, double box) {
   Message m;
   m.sent_step = sent;
@@ -116,7 +116,6 @@ TEST(SafetyBrake, TheSoundReadingKeepsTheMarginAgainstAnyPredecessorThatKeepsIts
     Car own{0.0, rng.Uniform(5.0, 35.0)};
     double accel_seen = 0.0;
     Message newest = Promise(-1, std::vector<double>(5, 0.0), 0.0);
-    newest.plan.assign(5, 0.0);
     bool started = false;
     for (int k = 0; k < 60; ++k) {
       // Every few steps a new message arrives, two steps old: a plan within
