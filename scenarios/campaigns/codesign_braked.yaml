@@ -5,7 +5,7 @@
 # only codesign has it.
 name: codesign_braked
 description: shared_cell.yaml with control.safety_brake emergency for every method, five channel cells x input weight {0.01, 0.1, 1}, 20 seeds.
-scenario: ../shared_cell.yaml
+scenario: ../../scenarios/shared_cell.yaml
 methods: [codesign, predicted, worst-case, zero-delay, latest]
 seeds: {first: 1, count: 20}
 set:

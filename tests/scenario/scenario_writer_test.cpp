@@ -6,6 +6,7 @@
 
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "core/errors.h"
 #include "scenario/scenario_loader.h"
@@ -51,11 +52,15 @@ TEST(ResolvedScenario, CarriesOverridesAndTheSeed) {
   EXPECT_NE(resolved.find("seed: 42"), std::string::npos) << resolved;
 }
 
-TEST(ResolvedScenario, CarriesTheHeldPlanSwitches) {
+// paper.yaml with `sets` applied as --set flags.
+Scenario PaperWith(const std::vector<std::string>& sets) {
   ScenarioLoadOptions options;
-  options.overrides.push_back(ParseSetFlag("control.beyond_horizon=hold"));
-  options.overrides.push_back(ParseSetFlag("control.codesign.hold_beyond_horizon=false"));
-  const Scenario scenario = LoadScenario(testing::SourceDir() / "scenarios" / "paper.yaml", options);
+  for (const std::string& set : sets) options.overrides.push_back(ParseSetFlag(set));
+  return LoadScenario(testing::SourceDir() / "scenarios" / "paper.yaml", options);
+}
+
+TEST(ResolvedScenario, CarriesTheHeldPlanSwitches) {
+  const Scenario scenario = PaperWith({"control.beyond_horizon=hold", "control.codesign.hold_beyond_horizon=false"});
   EXPECT_EQ(scenario.control.beyond_horizon, BeyondHorizon::kHold);
   EXPECT_FALSE(scenario.control.codesign.hold_beyond_horizon);
   const std::string resolved = ResolvedThroughAFile(scenario, "resolved_held");
@@ -64,16 +69,13 @@ TEST(ResolvedScenario, CarriesTheHeldPlanSwitches) {
 }
 
 TEST(ResolvedScenario, CarriesTheSafetyBrakes) {
-  ScenarioLoadOptions options;
-  options.overrides.push_back(ParseSetFlag("control.safety_brake=sound"));
-  options.overrides.push_back(ParseSetFlag("control.codesign.safety_brake=off"));
-  const Scenario scenario = LoadScenario(testing::SourceDir() / "scenarios" / "paper.yaml", options);
+  const Scenario scenario = PaperWith({"control.safety_brake=sound", "control.codesign.safety_brake=off"});
   EXPECT_EQ(scenario.control.safety_brake, SafetyBrake::kSound);
   EXPECT_EQ(scenario.control.codesign.safety_brake, SafetyBrake::kOff);
   const std::string resolved = ResolvedThroughAFile(scenario, "resolved_brakes");
   EXPECT_NE(resolved.find("safety_brake: \"sound\""), std::string::npos) << resolved;
   EXPECT_NE(resolved.find("safety_brake: \"off\""), std::string::npos) << resolved;
-  const Scenario defaults = LoadScenario(testing::SourceDir() / "scenarios" / "paper.yaml");
+  const Scenario defaults = PaperWith({});
   EXPECT_EQ(defaults.control.safety_brake, SafetyBrake::kOff) << "the paper's methods brake by nothing";
   EXPECT_EQ(defaults.control.codesign.safety_brake, SafetyBrake::kEmergency);
 }
