@@ -14,7 +14,7 @@ SafetyBrake ReadSafetyBrake(MapReader& reader, const std::string& fallback) {
 
 CodesignConfig ReadCodesign(MapReader& reader) {
   CodesignConfig codesign;
-  const std::string commitment = reader.Choice("commitment", {"likely", "reliable", "none"}, "likely");
+  const std::string commitment = reader.Choice("commitment", {"likely", "reliable", "none"}, "none");
   codesign.commitment = commitment == "reliable" ? CodesignConfig::Commitment::kReliable
                         : commitment == "none"   ? CodesignConfig::Commitment::kNone
                                                  : CodesignConfig::Commitment::kLikely;
@@ -23,7 +23,8 @@ CodesignConfig ReadCodesign(MapReader& reader) {
                "a probability strictly between 0 and 1");
   codesign.path_deadlines = reader.Boolean("path_deadlines", codesign.path_deadlines);
   codesign.hold_beyond_horizon = reader.Boolean("hold_beyond_horizon", codesign.hold_beyond_horizon);
-  codesign.safety_brake = ReadSafetyBrake(reader, "emergency");
+  codesign.measure_predecessor = reader.Boolean("measure_predecessor", codesign.measure_predecessor);
+  codesign.safety_brake = ReadSafetyBrake(reader, "sound");
   reader.Finish();
   return codesign;
 }

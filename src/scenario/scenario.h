@@ -91,8 +91,10 @@ enum class SafetyBrake { kOff, kEmergency, kSound };
 struct CodesignConfig {
   enum class Commitment { kLikely, kReliable, kNone };
   // What a codesign vehicle commits to with zero boxes: the steps before
-  // its packet's likely arrival (default), the paper's phi-reliable ones, or none.
-  Commitment commitment{Commitment::kLikely};
+  // its packet's likely arrival, the paper's phi-reliable ones, or none
+  // (default: with the predecessor measured on board, a commitment only
+  // costs the sender, docs/method.md 2.6a).
+  Commitment commitment{Commitment::kNone};
   // The probability of arrival that defines the likely delay.
   double likely_quantile{0.5};
   // R-PNC publishes phi-reliable path deadlines in a codesign run
@@ -101,8 +103,11 @@ struct CodesignConfig {
   // A codesign follower holds its predecessor's last planned input beyond
   // the message's horizon whatever control.beyond_horizon says.
   bool hold_beyond_horizon{true};
+  // A codesign follower measures its predecessor's state on board
+  // (control.predecessor_state: measured) whatever that key says.
+  bool measure_predecessor{true};
   // A codesign follower's safety brake where control.safety_brake is off.
-  SafetyBrake safety_brake{SafetyBrake::kEmergency};
+  SafetyBrake safety_brake{SafetyBrake::kSound};
 };
 
 struct ControlConfig {

@@ -76,6 +76,7 @@ void PutControl(YAML::Emitter& out, const ControlConfig& c) {
   Put(out, "likely_quantile", c.codesign.likely_quantile);
   Put(out, "path_deadlines", c.codesign.path_deadlines);
   Put(out, "hold_beyond_horizon", c.codesign.hold_beyond_horizon);
+  Put(out, "measure_predecessor", c.codesign.measure_predecessor);
   Put(out, "safety_brake", SafetyBrakeName(c.codesign.safety_brake));
   out << YAML::EndMap;
   out << YAML::Key << "input_bounds" << YAML::Value << YAML::BeginMap;

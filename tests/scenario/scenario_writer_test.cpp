@@ -77,7 +77,10 @@ TEST(ResolvedScenario, CarriesTheSafetyBrakes) {
   EXPECT_NE(resolved.find("safety_brake: \"off\""), std::string::npos) << resolved;
   const Scenario defaults = PaperWith({});
   EXPECT_EQ(defaults.control.safety_brake, SafetyBrake::kOff) << "the paper's methods brake by nothing";
-  EXPECT_EQ(defaults.control.codesign.safety_brake, SafetyBrake::kEmergency);
+  EXPECT_EQ(defaults.control.codesign.safety_brake, SafetyBrake::kSound);
+  EXPECT_TRUE(defaults.control.codesign.measure_predecessor);
+  EXPECT_NE(ResolvedThroughAFile(defaults, "resolved_radar").find("measure_predecessor: true"), std::string::npos);
+  EXPECT_FALSE(PaperWith({"control.codesign.measure_predecessor=false"}).control.codesign.measure_predecessor);
 }
 
 class SumoSection : public ::testing::Test {

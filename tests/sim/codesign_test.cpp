@@ -36,7 +36,11 @@ Scenario PaperOnCell(double success_good, double success_bad, double good_to_bad
 }
 
 // The third cell, where delays vary: likely and reliable delays differ there.
-Scenario VariableCell() { return PaperOnCell(0.97, 0.5, 0.04, 0.3); }
+Scenario VariableCell(CodesignConfig::Commitment commitment = CodesignConfig{}.commitment) {
+  Scenario scenario = PaperOnCell(0.97, 0.5, 0.04, 0.3);
+  scenario.control.codesign.commitment = commitment;
+  return scenario;
+}
 
 // Every step's decisions and sent messages of one closed-loop run.
 struct Record {
@@ -87,40 +91,53 @@ Record RunClosedLoop(const Scenario& scenario, control::Method method, std::uint
 // A follower plans with the newest message it holds, never an older one: an
 // older message's promise is released once a newer one has arrived. And the
 // promise it relies on holds: the predecessor's applied inputs lie in the
-// boxes of that message, at every step it covers.
+// boxes of that message, at every step it covers, but where the
+// predecessor's own safety brake broke it (docs/method.md 2.6b). Under the
+// likely commitment and under codesign's default (none).
 TEST(Codesign, AFollowerReliesOnlyOnTheNewestMessageAndThatPromiseHolds) {
-  int relied = 0, committed_short = 0;
-  for (std::uint64_t seed : {1, 2, 3}) {
-    const Record record = RunClosedLoop(VariableCell(), control::Method::kCodesign, seed);
-    const int steps = static_cast<int>(record.traces.size());
-    for (int k = 0; k < steps; ++k) {
-      const auto& leader = record.traces[static_cast<std::size_t>(k)][0];
-      committed_short += leader.tau_out_steps < 4 ? 1 : 0;
-      for (std::size_t v = 1; v < record.traces[static_cast<std::size_t>(k)].size(); ++v) {
-        const DmpcTrace& trace = record.traces[static_cast<std::size_t>(k)][v];
-        ASSERT_EQ(trace.info_age_used, trace.newest_age) << "seed " << seed << " k " << k << " vehicle " << v;
-        const int s = k - trace.info_age_used;
-        if (s < 0) continue;  // the common initial knowledge: no inputs promised
-        const Message& used = record.sent[static_cast<std::size_t>(s)][v - 1];
-        for (std::size_t l = 0; l < used.plan.size() && s + static_cast<int>(l) < steps; ++l) {
-          const double applied = record.traces[static_cast<std::size_t>(s) + l][v - 1].decision.input_mps2;
-          ASSERT_LE(std::abs(applied - used.plan[l]), used.box[l] + 1e-7)
-              << "seed " << seed << " k " << k << " vehicle " << v << " relies on step " << s << " + " << l;
-          ++relied;
+  for (const auto commitment : {CodesignConfig::Commitment::kLikely, CodesignConfig{}.commitment}) {
+    int relied = 0, committed_short = 0, braked = 0;
+    for (std::uint64_t seed : {1, 2, 3}) {
+      const Record record = RunClosedLoop(VariableCell(commitment), control::Method::kCodesign, seed);
+      const int steps = static_cast<int>(record.traces.size());
+      for (int k = 0; k < steps; ++k) {
+        const auto& now = record.traces[static_cast<std::size_t>(k)];
+        committed_short += now[0].tau_out_steps < 4 && now[0].tau_out_steps > 0 ? 1 : 0;
+        for (std::size_t v = 1; v < now.size(); ++v) {
+          const DmpcTrace& trace = now[v];
+          ASSERT_EQ(trace.info_age_used, trace.newest_age) << "seed " << seed << " k " << k << " vehicle " << v;
+          const int s = k - trace.info_age_used;
+          if (s < 0) continue;  // the common initial knowledge: no inputs promised
+          const Message& used = record.sent[static_cast<std::size_t>(s)][v - 1];
+          for (std::size_t l = 0; l < used.plan.size() && s + static_cast<int>(l) < steps; ++l) {
+            const DmpcTrace& sender = record.traces[static_cast<std::size_t>(s) + l][v - 1];
+            if (sender.safety_braked) {
+              ++braked;
+              continue;
+            }
+            ASSERT_LE(std::abs(sender.decision.input_mps2 - used.plan[l]), used.box[l] + 1e-7)
+                << "seed " << seed << " k " << k << " vehicle " << v << " relies on step " << s << " + " << l;
+            ++relied;
+          }
         }
       }
     }
+    EXPECT_GT(relied, 1500);
+    EXPECT_LT(braked, relied / 20) << "the brake breaks a promise rarely";
+    if (commitment == CodesignConfig::Commitment::kLikely) {
+      EXPECT_GT(committed_short, 30) << "the leader commits for its likely delay, below the reliable 4, on many steps";
+    }
   }
-  EXPECT_GT(relied, 1500);
-  EXPECT_GT(committed_short, 30) << "the leader commits for its likely delay, below the reliable 4, on many steps";
 }
 
 // The robust rows hold at every vertex of the boxes codesign's leader
-// actually published (zero for its likely delay, b_lead after), for its
-// follower planning with them at their likely arrival and the ages a path
-// deadline gives.
-TEST(Codesign, TheRobustRowsHoldAtTheVerticesOfTheBoxesItPublishes) {
-  const Scenario scenario = VariableCell();
+// actually published (under the likely commitment zero for its likely
+// delay, b_lead after; under the default none, b_lead from the next step),
+// for its follower planning with them at their likely arrival and the ages
+// a path deadline gives.
+// Returns how many of the checked messages fixed the leader's next two inputs.
+int ExpectTheRobustRowsHoldAtTheVertices(CodesignConfig::Commitment commitment) {
+  const Scenario scenario = VariableCell(commitment);
   const Record record = RunClosedLoop(scenario, control::Method::kCodesign, 1);
   control::DmpcParams params = DmpcParamsOf(scenario);
   params.hold_beyond_horizon = true;  // as codesign's followers plan (docs/method.md 2.6a)
@@ -139,12 +156,45 @@ TEST(Codesign, TheRobustRowsHoldAtTheVerticesOfTheBoxesItPublishes) {
     in.tau_out_steps = 1;
     const control::DmpcDecision d = control::SolveFollower(params, in, *solver);
     if (d.stage1 != control::StageStatus::kSolved) continue;
-    ASSERT_LE(control::WorstExcessAtTheVertices(params, in, d), 1e-6) << "message of step " << s;
+    EXPECT_LE(control::WorstExcessAtTheVertices(params, in, d), 1e-6) << "message of step " << s;
     ++checked;
     with_zero_boxes += leader.box.size() > 2 && leader.box[1] == 0.0 && leader.box[2] == 0.0 ? 1 : 0;
   }
   EXPECT_GT(checked, 40);
-  EXPECT_GT(with_zero_boxes, 20);
+  return with_zero_boxes;
+}
+
+TEST(Codesign, TheRobustRowsHoldAtTheVerticesOfTheBoxesItPublishes) {
+  const int committed = ExpectTheRobustRowsHoldAtTheVertices(CodesignConfig::Commitment::kLikely);
+  const int uncommitted = ExpectTheRobustRowsHoldAtTheVertices(CodesignConfig::Commitment::kNone);
+  EXPECT_GT(committed, 20);
+  EXPECT_LT(5 * uncommitted, committed) << "without a commitment the leader fixes its inputs ahead rarely";
+}
+
+// codesign's followers measure their predecessor on board by default
+// (docs/method.md 2.6a): the run is the one with the scenario-wide radar
+// reading of 2.3a, to the bit, and differs from the one that estimates it
+// from the message.
+TEST(Codesign, MeasuresThePredecessorAsTheScenarioWideRadarReadingDoes) {
+  const Scenario scenario = VariableCell();
+  ASSERT_TRUE(scenario.control.codesign.measure_predecessor);
+  Scenario by_key = scenario;
+  by_key.control.codesign.measure_predecessor = false;
+  by_key.control.predecessor_state = PredecessorState::kMeasured;
+  Scenario estimated = by_key;
+  estimated.control.predecessor_state = PredecessorState::kMessage;
+  const Record measured = RunClosedLoop(scenario, control::Method::kCodesign, 1);
+  const Record measured_by_key = RunClosedLoop(by_key, control::Method::kCodesign, 1);
+  const Record from_message = RunClosedLoop(estimated, control::Method::kCodesign, 1);
+  int differ = 0;
+  for (std::size_t k = 0; k < measured.traces.size(); ++k) {
+    for (std::size_t v = 0; v < measured.traces[k].size(); ++v) {
+      const double input = measured.traces[k][v].decision.input_mps2;
+      ASSERT_EQ(input, measured_by_key.traces[k][v].decision.input_mps2) << "k " << k << " vehicle " << v;
+      differ += input != from_message.traces[k][v].decision.input_mps2 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(differ, 20) << "the radar changes the followers' inputs";
 }
 
 // The held plan lasts one more horizon (docs/method.md 2.6a): on the worst

@@ -23,10 +23,15 @@ RunSummary RunCodesign(const Scenario& scenario, const std::filesystem::path& ou
 }
 
 // shared_cell.yaml on the fourth cell of codesign_shared_cell.yaml, r = 0.01,
-// seed 3: without the brake a follower that has heard nothing for several
-// steps runs into its braking predecessor (docs/results.md).
+// seed 3, under codesign as it was before its followers measured their
+// predecessor (the likely commitment, the estimate from the message, the
+// emergency reading): without the brake a follower that has heard nothing
+// for several steps runs into its braking predecessor (docs/results.md).
 TEST(SafetyBrakeRun, OnTheContendedCellItTurnsACollisionIntoABrake) {
   Scenario scenario = Load("shared_cell.yaml");
+  scenario.control.codesign.commitment = CodesignConfig::Commitment::kLikely;
+  scenario.control.codesign.measure_predecessor = false;
+  scenario.control.codesign.safety_brake = SafetyBrake::kEmergency;
   scenario.network.channel.p_success_good = 0.95;
   scenario.network.channel.p_success_bad = 0.30;
   scenario.network.channel.p_good_to_bad = 0.05;

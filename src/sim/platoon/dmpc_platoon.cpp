@@ -59,6 +59,18 @@ SafetyBrake SafetyBrakeFor(const control::MethodSpec& method, const Scenario& sc
   return scenario.control.codesign.safety_brake;
 }
 
+// Whether the method's followers measure their predecessor's state on board
+// instead of estimating it from its message (docs/method.md 2.3a, 2.6a).
+bool MeasuresPredecessor(const control::MethodSpec& method, const Scenario& scenario) {
+  const bool asked = scenario.control.predecessor_state == PredecessorState::kMeasured;
+  switch (method.commitment) {
+    case control::Commitment::kNone:
+    case control::Commitment::kReliable: return asked;
+    case control::Commitment::kCodesign: return asked || scenario.control.codesign.measure_predecessor;
+  }
+  return asked;
+}
+
 // What the network published for `flow`, if it published anything.
 const DelayPrediction* PredictionOf(const std::vector<DelayPrediction>& predictions,
                                     const std::optional<std::size_t>& flow) {
@@ -92,6 +104,7 @@ DmpcPlatoon::DmpcPlatoon(const Scenario& scenario, const std::vector<Member>& me
       traffic_(scenario, members) {
   params_.hold_beyond_horizon = HoldsBeyondHorizon(method_, scenario);
   safety_brake_ = SafetyBrakeFor(method_, scenario);
+  measures_predecessor_ = MeasuresPredecessor(method_, scenario);
   for (const Member& m : members) {
     if (m.is_leader()) {
       policies_.emplace_back();
@@ -239,7 +252,7 @@ DmpcTrace DmpcPlatoon::DecideFollower(int k, std::size_t i, const std::vector<Ve
   in.predecessor = *used.message;
   in.predecessor_length_m = members_[pred].spec->length_m;
   in.ages = used.ages;
-  if (scenario_.control.predecessor_state == PredecessorState::kMeasured) {
+  if (measures_predecessor_) {
     const VehicleObservation& seen = observed[pred];
     in.predecessor = control::RebasedOnMeasurement(params_, in.predecessor, k,
                                                    {seen.position_m, seen.speed_mps, seen.accel_mps2}, in.ages);

@@ -65,6 +65,7 @@ class DmpcPlatoon : public Controllers {
   TrafficRules traffic_;              // leaders' references and followers' radar mode among SUMO's traffic
   std::vector<std::optional<control::DelayPolicy>> policies_;  // followers only
   SafetyBrake safety_brake_{SafetyBrake::kOff};                // the followers' last check before they apply their plan
+  bool measures_predecessor_{false};                           // followers rebase their message on the radar (2.3a)
   int longest_look_back_{0};  // the oldest age a policy may ask for: its worst age (tau_bar or a pinned delay)
 };
 
