@@ -26,8 +26,8 @@ const std::vector<MethodSpec> kMethods = {
      NetworkKind::kCell, Commitment::kNone},
     {Method::kPloegIdeal, "ploeg-ideal", "ideal, 1 step old", Controller::kPloeg, Information::kPlexeIdeal, false,
      NetworkKind::kIdeal, Commitment::kNone},
-    {Method::kCodesign, "codesign", "R-PNC cell, path deadlines, likely commitment, held plans, safety brake",
-     Controller::kDmpc, Information::kPredicted, true, NetworkKind::kCell, Commitment::kCodesign},
+    {Method::kCodesign, "codesign", "R-PNC cell, path deadlines, radar, held plans, safety brake", Controller::kDmpc,
+     Information::kPredicted, true, NetworkKind::kCell, Commitment::kCodesign},
 };
 
 }  // namespace
