@@ -102,9 +102,14 @@ Message RebasedOnMeasurement(const DmpcParams& params, const Message& used, int 
   rebased.position_m = measured.position_m - rebased.speed_mps * t - 0.5 * measured.accel_mps2 * t * t;
   rebased.plan.push_back(measured.accel_mps2);
   rebased.box.push_back(0.0);
-  for (std::size_t index = static_cast<std::size_t>(k - used.sent_step); index < used.plan.size(); ++index) {
-    rebased.plan.push_back(used.plan[index]);
-    rebased.box.push_back(used.box[index]);
+  // Every step of the follower's horizon is written out as `used` reads
+  // there, beyond its horizon too: left to the rebased message, the reading
+  // beyond the horizon (2.6a's held plan) would start from k and hold the
+  // measured acceleration, one horizon after every step, without end.
+  for (int step = k; step < k + params.horizon_steps; ++step) {
+    const PlannedEntry entry = EntryAt(used, step).value_or(BeyondHorizon(params, used, step));
+    rebased.plan.push_back(entry.input_mps2);
+    rebased.box.push_back(entry.half_width_mps2);
   }
   if (!ages.empty()) ages.front() = 1;
   return rebased;

@@ -153,6 +153,32 @@ TEST(Dmpc, AMeasuredPredecessorPredictsWhatItsMessageDid) {
   }
 }
 
+// A message older than its own horizon, rebased under the held plan
+// (docs/method.md 2.3a, 2.6a): from k on the rebased message reads what the
+// message reads, its last planned input held one horizon after its end and
+// 0 after that, not the measured acceleration held from k on. (Before this
+// was kept, a platoon on corridor_small.yaml braked at its limit behind a
+// leader braking at -1: each follower held the braking it saw.)
+TEST(Dmpc, AStaleMessageRebasedOnTheRadarStillEndsItsHeldPlan) {
+  DmpcParams p;
+  p.hold_beyond_horizon = true;
+  const Message stale{10, 118.0, 25.0, {0.5, -1.0, 1.5, 0.25, -0.5}, {0, 1, 1, 1, 1}, std::nullopt};
+  for (const int k : {17, 19, 23}) {  // 2, 4 and 8 steps beyond its plan (which ends at 15)
+    std::vector<int> ages(static_cast<std::size_t>(p.horizon_steps), k - stale.sent_step);
+    const MeasuredPredecessor measured{150.0, 24.0, -4.0};
+    const Message rebased = RebasedOnMeasurement(p, stale, k, measured, ages);
+    EXPECT_EQ(rebased.plan.front(), -4.0) << "the input of k - 1, measured";
+    for (int step = k; step < k + p.horizon_steps; ++step) {
+      const PlannedEntry want = BeyondHorizon(p, stale, step);
+      const auto got = EntryAt(rebased, step);
+      ASSERT_TRUE(got.has_value()) << "k " << k << " step " << step;
+      EXPECT_EQ(got->input_mps2, step < 20 ? -0.5 : 0.0) << "k " << k << " step " << step;
+      EXPECT_EQ(got->input_mps2, want.input_mps2) << "k " << k << " step " << step;
+      EXPECT_EQ(got->half_width_mps2, want.half_width_mps2) << "k " << k << " step " << step;
+    }
+  }
+}
+
 // K has exactly the pattern that the delay trajectory allows (docs/method.md 2.4):
 // u_{k+m} may react to du_t only for t <= k + m - d_{k+m}.
 TEST(Dmpc, FeedbackFollowsThePredictedAges) {
