@@ -102,9 +102,9 @@ DmpcDecision SolveFollower(const DmpcParams& params, const FollowerInputs& input
 // measurement. The result is sent at k - 1, from the state the measurement
 // implies, with the input of k - 1 known exactly and `used`'s nominal
 // inputs and boxes from k to the end of the follower's horizon (beyond
-// `used`'s own horizon as BeyondHorizon reads it). The estimate (10) from the older state, and
-// the uncertainty of the inputs before k, drop out. A message of k itself
-// is returned as it is. `ages` (FollowerInputs::ages) gets the rebased
+// `used`'s own horizon as BeyondHorizon reads it). The estimate (10) from
+// the older state, and the uncertainty of the inputs before k, drop out. A
+// message of k itself is returned as it is. `ages` (FollowerInputs::ages) gets the rebased
 // message's age, 1, at its head.
 struct MeasuredPredecessor {
   double position_m{};

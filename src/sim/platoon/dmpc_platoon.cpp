@@ -37,14 +37,14 @@ control::CodesignCommitment CodesignCommitmentOf(const Scenario& scenario) {
   return control::CodesignCommitment::kLikely;
 }
 
-// Whether the method's followers hold their predecessor's last planned
-// input beyond a message's horizon (docs/method.md 2.6a).
-bool HoldsBeyondHorizon(const control::MethodSpec& method, const Scenario& scenario) {
-  const bool asked = scenario.control.beyond_horizon == BeyondHorizon::kHold;
+// A switch every DMPC method takes from its scenario-wide key (`asked`) and
+// that codesign also turns on from its own key under control.codesign
+// (docs/method.md 2.6a): the held plan, the measured predecessor.
+bool AskedOrCodesigns(const control::MethodSpec& method, bool asked, bool codesign_own) {
   switch (method.commitment) {
     case control::Commitment::kNone:
     case control::Commitment::kReliable: return asked;
-    case control::Commitment::kCodesign: return asked || scenario.control.codesign.hold_beyond_horizon;
+    case control::Commitment::kCodesign: return asked || codesign_own;
   }
   return asked;
 }
@@ -57,18 +57,6 @@ SafetyBrake SafetyBrakeFor(const control::MethodSpec& method, const Scenario& sc
   const SafetyBrake asked = scenario.control.safety_brake;
   if (asked != SafetyBrake::kOff || method.commitment != control::Commitment::kCodesign) return asked;
   return scenario.control.codesign.safety_brake;
-}
-
-// Whether the method's followers measure their predecessor's state on board
-// instead of estimating it from its message (docs/method.md 2.3a, 2.6a).
-bool MeasuresPredecessor(const control::MethodSpec& method, const Scenario& scenario) {
-  const bool asked = scenario.control.predecessor_state == PredecessorState::kMeasured;
-  switch (method.commitment) {
-    case control::Commitment::kNone:
-    case control::Commitment::kReliable: return asked;
-    case control::Commitment::kCodesign: return asked || scenario.control.codesign.measure_predecessor;
-  }
-  return asked;
 }
 
 // What the network published for `flow`, if it published anything.
@@ -102,9 +90,11 @@ DmpcPlatoon::DmpcPlatoon(const Scenario& scenario, const std::vector<Member>& me
       solver_(std::move(solver)),
       mail_(members, InitialKnowledge(members, params_.horizon_steps, scenario.step_length_s)),
       traffic_(scenario, members) {
-  params_.hold_beyond_horizon = HoldsBeyondHorizon(method_, scenario);
+  params_.hold_beyond_horizon = AskedOrCodesigns(method_, scenario.control.beyond_horizon == BeyondHorizon::kHold,
+                                                 scenario.control.codesign.hold_beyond_horizon);
   safety_brake_ = SafetyBrakeFor(method_, scenario);
-  measures_predecessor_ = MeasuresPredecessor(method_, scenario);
+  measures_predecessor_ = AskedOrCodesigns(method_, scenario.control.predecessor_state == PredecessorState::kMeasured,
+                                           scenario.control.codesign.measure_predecessor);
   for (const Member& m : members) {
     if (m.is_leader()) {
       policies_.emplace_back();
