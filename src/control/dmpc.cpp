@@ -74,20 +74,16 @@ PlannedEntry BeyondHorizon(const DmpcParams& params, const Message& message, int
   return {nominal, std::max(params.input_max_mps2 - nominal, nominal - params.input_min_mps2)};
 }
 
+PlannedEntry PredecessorInputAt(const DmpcParams& params, const Message& message, int step) {
+  if (const auto entry = EntryAt(message, step)) return *entry;
+  return BeyondHorizon(params, message, step);
+}
+
 std::vector<Uncertainty> PredecessorUncertainty(const DmpcParams& params, const Message& message, int k) {
   std::vector<Uncertainty> list;
   for (int step = message.sent_step + 1; step <= k + params.horizon_steps - 1; ++step) {
-    Uncertainty u;
-    u.step = step;
-    if (const auto entry = EntryAt(message, step)) {
-      u.nominal_mps2 = entry->input_mps2;
-      u.half_width_mps2 = entry->half_width_mps2;
-    } else {
-      const PlannedEntry beyond = BeyondHorizon(params, message, step);
-      u.nominal_mps2 = beyond.input_mps2;
-      u.half_width_mps2 = beyond.half_width_mps2;
-    }
-    list.push_back(u);
+    const PlannedEntry entry = PredecessorInputAt(params, message, step);
+    list.push_back({step, entry.input_mps2, entry.half_width_mps2});
   }
   return list;
 }
@@ -107,7 +103,7 @@ Message RebasedOnMeasurement(const DmpcParams& params, const Message& used, int 
   // beyond the horizon (2.6a's held plan) would start from k and hold the
   // measured acceleration, one horizon after every step, without end.
   for (int step = k; step < k + params.horizon_steps; ++step) {
-    const PlannedEntry entry = EntryAt(used, step).value_or(BeyondHorizon(params, used, step));
+    const PlannedEntry entry = PredecessorInputAt(params, used, step);
     rebased.plan.push_back(entry.input_mps2);
     rebased.box.push_back(entry.half_width_mps2);
   }

@@ -104,8 +104,8 @@ DmpcDecision SolveFollower(const DmpcParams& params, const FollowerInputs& input
 // inputs and boxes from k to the end of the follower's horizon (beyond
 // `used`'s own horizon as BeyondHorizon reads it). The estimate (10) from
 // the older state, and the uncertainty of the inputs before k, drop out. A
-// message of k itself is returned as it is. `ages` (FollowerInputs::ages) gets the rebased
-// message's age, 1, at its head.
+// message of k itself is returned as it is. `ages` (FollowerInputs::ages)
+// gets the rebased message's age, 1, at its head.
 struct MeasuredPredecessor {
   double position_m{};
   double speed_mps{};
@@ -134,6 +134,10 @@ DmpcDecision SolveLeader(const DmpcParams& params, const LeaderInputs& inputs, c
 // whole input range around it, so that the robust rows stay sound
 // (docs/method.md 2.3, 2.6a).
 PlannedEntry BeyondHorizon(const DmpcParams& params, const Message& message, int step);
+
+// What a follower assumes of its predecessor's input at `step` by `message`:
+// the planned entry where the message covers `step`, else BeyondHorizon.
+PlannedEntry PredecessorInputAt(const DmpcParams& params, const Message& message, int step);
 
 // The follower's uncertainty: the predecessor's inputs t = s+1 .. k+H-1,
 // with the half-width it may deviate by (message box, or the full input

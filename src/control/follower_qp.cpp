@@ -25,10 +25,7 @@ NominalError Nominal(const DmpcParams& p, const FollowerInputs& in) {
   const int h = p.horizon_steps;
   const double t = p.step_length_s;
   const Message& msg = in.predecessor;
-  auto nominal_input = [&](int step) {
-    const auto entry = EntryAt(msg, step);
-    return entry ? entry->input_mps2 : BeyondHorizon(p, msg, step).input_mps2;
-  };
+  auto nominal_input = [&](int step) { return PredecessorInputAt(p, msg, step).input_mps2; };
   NominalError e;
   for (int l = 0; l <= h; ++l) {
     const int until = in.k + l;  // predecessor state at k + l
@@ -267,10 +264,7 @@ FollowerModel BuildFollowerModel(const DmpcParams& p, const FollowerInputs& in) 
     // horizon, the whole input range.
     const int step = in.k + l;
     double width = 0.0;
-    if (step > msg.sent_step) {
-      const auto entry = EntryAt(msg, step);
-      width = entry ? entry->half_width_mps2 : BeyondHorizon(p, msg, step).half_width_mps2;
-    }
+    if (step > msg.sent_step) width = PredecessorInputAt(p, msg, step).half_width_mps2;
     model.incoming_width.push_back(width);
   }
   return model;
